@@ -1,0 +1,20 @@
+# Examples: small programs a user copies from. Each is built, run by the bench preset
+# (target run_bench) and registered as a test that checks its output.
+set(RTF_EXAMPLES)
+
+# rtf_add_example(<name> EXPECT <regex>): examples/<name>.cpp; the test passes when the
+# program exits 0 and its output matches <regex>.
+function(rtf_add_example name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXPECT" "")
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE rtf::rtf rtf_warnings)
+  if(RTF_BUILD_TESTS)
+    add_test(NAME "example: ${name}" COMMAND ${name})
+    set_tests_properties("example: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${arg_EXPECT}")
+  endif()
+  set(RTF_EXAMPLES ${RTF_EXAMPLES} ${name} PARENT_SCOPE)
+endfunction()
+
+rtf_add_example(quickstart EXPECT "tool tip in World: Point<World>\\(1\\.5, 0\\.5, 1\\)")
+
+set(RTF_EXAMPLES ${RTF_EXAMPLES} PARENT_SCOPE)

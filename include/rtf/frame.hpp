@@ -1,0 +1,168 @@
+// rtf/frame.hpp: frame tags, RTF_FRAME, frame_name, and the frame-mismatch diagnostics.
+#pragma once
+
+#include <string_view>
+#include <type_traits>
+
+namespace rtf {
+
+/// The tag carried by a basic motion written without a frame (`rot_x(a)`) and by the
+/// frame-free aliases (`Rotation3d`, `Transform3f`, ...). `current()` and `fixed()`
+/// retag it; it never chains with a named frame by accident, because it is a frame of
+/// its own.
+struct DefaultFrame {
+  static constexpr std::string_view rtf_frame_name() noexcept { return "DefaultFrame"; }
+};
+
+namespace detail {
+
+template <class F, class = void>
+struct has_rtf_frame_name : std::false_type {};
+template <class F>
+struct has_rtf_frame_name<F, std::void_t<decltype(F::rtf_frame_name())>> : std::true_type {};
+
+// The type's name as the compiler spells it in __PRETTY_FUNCTION__ / __FUNCSIG__,
+// e.g. "void f() [with F = ns::World]" -> "ns::World".
+template <class F>
+constexpr std::string_view type_name() noexcept {
+#if defined(__clang__) || defined(__GNUC__)
+  constexpr std::string_view function = __PRETTY_FUNCTION__;
+  constexpr std::string_view open = "F = ";
+  constexpr std::size_t begin = function.find(open) + open.size();
+  constexpr std::size_t end = function.find_first_of(";]", begin);
+  return function.substr(begin, end - begin);
+#elif defined(_MSC_VER)
+  constexpr std::string_view function = __FUNCSIG__;
+  constexpr std::string_view open = "type_name<";
+  std::size_t begin = function.find(open) + open.size();
+  for (std::string_view prefix : {"struct ", "class ", "enum "}) {
+    if (function.substr(begin, prefix.size()) == prefix) begin += prefix.size();
+  }
+  const std::size_t end = function.rfind(">(");
+  return function.substr(begin, end - begin);
+#else
+  return "frame";
+#endif
+}
+
+}  // namespace detail
+
+/// The printable name of frame F: the name given to RTF_FRAME, else the type's name as
+/// the compiler spells it (namespace-qualified, e.g. "robot::Base").
+template <class F>
+constexpr std::string_view frame_name() noexcept {
+  if constexpr (detail::has_rtf_frame_name<F>::value) {
+    return F::rtf_frame_name();
+  } else {
+    return detail::type_name<F>();
+  }
+}
+
+namespace detail {
+
+template <class A, class B>
+inline constexpr bool same_frame = std::is_same_v<A, B>;
+
+// Diagnostics. Each check is a class template whose arguments are the frames involved,
+// so the compiler's "in instantiation of" line names them, and whose static_assert text
+// names the rule. Exactly one assertion fires per mistake, the most specific one.
+
+/// What went wrong in `left * right`, left : X<LeftTo, LeftFrom>, right : Y<RightTo, RightFrom>.
+/// Exactly one of the flags is true.
+template <class LeftTo, class LeftFrom, class RightTo, class RightFrom>
+struct chain_diagnosis {
+  static constexpr bool chains = same_frame<LeftFrom, RightTo>;
+  // A motion about the fixed frame F is X<F, F>; it chains only on the left of a pose
+  // X<F, Body>. A motion about the current frame Body is X<Body, Body>; only on the right.
+  static constexpr bool fixed_motion_on_right =
+      !chains && same_frame<RightTo, RightFrom> && same_frame<RightTo, LeftTo>;
+  static constexpr bool current_motion_on_left =
+      !chains && !fixed_motion_on_right && same_frame<LeftTo, LeftFrom> &&
+      same_frame<LeftFrom, RightFrom>;
+  static constexpr bool shape_known = fixed_motion_on_right || current_motion_on_left;
+  // b * a would chain: b's From frame is a's To frame.
+  static constexpr bool reversed = !chains && !shape_known && same_frame<RightFrom, LeftTo>;
+  static constexpr bool share_from =
+      !chains && !shape_known && !reversed && same_frame<LeftFrom, RightFrom>;
+  static constexpr bool share_to =
+      !chains && !shape_known && !reversed && !share_from && same_frame<LeftTo, RightTo>;
+  static constexpr bool unrelated = !chains && !shape_known && !reversed && !share_from && !share_to;
+};
+
+/// The check behind every `left * right` of frame-tagged maps.
+template <class LeftTo, class LeftFrom, class RightTo, class RightFrom>
+struct frames_must_chain {
+  using diagnosis = chain_diagnosis<LeftTo, LeftFrom, RightTo, RightFrom>;
+  static_assert(!diagnosis::fixed_motion_on_right,
+                "rtf: frame mismatch: the right operand is a motion about the fixed frame "
+                "(X<F, F> with F the left operand's To frame); a fixed-frame motion is "
+                "pre-multiplied: write motion * pose, not pose * motion");
+  static_assert(!diagnosis::current_motion_on_left,
+                "rtf: frame mismatch: the left operand is a motion about the current frame "
+                "(X<F, F> with F the right operand's From frame); a current-frame motion is "
+                "post-multiplied: write pose * motion, not motion * pose");
+  static_assert(!diagnosis::reversed,
+                "rtf: frame mismatch: the operands chain the other way round; "
+                "did you mean b * a?");
+  static_assert(!diagnosis::share_from,
+                "rtf: frame mismatch: a * b needs a's From frame to equal b's To frame, but "
+                "a and b share their From frame; did you mean a * b.inverse()?");
+  static_assert(!diagnosis::share_to,
+                "rtf: frame mismatch: a * b needs a's From frame to equal b's To frame, but "
+                "a and b share their To frame; did you mean a.inverse() * b?");
+  static_assert(!diagnosis::unrelated,
+                "rtf: frame mismatch: a * b needs a's From frame to equal b's To frame "
+                "(X<A, B> * Y<B, C> -> Z<A, C>)");
+  static constexpr bool value = diagnosis::chains;
+};
+
+/// `map * x` where map : X<To, From> is applied to a point, vector or batch in frame F.
+template <class From, class F>
+struct map_must_accept {
+  static_assert(same_frame<From, F>,
+                "rtf: frame mismatch: X<To, From> applies only to points and vectors in its "
+                "From frame; express the argument in From first (or use the inverse)");
+  static constexpr bool value = same_frame<From, F>;
+};
+
+/// Two points or vectors combined by + or - (or dot, cross) must share their frame.
+template <class Left, class Right>
+struct frames_must_match {
+  static_assert(same_frame<Left, Right>,
+                "rtf: frame mismatch: points and vectors of different frames never mix; "
+                "transform one into the other's frame first");
+  static constexpr bool value = same_frame<Left, Right>;
+};
+
+/// Converting or assigning between types whose frames differ.
+template <class To, class From, class OtherTo, class OtherFrom>
+struct frames_must_be_equal {
+  static constexpr bool equal = same_frame<To, OtherTo> && same_frame<From, OtherFrom>;
+  static constexpr bool swapped = !equal && same_frame<To, OtherFrom> && same_frame<From, OtherTo>;
+  static_assert(!swapped,
+                "rtf: frame mismatch: X<A, B> cannot become X<B, A>; that is the inverse: "
+                "call .inverse()");
+  static_assert(equal || swapped,
+                "rtf: frame mismatch: conversion between different frames; if the relabelling "
+                "is really meant, say so with .relabel<NewTo, NewFrom>()");
+  static constexpr bool value = equal;
+};
+
+/// Operands of different scalar types (float with double): rtf never converts silently.
+template <class Left, class Right>
+struct scalars_must_match {
+  static_assert(std::is_same_v<Left, Right>,
+                "rtf: scalar mismatch: both operands must have the same scalar type; "
+                "convert one explicitly with .cast<Scalar>()");
+  static constexpr bool value = std::is_same_v<Left, Right>;
+};
+
+}  // namespace detail
+}  // namespace rtf
+
+/// RTF_FRAME(Name): declares the frame tag `struct Name` with a readable name for
+/// messages and printing. Use at namespace scope: `RTF_FRAME(Lidar);`
+#define RTF_FRAME(Name)                                                              \
+  struct Name {                                                                      \
+    static constexpr ::std::string_view rtf_frame_name() noexcept { return #Name; }  \
+  }

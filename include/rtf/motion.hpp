@@ -1,0 +1,171 @@
+// rtf/motion.hpp: the basic motions (rotations about axes and lines, translations), each
+// an endomorphism Rotation<F, F> or Transform<F, F> of the frame F it is expressed in.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <type_traits>
+
+#include "rtf/error.hpp"
+#include "rtf/frame.hpp"
+#include "rtf/point.hpp"
+#include "rtf/rotation.hpp"
+#include "rtf/transform.hpp"
+
+namespace rtf {
+
+// A motion expressed in frame F maps F to itself. Pre-multiplied onto a pose
+// Transform<F, Body> it acts about the fixed axes of F; post-multiplied onto a pose
+// Transform<World, F> it acts about the current axes of F. Written without a frame
+// (`rot_x(a)`), a motion carries rtf::DefaultFrame, for compose(current(...), fixed(...)).
+//
+// The axis rotations below take any angle and never throw: a NaN or Inf angle gives a
+// NaN matrix (documented propagation, as std::cos does). rot() and rot_about_line()
+// validate their axis and angle and throw rtf::InvalidArgument.
+
+namespace detail {
+template <class Scalar>
+constexpr void check_angle_type() {
+  static_assert(!std::is_integral_v<Scalar>,
+                "rtf: an angle must be a floating-point (or autodiff) scalar; write 1.0, not 1");
+}
+
+// Rodrigues' formula in the lecture's form ("Axis/Angle Representation"):
+// R = c I + s [k]x + v k k^T with v = vers(angle) = 1 - cos(angle), written as
+// 2 sin^2(angle / 2) so that small angles keep their relative precision.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> rodrigues(const Eigen::Matrix<Scalar, 3, 1>& k, Scalar angle) {
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(angle);
+  const Scalar s = sin(angle);
+  const Scalar half = sin(angle / Scalar(2));
+  const Scalar v = Scalar(2) * half * half;
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << k.x() * k.x() * v + c, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,
+      k.x() * k.y() * v + k.z() * s, k.y() * k.y() * v + c, k.y() * k.z() * v - k.x() * s,
+      k.x() * k.z() * v - k.y() * s, k.y() * k.z() * v + k.x() * s, k.z() * k.z() * v + c;
+  return r;
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 1> checked_unit_axis(const Eigen::Matrix<Scalar, 3, 1>& axis, const char* function) {
+  const Scalar n = axis.norm();
+  if (!axis.allFinite() || !(n > Scalar(0))) {
+    throw InvalidArgument(std::string(function) + ": rotation axis is zero or not finite");
+  }
+  return axis / n;
+}
+
+template <class Scalar>
+void check_finite_angle(Scalar angle, const char* function) {
+  using std::isfinite;
+  if (!isfinite(angle)) throw InvalidArgument(std::string(function) + ": angle is NaN or Inf");
+}
+}  // namespace detail
+
+/// Rotation by `angle` (radians) about the x axis of F: [[1,0,0],[0,c,-s],[0,s,c]].
+template <class F = DefaultFrame, class Scalar>
+Rotation<F, F, Scalar> rot_x(Scalar angle) {
+  detail::check_angle_type<Scalar>();
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(angle), s = sin(angle), o(0), l(1);
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << l, o, o, o, c, -s, o, s, c;
+  return Rotation<F, F, Scalar>(detail::trusted, r);
+}
+
+/// Rotation by `angle` about the y axis of F: [[c,0,s],[0,1,0],[-s,0,c]]
+/// (z' = z c - x s, x' = z s + x c; the lecture's printed 4x4 for this one is wrong).
+template <class F = DefaultFrame, class Scalar>
+Rotation<F, F, Scalar> rot_y(Scalar angle) {
+  detail::check_angle_type<Scalar>();
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(angle), s = sin(angle), o(0), l(1);
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << c, o, s, o, l, o, -s, o, c;
+  return Rotation<F, F, Scalar>(detail::trusted, r);
+}
+
+/// Rotation by `angle` about the z axis of F: [[c,-s,0],[s,c,0],[0,0,1]].
+template <class F = DefaultFrame, class Scalar>
+Rotation<F, F, Scalar> rot_z(Scalar angle) {
+  detail::check_angle_type<Scalar>();
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(angle), s = sin(angle), o(0), l(1);
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << c, -s, o, s, c, o, o, o, l;
+  return Rotation<F, F, Scalar>(detail::trusted, r);
+}
+
+/// Rotation by `angle` about `axis` (through the origin of F, any non-zero length;
+/// right-hand rule), by Rodrigues' formula. Throws rtf::InvalidArgument for a zero or
+/// non-finite axis, or a NaN or Inf angle.
+template <class F, class Scalar>
+Rotation<F, F, Scalar> rot(const Vector<F, Scalar>& axis, typename Vector<F, Scalar>::scalar_type angle) {
+  detail::check_angle_type<Scalar>();
+  detail::check_finite_angle(angle, "rtf::rot");
+  return Rotation<F, F, Scalar>(detail::trusted,
+                                detail::rodrigues(detail::checked_unit_axis(axis.eigen(), "rtf::rot"), angle));
+}
+/// As above, with the axis given as Eigen coordinates in F.
+template <class F = DefaultFrame, class Derived>
+Rotation<F, F, typename Derived::Scalar> rot(const Eigen::MatrixBase<Derived>& axis,
+                                             typename Derived::Scalar angle) {
+  using Scalar = typename Derived::Scalar;
+  return rot(Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(axis)), angle);
+}
+
+/// Translation of F by the vector v (in F).
+template <class F, class Scalar>
+Transform<F, F, Scalar> trans(const Vector<F, Scalar>& v) {
+  return Transform<F, F, Scalar>::from_translation(v);
+}
+/// As above, with v given as Eigen coordinates in F.
+template <class F = DefaultFrame, class Derived>
+Transform<F, F, typename Derived::Scalar> trans(const Eigen::MatrixBase<Derived>& v) {
+  using Scalar = typename Derived::Scalar;
+  return trans(Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(v)));
+}
+
+/// Translation by d along the x axis of F (the lecture's Trans_x,d).
+template <class F = DefaultFrame, class Scalar>
+Transform<F, F, Scalar> trans_x(Scalar d) {
+  return trans(Vector<F, Scalar>(d, Scalar(0), Scalar(0)));
+}
+/// Translation by d along the y axis of F.
+template <class F = DefaultFrame, class Scalar>
+Transform<F, F, Scalar> trans_y(Scalar d) {
+  return trans(Vector<F, Scalar>(Scalar(0), d, Scalar(0)));
+}
+/// Translation by d along the z axis of F.
+template <class F = DefaultFrame, class Scalar>
+Transform<F, F, Scalar> trans_z(Scalar d) {
+  return trans(Vector<F, Scalar>(Scalar(0), Scalar(0), d));
+}
+
+/// Rotation by `angle` about the line through `point` along `direction` (right-hand rule
+/// about direction): the lecture's translate, rotate, translate back,
+/// Trans(p) Rot(k, angle) Trans(-p) = [R, p - R p]. Throws rtf::InvalidArgument for a
+/// zero or non-finite direction, or a NaN or Inf angle.
+template <class F, class Scalar>
+Transform<F, F, Scalar> rot_about_line(const Point<F, Scalar>& point, const Vector<F, Scalar>& direction,
+                                       typename Vector<F, Scalar>::scalar_type angle) {
+  const Rotation<F, F, Scalar> r = rot(direction, angle);
+  return Transform<F, F, Scalar>(r, point - r * point);
+}
+/// As above, with point and direction given as Eigen coordinates in F.
+template <class F = DefaultFrame, class D1, class D2>
+Transform<F, F, typename D1::Scalar> rot_about_line(const Eigen::MatrixBase<D1>& point,
+                                                    const Eigen::MatrixBase<D2>& direction,
+                                                    typename D1::Scalar angle) {
+  using Scalar = typename D1::Scalar;
+  return rot_about_line(Point<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(point)),
+                        Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(direction)), angle);
+}
+
+}  // namespace rtf

@@ -1,0 +1,12 @@
+// rtf/rtf.hpp: the umbrella header; includes every public rtf header and nothing else.
+#pragma once
+
+#include "rtf/version.hpp"
+#include "rtf/error.hpp"
+#include "rtf/tolerance.hpp"
+#include "rtf/frame.hpp"
+#include "rtf/point.hpp"
+#include "rtf/rotation.hpp"
+#include "rtf/transform.hpp"
+#include "rtf/motion.hpp"
+#include "rtf/compose.hpp"

@@ -1,0 +1,46 @@
+# rtf tests: Catch2 unit and property tests, compile-fail snippets, consumer packages.
+
+# Catch2 v3 when available, else v2 (Debian/Ubuntu ship 2.13); tests/support/catch.hpp
+# hides the difference so every test is written once.
+find_package(Catch2 3 QUIET)
+if(Catch2_FOUND)
+  set(RTF_CATCH2_MAJOR 3)
+else()
+  rtf_require_package(Catch2
+    DEBIAN catch2 BREW catch2 VCPKG catch2
+    WHY "rtf's tests are written with Catch2 (v3, or v2.13)")
+  set(RTF_CATCH2_MAJOR 2)
+endif()
+message(STATUS "rtf: tests use Catch2 ${Catch2_VERSION}")
+list(APPEND CMAKE_MODULE_PATH "${Catch2_DIR}")
+include(Catch)
+
+# ceres::Jet is the autodiff scalar the scalar-genericity tests run with when Ceres is
+# present (Debian/Ubuntu: libceres-dev); a small dual number in tests/support covers the
+# same ground without it.
+find_path(RTF_CERES_INCLUDE_DIR ceres/jet.h)
+
+add_library(rtf_test_support INTERFACE)
+target_include_directories(rtf_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_compile_definitions(rtf_test_support INTERFACE
+  RTF_CATCH2_MAJOR=${RTF_CATCH2_MAJOR}
+  RTF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(rtf_test_support INTERFACE rtf::rtf rtf_warnings Catch2::Catch2WithMain)
+if(RTF_CERES_INCLUDE_DIR)
+  target_include_directories(rtf_test_support SYSTEM INTERFACE "${RTF_CERES_INCLUDE_DIR}")
+  target_compile_definitions(rtf_test_support INTERFACE RTF_HAVE_CERES_JET=1)
+endif()
+
+# One executable per folder; each test case becomes its own ctest test.
+foreach(_kind unit property)
+  file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*.cpp")
+  add_executable(rtf_${_kind}_tests ${_sources})
+  target_link_libraries(rtf_${_kind}_tests PRIVATE rtf_test_support)
+  catch_discover_tests(rtf_${_kind}_tests)
+endforeach()
+
+add_subdirectory(compile_fail)
+# The consumer tests install rtf, so they need its install rules.
+if(RTF_INSTALL)
+  add_subdirectory(package)
+endif()

@@ -1,0 +1,15 @@
+# A downstream project that carries rtf's source tree and adds it as a subdirectory.
+cmake_minimum_required(VERSION 3.23)
+project(rtf_add_subdirectory_consumer LANGUAGES CXX)
+if(NOT RTF_SOURCE_DIR)
+  message(FATAL_ERROR "pass -DRTF_SOURCE_DIR=<path to rtf>")
+endif()
+add_subdirectory("${RTF_SOURCE_DIR}" rtf)
+# Not top level: rtf must not have built its own tests, bench or examples.
+foreach(_target rtf_unit_tests rtf_bench)
+  if(TARGET ${_target})
+    message(FATAL_ERROR "rtf added ${_target} although it is not the top-level project")
+  endif()
+endforeach()
+add_executable(rtf_consumer ../consumer.cpp)
+target_link_libraries(rtf_consumer PRIVATE rtf::rtf)

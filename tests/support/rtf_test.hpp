@@ -1,0 +1,87 @@
+// tests/support/rtf_test.hpp: frames, random samples and independent reference formulas
+// shared by the tests. Nothing here calls the rtf code under test.
+#pragma once
+
+#include <Eigen/Core>
+#include <rtf/frame.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "catch.hpp"
+
+namespace rtf_test {
+
+RTF_FRAME(World);
+RTF_FRAME(Base);
+RTF_FRAME(Body);
+RTF_FRAME(Link);
+RTF_FRAME(Camera);
+
+inline constexpr double pi = 3.141592653589793238462643383279502884;
+
+template <class S>
+using Mat3 = Eigen::Matrix<S, 3, 3>;
+template <class S>
+using Vec3 = Eigen::Matrix<S, 3, 1>;
+
+/// Largest absolute entry of a - b.
+template <class A, class B>
+auto max_abs_diff(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
+/// The lecture's basic rotation matrices, typed in entry by entry ("Rotation With Respect
+/// To The Current Frame" slides), as references for rot_x, rot_y, rot_z.
+template <class S>
+Mat3<S> lecture_rx(S t) {
+  Mat3<S> m;
+  m << 1, 0, 0, 0, std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t);
+  return m;
+}
+template <class S>
+Mat3<S> lecture_ry(S t) {
+  Mat3<S> m;
+  m << std::cos(t), 0, std::sin(t), 0, 1, 0, -std::sin(t), 0, std::cos(t);
+  return m;
+}
+template <class S>
+Mat3<S> lecture_rz(S t) {
+  Mat3<S> m;
+  m << std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t), 0, 0, 0, 1;
+  return m;
+}
+
+/// Deterministic random source for property tests (fixed seed: failures reproduce).
+class Random {
+ public:
+  explicit Random(unsigned long long seed = 20261213) : rng_(seed) {}
+
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double angle() { return uniform(-pi, pi); }
+
+  template <class S = double>
+  Vec3<S> vector(double scale = 10.0) {
+    return Vec3<double>(uniform(-scale, scale), uniform(-scale, scale), uniform(-scale, scale)).template cast<S>();
+  }
+
+  /// A rotation uniformly distributed on SO(3): the matrix of a uniformly random unit
+  /// quaternion (normalized Gaussian 4-vector), written out by hand from its entries.
+  template <class S = double>
+  Mat3<S> rotation() {
+    std::normal_distribution<double> normal;
+    double w = normal(rng_), x = normal(rng_), y = normal(rng_), z = normal(rng_);
+    const double n = std::sqrt(w * w + x * x + y * y + z * z);
+    w /= n, x /= n, y /= n, z /= n;
+    Mat3<double> m;
+    m << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+    return m.cast<S>();
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+}  // namespace rtf_test
