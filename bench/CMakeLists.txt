@@ -9,3 +9,16 @@ add_executable(rtf_bench ${_bench_sources})
 target_link_libraries(rtf_bench PRIVATE rtf::rtf rtf_warnings benchmark::benchmark)
 
 set(RTF_BENCH_ARGS "" CACHE STRING "Extra arguments for rtf_bench when the bench preset runs it")
+
+# `compile_time`: the cost of including rtf, against <Eigen/Geometry> alone (see the script).
+get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_includes 0 _eigen_include)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
+separate_arguments(_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_config}}")
+add_custom_target(compile_time
+  COMMAND ${CMAKE_COMMAND}
+    "-DCXX=${CMAKE_CXX_COMPILER}" "-DFLAGS=-std=c++17;${_flags}"
+    "-DRTF_INCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN_INCLUDE=${_eigen_include}"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compile_time"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_time.cmake"
+  USES_TERMINAL VERBATIM)

@@ -62,3 +62,16 @@ add_test(NAME "package: vendored include/ with a plain compiler call"
     "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer.cpp"
     "-DOUTPUT=${_work}/vendored_consumer"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/vendored/build_and_run.cmake")
+
+# Configure-time checks: a missing dependency stops configure with one message naming it
+# and its packages; a version.hpp that disagrees with project(VERSION) stops it too.
+add_test(NAME "package: a missing dependency fails configure with install hints"
+  COMMAND ${CMAKE_COMMAND}
+    "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${_work}/missing_dependency"
+    "-DGENERATOR=${CMAKE_GENERATOR}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+    "-DCXX=${CMAKE_CXX_COMPILER}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/configure_checks/missing_dependency.cmake")
+add_test(NAME "package: a version.hpp that disagrees with project(VERSION) fails configure"
+  COMMAND ${CMAKE_COMMAND}
+    "-DMODULE_DIR=${PROJECT_SOURCE_DIR}/cmake" "-DWORK_DIR=${_work}/version_check"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/configure_checks/version_mismatch.cmake")

@@ -1,0 +1,50 @@
+# Compile-time cost of rtf: compiles a translation unit that includes <rtf/rtf.hpp> and one
+# that includes <Eigen/Geometry> alone, alternately, RUNS times each, and prints the
+# fastest of each and their ratio (target <= 1.2). Run by the `compile_time` target:
+#   cmake --build build/bench --target compile_time
+# Inputs: CXX, FLAGS (a list), RTF_INCLUDE, EIGEN_INCLUDE, WORK_DIR, RUNS.
+file(MAKE_DIRECTORY "${WORK_DIR}")
+file(WRITE "${WORK_DIR}/with_rtf.cpp" "#include <rtf/rtf.hpp>\nint main() { return 0; }\n")
+file(WRITE "${WORK_DIR}/with_eigen.cpp" "#include <Eigen/Geometry>\nint main() { return 0; }\n")
+if(NOT RUNS)
+  set(RUNS 7)
+endif()
+
+function(time_compile source out_ms)
+  string(TIMESTAMP _t0 "%s%f")
+  execute_process(
+    COMMAND "${CXX}" ${FLAGS} -I "${RTF_INCLUDE}" -isystem "${EIGEN_INCLUDE}" -c "${source}" -o "${source}.o"
+    RESULT_VARIABLE _rc)
+  string(TIMESTAMP _t1 "%s%f")
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "compiling ${source} failed")
+  endif()
+  math(EXPR _ms "(${_t1} - ${_t0}) / 1000")
+  set(${out_ms} ${_ms} PARENT_SCOPE)
+endfunction()
+
+set(_best_rtf 999999999)
+set(_best_eigen 999999999)
+foreach(_run RANGE 1 ${RUNS})
+  time_compile("${WORK_DIR}/with_eigen.cpp" _eigen)
+  time_compile("${WORK_DIR}/with_rtf.cpp" _rtf)
+  if(_eigen LESS _best_eigen)
+    set(_best_eigen ${_eigen})
+  endif()
+  if(_rtf LESS _best_rtf)
+    set(_best_rtf ${_rtf})
+  endif()
+endforeach()
+math(EXPR _ratio_x1000 "${_best_rtf} * 1000 / ${_best_eigen}")
+math(EXPR _whole "${_ratio_x1000} / 1000")
+math(EXPR _frac "${_ratio_x1000} % 1000")
+string(LENGTH "${_frac}" _len)
+if(_len EQUAL 1)
+  set(_frac "00${_frac}")
+elseif(_len EQUAL 2)
+  set(_frac "0${_frac}")
+endif()
+message(STATUS "compile time, best of ${RUNS} (${CXX} ${FLAGS}):")
+message(STATUS "  #include <Eigen/Geometry>: ${_best_eigen} ms")
+message(STATUS "  #include <rtf/rtf.hpp>:    ${_best_rtf} ms")
+message(STATUS "  ratio rtf / Eigen:         ${_whole}.${_frac} (target <= 1.2)")
