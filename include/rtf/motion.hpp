@@ -31,50 +31,13 @@ constexpr void check_angle_type() {
                 "rtf: an angle must be a floating-point (or autodiff) scalar; write 1.0, not 1");
 }
 
-// Rodrigues' formula in the lecture's form ("Axis/Angle Representation"):
-// R = c I + s [k]x + v k k^T with v = vers(angle) = 1 - cos(angle), written as
-// 2 sin^2(angle / 2) so that small angles keep their relative precision.
-template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> rodrigues(const Eigen::Matrix<Scalar, 3, 1>& k, Scalar angle) {
-  using std::cos;
-  using std::sin;
-  const Scalar c = cos(angle);
-  const Scalar s = sin(angle);
-  const Scalar half = sin(angle / Scalar(2));
-  const Scalar v = Scalar(2) * half * half;
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << k.x() * k.x() * v + c, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,
-      k.x() * k.y() * v + k.z() * s, k.y() * k.y() * v + c, k.y() * k.z() * v - k.x() * s,
-      k.x() * k.z() * v - k.y() * s, k.y() * k.z() * v + k.x() * s, k.z() * k.z() * v + c;
-  return r;
-}
-
-template <class Scalar>
-Eigen::Matrix<Scalar, 3, 1> checked_unit_axis(const Eigen::Matrix<Scalar, 3, 1>& axis, const char* function) {
-  const Scalar n = axis.norm();
-  if (!axis.allFinite() || !(n > Scalar(0))) {
-    throw InvalidArgument(std::string(function) + ": rotation axis is zero or not finite");
-  }
-  return axis / n;
-}
-
-template <class Scalar>
-void check_finite_angle(Scalar angle, const char* function) {
-  using std::isfinite;
-  if (!isfinite(angle)) throw InvalidArgument(std::string(function) + ": angle is NaN or Inf");
-}
 }  // namespace detail
 
 /// Rotation by `angle` (radians) about the x axis of F: [[1,0,0],[0,c,-s],[0,s,c]].
 template <class F = DefaultFrame, class Scalar>
 Rotation<F, F, Scalar> rot_x(Scalar angle) {
   detail::check_angle_type<Scalar>();
-  using std::cos;
-  using std::sin;
-  const Scalar c = cos(angle), s = sin(angle), o(0), l(1);
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << l, o, o, o, c, -s, o, s, c;
-  return Rotation<F, F, Scalar>(detail::trusted, r);
+  return Rotation<F, F, Scalar>(detail::trusted, detail::axis_rotation(0, angle));
 }
 
 /// Rotation by `angle` about the y axis of F: [[c,0,s],[0,1,0],[-s,0,c]]
@@ -82,35 +45,23 @@ Rotation<F, F, Scalar> rot_x(Scalar angle) {
 template <class F = DefaultFrame, class Scalar>
 Rotation<F, F, Scalar> rot_y(Scalar angle) {
   detail::check_angle_type<Scalar>();
-  using std::cos;
-  using std::sin;
-  const Scalar c = cos(angle), s = sin(angle), o(0), l(1);
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << c, o, s, o, l, o, -s, o, c;
-  return Rotation<F, F, Scalar>(detail::trusted, r);
+  return Rotation<F, F, Scalar>(detail::trusted, detail::axis_rotation(1, angle));
 }
 
 /// Rotation by `angle` about the z axis of F: [[c,-s,0],[s,c,0],[0,0,1]].
 template <class F = DefaultFrame, class Scalar>
 Rotation<F, F, Scalar> rot_z(Scalar angle) {
   detail::check_angle_type<Scalar>();
-  using std::cos;
-  using std::sin;
-  const Scalar c = cos(angle), s = sin(angle), o(0), l(1);
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << c, -s, o, s, c, o, o, o, l;
-  return Rotation<F, F, Scalar>(detail::trusted, r);
+  return Rotation<F, F, Scalar>(detail::trusted, detail::axis_rotation(2, angle));
 }
 
 /// Rotation by `angle` about `axis` (through the origin of F, any non-zero length;
-/// right-hand rule), by Rodrigues' formula. Throws rtf::InvalidArgument for a zero or
+/// right-hand rule), by Rodrigues' formula (Rotation::from_axis_angle). Throws rtf::InvalidArgument for a zero or
 /// non-finite axis, or a NaN or Inf angle.
 template <class F, class Scalar>
 Rotation<F, F, Scalar> rot(const Vector<F, Scalar>& axis, typename Vector<F, Scalar>::scalar_type angle) {
   detail::check_angle_type<Scalar>();
-  detail::check_finite_angle(angle, "rtf::rot");
-  return Rotation<F, F, Scalar>(detail::trusted,
-                                detail::rodrigues(detail::checked_unit_axis(axis.eigen(), "rtf::rot"), angle));
+  return Rotation<F, F, Scalar>::from_axis_angle(axis.eigen(), angle);
 }
 /// As above, with the axis given as Eigen coordinates in F.
 template <class F = DefaultFrame, class Derived>

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <ostream>
@@ -14,6 +15,9 @@
 #include "rtf/detail/so3_check.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
+#include "rtf/parameterize/axis_angle.hpp"
+#include "rtf/parameterize/euler.hpp"
+#include "rtf/parameterize/quaternion.hpp"
 #include "rtf/point.hpp"
 #include "rtf/tolerance.hpp"
 
@@ -51,14 +55,12 @@ class Rotation {
   template <class Derived>
   explicit Rotation(const Eigen::MatrixBase<Derived>& m) : Rotation(from_matrix(m)) {}
 
-  /// From a quaternion (Hamilton convention, as Eigen's). A non-unit quaternion is
-  /// normalized; a zero or non-finite one throws rtf::InvalidArgument.
-  explicit Rotation(const Eigen::Quaternion<Scalar>& q) : r_(checked_unit(q).toRotationMatrix()) {}
+  /// From a quaternion, as from_quaternion (normalized; zero or non-finite throws).
+  explicit Rotation(const Eigen::Quaternion<Scalar>& q) : Rotation(from_quaternion(q)) {}
 
-  /// From an Eigen angle-axis. The axis is normalized (Eigen requires the caller to do
-  /// it); a zero or non-finite axis or angle throws rtf::InvalidArgument.
-  explicit Rotation(const Eigen::AngleAxis<Scalar>& aa)
-      : r_(Eigen::AngleAxis<Scalar>(checked_angle(aa.angle()), checked_axis(aa.axis())).toRotationMatrix()) {}
+  /// From an Eigen angle-axis, as from_axis_angle. The axis is normalized (Eigen requires
+  /// the caller to do it); a zero or non-finite axis or angle throws rtf::InvalidArgument.
+  explicit Rotation(const Eigen::AngleAxis<Scalar>& aa) : Rotation(from_axis_angle(aa.axis(), aa.angle())) {}
 
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
   template <class Derived>
@@ -141,6 +143,88 @@ class Rotation {
     return Rotation(detail::trusted, x);
   }
 
+  // -- Axis-angle and rotation vector (DESIGN 5; lecture "Axis/Angle Representation") ----
+
+  /// The rotation by `angle` (radians, right-hand rule) about `axis` (any non-zero
+  /// length; normalized here), by Rodrigues' formula R_k,theta. Throws
+  /// rtf::InvalidArgument for a zero or non-finite axis or a NaN or Inf angle.
+  template <class Derived>
+  static Rotation from_axis_angle(const Eigen::MatrixBase<Derived>& axis, Scalar angle) {
+    const Eigen::Matrix<Scalar, 3, 1> k = checked_axis(axis);
+    return Rotation(detail::trusted, detail::rodrigues(k, checked_angle(angle)));
+  }
+  static Rotation from_axis_angle(const AxisAngle<Scalar>& aa) { return from_axis_angle(aa.axis, aa.angle); }
+
+  /// Axis and angle with the angle in [0, pi] (see AxisAngle for the axis at 0 and pi).
+  /// Exact at every angle: see detail::so3_log for the method near 0 and near pi.
+  AxisAngle<Scalar> to_axis_angle() const { return detail::axis_angle_from_matrix(r_); }
+
+  /// The rotation angle in [0, pi].
+  Scalar angle() const { return to_axis_angle().angle; }
+
+  /// From the rotation vector r = angle * axis (the lecture's r = theta k). Throws
+  /// rtf::InvalidArgument if r has a NaN or Inf component; r = 0 is the identity.
+  template <class Derived>
+  static Rotation from_rotation_vector(const Eigen::MatrixBase<Derived>& r) {
+    if (!r.allFinite()) throw InvalidArgument("rtf::Rotation::from_rotation_vector: vector has a NaN or Inf entry");
+    return exp(r);
+  }
+  /// The rotation vector angle * axis, with angle in [0, pi].
+  Eigen::Matrix<Scalar, 3, 1> to_rotation_vector() const { return detail::so3_log(r_); }
+
+  /// exp of so(3): the rotation by |omega| about omega, Taylor series near 0 so that
+  /// autodiff scalars stay finite at the identity. Unchecked, for optimizers: a NaN or
+  /// Inf component gives NaN entries (use from_rotation_vector for checked input).
+  template <class Derived>
+  static Rotation exp(const Eigen::MatrixBase<Derived>& omega) {
+    static_assert(Derived::SizeAtCompileTime == 3, "rtf: Rotation::exp takes a 3-vector");
+    return Rotation(detail::trusted, detail::so3_exp(Eigen::Matrix<Scalar, 3, 1>(omega)));
+  }
+  /// log of SO(3): the rotation vector omega with |omega| in [0, pi], exact near 0 and pi.
+  Eigen::Matrix<Scalar, 3, 1> log() const { return detail::so3_log(r_); }
+
+  // -- Quaternions (Hamilton convention, as Eigen's: v' = q v q*) ---------------------
+
+  /// From a quaternion. A non-unit quaternion is normalized (its rotation is that of
+  /// q / |q|); a zero or non-finite one throws rtf::InvalidArgument.
+  static Rotation from_quaternion(const Eigen::Quaternion<Scalar>& q) {
+    return Rotation(detail::trusted, detail::matrix_from_unit_quaternion(checked_unit(q)));
+  }
+  /// From the quaternion w + x i + y j + z k, scalar first (normalized, as from_quaternion).
+  static Rotation from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
+    return from_quaternion(Eigen::Quaternion<Scalar>(w, x, y, z));
+  }
+  /// From the quaternion stored scalar last, (x, y, z, w), as ROS, scipy and Eigen's
+  /// coeffs() do (normalized, as from_quaternion).
+  static Rotation from_xyzw(Scalar x, Scalar y, Scalar z, Scalar w) {
+    return from_quaternion(Eigen::Quaternion<Scalar>(w, x, y, z));
+  }
+  /// The unit quaternion, canonical w >= 0, by Shepperd's method (stable in all four
+  /// branches; see detail::quaternion_from_matrix).
+  Eigen::Quaternion<Scalar> to_quaternion() const { return detail::quaternion_from_matrix(r_); }
+
+  // -- Euler angles (DESIGN 5; lecture "Euler Angles" and "Roll, Pitch, Yaw") -----------
+
+  /// From Euler angles in the order the rotations are applied: intrinsic<A, B, C> gives
+  /// R_A(a1) R_B(a2) R_C(a3), extrinsic<A, B, C> gives R_C(a3) R_B(a2) R_A(a1). Throws
+  /// rtf::InvalidArgument for a NaN or Inf angle.
+  template <class Seq>
+  static Rotation from_euler(Scalar a1, Scalar a2, Scalar a3) {
+    checked_angle(a1);
+    checked_angle(a2);
+    checked_angle(a3);
+    return Rotation(detail::trusted, detail::euler_matrix<Seq>(a1, a2, a3));
+  }
+  template <class Seq>
+  static Rotation from_euler(const std::array<Scalar, 3>& a) {
+    return from_euler<Seq>(a[0], a[1], a[2]);
+  }
+  /// Both Euler-angle solutions for the sequence, and gimbal lock (see EulerAngles).
+  template <class Seq>
+  EulerAngles<Scalar> to_euler() const {
+    return detail::euler_from_matrix<Seq>(r_);
+  }
+
   /// The 3x3 matrix R_From^To.
   const matrix_type& matrix() const noexcept { return r_; }
 
@@ -183,10 +267,13 @@ class Rotation {
     return (r_ - other.r_).cwiseAbs().maxCoeff() <= tolerance;
   }
 
-  /// Eigen's quaternion of this rotation (Hamilton convention).
-  explicit operator Eigen::Quaternion<Scalar>() const { return Eigen::Quaternion<Scalar>(r_); }
-  /// Eigen's angle-axis of this rotation.
-  explicit operator Eigen::AngleAxis<Scalar>() const { return Eigen::AngleAxis<Scalar>(r_); }
+  /// Eigen's quaternion of this rotation (to_quaternion: Hamilton, w >= 0).
+  explicit operator Eigen::Quaternion<Scalar>() const { return to_quaternion(); }
+  /// Eigen's angle-axis of this rotation (to_axis_angle: angle in [0, pi]).
+  explicit operator Eigen::AngleAxis<Scalar>() const {
+    const AxisAngle<Scalar> aa = to_axis_angle();
+    return Eigen::AngleAxis<Scalar>(aa.angle, aa.axis);
+  }
 
  private:
   template <class Derived>
@@ -206,7 +293,10 @@ class Rotation {
     }
     return Eigen::Quaternion<Scalar>(q.coeffs() / n);
   }
-  static Eigen::Matrix<Scalar, 3, 1> checked_axis(const Eigen::Matrix<Scalar, 3, 1>& axis) {
+  template <class Derived>
+  static Eigen::Matrix<Scalar, 3, 1> checked_axis(const Eigen::MatrixBase<Derived>& axis_in) {
+    static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation axis is a 3-vector");
+    const Eigen::Matrix<Scalar, 3, 1> axis = axis_in;
     const Scalar n = axis.norm();
     if (!axis.allFinite() || !(n > Scalar(0))) {
       throw InvalidArgument("rtf::Rotation: rotation axis is zero or not finite");

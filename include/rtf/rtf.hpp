@@ -10,3 +10,8 @@
 #include "rtf/transform.hpp"
 #include "rtf/motion.hpp"
 #include "rtf/compose.hpp"
+#include "rtf/parameterize/axis_angle.hpp"
+#include "rtf/parameterize/euler.hpp"
+#include "rtf/parameterize/interpolation.hpp"
+#include "rtf/parameterize/lecture_inverse.hpp"
+#include "rtf/parameterize/quaternion.hpp"

@@ -96,6 +96,32 @@ class Transform {
     return unchecked(h);
   }
 
+  /// Twists are ordered (rho, omega): translational part first, then rotational.
+  using twist_type = Eigen::Matrix<Scalar, 6, 1>;
+
+  /// exp of se(3): for the twist (rho, omega), R = exp(omega) and d = J_l(omega) rho with
+  /// J_l the left Jacobian of SO(3) (so3_left_jacobian; Taylor series near 0). The rigid
+  /// motion of a screw: rotation by |omega| about the axis omega, with translation.
+  /// Unchecked, for optimizers: NaN or Inf components propagate as NaN.
+  template <class Derived>
+  static Transform exp(const Eigen::MatrixBase<Derived>& twist) {
+    static_assert(Derived::SizeAtCompileTime == 6, "rtf: Transform::exp takes a 6-vector twist (rho, omega)");
+    const twist_type xi = twist;
+    const Eigen::Matrix<Scalar, 3, 1> rho = xi.template head<3>();
+    const Eigen::Matrix<Scalar, 3, 1> omega = xi.template tail<3>();
+    return Transform(rotation_type::exp(omega),
+                     translation_type(Eigen::Matrix<Scalar, 3, 1>(so3_left_jacobian(omega) * rho)));
+  }
+
+  /// log of SE(3): the twist (rho, omega) with omega = log(R) (|omega| in [0, pi], exact
+  /// near 0 and pi) and rho = J_l(omega)^-1 d.
+  twist_type log() const {
+    const Eigen::Matrix<Scalar, 3, 1> omega = rotation_.log();
+    twist_type xi;
+    xi << so3_left_jacobian_inverse(omega) * translation_.eigen(), omega;
+    return xi;
+  }
+
   const rotation_type& rotation() const noexcept { return rotation_; }
   /// The translation d: the origin of From, written in To.
   const translation_type& translation() const noexcept { return translation_; }

@@ -43,6 +43,10 @@ inline Dual sqrt(const Dual& x) {
   const double s = std::sqrt(x.a);
   return {s, x.b / (2 * s)};
 }
+inline Dual atan2(const Dual& y, const Dual& x) {
+  const double r2 = x.a * x.a + y.a * y.a;
+  return {std::atan2(y.a, x.a), (x.a * y.b - y.a * x.b) / r2};
+}
 inline Dual abs(const Dual& x) { return x.a < 0 ? -x : x; }
 inline Dual abs2(const Dual& x) { return x * x; }
 inline bool isfinite(const Dual& x) { return std::isfinite(x.a) && std::isfinite(x.b); }

@@ -1,0 +1,223 @@
+// rtf/parameterize/axis_angle.hpp: axis-angle and rotation-vector forms of SO(3): Rodrigues'
+// formula, and the inverse that stays exact at 0 and at pi.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <limits>
+
+namespace rtf {
+
+/// A rotation by `angle` (radians, right-hand rule) about the unit vector `axis`.
+/// `Rotation::to_axis_angle()` returns angle in [0, pi]; at angle 0 the axis is
+/// undetermined and reported as (1, 0, 0); at angle pi, where k and -k give the same
+/// rotation, the axis's largest-magnitude component is positive.
+template <class Scalar>
+struct AxisAngle {
+  Eigen::Matrix<Scalar, 3, 1> axis;
+  Scalar angle;
+};
+
+namespace detail {
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> skew(const Eigen::Matrix<Scalar, 3, 1>& v) {
+  Eigen::Matrix<Scalar, 3, 3> m;
+  m << Scalar(0), -v.z(), v.y(), v.z(), Scalar(0), -v.x(), -v.y(), v.x(), Scalar(0);
+  return m;
+}
+
+/// Below this squared angle the closed forms of exp/log and their Jacobians switch to
+/// Taylor series. The series used are exact to double precision there (the first
+/// omitted term is below 1e-18 relative), and they avoid both the 0/0 of the closed
+/// forms and the sqrt(0) that gives autodiff scalars a NaN derivative at the identity.
+template <class Scalar>
+Scalar series_threshold() {
+  return Scalar(1e-6);
+}
+
+/// Rodrigues' formula in the lecture's form ("Axis/Angle Representation"):
+/// R = c I + s [k]x + v k k^T with v = vers(angle) = 1 - cos(angle), written as
+/// 2 sin^2(angle / 2) so that small angles keep their relative precision. k is unit.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> rodrigues(const Eigen::Matrix<Scalar, 3, 1>& k, Scalar angle) {
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(angle);
+  const Scalar s = sin(angle);
+  const Scalar half = sin(angle / Scalar(2));
+  const Scalar v = Scalar(2) * half * half;
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << k.x() * k.x() * v + c, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,
+      k.x() * k.y() * v + k.z() * s, k.y() * k.y() * v + c, k.y() * k.z() * v - k.x() * s,
+      k.x() * k.z() * v - k.y() * s, k.y() * k.z() * v + k.x() * s, k.z() * k.z() * v + c;
+  return r;
+}
+
+/// exp of so(3): the rotation by |w| about w / |w|,
+/// R = I + A [w]x + B [w]x^2 with A = sin(t)/t, B = (1 - cos t)/t^2, t = |w|;
+/// Taylor series in t^2 below series_threshold.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> so3_exp(const Eigen::Matrix<Scalar, 3, 1>& w) {
+  using std::sin;
+  using std::sqrt;
+  const Scalar t2 = w.squaredNorm();
+  Scalar a, b;
+  if (t2 < series_threshold<Scalar>()) {
+    a = Scalar(1) - t2 / Scalar(6) + t2 * t2 / Scalar(120);
+    b = Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720);
+  } else {
+    const Scalar t = sqrt(t2);
+    const Scalar half = sin(t / Scalar(2));
+    a = sin(t) / t;
+    b = Scalar(2) * half * half / t2;
+  }
+  const Eigen::Matrix<Scalar, 3, 3> k = skew(w);
+  return Eigen::Matrix<Scalar, 3, 3>::Identity() + a * k + b * (k * k);
+}
+
+/// The parts of a rotation matrix that log and axis-angle share: v = vee(R - R^T) / 2
+/// = sin(angle) k and c = cos(angle) = (tr R - 1) / 2, clamped to [-1, 1].
+template <class Scalar>
+struct So3Parts {
+  Eigen::Matrix<Scalar, 3, 1> half_v;
+  Scalar c;
+};
+
+template <class Scalar>
+So3Parts<Scalar> so3_parts(const Eigen::Matrix<Scalar, 3, 3>& r) {
+  So3Parts<Scalar> p{Eigen::Matrix<Scalar, 3, 1>(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)) / Scalar(2),
+                     (r.trace() - Scalar(1)) / Scalar(2)};
+  if (p.c > Scalar(1)) p.c = Scalar(1);
+  if (p.c < Scalar(-1)) p.c = Scalar(-1);
+  return p;
+}
+
+/// Where cos(angle) <= -0.7 (sin(angle) < 0.71, near pi) the axis comes from the
+/// symmetric part, R + R^T = 2 c I + 2 (1 - c) k k^T: the column of k k^T with the
+/// largest diagonal, normalized, its sign fixed by v = sin(angle) k. At exactly pi the
+/// sign is chosen to make the largest component of k positive.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 1> axis_near_pi(const Eigen::Matrix<Scalar, 3, 3>& r, const So3Parts<Scalar>& p) {
+  using std::abs;
+  const Eigen::Matrix<Scalar, 3, 3> b =
+      (r + r.transpose()) / Scalar(2) - p.c * Eigen::Matrix<Scalar, 3, 3>::Identity();
+  Eigen::Index i = 0;
+  if (b(1, 1) > b(i, i)) i = 1;
+  if (b(2, 2) > b(i, i)) i = 2;
+  Eigen::Matrix<Scalar, 3, 1> k = b.col(i);
+  k /= k.norm();
+  const Scalar along = k.dot(p.half_v);
+  if (along < Scalar(0)) k = -k;
+  if (!(along != Scalar(0))) {
+    Eigen::Index largest = 0;
+    for (Eigen::Index j = 1; j < 3; ++j) {
+      if (abs(k(j)) > abs(k(largest))) largest = j;
+    }
+    if (k(largest) < Scalar(0)) k = -k;
+  }
+  return k;
+}
+
+/// Boundary between the two ways of finding the axis: above it v = sin(angle) k is
+/// long enough (|v| > 0.71) to normalize accurately; below it the symmetric part is.
+template <class Scalar>
+Scalar near_pi_cosine() {
+  return Scalar(-0.7);
+}
+
+/// log of SO(3): the rotation vector w = angle * axis with angle in [0, pi].
+///
+/// The angle is atan2(|v|, c), accurate at every angle (the lecture's
+/// acos((tr R - 1) / 2) loses half the digits near 0 and near pi). Away from pi,
+/// w = (angle / sin(angle)) v, the factor by its series asin(s)/s in s^2 = |v|^2 near 0
+/// (no square root, so autodiff derivatives stay finite at the identity); near pi,
+/// where v vanishes, w = angle * axis_near_pi (the lecture's 1 / (2 sin) formula is
+/// singular at both ends).
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 1> so3_log(const Eigen::Matrix<Scalar, 3, 3>& r) {
+  using std::atan2;
+  using std::sqrt;
+  const So3Parts<Scalar> p = so3_parts(r);
+  const Scalar s2 = p.half_v.squaredNorm();
+  if (p.c > near_pi_cosine<Scalar>()) {
+    if (s2 < series_threshold<Scalar>() && p.c > Scalar(0)) {
+      // angle / sin(angle) = asin(s) / s = 1 + s^2/6 + 3 s^4/40 + 5 s^6/112 + ...
+      const Scalar factor = Scalar(1) + s2 / Scalar(6) + Scalar(3) * s2 * s2 / Scalar(40) +
+                            Scalar(5) * s2 * s2 * s2 / Scalar(112);
+      return factor * p.half_v;
+    }
+    const Scalar s = sqrt(s2);
+    return (atan2(s, p.c) / s) * p.half_v;
+  }
+  return atan2(sqrt(s2), p.c) * axis_near_pi(r, p);
+}
+
+/// Axis and angle of a rotation matrix, angle = atan2(|v|, c) in [0, pi] (see so3_log).
+template <class Scalar>
+AxisAngle<Scalar> axis_angle_from_matrix(const Eigen::Matrix<Scalar, 3, 3>& r) {
+  using std::atan2;
+  using std::sqrt;
+  const So3Parts<Scalar> p = so3_parts(r);
+  const Scalar s = sqrt(p.half_v.squaredNorm());
+  const Scalar angle = atan2(s, p.c);
+  if (p.c > near_pi_cosine<Scalar>()) {
+    if (!(s > Scalar(0))) return {Eigen::Matrix<Scalar, 3, 1>::UnitX(), Scalar(0)};
+    return {p.half_v / s, angle};
+  }
+  return {axis_near_pi(r, p), angle};
+}
+
+}  // namespace detail
+
+/// The left Jacobian of SO(3), J_l(w) = I + B [w]x + C [w]x^2 with
+/// B = (1 - cos t)/t^2, C = (t - sin t)/t^3, t = |w|: exp(w + d) = exp(J_l(w) d) exp(w)
+/// to first order in d. It is also the V of SE(3)'s exp: translation = J_l(omega) rho.
+/// Taylor series in t^2 near 0 (Barfoot, "State Estimation for Robotics", eq. 7.77).
+template <class Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian(const Eigen::MatrixBase<Derived>& w_in) {
+  using Scalar = typename Derived::Scalar;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Eigen::Matrix<Scalar, 3, 1> w = w_in;
+  const Scalar t2 = w.squaredNorm();
+  Scalar b, c;
+  if (t2 < detail::series_threshold<Scalar>()) {
+    b = Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720);
+    c = Scalar(1) / Scalar(6) - t2 / Scalar(120) + t2 * t2 / Scalar(5040);
+  } else {
+    const Scalar t = sqrt(t2);
+    const Scalar half = sin(t / Scalar(2));
+    b = Scalar(2) * half * half / t2;
+    c = (t - sin(t)) / (t2 * t);
+  }
+  const Eigen::Matrix<Scalar, 3, 3> k = detail::skew(w);
+  return Eigen::Matrix<Scalar, 3, 3>::Identity() + b * k + c * (k * k);
+}
+
+/// The inverse of so3_left_jacobian: J_l^-1(w) = I - [w]x / 2 + D [w]x^2 with
+/// D = (1 - t sin t / (2 (1 - cos t))) / t^2; Taylor series in t^2 near 0. Finite for
+/// |w| < 2 pi, which covers every rotation vector returned by log (|w| <= pi).
+template <class Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian_inverse(const Eigen::MatrixBase<Derived>& w_in) {
+  using Scalar = typename Derived::Scalar;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Eigen::Matrix<Scalar, 3, 1> w = w_in;
+  const Scalar t2 = w.squaredNorm();
+  Scalar d;
+  if (t2 < detail::series_threshold<Scalar>()) {
+    d = Scalar(1) / Scalar(12) + t2 / Scalar(720) + t2 * t2 / Scalar(30240);
+  } else {
+    const Scalar t = sqrt(t2);
+    const Scalar half = sin(t / Scalar(2));
+    d = (Scalar(1) - t * sin(t) / (Scalar(4) * half * half)) / t2;
+  }
+  const Eigen::Matrix<Scalar, 3, 3> k = detail::skew(w);
+  return Eigen::Matrix<Scalar, 3, 3>::Identity() - k / Scalar(2) + d * (k * k);
+}
+
+}  // namespace rtf

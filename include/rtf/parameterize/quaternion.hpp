@@ -1,0 +1,80 @@
+// rtf/parameterize/quaternion.hpp: unit quaternions (Hamilton) to and from rotation matrices,
+// stable in all four branches.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace rtf::detail {
+
+/// The rotation matrix of the unit quaternion q = w + x i + y j + z k (Hamilton
+/// convention, as Eigen: v' = q v q*). The caller normalizes q.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<Scalar>& q) {
+  const Scalar w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const Scalar one(1), two(2);
+  Eigen::Matrix<Scalar, 3, 3> m;
+  m << one - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y),
+      two * (x * y + w * z), one - two * (x * x + z * z), two * (y * z - w * x),
+      two * (x * z - w * y), two * (y * z + w * x), one - two * (x * x + y * y);
+  return m;
+}
+
+/// The unit quaternion of a rotation matrix, canonical w >= 0 (at w = 0, a 180 degree
+/// rotation, the largest-magnitude component of (x, y, z) is made positive).
+///
+/// Shepperd's method (J. Guidance and Control 1(3), 1978): of 4w^2 = 1 + tr R,
+/// 4x^2 = 1 + 2 R00 - tr R, 4y^2 = 1 + 2 R11 - tr R, 4z^2 = 1 + 2 R22 - tr R, take the
+/// largest (so the square root is of a number >= 1 and the division below is by a
+/// number >= 1/2), and get the other three from the off-diagonal sums and differences.
+/// Ties (e.g. the 120 degree axis permutation, tr R = R00 = R11 = R22 = 0) are broken
+/// towards the trace; any tied branch is exact.
+template <class Scalar>
+Eigen::Quaternion<Scalar> quaternion_from_matrix(const Eigen::Matrix<Scalar, 3, 3>& r) {
+  using std::abs;
+  using std::sqrt;
+  const Scalar trace = r.trace();
+  const Scalar quarter(0.25), one(1), two(2);
+  Scalar w, x, y, z;
+  if (trace >= r(0, 0) && trace >= r(1, 1) && trace >= r(2, 2)) {
+    const Scalar s = two * sqrt(one + trace);  // 4w
+    w = quarter * s;
+    x = (r(2, 1) - r(1, 2)) / s;
+    y = (r(0, 2) - r(2, 0)) / s;
+    z = (r(1, 0) - r(0, 1)) / s;
+  } else if (r(0, 0) >= r(1, 1) && r(0, 0) >= r(2, 2)) {
+    const Scalar s = two * sqrt(one + two * r(0, 0) - trace);  // 4x
+    x = quarter * s;
+    w = (r(2, 1) - r(1, 2)) / s;
+    y = (r(0, 1) + r(1, 0)) / s;
+    z = (r(0, 2) + r(2, 0)) / s;
+  } else if (r(1, 1) >= r(2, 2)) {
+    const Scalar s = two * sqrt(one + two * r(1, 1) - trace);  // 4y
+    y = quarter * s;
+    w = (r(0, 2) - r(2, 0)) / s;
+    x = (r(0, 1) + r(1, 0)) / s;
+    z = (r(1, 2) + r(2, 1)) / s;
+  } else {
+    const Scalar s = two * sqrt(one + two * r(2, 2) - trace);  // 4z
+    z = quarter * s;
+    w = (r(1, 0) - r(0, 1)) / s;
+    x = (r(0, 2) + r(2, 0)) / s;
+    y = (r(1, 2) + r(2, 1)) / s;
+  }
+  Eigen::Quaternion<Scalar> q(w, x, y, z);
+  bool flip = w < Scalar(0);
+  if (!(w != Scalar(0))) {
+    Scalar largest = x;
+    if (abs(y) > abs(largest)) largest = y;
+    if (abs(z) > abs(largest)) largest = z;
+    flip = largest < Scalar(0);
+  }
+  if (flip) q.coeffs() = -q.coeffs();
+  // The inputs are rotations to rounding; renormalizing removes what is left of it.
+  q.coeffs() /= q.coeffs().norm();
+  return q;
+}
+
+}  // namespace rtf::detail
