@@ -39,15 +39,17 @@ Scalar series_threshold() {
 
 /// Rodrigues' formula in the lecture's form ("Axis/Angle Representation"):
 /// R = c I + s [k]x + v k k^T with v = vers(angle) = 1 - cos(angle), written as
-/// 2 sin^2(angle / 2) so that small angles keep their relative precision. k is unit.
+/// 2 sin^2(angle / 2) so that small angles keep their relative precision; s and c come
+/// from the same half-angle sine and cosine (one sincos). k is unit.
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 3> rodrigues(const Eigen::Matrix<Scalar, 3, 1>& k, Scalar angle) {
   using std::cos;
   using std::sin;
-  const Scalar c = cos(angle);
-  const Scalar s = sin(angle);
-  const Scalar half = sin(angle / Scalar(2));
-  const Scalar v = Scalar(2) * half * half;
+  const Scalar sh = sin(angle / Scalar(2));
+  const Scalar ch = cos(angle / Scalar(2));
+  const Scalar v = Scalar(2) * sh * sh;
+  const Scalar s = Scalar(2) * sh * ch;
+  const Scalar c = Scalar(1) - v;
   Eigen::Matrix<Scalar, 3, 3> r;
   r << k.x() * k.x() * v + c, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,
       k.x() * k.y() * v + k.z() * s, k.y() * k.y() * v + c, k.y() * k.z() * v - k.x() * s,
@@ -60,6 +62,7 @@ Eigen::Matrix<Scalar, 3, 3> rodrigues(const Eigen::Matrix<Scalar, 3, 1>& k, Scal
 /// Taylor series in t^2 below series_threshold.
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 3> so3_exp(const Eigen::Matrix<Scalar, 3, 1>& w) {
+  using std::cos;
   using std::sin;
   using std::sqrt;
   const Scalar t2 = w.squaredNorm();
@@ -68,10 +71,12 @@ Eigen::Matrix<Scalar, 3, 3> so3_exp(const Eigen::Matrix<Scalar, 3, 1>& w) {
     a = Scalar(1) - t2 / Scalar(6) + t2 * t2 / Scalar(120);
     b = Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720);
   } else {
+    // Half-angle sine and cosine: one sincos, and no 1 - cos(t) cancellation.
     const Scalar t = sqrt(t2);
-    const Scalar half = sin(t / Scalar(2));
-    a = sin(t) / t;
-    b = Scalar(2) * half * half / t2;
+    const Scalar sh = sin(t / Scalar(2));
+    const Scalar ch = cos(t / Scalar(2));
+    a = Scalar(2) * sh * ch / t;
+    b = Scalar(2) * sh * sh / t2;
   }
   const Eigen::Matrix<Scalar, 3, 3> k = skew(w);
   return Eigen::Matrix<Scalar, 3, 3>::Identity() + a * k + b * (k * k);

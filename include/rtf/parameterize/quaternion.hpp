@@ -71,9 +71,8 @@ Eigen::Quaternion<Scalar> quaternion_from_matrix(const Eigen::Matrix<Scalar, 3, 
     if (abs(z) > abs(largest)) largest = z;
     flip = largest < Scalar(0);
   }
+  // For R in SO(3) to rounding, |q| = 1 to rounding: no renormalization is needed.
   if (flip) q.coeffs() = -q.coeffs();
-  // The inputs are rotations to rounding; renormalizing removes what is left of it.
-  q.coeffs() /= q.coeffs().norm();
   return q;
 }
 
