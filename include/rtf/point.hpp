@@ -1,4 +1,5 @@
-// rtf/point.hpp: Vector (free vector), Point (position) and Points (3xN batch), frame-tagged.
+// rtf/point.hpp: free vectors and positions, frame-tagged, in 3-D (Vector, Point) and in the
+// plane (Vector2, Point2), and the 3xN batch Points.
 #pragma once
 
 #include <Eigen/Core>
@@ -6,6 +7,7 @@
 
 #include <cstddef>
 #include <ostream>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -13,25 +15,164 @@
 
 namespace rtf {
 
-/// A free vector (a direction or displacement) with coordinates in frame F. Translation
-/// does not act on it: `Transform<A, F> * Vector<F>` only rotates it. Default: zero.
 template <class F, class Scalar = double>
-class Vector {
+class Vector;
+template <class F, class Scalar = double>
+class Point;
+template <class F, class Scalar = double>
+class Vector2;
+template <class F, class Scalar = double>
+class Point2;
+
+namespace detail {
+
+/// Two operands of different dimension (2-D with 3-D) never mix. `Dependent` only defers
+/// the check to instantiation where the dimensions are fixed numbers.
+template <int LeftDim, int RightDim, class Dependent = void>
+struct dimensions_must_match {
+  static_assert(LeftDim == RightDim,
+                "rtf: dimension mismatch: 2-D and 3-D points, vectors and maps never mix; "
+                "embed or project explicitly");
+  static constexpr bool value = LeftDim == RightDim;
+};
+
+/// Storage and accessors shared by vectors and points of any dimension. `Self` is the
+/// public class template (Vector, Point, Vector2, Point2), so results keep their type.
+template <template <class, class> class Self, class F, class Scalar, int Dim>
+class Coordinates {
  public:
   using scalar_type = Scalar;
   using frame = F;
-  using eigen_type = Eigen::Matrix<Scalar, 3, 1>;
+  using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
+  static constexpr int dimension = Dim;
 
-  Vector() : v_(eigen_type::Zero()) {}
-  Vector(Scalar x, Scalar y, Scalar z) : v_(x, y, z) {}
+  const eigen_type& eigen() const noexcept { return c_; }
+  Scalar x() const { return c_.x(); }
+  Scalar y() const { return c_.y(); }
+  template <int D = Dim, std::enable_if_t<D == 3, int> = 0>
+  Scalar z() const {
+    return c_.z();
+  }
+  Scalar operator[](Eigen::Index i) const { return c_[i]; }
+
+  /// The same coordinates tagged with another frame: the explicit, greppable way to say so.
+  template <class NewF>
+  Self<NewF, Scalar> relabel() const {
+    return Self<NewF, Scalar>(c_);
+  }
+  /// The same coordinates in another scalar type.
+  template <class NewScalar>
+  Self<F, NewScalar> cast() const {
+    return Self<F, NewScalar>(Eigen::Matrix<NewScalar, Dim, 1>(c_.template cast<NewScalar>()));
+  }
+  /// True if every coordinate differs by at most `tolerance`.
+  bool is_approx(const Self<F, Scalar>& other, Scalar tolerance) const {
+    return (c_ - other.eigen()).cwiseAbs().maxCoeff() <= tolerance;
+  }
+
+ protected:
+  Coordinates() : c_(eigen_type::Zero()) {}
+  template <class Derived>
+  explicit Coordinates(const Eigen::MatrixBase<Derived>& c) : c_(c) {
+    static_assert(Derived::SizeAtCompileTime == Dim, "rtf: wrong number of coordinates for this dimension");
+  }
+  eigen_type c_;
+};
+
+/// What vectors of any dimension have in common: a vector space with a dot product.
+template <template <class, class> class Self, class F, class Scalar, int Dim>
+class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
+  using Base = Coordinates<Self, F, Scalar, Dim>;
+
+ public:
+  using typename Base::eigen_type;
+
+  Scalar norm() const { return this->c_.norm(); }
+  Scalar squared_norm() const { return this->c_.squaredNorm(); }
+  /// The unit vector along this one; a zero vector gives NaN coordinates (Eigen's rule
+  /// would return zero, which is a silent wrong direction).
+  Self<F, Scalar> normalized() const { return Self<F, Scalar>(eigen_type(this->c_ / this->c_.norm())); }
+  Scalar dot(const Self<F, Scalar>& other) const { return this->c_.dot(other.eigen()); }
+
+  Self<F, Scalar> operator-() const { return Self<F, Scalar>(eigen_type(-this->c_)); }
+  Self<F, Scalar>& operator+=(const Self<F, Scalar>& other) { return add(other.eigen()); }
+  Self<F, Scalar>& operator-=(const Self<F, Scalar>& other) { return add(-other.eigen()); }
+  Self<F, Scalar>& operator*=(Scalar s) {
+    this->c_ *= s;
+    return self();
+  }
+  Self<F, Scalar>& operator/=(Scalar s) {
+    this->c_ /= s;
+    return self();
+  }
+
+ protected:
+  using Base::Base;
+
+ private:
+  Self<F, Scalar>& self() { return static_cast<Self<F, Scalar>&>(*this); }
+  template <class Derived>
+  Self<F, Scalar>& add(const Eigen::MatrixBase<Derived>& d) {
+    this->c_ += d;
+    return self();
+  }
+};
+
+/// What positions of any dimension have in common: moved by vectors, never added.
+template <template <class, class> class Self, template <class, class> class VectorKind, class F, class Scalar,
+          int Dim>
+class PointOps : public Coordinates<Self, F, Scalar, Dim> {
+  using Base = Coordinates<Self, F, Scalar, Dim>;
+
+ public:
+  /// The origin of F.
+  static Self<F, Scalar> origin() { return Self<F, Scalar>(); }
+  /// The displacement from the origin of F to this point.
+  VectorKind<F, Scalar> vector() const { return VectorKind<F, Scalar>(this->c_); }
+  Self<F, Scalar>& operator+=(const VectorKind<F, Scalar>& v) {
+    this->c_ += v.eigen();
+    return static_cast<Self<F, Scalar>&>(*this);
+  }
+  Self<F, Scalar>& operator-=(const VectorKind<F, Scalar>& v) {
+    this->c_ -= v.eigen();
+    return static_cast<Self<F, Scalar>&>(*this);
+  }
+
+ protected:
+  using Base::Base;
+};
+
+/// Conversions between different frames or scalars never happen implicitly; the
+/// converting constructors that call this exist only to say why.
+template <class F, class OtherF, class Scalar, class OtherScalar>
+constexpr void reject_conversion() {
+  static_assert(frames_must_match<F, OtherF>::value);
+  static_assert(scalars_must_match<Scalar, OtherScalar>::value);
+}
+
+template <class T>
+inline constexpr bool always_false = false;
+
+}  // namespace detail
+
+/// A free vector (a direction or displacement) with coordinates in frame F. Translation
+/// does not act on it: `Transform<A, F> * Vector<F>` only rotates it. Default: zero.
+template <class F, class Scalar>
+class Vector : public detail::VectorOps<Vector, F, Scalar, 3> {
+  using Base = detail::VectorOps<Vector, F, Scalar, 3>;
+
+ public:
+  using typename Base::eigen_type;
+  static constexpr std::string_view kind_name = "Vector";
+
+  Vector() = default;
+  Vector(Scalar x, Scalar y, Scalar z) : Base(eigen_type(x, y, z)) {}
   /// From Eigen coordinates, which the caller asserts are expressed in F.
   template <class Derived>
-  explicit Vector(const Eigen::MatrixBase<Derived>& v) : v_(v) {}
-
+  explicit Vector(const Eigen::MatrixBase<Derived>& v) : Base(v) {}
   template <class OtherF, class OtherScalar>
   Vector(const Vector<OtherF, OtherScalar>&) {
-    static_assert(detail::frames_must_match<F, OtherF>::value);
-    static_assert(detail::scalars_must_match<Scalar, OtherScalar>::value);
+    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
   }
 
   static Vector zero() { return Vector(); }
@@ -39,92 +180,77 @@ class Vector {
   static Vector unit_y() { return Vector(eigen_type::UnitY()); }
   static Vector unit_z() { return Vector(eigen_type::UnitZ()); }
 
-  const eigen_type& eigen() const noexcept { return v_; }
-  Scalar x() const { return v_.x(); }
-  Scalar y() const { return v_.y(); }
-  Scalar z() const { return v_.z(); }
-  Scalar operator[](Eigen::Index i) const { return v_[i]; }
-
-  Scalar norm() const { return v_.norm(); }
-  Scalar squared_norm() const { return v_.squaredNorm(); }
-  /// The unit vector along this one; a zero vector gives NaN coordinates (Eigen's rule
-  /// would return zero, which is a silent wrong direction).
-  Vector normalized() const { return Vector(eigen_type(v_ / v_.norm())); }
-
-  Scalar dot(const Vector& other) const { return v_.dot(other.v_); }
-  Vector cross(const Vector& other) const { return Vector(eigen_type(v_.cross(other.v_))); }
-
-  Vector operator-() const { return Vector(eigen_type(-v_)); }
-  Vector& operator+=(const Vector& other) { v_ += other.v_; return *this; }
-  Vector& operator-=(const Vector& other) { v_ -= other.v_; return *this; }
-  Vector& operator*=(Scalar s) { v_ *= s; return *this; }
-  Vector& operator/=(Scalar s) { v_ /= s; return *this; }
-
-  template <class NewF>
-  Vector<NewF, Scalar> relabel() const { return Vector<NewF, Scalar>(v_); }
-  template <class NewScalar>
-  Vector<F, NewScalar> cast() const {
-    return Vector<F, NewScalar>(Eigen::Matrix<NewScalar, 3, 1>(v_.template cast<NewScalar>()));
-  }
-
-  bool is_approx(const Vector& other, Scalar tolerance) const {
-    using std::abs;
-    return (v_ - other.v_).cwiseAbs().maxCoeff() <= tolerance;
-  }
-
- private:
-  eigen_type v_;
+  Vector cross(const Vector& other) const { return Vector(eigen_type(this->c_.cross(other.eigen()))); }
 };
 
 /// A position with coordinates in frame F: moved by translations, unlike Vector.
 /// Point - Point is a Vector, Point + Vector is a Point, Point + Point does not compile.
 /// Default: the origin of F.
-template <class F, class Scalar = double>
-class Point {
- public:
-  using scalar_type = Scalar;
-  using frame = F;
-  using eigen_type = Eigen::Matrix<Scalar, 3, 1>;
+template <class F, class Scalar>
+class Point : public detail::PointOps<Point, Vector, F, Scalar, 3> {
+  using Base = detail::PointOps<Point, Vector, F, Scalar, 3>;
 
-  Point() : p_(eigen_type::Zero()) {}
-  Point(Scalar x, Scalar y, Scalar z) : p_(x, y, z) {}
+ public:
+  using typename Base::eigen_type;
+  static constexpr std::string_view kind_name = "Point";
+
+  Point() = default;
+  Point(Scalar x, Scalar y, Scalar z) : Base(eigen_type(x, y, z)) {}
   /// From Eigen coordinates, which the caller asserts are expressed in F.
   template <class Derived>
-  explicit Point(const Eigen::MatrixBase<Derived>& p) : p_(p) {}
-
+  explicit Point(const Eigen::MatrixBase<Derived>& p) : Base(p) {}
   template <class OtherF, class OtherScalar>
   Point(const Point<OtherF, OtherScalar>&) {
-    static_assert(detail::frames_must_match<F, OtherF>::value);
-    static_assert(detail::scalars_must_match<Scalar, OtherScalar>::value);
+    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
+  }
+};
+
+/// A free vector in the plane of frame F (the 2-D counterpart of Vector).
+template <class F, class Scalar>
+class Vector2 : public detail::VectorOps<Vector2, F, Scalar, 2> {
+  using Base = detail::VectorOps<Vector2, F, Scalar, 2>;
+
+ public:
+  using typename Base::eigen_type;
+  static constexpr std::string_view kind_name = "Vector2";
+
+  Vector2() = default;
+  Vector2(Scalar x, Scalar y) : Base(eigen_type(x, y)) {}
+  template <class Derived>
+  explicit Vector2(const Eigen::MatrixBase<Derived>& v) : Base(v) {}
+  template <class OtherF, class OtherScalar>
+  Vector2(const Vector2<OtherF, OtherScalar>&) {
+    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
   }
 
-  static Point origin() { return Point(); }
+  static Vector2 zero() { return Vector2(); }
+  static Vector2 unit_x() { return Vector2(eigen_type::UnitX()); }
+  static Vector2 unit_y() { return Vector2(eigen_type::UnitY()); }
 
-  const eigen_type& eigen() const noexcept { return p_; }
-  Scalar x() const { return p_.x(); }
-  Scalar y() const { return p_.y(); }
-  Scalar z() const { return p_.z(); }
-  Scalar operator[](Eigen::Index i) const { return p_[i]; }
+  /// The z component of the 3-D cross product, x1 y2 - y1 x2: positive when `other` is
+  /// counter-clockwise from this vector.
+  Scalar cross(const Vector2& other) const { return this->c_.x() * other.y() - this->c_.y() * other.x(); }
+  /// This vector turned by +90 degrees, (-y, x).
+  Vector2 perpendicular() const { return Vector2(-this->c_.y(), this->c_.x()); }
+};
 
-  /// The displacement from the origin of F to this point.
-  Vector<F, Scalar> vector() const { return Vector<F, Scalar>(p_); }
+/// A position in the plane of frame F (the 2-D counterpart of Point).
+template <class F, class Scalar>
+class Point2 : public detail::PointOps<Point2, Vector2, F, Scalar, 2> {
+  using Base = detail::PointOps<Point2, Vector2, F, Scalar, 2>;
 
-  Point& operator+=(const Vector<F, Scalar>& v) { p_ += v.eigen(); return *this; }
-  Point& operator-=(const Vector<F, Scalar>& v) { p_ -= v.eigen(); return *this; }
+ public:
+  using typename Base::eigen_type;
+  static constexpr std::string_view kind_name = "Point2";
 
-  template <class NewF>
-  Point<NewF, Scalar> relabel() const { return Point<NewF, Scalar>(p_); }
-  template <class NewScalar>
-  Point<F, NewScalar> cast() const {
-    return Point<F, NewScalar>(Eigen::Matrix<NewScalar, 3, 1>(p_.template cast<NewScalar>()));
+  Point2() = default;
+  Point2(Scalar x, Scalar y) : Base(eigen_type(x, y)) {}
+  template <class Derived>
+  explicit Point2(const Eigen::MatrixBase<Derived>& p) : Base(p) {}
+  template <class OtherF, class OtherScalar>
+  Point2(const Point2<OtherF, OtherScalar>&) {
+    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
   }
-
-  bool is_approx(const Point& other, Scalar tolerance) const {
-    return (p_ - other.p_).cwiseAbs().maxCoeff() <= tolerance;
-  }
-
- private:
-  eigen_type p_;
 };
 
 /// A batch of N points in frame F, stored as the columns of a 3xN Eigen matrix (x, y, z
@@ -143,11 +269,9 @@ class Points {
   template <class Derived>
   explicit Points(const Eigen::MatrixBase<Derived>& p) : p_(p) {}
   explicit Points(eigen_type&& p) noexcept : p_(std::move(p)) {}
-
   template <class OtherF, class OtherScalar>
   Points(const Points<OtherF, OtherScalar>&) {
-    static_assert(detail::frames_must_match<F, OtherF>::value);
-    static_assert(detail::scalars_must_match<Scalar, OtherScalar>::value);
+    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
   }
 
   std::size_t size() const noexcept { return static_cast<std::size_t>(p_.cols()); }
@@ -162,94 +286,121 @@ class Points {
   void set(std::size_t i, const Point<F, Scalar>& p) { p_.col(static_cast<Eigen::Index>(i)) = p.eigen(); }
 
   template <class NewF>
-  Points<NewF, Scalar> relabel() const { return Points<NewF, Scalar>(p_); }
+  Points<NewF, Scalar> relabel() const {
+    return Points<NewF, Scalar>(p_);
+  }
 
  private:
   eigen_type p_;
 };
 
-// Affine arithmetic of points and vectors (frames must match, scalars must match).
-
-template <class F1, class F2, class S1, class S2>
-Vector<F1, S1> operator+(const Vector<F1, S1>& a, const Vector<F2, S2>& b) {
-  static_assert(detail::frames_must_match<F1, F2>::value);
-  static_assert(detail::scalars_must_match<S1, S2>::value);
-  return Vector<F1, S1>(Eigen::Matrix<S1, 3, 1>(a.eigen() + b.eigen()));
-}
-template <class F1, class F2, class S1, class S2>
-Vector<F1, S1> operator-(const Vector<F1, S1>& a, const Vector<F2, S2>& b) {
-  static_assert(detail::frames_must_match<F1, F2>::value);
-  static_assert(detail::scalars_must_match<S1, S2>::value);
-  return Vector<F1, S1>(Eigen::Matrix<S1, 3, 1>(a.eigen() - b.eigen()));
-}
-// The scalar argument is not deduced, so `2 * v` works for a Vector<F, double>.
-template <class F, class S>
-Vector<F, S> operator*(const Vector<F, S>& v, typename Vector<F, S>::scalar_type s) {
-  return Vector<F, S>(Eigen::Matrix<S, 3, 1>(v.eigen() * s));
-}
-template <class F, class S>
-Vector<F, S> operator*(typename Vector<F, S>::scalar_type s, const Vector<F, S>& v) {
-  return Vector<F, S>(Eigen::Matrix<S, 3, 1>(s * v.eigen()));
-}
-template <class F, class S>
-Vector<F, S> operator/(const Vector<F, S>& v, typename Vector<F, S>::scalar_type s) {
-  return Vector<F, S>(Eigen::Matrix<S, 3, 1>(v.eigen() / s));
-}
-
-template <class F1, class F2, class S1, class S2>
-Vector<F1, S1> operator-(const Point<F1, S1>& a, const Point<F2, S2>& b) {
-  static_assert(detail::frames_must_match<F1, F2>::value);
-  static_assert(detail::scalars_must_match<S1, S2>::value);
-  return Vector<F1, S1>(Eigen::Matrix<S1, 3, 1>(a.eigen() - b.eigen()));
-}
-template <class F1, class F2, class S1, class S2>
-Point<F1, S1> operator+(const Point<F1, S1>& p, const Vector<F2, S2>& v) {
-  static_assert(detail::frames_must_match<F1, F2>::value);
-  static_assert(detail::scalars_must_match<S1, S2>::value);
-  return Point<F1, S1>(Eigen::Matrix<S1, 3, 1>(p.eigen() + v.eigen()));
-}
-template <class F1, class F2, class S1, class S2>
-Point<F1, S1> operator+(const Vector<F2, S2>& v, const Point<F1, S1>& p) {
-  return p + v;
-}
-template <class F1, class F2, class S1, class S2>
-Point<F1, S1> operator-(const Point<F1, S1>& p, const Vector<F2, S2>& v) {
-  static_assert(detail::frames_must_match<F1, F2>::value);
-  static_assert(detail::scalars_must_match<S1, S2>::value);
-  return Point<F1, S1>(Eigen::Matrix<S1, 3, 1>(p.eigen() - v.eigen()));
-}
+// Affine arithmetic of points and vectors, in any dimension: frames, scalars and
+// dimensions must match, else a static_assert says which.
 
 namespace detail {
-template <class T>
-inline constexpr bool always_false = false;
+template <class F1, class F2, class S1, class S2, int D1, int D2>
+constexpr bool operands_match() {
+  return dimensions_must_match<D1, D2>::value && frames_must_match<F1, F2>::value &&
+         scalars_must_match<S1, S2>::value;
+}
 }  // namespace detail
+
+template <template <class, class> class V1, template <class, class> class V2, class F1, class F2, class S1,
+          class S2, int D1, int D2>
+V1<F1, S1> operator+(const detail::VectorOps<V1, F1, S1, D1>& a, const detail::VectorOps<V2, F2, S2, D2>& b) {
+  if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
+    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() + b.eigen()));
+  } else {
+    return {};
+  }
+}
+template <template <class, class> class V1, template <class, class> class V2, class F1, class F2, class S1,
+          class S2, int D1, int D2>
+V1<F1, S1> operator-(const detail::VectorOps<V1, F1, S1, D1>& a, const detail::VectorOps<V2, F2, S2, D2>& b) {
+  if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
+    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() - b.eigen()));
+  } else {
+    return {};
+  }
+}
+// The scalar argument is not deduced, so `2 * v` works for a Vector<F, double>.
+template <template <class, class> class V, class F, class S, int D>
+V<F, S> operator*(const detail::VectorOps<V, F, S, D>& v, typename detail::VectorOps<V, F, S, D>::scalar_type s) {
+  return V<F, S>(typename V<F, S>::eigen_type(v.eigen() * s));
+}
+template <template <class, class> class V, class F, class S, int D>
+V<F, S> operator*(typename detail::VectorOps<V, F, S, D>::scalar_type s, const detail::VectorOps<V, F, S, D>& v) {
+  return V<F, S>(typename V<F, S>::eigen_type(s * v.eigen()));
+}
+template <template <class, class> class V, class F, class S, int D>
+V<F, S> operator/(const detail::VectorOps<V, F, S, D>& v, typename detail::VectorOps<V, F, S, D>::scalar_type s) {
+  return V<F, S>(typename V<F, S>::eigen_type(v.eigen() / s));
+}
+
+/// Point - Point -> Vector (same dimension, frame and scalar).
+template <template <class, class> class P1, template <class, class> class P2, template <class, class> class V1,
+          template <class, class> class V2, class F1, class F2, class S1, class S2, int D1, int D2>
+V1<F1, S1> operator-(const detail::PointOps<P1, V1, F1, S1, D1>& a, const detail::PointOps<P2, V2, F2, S2, D2>& b) {
+  if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
+    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() - b.eigen()));
+  } else {
+    return {};
+  }
+}
+/// Point + Vector -> Point.
+template <template <class, class> class P, template <class, class> class PV, template <class, class> class V,
+          class F1, class F2, class S1, class S2, int D1, int D2>
+P<F1, S1> operator+(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
+  if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
+    return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() + v.eigen()));
+  } else {
+    return {};
+  }
+}
+/// Vector + Point -> Point.
+template <template <class, class> class P, template <class, class> class PV, template <class, class> class V,
+          class F1, class F2, class S1, class S2, int D1, int D2>
+P<F1, S1> operator+(const detail::VectorOps<V, F2, S2, D2>& v, const detail::PointOps<P, PV, F1, S1, D1>& p) {
+  return p + v;
+}
+/// Point - Vector -> Point.
+template <template <class, class> class P, template <class, class> class PV, template <class, class> class V,
+          class F1, class F2, class S1, class S2, int D1, int D2>
+P<F1, S1> operator-(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
+  if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
+    return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() - v.eigen()));
+  } else {
+    return {};
+  }
+}
 
 /// Adding two positions has no meaning (it depends on the origin); this overload exists
 /// only to say so.
-template <class F1, class F2, class S1, class S2>
-Point<F1, S1> operator+(const Point<F1, S1>&, const Point<F2, S2>&) {
+template <template <class, class> class P1, template <class, class> class P2, template <class, class> class V1,
+          template <class, class> class V2, class F1, class F2, class S1, class S2, int D1, int D2>
+P1<F1, S1> operator+(const detail::PointOps<P1, V1, F1, S1, D1>&, const detail::PointOps<P2, V2, F2, S2, D2>&) {
   static_assert(detail::always_false<F1>,
                 "rtf: point + point is undefined: positions do not add. Use point + vector "
                 "-> point, point - point -> vector, or add p.vector() explicitly");
   return {};
 }
 
-template <class F, class S>
-bool operator==(const Vector<F, S>& a, const Vector<F, S>& b) { return a.eigen() == b.eigen(); }
-template <class F, class S>
-bool operator!=(const Vector<F, S>& a, const Vector<F, S>& b) { return !(a == b); }
-template <class F, class S>
-bool operator==(const Point<F, S>& a, const Point<F, S>& b) { return a.eigen() == b.eigen(); }
-template <class F, class S>
-bool operator!=(const Point<F, S>& a, const Point<F, S>& b) { return !(a == b); }
-
-template <class F, class S>
-std::ostream& operator<<(std::ostream& os, const Vector<F, S>& v) {
-  return os << "Vector<" << frame_name<F>() << ">(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+/// Exact equality of the coordinates (use is_approx for computed values).
+template <template <class, class> class Self, class F, class S, int D>
+bool operator==(const detail::Coordinates<Self, F, S, D>& a, const detail::Coordinates<Self, F, S, D>& b) {
+  return a.eigen() == b.eigen();
 }
-template <class F, class S>
-std::ostream& operator<<(std::ostream& os, const Point<F, S>& p) {
-  return os << "Point<" << frame_name<F>() << ">(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+template <template <class, class> class Self, class F, class S, int D>
+bool operator!=(const detail::Coordinates<Self, F, S, D>& a, const detail::Coordinates<Self, F, S, D>& b) {
+  return !(a == b);
+}
+
+/// Prints e.g. "Point<Camera>(1, 2, 3)".
+template <template <class, class> class Self, class F, class S, int D>
+std::ostream& operator<<(std::ostream& os, const detail::Coordinates<Self, F, S, D>& c) {
+  os << Self<F, S>::kind_name << "<" << frame_name<F>() << ">(";
+  for (int i = 0; i < D; ++i) os << (i > 0 ? ", " : "") << c.eigen()[i];
+  return os << ")";
 }
 template <class F, class S>
 std::ostream& operator<<(std::ostream& os, const Points<F, S>& p) {

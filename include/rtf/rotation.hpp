@@ -12,7 +12,7 @@
 #include <string>
 #include <type_traits>
 
-#include "rtf/detail/so3_check.hpp"
+#include "rtf/detail/rotation_check.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/parameterize/axis_angle.hpp"
@@ -82,7 +82,7 @@ class Rotation {
   static Rotation from_matrix(const Eigen::MatrixBase<Derived>& m,
                               Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    const std::string defect = detail::so3_defect(m, tolerance);
+    const std::string defect = detail::rotation_matrix_defect(m, tolerance);
     if (!defect.empty()) throw InvalidArgument("rtf::Rotation::from_matrix: " + defect);
     return Rotation(detail::trusted, m);
   }
@@ -92,7 +92,7 @@ class Rotation {
   static std::optional<Rotation> try_from_matrix(const Eigen::MatrixBase<Derived>& m,
                                                  Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    if (!detail::so3_defect(m, tolerance).empty()) return std::nullopt;
+    if (!detail::rotation_matrix_defect(m, tolerance).empty()) return std::nullopt;
     return Rotation(detail::trusted, m);
   }
 
@@ -101,7 +101,7 @@ class Rotation {
   template <class Derived>
   static Rotation from_matrix_unchecked(const Eigen::MatrixBase<Derived>& m) {
     check_shape<Derived>();
-    RTF_ASSERT(detail::so3_defect(m, default_tolerance<Scalar>()).empty() &&
+    RTF_ASSERT(detail::rotation_matrix_defect(m, default_tolerance<Scalar>()).empty() &&
                "rtf::Rotation::from_matrix_unchecked: matrix is not in SO(3)");
     return Rotation(detail::trusted, m);
   }

@@ -7,6 +7,7 @@
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
 #include "rtf/rotation.hpp"
+#include "rtf/rotation2.hpp"
 #include "rtf/transform.hpp"
 #include "rtf/motion.hpp"
 #include "rtf/compose.hpp"

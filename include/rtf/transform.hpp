@@ -228,7 +228,7 @@ class Transform {
           << " (a general homogeneous matrix is a Projective)";
       return why.str();
     }
-    const std::string rotation_defect = detail::so3_defect(h.template topLeftCorner<3, 3>(), tolerance);
+    const std::string rotation_defect = detail::rotation_matrix_defect(h.template topLeftCorner<3, 3>(), tolerance);
     if (!rotation_defect.empty()) return "rotation block: " + rotation_defect;
     return {};
   }

@@ -1,4 +1,5 @@
-// rtf/detail/so3_check.hpp: what is wrong with a candidate rotation matrix, if anything.
+// rtf/detail/rotation_check.hpp: what is wrong with a candidate rotation matrix (SO(2) or
+// SO(3)), if anything.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,11 +10,11 @@
 
 namespace rtf::detail {
 
-/// Empty if M is in SO(3) within `tolerance`, otherwise a sentence naming the first
+/// Empty if M is in SO(n) within `tolerance`, otherwise a sentence naming the first
 /// defect found and its size: a non-finite entry, max |M^T M - I| (orthonormality) or
 /// |det M - 1| (a determinant near -1 is reported as a reflection).
 template <class Derived>
-std::string so3_defect(const Eigen::MatrixBase<Derived>& m, typename Derived::Scalar tolerance) {
+std::string rotation_matrix_defect(const Eigen::MatrixBase<Derived>& m, typename Derived::Scalar tolerance) {
   using Scalar = typename Derived::Scalar;
   using std::abs;
   std::ostringstream why;
@@ -21,8 +22,10 @@ std::string so3_defect(const Eigen::MatrixBase<Derived>& m, typename Derived::Sc
     why << "matrix has a NaN or Inf entry:\n" << m;
     return why.str();
   }
-  const Eigen::Matrix<Scalar, 3, 3> gram = m.transpose() * m;
-  const Scalar orthonormality = (gram - Eigen::Matrix<Scalar, 3, 3>::Identity()).cwiseAbs().maxCoeff();
+  constexpr int n = Derived::RowsAtCompileTime;
+  static_assert(n == Derived::ColsAtCompileTime, "rtf: a rotation matrix is square");
+  const Eigen::Matrix<Scalar, n, n> gram = m.transpose() * m;
+  const Scalar orthonormality = (gram - Eigen::Matrix<Scalar, n, n>::Identity()).cwiseAbs().maxCoeff();
   const Scalar det = m.determinant();
   if (det < Scalar(0)) {
     why << "matrix is a reflection: det = " << det << ", a rotation has det = +1";
