@@ -130,7 +130,9 @@ class Rotation {
   /// products: Newton's iteration X <- (X + X^-T) / 2 for the orthogonal polar factor,
   /// which is the nearest rotation when det > 0. Converges quadratically; a drift of
   /// 1e-10 is gone after two steps. Precondition: the matrix is near SO(3) (any product
-  /// of rtf rotations is); for arbitrary matrices use nearest().
+  /// of rtf rotations is); for arbitrary matrices use nearest(). Interval: in double,
+  /// once every 1000 products keeps a chain in SO(3) to 1e-9 or better (tested over 1e5
+  /// products).
   Rotation normalized() const {
     using std::abs;
     matrix_type x = r_;

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <rtf/error.hpp>
 #include <rtf/frame.hpp>
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "catch.hpp"
 
@@ -50,6 +52,17 @@ Mat3<S> lecture_rz(S t) {
   Mat3<S> m;
   m << std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t), 0, 0, 0, 1;
   return m;
+}
+
+/// The message of the rtf::InvalidArgument that f throws, or "(no exception)".
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const rtf::InvalidArgument& e) {
+    return e.what();
+  }
+  return "(no exception)";
 }
 
 /// Deterministic random source for property tests (fixed seed: failures reproduce).

@@ -161,7 +161,7 @@ TEMPLATE_TEST_CASE("euler: round trips on 10^4 random rotations for every sequen
   const double matrix_tol = std::is_same_v<S, float> ? 1e-5 : 1e-12;
   const double angle_tol = std::is_same_v<S, float> ? 1e-5 : 1e-10;
   Random random;
-  const int samples = std::is_same_v<S, float> ? 2000 : 10000;
+  const int samples = 10000;
   for (int i = 0; i < samples; ++i) {
     const Eigen::Matrix3d m = random.rotation();
     for (const Sequence& s : all_sequences()) {

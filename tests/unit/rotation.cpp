@@ -18,17 +18,6 @@ using namespace rtf_test;
 using Catch::Matchers::ContainsSubstring;
 using R_wb = rtf::Rotation<World, Body>;
 
-namespace {
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const rtf::InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-}  // namespace
 
 TEST_CASE("rotation: default construction is the identity") {
   CHECK(R_wb().matrix() == Eigen::Matrix3d::Identity());

@@ -19,15 +19,6 @@ using Catch::Matchers::ContainsSubstring;
 using T_wb = rtf::Transform<World, Body>;
 
 namespace {
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const rtf::InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
 
 Eigen::Matrix4d homogeneous(const Eigen::Matrix3d& r, const Eigen::Vector3d& d) {
   Eigen::Matrix4d h = Eigen::Matrix4d::Identity();

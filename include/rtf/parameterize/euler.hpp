@@ -83,9 +83,6 @@ Scalar pi_v() {
 /// Wraps an angle into (-pi, pi].
 template <class Scalar>
 Scalar wrap_angle(Scalar a) {
-  using std::atan2;
-  using std::cos;
-  using std::sin;
   const Scalar pi = pi_v<Scalar>();
   if (a > pi) a -= Scalar(2) * pi;
   if (a <= -pi) a += Scalar(2) * pi;
