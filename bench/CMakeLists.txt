@@ -8,7 +8,11 @@ file(GLOB _bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(rtf_bench ${_bench_sources})
 target_link_libraries(rtf_bench PRIVATE rtf::rtf rtf_warnings benchmark::benchmark)
 
-set(RTF_BENCH_ARGS "" CACHE STRING "Extra arguments for rtf_bench when the bench preset runs it")
+# The bench preset's run: medians of 5 repetitions, randomly interleaved so that no
+# benchmark always runs first (shared machines drift), summarised as ratios.
+set(RTF_BENCH_ARGS
+  "--benchmark_repetitions=5;--benchmark_enable_random_interleaving=true;--benchmark_report_aggregates_only=true;--benchmark_min_time=0.1"
+  CACHE STRING "Arguments for rtf_bench when the bench preset runs it (a ;-list)")
 
 # `compile_time`: the cost of including rtf, against <Eigen/Geometry> alone (see the script).
 get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
