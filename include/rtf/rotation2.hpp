@@ -180,14 +180,14 @@ Point2<A, S1> operator*(const Rotation2<A, B, S1>& r, const Point2<F, S2>& p) {
 
 /// A plane rotation never acts on 3-D points or vectors, nor composes with a 3-D
 /// rotation; these overloads exist to say so.
-template <class A, class B, class F, class S1, class S2>
-Vector<A, S1> operator*(const Rotation2<A, B, S1>&, const Vector<F, S2>&) {
+template <class A, class B, class S1, template <class, class> class Self, class F, class S2>
+Self<A, S1> operator*(const Rotation2<A, B, S1>&, const detail::Coordinates<Self, F, S2, 3>&) {
   static_assert(detail::dimensions_must_match<2, 3, F>::value);
   return {};
 }
-template <class A, class B, class F, class S1, class S2>
-Point<A, S1> operator*(const Rotation2<A, B, S1>&, const Point<F, S2>&) {
-  static_assert(detail::dimensions_must_match<2, 3, F>::value);
+template <class A, class B, class S1, template <class, class> class Self, class F, class S2>
+Self<A, S1> operator*(const Rotation<A, B, S1>&, const detail::Coordinates<Self, F, S2, 2>&) {
+  static_assert(detail::dimensions_must_match<3, 2, F>::value);
   return {};
 }
 template <class A, class B, class C, class D, class S1, class S2>
@@ -214,17 +214,6 @@ bool operator!=(const Rotation2<To, From, S>& a, const Rotation2<To, From, S>& b
 template <class To, class From, class S>
 std::ostream& operator<<(std::ostream& os, const Rotation2<To, From, S>& r) {
   return os << "Rotation2<" << frame_name<To>() << ", " << frame_name<From>() << ">(" << r.angle() << " rad)";
-}
-
-/// Interpolation of plane rotations along the shorter arc: R0 exp(t log(R0^-1 R1)).
-/// Throws rtf::InvalidArgument for a NaN or Inf t. At exactly half a turn apart the
-/// arc taken is the counter-clockwise one (log returns +pi).
-template <class To, class From, class Scalar>
-Rotation2<To, From, Scalar> slerp(const Rotation2<To, From, Scalar>& r0, const Rotation2<To, From, Scalar>& r1,
-                                  typename Rotation2<To, From, Scalar>::scalar_type t) {
-  using std::isfinite;
-  if (!isfinite(t)) throw InvalidArgument("rtf::slerp: interpolation parameter is NaN or Inf");
-  return r0 * Rotation2<From, From, Scalar>::exp(t * (r0.inverse() * r1).log());
 }
 
 /// Frame-free aliases, on rtf::DefaultFrame.

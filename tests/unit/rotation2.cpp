@@ -1,4 +1,5 @@
 // Tests for rtf/rotation2.hpp: SO(2), its angle, composition, checks and application.
+#include <rtf/parameterize/interpolation.hpp>
 #include <rtf/rotation2.hpp>
 
 #include <Eigen/Geometry>

@@ -6,6 +6,7 @@
 
 #include "rtf/error.hpp"
 #include "rtf/rotation.hpp"
+#include "rtf/rotation2.hpp"
 #include "rtf/transform.hpp"
 
 namespace rtf {
@@ -30,6 +31,16 @@ Rotation<To, From, Scalar> slerp(const Rotation<To, From, Scalar>& r0, const Rot
   detail::check_interpolation_parameter(t, "rtf::slerp");
   const Rotation<From, From, Scalar> relative = r0.inverse() * r1;
   return r0 * Rotation<From, From, Scalar>::exp(t * relative.log());
+}
+
+/// Interpolation of plane rotations along the shorter arc: R0 exp(t log(R0^-1 R1)).
+/// Throws rtf::InvalidArgument for a NaN or Inf t. At exactly half a turn apart the
+/// arc taken is the counter-clockwise one (log returns +pi).
+template <class To, class From, class Scalar>
+Rotation2<To, From, Scalar> slerp(const Rotation2<To, From, Scalar>& r0, const Rotation2<To, From, Scalar>& r1,
+                                  typename Rotation2<To, From, Scalar>::scalar_type t) {
+  detail::check_interpolation_parameter(t, "rtf::slerp");
+  return r0 * Rotation2<From, From, Scalar>::exp(t * (r0.inverse() * r1).log());
 }
 
 /// Screw interpolation of rigid motions: T(t) = T0 exp(t log(T0^-1 T1)), which moves
