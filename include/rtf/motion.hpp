@@ -11,7 +11,9 @@
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
 #include "rtf/rotation.hpp"
+#include "rtf/rotation2.hpp"
 #include "rtf/transform.hpp"
+#include "rtf/transform2.hpp"
 
 namespace rtf {
 
@@ -76,11 +78,28 @@ template <class F, class Scalar>
 Transform<F, F, Scalar> trans(const Vector<F, Scalar>& v) {
   return Transform<F, F, Scalar>::from_translation(v);
 }
-/// As above, with v given as Eigen coordinates in F.
+/// Translation of the plane F by the vector v (in F): a Transform2<F, F>.
+template <class F, class Scalar>
+Transform2<F, F, Scalar> trans(const Vector2<F, Scalar>& v) {
+  return Transform2<F, F, Scalar>::from_translation(v);
+}
+/// Translation of the plane F by (x, y): a Transform2<F, F>.
+template <class F = DefaultFrame, class Scalar>
+Transform2<F, F, Scalar> trans(Scalar x, typename Vector2<F, Scalar>::scalar_type y) {
+  return trans(Vector2<F, Scalar>(x, y));
+}
+/// As above, with v given as Eigen coordinates in F: a 3-vector gives a Transform<F, F>,
+/// a 2-vector a Transform2<F, F>.
 template <class F = DefaultFrame, class Derived>
-Transform<F, F, typename Derived::Scalar> trans(const Eigen::MatrixBase<Derived>& v) {
+auto trans(const Eigen::MatrixBase<Derived>& v) {
   using Scalar = typename Derived::Scalar;
-  return trans(Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(v)));
+  static_assert(Derived::SizeAtCompileTime == 2 || Derived::SizeAtCompileTime == 3,
+                "rtf: trans() takes a 2-vector (plane) or a 3-vector (space)");
+  if constexpr (Derived::SizeAtCompileTime == 3) {
+    return trans(Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(v)));
+  } else {
+    return trans(Vector2<F, Scalar>(Eigen::Matrix<Scalar, 2, 1>(v)));
+  }
 }
 
 /// Translation by d along the x axis of F (the lecture's Trans_x,d).
@@ -117,6 +136,22 @@ Transform<F, F, typename D1::Scalar> rot_about_line(const Eigen::MatrixBase<D1>&
   using Scalar = typename D1::Scalar;
   return rot_about_line(Point<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(point)),
                         Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(direction)), angle);
+}
+
+/// Rotation of the plane F by `angle` (radians, counter-clockwise) about its origin: the
+/// lecture's R_theta. Like rot_x, it never throws (a NaN angle gives a NaN matrix).
+template <class F = DefaultFrame, class Scalar>
+Rotation2<F, F, Scalar> rot(Scalar angle) {
+  detail::check_angle_type<Scalar>();
+  return Rotation2<F, F, Scalar>::exp(angle);
+}
+
+/// Rotation of the plane F by `angle` about the point p: the lecture's
+/// T_x,y R_theta T_-x,-y ("Why Homogeneous Coordinates?") = [R, p - R p].
+template <class F, class Scalar>
+Transform2<F, F, Scalar> rot_about_point(const Point2<F, Scalar>& p, typename Point2<F, Scalar>::scalar_type angle) {
+  const Rotation2<F, F, Scalar> r = rot<F>(angle);
+  return Transform2<F, F, Scalar>(r, p - r * p);
 }
 
 }  // namespace rtf
