@@ -61,7 +61,7 @@ TEST_CASE("projective: composition, inverse up to scale, singular matrices") {
     const rtf::Projective3<Body, Camera> b(Eigen::Matrix4d(Eigen::Matrix4d::Random() + 3 * Eigen::Matrix4d::Identity()));
     CHECK(max_abs_diff((a * b).matrix(), a.matrix() * b.matrix()) < 1e-12);
     CHECK((a.inverse() * a).is_approx(rtf::Projective3<Body, Body>(), 1e-12));
-    const rtf::Homogeneous<Camera> x(Eigen::Vector4d(Eigen::Vector4d::Random()));
+    const rtf::Homogeneous<Camera> x{Eigen::Vector4d(Eigen::Vector4d::Random())};
     CHECK(((a * b) * x).is_approx(a * (b * x), 1e-12));
   }
   Eigen::Matrix4d singular = Eigen::Matrix4d::Identity();
