@@ -92,7 +92,7 @@ TEST_CASE("affine: composition, inverse and the singular case") {
   CHECK_THROWS_AS((A2::shear(0, 1, 1.0) * A2::scaling(0.0)).inverse(), rtf::InvalidArgument);
 }
 
-TEST_CASE("affine: vectors ignore the translation; points at infinity stay at infinity") {
+TEST_CASE("affine: vectors ignore the translation and points at infinity stay at infinity") {
   const A3 m = A3::translation(Eigen::Vector3d(1, 2, 3)) * A3::scaling(2.0);
   CHECK(m * rtf::Vector<World>(1, 0, 0) == rtf::Vector<World>(2, 0, 0));
   CHECK(m * rtf::Point<World>(1, 0, 0) == rtf::Point<World>(3, 2, 3));
@@ -104,7 +104,7 @@ TEST_CASE("affine: vectors ignore the translation; points at infinity stay at in
   CHECK(finite.to_point() == rtf::Point<World>(3, 2, 3));
 }
 
-TEST_CASE("affine: rigid maps convert freely; back only through the SE(n) check") {
+TEST_CASE("affine: rigid maps convert freely and back only through the SE(n) check") {
   Random random;
   const rtf::Transform<World, Body> t(rtf::Rotation<World, Body>(random.rotation()), rtf::Vector<World>(random.vector()));
   const rtf::Affine3<World, Body> a(t);

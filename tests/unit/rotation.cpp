@@ -188,7 +188,7 @@ TEST_CASE("rotation: conversions to and from Eigen's quaternion and angle-axis")
   STATIC_REQUIRE(!std::is_convertible_v<R_wb, Eigen::Quaterniond>);
 }
 
-TEST_CASE("rotation: a non-unit quaternion is normalized; a zero or NaN one is an error") {
+TEST_CASE("rotation: a non-unit quaternion is normalized and a zero or NaN one is an error") {
   const Eigen::Quaterniond unit(Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitY()));
   const Eigen::Quaterniond scaled(unit.coeffs() * 3.5);
   CHECK(max_abs_diff(R_wb(scaled).matrix(), unit.toRotationMatrix()) < 1e-15);

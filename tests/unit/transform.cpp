@@ -38,7 +38,7 @@ TEST_CASE("transform: default construction is the identity") {
   CHECK(T_wb::identity().matrix() == Eigen::Matrix4d::Identity());
 }
 
-TEST_CASE("transform: matrix() is [R d; 0 0 0 1] and matrix3x4() its top rows") {
+TEST_CASE("transform: matrix() is the homogeneous R d 0 0 0 1 and matrix3x4() its top rows") {
   Random random;
   const Eigen::Matrix3d r = random.rotation();
   const Eigen::Vector3d d = random.vector();
@@ -80,7 +80,7 @@ TEST_CASE("transform: composition is the product of the 4x4 matrices, H_2^0 = H_
   }
 }
 
-TEST_CASE("transform: the inverse is [R^T, -R^T d]") {
+TEST_CASE("transform: the inverse is R^T, -R^T d") {
   Random random;
   for (int i = 0; i < 50; ++i) {
     const auto h = random_transform<World, Body>(random);

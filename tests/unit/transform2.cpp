@@ -29,7 +29,7 @@ rtf::Transform2<To, From> random_transform2(Random& random) {
 }
 }  // namespace
 
-TEST_CASE("transform2: matrix() is [R d; 0 0 1]; composition multiplies the matrices") {
+TEST_CASE("transform2: matrix() is the homogeneous R d 0 0 1 and composition multiplies the matrices") {
   Random random;
   for (int i = 0; i < 200; ++i) {
     const auto a = random_transform2<World, Body>(random);
@@ -43,7 +43,7 @@ TEST_CASE("transform2: matrix() is [R d; 0 0 1]; composition multiplies the matr
   }
 }
 
-TEST_CASE("transform2: the inverse is [R^T, -R^T d] and undoes the map") {
+TEST_CASE("transform2: the inverse is R^T, -R^T d and undoes the map") {
   Random random;
   for (int i = 0; i < 200; ++i) {
     const auto t = random_transform2<World, Body>(random);

@@ -1,0 +1,236 @@
+// rtf/camera/camera.hpp: Camera<Cam, World>, a pinhole camera (intrinsics K and extrinsics
+// Transform<Cam, World>): projection, back-projection, rays, P = K [R | t] and its decomposition.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/QR>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <sstream>
+
+#include "rtf/camera/intrinsics.hpp"
+#include "rtf/camera/pixel.hpp"
+#include "rtf/error.hpp"
+#include "rtf/frame.hpp"
+#include "rtf/point.hpp"
+#include "rtf/rotation.hpp"
+#include "rtf/transform.hpp"
+
+namespace rtf {
+
+/// A ray in frame F: origin + s direction for s >= 0, direction of unit length.
+template <class F, class Scalar = double>
+struct Ray {
+  Point<F, Scalar> origin;
+  Vector<F, Scalar> direction;
+  /// The point at parameter s (distance s from the origin).
+  Point<F, Scalar> at(Scalar s) const { return origin + direction * s; }
+};
+
+/// A pinhole camera: the extrinsics Transform<Cam, World> (the lecture's mapping 1,
+/// Q_c = [R t; 0 1] Q with t = -R C, C the centre of projection in World) followed by
+/// the perspective division and K (mappings 2 and 3): q ~ K [R | t] Q.
+///
+/// Camera axes as OpenCV's: x right, y down, z forward (the optical axis); a point is in
+/// front of the camera when its camera-frame z > 0. A point with z <= 0 has no image: its
+/// pixel is (NaN, NaN), try_project returns nullopt, and the batched calls count it as
+/// invalid. Pixels follow rtf::Pixel (u right, v down).
+template <class Cam, class World, class Scalar = double>
+class Camera {
+ public:
+  using scalar_type = Scalar;
+  using camera_frame = Cam;
+  using world_frame = World;
+  using extrinsics_type = Transform<Cam, World, Scalar>;
+  using pose_type = Transform<World, Cam, Scalar>;
+  using projection_matrix_type = Eigen::Matrix<Scalar, 3, 4>;
+
+  Camera(const Intrinsics<Scalar>& intrinsics, const extrinsics_type& extrinsics)
+      : k_(intrinsics), extrinsics_(extrinsics) {}
+
+  /// From the camera's pose in the world, Transform<World, Cam> (its inverse is the extrinsics).
+  static Camera from_pose(const Intrinsics<Scalar>& intrinsics, const pose_type& pose) {
+    return Camera(intrinsics, pose.inverse());
+  }
+
+  /// A camera at `eye` looking at `target`, rolled so that `up` (a World direction)
+  /// appears up in the image (camera -y). Camera axes: z = (target - eye) / |.|,
+  /// x = z x up / |.| (right), y = z x x (down). Throws rtf::InvalidArgument if eye and
+  /// target coincide or up is parallel to the viewing direction (or any input is not finite).
+  static Camera look_at(const Intrinsics<Scalar>& intrinsics, const Point<World, Scalar>& eye,
+                        const Point<World, Scalar>& target, const Vector<World, Scalar>& up) {
+    using std::abs;
+    if (!eye.eigen().allFinite() || !target.eigen().allFinite() || !up.eigen().allFinite()) {
+      throw InvalidArgument("rtf::Camera::look_at: an input is NaN or Inf");
+    }
+    const Vector<World, Scalar> forward_raw = target - eye;
+    const Scalar distance = forward_raw.norm();
+    if (!(distance > Scalar(0))) throw InvalidArgument("rtf::Camera::look_at: eye and target are the same point");
+    const Vector<World, Scalar> z = forward_raw / distance;
+    const Vector<World, Scalar> x_raw = z.cross(up);
+    const Scalar sine = x_raw.norm() / (up.norm() > Scalar(0) ? up.norm() : Scalar(1));
+    if (!(sine > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon())) {
+      throw InvalidArgument("rtf::Camera::look_at: up is zero or parallel to the viewing direction; the roll is undefined");
+    }
+    const Vector<World, Scalar> x = x_raw / x_raw.norm();
+    const Vector<World, Scalar> y = z.cross(x);
+    Eigen::Matrix<Scalar, 3, 3> r;
+    r << x.eigen(), y.eigen(), z.eigen();
+    return from_pose(intrinsics, pose_type(Rotation<World, Cam, Scalar>(detail::trusted, r), eye.vector()));
+  }
+
+  /// Decomposes a 3x4 projection matrix P ~ K [R | t] (any non-zero scale, either sign)
+  /// by RQ decomposition of its left 3x3 block: K upper triangular with positive diagonal
+  /// and K(2, 2) = 1, R in SO(3), t = -R C. Skew is kept. Throws rtf::InvalidArgument for a
+  /// non-finite P or one whose left 3x3 block is singular (rank-deficient: no camera).
+  template <class Derived>
+  static Camera from_projection_matrix(const Eigen::MatrixBase<Derived>& p_in) {
+    using std::abs;
+    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4,
+                  "rtf: a projection matrix is 3x4");
+    if (!p_in.allFinite()) throw InvalidArgument("rtf::Camera::from_projection_matrix: P has a NaN or Inf entry");
+    projection_matrix_type p = p_in;
+    Eigen::Matrix<Scalar, 3, 3> m = p.template leftCols<3>();
+    const Scalar scale = m.cwiseAbs().maxCoeff();
+    const Scalar det = m.determinant();
+    if (!(abs(det) > Scalar(64) * std::numeric_limits<Scalar>::epsilon() * scale * scale * scale)) {
+      throw InvalidArgument("rtf::Camera::from_projection_matrix: the left 3x3 block of P is singular (rank < 3)");
+    }
+    // det K > 0 and det R = +1 force det M > 0: flip the overall sign of P if needed.
+    if (det < Scalar(0)) {
+      p = -p;
+      m = -m;
+    }
+    // RQ from QR: with J the exchange matrix, (J M)^T = Q' R' gives M = (J R'^T J)(J Q'^T).
+    Eigen::Matrix<Scalar, 3, 3> j = Eigen::Matrix<Scalar, 3, 3>::Zero();
+    j(0, 2) = j(1, 1) = j(2, 0) = Scalar(1);
+    const Eigen::HouseholderQR<Eigen::Matrix<Scalar, 3, 3>> qr(Eigen::Matrix<Scalar, 3, 3>((j * m).transpose()));
+    const Eigen::Matrix<Scalar, 3, 3> q_prime = qr.householderQ();
+    const Eigen::Matrix<Scalar, 3, 3> r_prime = qr.matrixQR().template triangularView<Eigen::Upper>();
+    Eigen::Matrix<Scalar, 3, 3> k = j * r_prime.transpose() * j;
+    Eigen::Matrix<Scalar, 3, 3> r = j * q_prime.transpose();
+    // Make K's diagonal positive: K D and D R with D = diag(sign K_ii), D^2 = I.
+    for (int i = 0; i < 3; ++i) {
+      if (k(i, i) < Scalar(0)) {
+        k.col(i) = -k.col(i);
+        r.row(i) = -r.row(i);
+      }
+    }
+    const Eigen::Matrix<Scalar, 3, 1> t = k.template triangularView<Eigen::Upper>().solve(p.col(3));
+    const Scalar k22 = k(2, 2);
+    k /= k22;
+    k(2, 2) = Scalar(1);
+    return Camera(Intrinsics<Scalar>(k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1)),
+                  extrinsics_type(Rotation<Cam, World, Scalar>::from_matrix(
+                                      r, Scalar(1e4) * std::numeric_limits<Scalar>::epsilon()),
+                                  Vector<Cam, Scalar>(t)));
+  }
+
+  const Intrinsics<Scalar>& intrinsics() const noexcept { return k_; }
+  /// Transform<Cam, World>: world coordinates to camera coordinates ([R t]).
+  const extrinsics_type& extrinsics() const noexcept { return extrinsics_; }
+  /// Transform<World, Cam>: the camera's pose in the world.
+  pose_type pose() const { return extrinsics_.inverse(); }
+  /// The centre of projection C in World: -R^T t.
+  Point<World, Scalar> center() const { return pose().origin(); }
+
+  /// P = K [R | t], the lecture's perspective projection matrix (3x4).
+  projection_matrix_type projection_matrix() const { return k_.matrix() * extrinsics_.matrix3x4(); }
+
+  /// The pixel of a world point, or (NaN, NaN) if it is not in front of the camera
+  /// (camera-frame z <= 0) or not finite.
+  Pixel<Scalar> project(const Point<World, Scalar>& p) const {
+    const Point<Cam, Scalar> pc = extrinsics_ * p;
+    if (!(pc.z() > Scalar(0))) return Pixel<Scalar>::invalid();
+    const Scalar inv_z = Scalar(1) / pc.z();
+    return k_.to_pixel(pc.x() * inv_z, pc.y() * inv_z);
+  }
+  /// As project, but std::nullopt for a point that has no image.
+  std::optional<Pixel<Scalar>> try_project(const Point<World, Scalar>& p) const {
+    const Pixel<Scalar> px = project(p);
+    if (!px.is_valid()) return std::nullopt;
+    return px;
+  }
+  /// The pixels of a batch (NaN for points without an image).
+  Pixels<Scalar> project(const Points<World, Scalar>& points) const {
+    Pixels<Scalar> out(points.size());
+    project(points.eigen().data(), points.size(), out.eigen().data());
+    return out;
+  }
+
+  /// Projects n points stored interleaved (x0 y0 z0 x1 ...) into n pixels stored
+  /// interleaved (u0 v0 u1 ...), in caller memory. Returns how many are valid; the
+  /// others get (NaN, NaN). xyz and uv must not overlap.
+  std::size_t project(const Scalar* xyz, std::size_t n, Scalar* uv) const {
+    const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
+    std::size_t valid = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Scalar* q = xyz + 3 * i;
+      valid += project_one(p, q[0], q[1], q[2], uv[2 * i], uv[2 * i + 1]);
+    }
+    return valid;
+  }
+  /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
+  /// Returns how many are valid; the others get (NaN, NaN). Outputs must not overlap inputs.
+  std::size_t project(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u, Scalar* v) const {
+    const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
+    std::size_t valid = 0;
+    for (std::size_t i = 0; i < n; ++i) valid += project_one(p, x[i], y[i], z[i], u[i], v[i]);
+    return valid;
+  }
+
+  /// The world point seen at `pixel` at depth `depth` (its camera-frame z, along the
+  /// optical axis; not the distance from the centre). Throws rtf::InvalidArgument for a
+  /// non-finite pixel or a depth that is not finite and positive.
+  Point<World, Scalar> backproject(const Pixel<Scalar>& pixel, Scalar depth) const {
+    using std::isfinite;
+    if (!pixel.is_valid()) throw InvalidArgument("rtf::Camera::backproject: the pixel is NaN or Inf");
+    if (!isfinite(depth) || !(depth > Scalar(0))) {
+      throw InvalidArgument("rtf::Camera::backproject: depth must be finite and positive (in front of the camera)");
+    }
+    const Eigen::Matrix<Scalar, 2, 1> n = k_.to_normalized(pixel);
+    return pose() * Point<Cam, Scalar>(n.x() * depth, n.y() * depth, depth);
+  }
+
+  /// The ray of world points that project to `pixel`: from the centre C through the
+  /// pixel, unit direction. Throws rtf::InvalidArgument for a non-finite pixel.
+  Ray<World, Scalar> ray(const Pixel<Scalar>& pixel) const {
+    if (!pixel.is_valid()) throw InvalidArgument("rtf::Camera::ray: the pixel is NaN or Inf");
+    const Eigen::Matrix<Scalar, 2, 1> n = k_.to_normalized(pixel);
+    const Vector<Cam, Scalar> d_cam(n.x(), n.y(), Scalar(1));
+    const pose_type world_from_cam = pose();
+    return {world_from_cam.origin(), (world_from_cam * d_cam).normalized()};
+  }
+
+ private:
+  // One point through P: returns 1 and writes the pixel if z > 0, else writes NaN.
+  static std::size_t project_one(const Eigen::Matrix<Scalar, 3, 4>& p, Scalar x, Scalar y, Scalar z, Scalar& u,
+                                 Scalar& v) {
+    const Scalar a = p(0, 0) * x + p(0, 1) * y + p(0, 2) * z + p(0, 3);
+    const Scalar b = p(1, 0) * x + p(1, 1) * y + p(1, 2) * z + p(1, 3);
+    const Scalar w = p(2, 0) * x + p(2, 1) * y + p(2, 2) * z + p(2, 3);
+    if (!(w > Scalar(0))) {
+      u = v = std::numeric_limits<Scalar>::quiet_NaN();
+      return 0;
+    }
+    const Scalar inv_w = Scalar(1) / w;
+    u = a * inv_w;
+    v = b * inv_w;
+    return (u == u && v == v) ? 1 : 0;
+  }
+
+  Intrinsics<Scalar> k_;
+  extrinsics_type extrinsics_;
+};
+
+template <class Cam, class World, class S>
+std::ostream& operator<<(std::ostream& os, const Camera<Cam, World, S>& c) {
+  return os << "Camera<" << frame_name<Cam>() << ", " << frame_name<World>() << ">(" << c.intrinsics() << ", centre "
+            << c.center() << ")";
+}
+
+}  // namespace rtf

@@ -1,0 +1,104 @@
+// rtf/camera/intrinsics.hpp: Intrinsics, the pinhole calibration K (fx, fy, cx, cy, skew).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+#include "rtf/camera/pixel.hpp"
+#include "rtf/error.hpp"
+#include "rtf/tolerance.hpp"
+
+namespace rtf {
+
+/// The intrinsic (internal) parameters of a pinhole camera, the calibration matrix
+///     K = [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]
+/// mapping normalized image coordinates (x, y) = (X/Z, Y/Z) to pixels:
+/// u = fx x + skew y + cx, v = fy y + cy (the lecture's mappings 2 and 3 combined, with
+/// fx = fy = f k for square pixels). Invariant: fx, fy > 0, all finite.
+template <class Scalar = double>
+class Intrinsics {
+ public:
+  using scalar_type = Scalar;
+  using matrix_type = Eigen::Matrix<Scalar, 3, 3>;
+
+  /// Throws rtf::InvalidArgument unless fx, fy > 0 and all five are finite.
+  Intrinsics(Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew = Scalar(0))
+      : fx_(fx), fy_(fy), cx_(cx), cy_(cy), skew_(skew) {
+    using std::isfinite;
+    if (!(isfinite(fx) && isfinite(fy) && isfinite(cx) && isfinite(cy) && isfinite(skew))) {
+      throw InvalidArgument("rtf::Intrinsics: a parameter is NaN or Inf");
+    }
+    if (!(fx > Scalar(0)) || !(fy > Scalar(0))) {
+      std::ostringstream why;
+      why << "rtf::Intrinsics: focal lengths must be positive, got fx = " << fx << ", fy = " << fy;
+      throw InvalidArgument(why.str());
+    }
+  }
+
+  /// The lecture's mapping 3 with square pixels: focal length f (e.g. mm), pixel density
+  /// k (pixels per mm) and principal point (x0, y0): K = [[f k, 0, x0], [0, f k, y0], [0, 0, 1]].
+  static Intrinsics from_focal(Scalar f, Scalar k, Scalar x0, Scalar y0) { return Intrinsics(f * k, f * k, x0, y0); }
+
+  /// From a calibration matrix: upper triangular with K(2, 2) = 1 (within `tolerance`,
+  /// relative to the focal lengths) and positive fx, fy. Throws rtf::InvalidArgument.
+  template <class Derived>
+  static Intrinsics from_matrix(const Eigen::MatrixBase<Derived>& k, Scalar tolerance = default_tolerance<Scalar>()) {
+    using std::abs;
+    if (!k.allFinite()) throw InvalidArgument("rtf::Intrinsics::from_matrix: the matrix has a NaN or Inf entry");
+    const Scalar scale = k.cwiseAbs().maxCoeff();
+    if (!(abs(k(1, 0)) <= tolerance * scale && abs(k(2, 0)) <= tolerance * scale && abs(k(2, 1)) <= tolerance * scale &&
+          abs(k(2, 2) - Scalar(1)) <= tolerance)) {
+      throw InvalidArgument("rtf::Intrinsics::from_matrix: K must be upper triangular with K(2, 2) = 1");
+    }
+    return Intrinsics(k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1));
+  }
+
+  Scalar fx() const { return fx_; }
+  Scalar fy() const { return fy_; }
+  Scalar cx() const { return cx_; }
+  Scalar cy() const { return cy_; }
+  Scalar skew() const { return skew_; }
+
+  /// K.
+  matrix_type matrix() const {
+    matrix_type k;
+    k << fx_, skew_, cx_, Scalar(0), fy_, cy_, Scalar(0), Scalar(0), Scalar(1);
+    return k;
+  }
+  /// K^-1 in closed form: [[1/fx, -s/(fx fy), (s cy - cx fy)/(fx fy)], [0, 1/fy, -cy/fy], [0, 0, 1]].
+  matrix_type inverse_matrix() const {
+    matrix_type k;
+    const Scalar fxfy = fx_ * fy_;
+    k << Scalar(1) / fx_, -skew_ / fxfy, (skew_ * cy_ - cx_ * fy_) / fxfy, Scalar(0), Scalar(1) / fy_, -cy_ / fy_,
+        Scalar(0), Scalar(0), Scalar(1);
+    return k;
+  }
+
+  /// Normalized image coordinates (x, y) to the pixel K (x, y, 1).
+  Pixel<Scalar> to_pixel(Scalar x, Scalar y) const { return Pixel<Scalar>(fx_ * x + skew_ * y + cx_, fy_ * y + cy_); }
+  /// The pixel back to normalized image coordinates: K^-1 (u, v, 1).
+  Eigen::Matrix<Scalar, 2, 1> to_normalized(const Pixel<Scalar>& p) const {
+    const Scalar y = (p.v() - cy_) / fy_;
+    return {(p.u() - cx_ - skew_ * y) / fx_, y};
+  }
+
+  bool is_approx(const Intrinsics& other, Scalar tolerance = default_tolerance<Scalar>()) const {
+    return (matrix() - other.matrix()).cwiseAbs().maxCoeff() <= tolerance * matrix().cwiseAbs().maxCoeff();
+  }
+
+ private:
+  Scalar fx_, fy_, cx_, cy_, skew_;
+};
+
+template <class S>
+std::ostream& operator<<(std::ostream& os, const Intrinsics<S>& k) {
+  return os << "Intrinsics(fx " << k.fx() << ", fy " << k.fy() << ", cx " << k.cx() << ", cy " << k.cy() << ", skew "
+            << k.skew() << ")";
+}
+
+}  // namespace rtf

@@ -1,0 +1,88 @@
+// rtf/camera/pixel.hpp: Pixel (image coordinates u, v) and Pixels (a 2xN batch).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <ostream>
+#include <utility>
+
+namespace rtf {
+
+/// Image coordinates (u, v) in pixels: u to the right (column), v down (row), the origin
+/// at the top-left corner of the top-left pixel, as in OpenCV. A pixel that could not be
+/// projected (a point behind the camera) is (NaN, NaN): is_valid() says which.
+template <class Scalar = double>
+class Pixel {
+ public:
+  using scalar_type = Scalar;
+  using eigen_type = Eigen::Matrix<Scalar, 2, 1>;
+
+  Pixel() : p_(eigen_type::Zero()) {}
+  Pixel(Scalar u, Scalar v) : p_(u, v) {}
+  template <class Derived>
+  explicit Pixel(const Eigen::MatrixBase<Derived>& p) : p_(p) {}
+
+  /// The pixel of nothing: (NaN, NaN).
+  static Pixel invalid() {
+    return Pixel(std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN());
+  }
+
+  Scalar u() const { return p_.x(); }
+  Scalar v() const { return p_.y(); }
+  const eigen_type& eigen() const noexcept { return p_; }
+  /// False for the (NaN, NaN) of a point that could not be projected.
+  bool is_valid() const { return p_.allFinite(); }
+  bool is_approx(const Pixel& other, Scalar tolerance) const {
+    return (p_ - other.p_).cwiseAbs().maxCoeff() <= tolerance;
+  }
+
+ private:
+  eigen_type p_;
+};
+
+/// A batch of N pixels, the columns of a 2xN matrix (u, v interleaved in memory).
+template <class Scalar = double>
+class Pixels {
+ public:
+  using scalar_type = Scalar;
+  using eigen_type = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>;
+
+  Pixels() = default;
+  explicit Pixels(std::size_t n) : p_(2, static_cast<Eigen::Index>(n)) {}
+  template <class Derived>
+  explicit Pixels(const Eigen::MatrixBase<Derived>& p) : p_(p) {}
+  explicit Pixels(eigen_type&& p) noexcept : p_(std::move(p)) {}
+
+  std::size_t size() const noexcept { return static_cast<std::size_t>(p_.cols()); }
+  bool empty() const noexcept { return p_.cols() == 0; }
+  const eigen_type& eigen() const noexcept { return p_; }
+  eigen_type& eigen() noexcept { return p_; }
+  Pixel<Scalar> operator[](std::size_t i) const {
+    return Pixel<Scalar>(Eigen::Matrix<Scalar, 2, 1>(p_.col(static_cast<Eigen::Index>(i))));
+  }
+
+ private:
+  eigen_type p_;
+};
+
+template <class S>
+bool operator==(const Pixel<S>& a, const Pixel<S>& b) {
+  return a.eigen() == b.eigen();
+}
+template <class S>
+bool operator!=(const Pixel<S>& a, const Pixel<S>& b) {
+  return !(a == b);
+}
+template <class S>
+std::ostream& operator<<(std::ostream& os, const Pixel<S>& p) {
+  return os << "Pixel(" << p.u() << ", " << p.v() << ")";
+}
+template <class S>
+std::ostream& operator<<(std::ostream& os, const Pixels<S>& p) {
+  return os << "Pixels[" << p.size() << "]";
+}
+
+}  // namespace rtf
