@@ -210,3 +210,96 @@ TEST_CASE("camera: decomposition matches cv2.decomposeProjectionMatrix where Ope
   }
   CHECK(opencv_wrong == 30);
 }
+
+namespace {
+// The manif-style first-order check: f(x + d) - f(x - d) ~ 2 J d for each basis d.
+template <class Camera_>
+void check_jacobians(const Camera_& camera, const rtf::Point<World>& p) {
+  const auto j = camera.project_with_jacobians(p);
+  REQUIRE(j.pixel.is_valid());
+  CHECK(j.pixel.is_approx(camera.project(p), 1e-12));
+  const double h = 1e-6;
+  for (int i = 0; i < 3; ++i) {
+    const rtf::Vector<World> d(Eigen::Vector3d(Eigen::Vector3d::Unit(i) * h));
+    const Eigen::Vector2d numeric = (camera.project(p + d).eigen() - camera.project(p - d).eigen()) / (2 * h);
+    CHECK(max_abs_diff(numeric, j.J_pixel_point.col(i)) < 1e-5 * std::max(1.0, j.J_pixel_point.col(i).norm()));
+  }
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Unit(i) * h;
+    const auto moved = [&](double sign) {
+      const auto extrinsics = rtf::Transform<Camera, Camera>::exp(Eigen::Matrix<double, 6, 1>(sign * d)) *
+                              camera.extrinsics();
+      return Camera_(camera.intrinsics(), extrinsics, camera.distortion()).project(p).eigen();
+    };
+    const Eigen::Vector2d numeric = (moved(1) - moved(-1)) / (2 * h);
+    CHECK(max_abs_diff(numeric, j.J_pixel_pose.col(i)) < 1e-5 * std::max(1.0, j.J_pixel_pose.col(i).norm()));
+  }
+  const rtf::Intrinsics<double>& k = camera.intrinsics();
+  const double params[5] = {k.fx(), k.fy(), k.cx(), k.cy(), k.skew()};
+  for (int i = 0; i < 5; ++i) {
+    const auto moved = [&](double sign) {
+      double q[5] = {params[0], params[1], params[2], params[3], params[4]};
+      q[i] += sign * h;
+      return Camera_(rtf::Intrinsics<double>(q[0], q[1], q[2], q[3], q[4]), camera.extrinsics(), camera.distortion())
+          .project(p)
+          .eigen();
+    };
+    const Eigen::Vector2d numeric = (moved(1) - moved(-1)) / (2 * h);
+    // u and v are linear in the intrinsics: only rounding of |pixel| / h remains.
+    CHECK(max_abs_diff(numeric, j.J_pixel_intrinsics.col(i)) < 1e-8 * std::max(1.0, j.pixel.eigen().norm()));
+  }
+}
+}  // namespace
+
+TEST_CASE("camera: Jacobians of projection match first-order perturbations") {
+  Random random;
+  for (int i = 0; i < 100; ++i) {
+    const Cam plain = random_camera(random, random.uniform(-3, 3));
+    const rtf::Point<World> p = point_in_front(random, plain);
+    check_jacobians(plain, p);
+    check_jacobians(rtf::Camera<Camera, World, double, rtf::RadialTangential<double>>(
+                        plain.intrinsics(), plain.extrinsics(), {-0.2, 0.05, 1e-3, -1e-3, 0.002}),
+                    p);
+    check_jacobians(rtf::Camera<Camera, World, double, rtf::Fisheye<double>>(plain.intrinsics(), plain.extrinsics(),
+                                                                              {0.02, -0.01, 0.003, -0.001}),
+                    p);
+  }
+  const Cam camera = random_camera(random);
+  const auto behind = camera.project_with_jacobians(camera.pose() * rtf::Point<Camera>(0, 0, -1));
+  CHECK_FALSE(behind.pixel.is_valid());
+  CHECK(behind.J_pixel_pose.array().isNaN().all());
+}
+
+TEST_CASE("camera: skew is honoured, where cv2.projectPoints ignores it") {
+  const auto rows = read_csv("camera_skew.csv");
+  REQUIRE(rows.size() == 50);
+  for (const auto& row : rows) {
+    std::vector<double> v;
+    for (std::size_t i = 1; i < row.size(); ++i) v.push_back(std::stod(row[i]));
+    const Cam camera(K(v[0], v[1], v[2], v[3], v[4]),
+                     rtf::Transform<Camera, World>(rtf::Rotation<Camera, World>::from_rotation_vector(
+                                                       Eigen::Vector3d(v[5], v[6], v[7])),
+                                                   rtf::Vector<Camera>(v[8], v[9], v[10])));
+    const rtf::Pixel<double> px = camera.project(rtf::Point<World>(v[11], v[12], v[13]));
+    const rtf::Pixel<double> opencv(v[14], v[15]), exact(v[16], v[17]);
+    CHECK(px.is_approx(exact, 1e-9));
+    // OpenCV's answer is off by skew * y / z: rtf must not agree with it.
+    CHECK(std::abs(px.u() - opencv.u()) > 1e-3);
+    CHECK(std::abs(px.v() - opencv.v()) < 1e-9);  // v does not involve the skew
+  }
+}
+
+TEST_CASE("camera: float cameras project like double ones") {
+  Random random;
+  for (int i = 0; i < 100; ++i) {
+    const Cam camera = random_camera(random, 2.0);
+    const rtf::Point<World> p = point_in_front(random, camera);
+    const rtf::Camera<Camera, World, float> f(
+        rtf::Intrinsics<float>(float(camera.intrinsics().fx()), float(camera.intrinsics().fy()),
+                               float(camera.intrinsics().cx()), float(camera.intrinsics().cy()), 2.0f),
+        camera.extrinsics().cast<float>());
+    const rtf::Pixel<float> pf = f.project(p.cast<float>());
+    CHECK(std::abs(double(pf.u()) - camera.project(p).u()) < 1e-2);
+    CHECK(std::abs(double(pf.v()) - camera.project(p).v()) < 1e-2);
+  }
+}

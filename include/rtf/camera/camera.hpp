@@ -11,7 +11,10 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <string>
+#include <type_traits>
 
+#include "rtf/camera/distortion.hpp"
 #include "rtf/camera/intrinsics.hpp"
 #include "rtf/camera/pixel.hpp"
 #include "rtf/error.hpp"
@@ -31,6 +34,20 @@ struct Ray {
   Point<F, Scalar> at(Scalar s) const { return origin + direction * s; }
 };
 
+/// A projected pixel with the Jacobians optimizers need (manif's J_out_in naming):
+/// J_pixel_point = d pixel / d p_World (2x3); J_pixel_pose = d pixel / d delta (2x6) for
+/// the left perturbation extrinsics <- exp(delta) extrinsics of Transform<Cam, World>,
+/// delta = (rho, omega) a twist in the camera frame (Transform::exp's order);
+/// J_pixel_intrinsics = d pixel / d (fx, fy, cx, cy, skew) (2x5). For a point not in
+/// front of the camera the pixel and all Jacobians are NaN.
+template <class Scalar>
+struct ProjectionJacobians {
+  Pixel<Scalar> pixel;
+  Eigen::Matrix<Scalar, 2, 3> J_pixel_point;
+  Eigen::Matrix<Scalar, 2, 6> J_pixel_pose;
+  Eigen::Matrix<Scalar, 2, 5> J_pixel_intrinsics;
+};
+
 /// A pinhole camera: the extrinsics Transform<Cam, World> (the lecture's mapping 1,
 /// Q_c = [R t; 0 1] Q with t = -R C, C the centre of projection in World) followed by
 /// the perspective division and K (mappings 2 and 3): q ~ K [R | t] Q.
@@ -39,7 +56,11 @@ struct Ray {
 /// front of the camera when its camera-frame z > 0. A point with z <= 0 has no image: its
 /// pixel is (NaN, NaN), try_project returns nullopt, and the batched calls count it as
 /// invalid. Pixels follow rtf::Pixel (u right, v down).
-template <class Cam, class World, class Scalar = double>
+///
+/// Lens distortion is a model parameter: `Distortion` (NoDistortion, RadialTangential,
+/// Fisheye) acts on the normalized image plane between the perspective division and K,
+/// as in OpenCV: pixel = K distort(X^c / Z^c, Y^c / Z^c).
+template <class Cam, class World, class Scalar = double, class Distortion = NoDistortion<Scalar>>
 class Camera {
  public:
   using scalar_type = Scalar;
@@ -49,12 +70,17 @@ class Camera {
   using pose_type = Transform<World, Cam, Scalar>;
   using projection_matrix_type = Eigen::Matrix<Scalar, 3, 4>;
 
-  Camera(const Intrinsics<Scalar>& intrinsics, const extrinsics_type& extrinsics)
-      : k_(intrinsics), extrinsics_(extrinsics) {}
+  using distortion_type = Distortion;
+  static constexpr bool has_distortion = !std::is_same_v<Distortion, NoDistortion<Scalar>>;
+
+  Camera(const Intrinsics<Scalar>& intrinsics, const extrinsics_type& extrinsics,
+         const Distortion& distortion = Distortion())
+      : k_(intrinsics), extrinsics_(extrinsics), distortion_(distortion) {}
 
   /// From the camera's pose in the world, Transform<World, Cam> (its inverse is the extrinsics).
-  static Camera from_pose(const Intrinsics<Scalar>& intrinsics, const pose_type& pose) {
-    return Camera(intrinsics, pose.inverse());
+  static Camera from_pose(const Intrinsics<Scalar>& intrinsics, const pose_type& pose,
+                          const Distortion& distortion = Distortion()) {
+    return Camera(intrinsics, pose.inverse(), distortion);
   }
 
   /// A camera at `eye` looking at `target`, rolled so that `up` (a World direction)
@@ -131,6 +157,7 @@ class Camera {
   }
 
   const Intrinsics<Scalar>& intrinsics() const noexcept { return k_; }
+  const Distortion& distortion() const noexcept { return distortion_; }
   /// Transform<Cam, World>: world coordinates to camera coordinates ([R t]).
   const extrinsics_type& extrinsics() const noexcept { return extrinsics_; }
   /// Transform<World, Cam>: the camera's pose in the world.
@@ -138,7 +165,8 @@ class Camera {
   /// The centre of projection C in World: -R^T t.
   Point<World, Scalar> center() const { return pose().origin(); }
 
-  /// P = K [R | t], the lecture's perspective projection matrix (3x4).
+  /// P = K [R | t], the lecture's perspective projection matrix (3x4); it describes the
+  /// camera completely only without distortion.
   projection_matrix_type projection_matrix() const { return k_.matrix() * extrinsics_.matrix3x4(); }
 
   /// The pixel of a world point, or (NaN, NaN) if it is not in front of the camera
@@ -147,7 +175,8 @@ class Camera {
     const Point<Cam, Scalar> pc = extrinsics_ * p;
     if (!(pc.z() > Scalar(0))) return Pixel<Scalar>::invalid();
     const Scalar inv_z = Scalar(1) / pc.z();
-    return k_.to_pixel(pc.x() * inv_z, pc.y() * inv_z);
+    const Eigen::Matrix<Scalar, 2, 1> d = distortion_.distort(Eigen::Matrix<Scalar, 2, 1>(pc.x() * inv_z, pc.y() * inv_z));
+    return k_.to_pixel(d.x(), d.y());
   }
   /// As project, but std::nullopt for a point that has no image.
   std::optional<Pixel<Scalar>> try_project(const Point<World, Scalar>& p) const {
@@ -166,21 +195,70 @@ class Camera {
   /// interleaved (u0 v0 u1 ...), in caller memory. Returns how many are valid; the
   /// others get (NaN, NaN). xyz and uv must not overlap.
   std::size_t project(const Scalar* xyz, std::size_t n, Scalar* uv) const {
-    const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
     std::size_t valid = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Scalar* q = xyz + 3 * i;
-      valid += project_one(p, q[0], q[1], q[2], uv[2 * i], uv[2 * i + 1]);
+    if constexpr (has_distortion) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const Scalar* q = xyz + 3 * i;
+        valid += store(project(Point<World, Scalar>(q[0], q[1], q[2])), uv[2 * i], uv[2 * i + 1]);
+      }
+    } else {
+      const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Scalar* q = xyz + 3 * i;
+        valid += project_one(p, q[0], q[1], q[2], uv[2 * i], uv[2 * i + 1]);
+      }
     }
     return valid;
   }
   /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
   /// Returns how many are valid; the others get (NaN, NaN). Outputs must not overlap inputs.
   std::size_t project(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u, Scalar* v) const {
-    const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
     std::size_t valid = 0;
-    for (std::size_t i = 0; i < n; ++i) valid += project_one(p, x[i], y[i], z[i], u[i], v[i]);
+    if constexpr (has_distortion) {
+      for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
+    } else {
+      const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
+      for (std::size_t i = 0; i < n; ++i) valid += project_one(p, x[i], y[i], z[i], u[i], v[i]);
+    }
     return valid;
+  }
+
+  /// project(p) with its Jacobians (see ProjectionJacobians), by the chain rule
+  /// d pixel/d d (K's 2x2) . d distort/d n (the model's) . d n/d p_Cam, with
+  /// d p_Cam / d p_World = R and d p_Cam / d delta = [I, -[p_Cam]x].
+  ProjectionJacobians<Scalar> project_with_jacobians(const Point<World, Scalar>& p) const {
+    ProjectionJacobians<Scalar> out;
+    const Point<Cam, Scalar> pc = extrinsics_ * p;
+    if (!(pc.z() > Scalar(0)) || !pc.eigen().allFinite()) {
+      const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+      out.pixel = Pixel<Scalar>::invalid();
+      out.J_pixel_point.setConstant(nan);
+      out.J_pixel_pose.setConstant(nan);
+      out.J_pixel_intrinsics.setConstant(nan);
+      return out;
+    }
+    const Scalar inv_z = Scalar(1) / pc.z();
+    const Eigen::Matrix<Scalar, 2, 1> n(pc.x() * inv_z, pc.y() * inv_z);
+    const Eigen::Matrix<Scalar, 2, 1> d = distortion_.distort(n);
+    out.pixel = k_.to_pixel(d.x(), d.y());
+    Eigen::Matrix<Scalar, 2, 2> j_pixel_d;
+    j_pixel_d << k_.fx(), k_.skew(), Scalar(0), k_.fy();
+    Eigen::Matrix<Scalar, 2, 3> j_n_pc;
+    j_n_pc << inv_z, Scalar(0), -n.x() * inv_z, Scalar(0), inv_z, -n.y() * inv_z;
+    const Eigen::Matrix<Scalar, 2, 3> j_pixel_pc = j_pixel_d * distortion_.jacobian(n) * j_n_pc;
+    out.J_pixel_point = j_pixel_pc * extrinsics_.rotation().matrix();
+    Eigen::Matrix<Scalar, 3, 6> j_pc_delta;
+    j_pc_delta << Eigen::Matrix<Scalar, 3, 3>::Identity(), -detail::skew(pc.eigen());
+    out.J_pixel_pose = j_pixel_pc * j_pc_delta;
+    out.J_pixel_intrinsics << d.x(), Scalar(0), Scalar(1), Scalar(0), d.y(), Scalar(0), d.y(), Scalar(0), Scalar(1),
+        Scalar(0);
+    return out;
+  }
+
+  /// The normalized image coordinates (X^c/Z^c, Y^c/Z^c) seen at `pixel`: K^-1, then the
+  /// distortion model's documented iteration (see Undistorted for non-convergence).
+  Undistorted<Scalar> undistort(const Pixel<Scalar>& pixel, const UndistortOptions<Scalar>& options = {}) const {
+    return distortion_.undistort(k_.to_normalized(pixel), options);
   }
 
   /// The world point seen at `pixel` at depth `depth` (its camera-frame z, along the
@@ -192,7 +270,7 @@ class Camera {
     if (!isfinite(depth) || !(depth > Scalar(0))) {
       throw InvalidArgument("rtf::Camera::backproject: depth must be finite and positive (in front of the camera)");
     }
-    const Eigen::Matrix<Scalar, 2, 1> n = k_.to_normalized(pixel);
+    const Eigen::Matrix<Scalar, 2, 1> n = undistorted(pixel, "rtf::Camera::backproject");
     return pose() * Point<Cam, Scalar>(n.x() * depth, n.y() * depth, depth);
   }
 
@@ -200,13 +278,27 @@ class Camera {
   /// pixel, unit direction. Throws rtf::InvalidArgument for a non-finite pixel.
   Ray<World, Scalar> ray(const Pixel<Scalar>& pixel) const {
     if (!pixel.is_valid()) throw InvalidArgument("rtf::Camera::ray: the pixel is NaN or Inf");
-    const Eigen::Matrix<Scalar, 2, 1> n = k_.to_normalized(pixel);
+    const Eigen::Matrix<Scalar, 2, 1> n = undistorted(pixel, "rtf::Camera::ray");
     const Vector<Cam, Scalar> d_cam(n.x(), n.y(), Scalar(1));
     const pose_type world_from_cam = pose();
     return {world_from_cam.origin(), (world_from_cam * d_cam).normalized()};
   }
 
  private:
+  // The undistorted normalized coordinates of a pixel; throws if the iteration fails.
+  Eigen::Matrix<Scalar, 2, 1> undistorted(const Pixel<Scalar>& pixel, const char* function) const {
+    const Undistorted<Scalar> n = undistort(pixel);
+    if (!n.converged) {
+      throw InvalidArgument(std::string(function) + ": undistortion of the pixel did not converge");
+    }
+    return n.point;
+  }
+  static std::size_t store(const Pixel<Scalar>& px, Scalar& u, Scalar& v) {
+    u = px.u();
+    v = px.v();
+    return px.is_valid() ? 1 : 0;
+  }
+
   // One point through P: returns 1 and writes the pixel if z > 0, else writes NaN.
   static std::size_t project_one(const Eigen::Matrix<Scalar, 3, 4>& p, Scalar x, Scalar y, Scalar z, Scalar& u,
                                  Scalar& v) {
@@ -225,10 +317,11 @@ class Camera {
 
   Intrinsics<Scalar> k_;
   extrinsics_type extrinsics_;
+  Distortion distortion_;
 };
 
-template <class Cam, class World, class S>
-std::ostream& operator<<(std::ostream& os, const Camera<Cam, World, S>& c) {
+template <class Cam, class World, class S, class D>
+std::ostream& operator<<(std::ostream& os, const Camera<Cam, World, S, D>& c) {
   return os << "Camera<" << frame_name<Cam>() << ", " << frame_name<World>() << ">(" << c.intrinsics() << ", centre "
             << c.center() << ")";
 }

@@ -1,0 +1,184 @@
+// rtf/camera/distortion.hpp: lens distortion models of the normalized image plane (none,
+// OpenCV's radial-tangential, OpenCV's equidistant fisheye) and their iterative inverses.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include <cmath>
+#include <limits>
+
+#include "rtf/error.hpp"
+
+namespace rtf {
+
+/// The result of undistorting one point: the normalized coordinates found, whether the
+/// iteration met its tolerance, how many steps it took, and the remaining error
+/// |distort(point) - input| (in normalized units). When it did not converge, `point` is
+/// the best iterate (the one with the smallest residual), not NaN: callers decide.
+/// A solution where the model has folded over does not count as converged: there its
+/// Jacobian has a non-positive determinant or trace (a lens maps a neighbourhood of the
+/// axis without turning it over; past the fold the map reverses or mirrors it).
+template <class Scalar>
+struct Undistorted {
+  Eigen::Matrix<Scalar, 2, 1> point;
+  bool converged;
+  int iterations;
+  Scalar residual;
+};
+
+/// Settings of the undistortion iteration: stop when the residual is below `tolerance`
+/// (normalized image units; 1e-14 is about 1e-11 px at f = 1000 px), or after
+/// `max_iterations` Newton steps.
+template <class Scalar>
+struct UndistortOptions {
+  Scalar tolerance = Scalar(1e-14);
+  int max_iterations = 20;
+};
+
+/// No distortion: the ideal pinhole.
+template <class Scalar = double>
+struct NoDistortion {
+  using scalar_type = Scalar;
+  Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& x) const { return x; }
+  /// d distort / d x: the identity.
+  Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>&) const {
+    return Eigen::Matrix<Scalar, 2, 2>::Identity();
+  }
+  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& x, const UndistortOptions<Scalar>& = {}) const {
+    return {x, true, 0, Scalar(0)};
+  }
+};
+
+namespace detail {
+/// Newton's method on model.distort(x) = target from x = target, with the model's
+/// analytic Jacobian; keeps the iterate with the smallest residual.
+template <class Model, class Scalar>
+Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Scalar, 2, 1>& target,
+                                   const UndistortOptions<Scalar>& options) {
+  Eigen::Matrix<Scalar, 2, 1> x = target;
+  Eigen::Matrix<Scalar, 2, 1> best = x;
+  Scalar best_residual = (model.distort(x) - target).norm();
+  int step = 0;
+  for (; step < options.max_iterations && !(best_residual <= options.tolerance); ++step) {
+    const Eigen::Matrix<Scalar, 2, 1> error = model.distort(x) - target;
+    const Eigen::Matrix<Scalar, 2, 2> j = model.jacobian(x);
+    const Scalar det = j.determinant();
+    if (!(det != Scalar(0)) || !error.allFinite()) break;
+    x -= j.inverse() * error;
+    const Scalar residual = (model.distort(x) - target).norm();
+    if (residual < best_residual) {
+      best_residual = residual;
+      best = x;
+    }
+  }
+  const Eigen::Matrix<Scalar, 2, 2> j_best = model.jacobian(best);
+  const bool unfolded = j_best.determinant() > Scalar(0) && j_best.trace() > Scalar(0);
+  return {best, best_residual <= options.tolerance && unfolded, step, best_residual};
+}
+}  // namespace detail
+
+/// OpenCV's radial-tangential (Brown-Conrady) model with coefficients (k1, k2, p1, p2, k3):
+/// with r^2 = x^2 + y^2 and radial = 1 + k1 r^2 + k2 r^4 + k3 r^6,
+///     x' = x radial + 2 p1 x y + p2 (r^2 + 2 x^2)
+///     y' = y radial + p1 (r^2 + 2 y^2) + 2 p2 x y
+/// (cv::projectPoints with distCoeffs = (k1, k2, p1, p2, k3)).
+template <class Scalar = double>
+struct RadialTangential {
+  using scalar_type = Scalar;
+  Scalar k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
+
+  Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const {
+    const Scalar x = p.x(), y = p.y(), r2 = x * x + y * y;
+    const Scalar radial = Scalar(1) + r2 * (k1 + r2 * (k2 + r2 * k3));
+    return {x * radial + Scalar(2) * p1 * x * y + p2 * (r2 + Scalar(2) * x * x),
+            y * radial + p1 * (r2 + Scalar(2) * y * y) + Scalar(2) * p2 * x * y};
+  }
+  /// d distort / d (x, y).
+  Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {
+    const Scalar x = p.x(), y = p.y(), r2 = x * x + y * y;
+    const Scalar radial = Scalar(1) + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const Scalar d_radial_d_r2 = k1 + r2 * (Scalar(2) * k2 + Scalar(3) * k3 * r2);
+    Eigen::Matrix<Scalar, 2, 2> j;
+    j(0, 0) = radial + Scalar(2) * x * x * d_radial_d_r2 + Scalar(2) * p1 * y + Scalar(6) * p2 * x;
+    j(0, 1) = Scalar(2) * x * y * d_radial_d_r2 + Scalar(2) * p1 * x + Scalar(2) * p2 * y;
+    j(1, 0) = Scalar(2) * x * y * d_radial_d_r2 + Scalar(2) * p1 * x + Scalar(2) * p2 * y;
+    j(1, 1) = radial + Scalar(2) * y * y * d_radial_d_r2 + Scalar(6) * p1 * y + Scalar(2) * p2 * x;
+    return j;
+  }
+  /// The normalized point whose distortion is `target`: Newton's method on
+  /// distort(x) - target = 0 from x = target, with the analytic Jacobian; see Undistorted.
+  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target, const UndistortOptions<Scalar>& options = {}) const {
+    return detail::newton_undistort(*this, target, options);
+  }
+
+};
+
+/// OpenCV's equidistant fisheye model (cv::fisheye) with coefficients (k1, k2, k3, k4):
+/// with r = |(x, y)|, theta = atan(r) and
+/// theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
+///     (x', y') = (theta_d / r) (x, y)       (and (x, y) itself at r = 0).
+template <class Scalar = double>
+struct Fisheye {
+  using scalar_type = Scalar;
+  Scalar k1 = 0, k2 = 0, k3 = 0, k4 = 0;
+
+  /// theta_d(theta) and its derivative.
+  Scalar theta_d(Scalar theta) const {
+    const Scalar t2 = theta * theta;
+    return theta * (Scalar(1) + t2 * (k1 + t2 * (k2 + t2 * (k3 + t2 * k4))));
+  }
+  Scalar theta_d_derivative(Scalar theta) const {
+    const Scalar t2 = theta * theta;
+    return Scalar(1) + t2 * (Scalar(3) * k1 + t2 * (Scalar(5) * k2 + t2 * (Scalar(7) * k3 + t2 * Scalar(9) * k4)));
+  }
+  /// The factor theta_d / r, by its series 1 + (k1 - 1/3) r^2 + ... near r = 0.
+  Scalar scale(Scalar r) const {
+    using std::atan;
+    if (r < Scalar(1e-8)) return Scalar(1) + (k1 - Scalar(1) / Scalar(3)) * r * r;
+    return theta_d(atan(r)) / r;
+  }
+
+  Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const { return p * scale(p.norm()); }
+
+  /// d distort / d (x, y) = s I + (ds/dr) p p^T / r.
+  Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {
+    using std::atan;
+    const Scalar r = p.norm();
+    const Scalar s = scale(r);
+    if (r < Scalar(1e-8)) return Eigen::Matrix<Scalar, 2, 2>::Identity() * s;
+    const Scalar theta = atan(r);
+    const Scalar ds_dr = (theta_d_derivative(theta) / (Scalar(1) + r * r) - s) / r;
+    return Eigen::Matrix<Scalar, 2, 2>::Identity() * s + (ds_dr / r) * p * p.transpose();
+  }
+
+  /// The normalized point whose distortion is `target`: Newton's method on the scalar
+  /// theta_d(theta) = |target| from theta = |target|, then r = tan(theta); see Undistorted.
+  /// Angles beyond pi/2 (behind the lens) are not representable: such input does not
+  /// converge.
+  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target, const UndistortOptions<Scalar>& options = {}) const {
+    using std::abs;
+    using std::tan;
+    const Scalar rd = target.norm();
+    if (!(rd > Scalar(0))) return {target, true, 0, Scalar(0)};
+    Scalar theta = rd;
+    int step = 0;
+    for (; step < options.max_iterations; ++step) {
+      const Scalar error = theta_d(theta) - rd;
+      if (abs(error) <= options.tolerance * Scalar(0.25)) break;
+      const Scalar derivative = theta_d_derivative(theta);
+      if (!(derivative != Scalar(0))) break;
+      theta -= error / derivative;
+    }
+    const Scalar pi_2 = Scalar(1.5707963267948966192313216916397514L);
+    if (!(theta > Scalar(0) && theta < pi_2)) {
+      return {target, false, step, std::numeric_limits<Scalar>::infinity()};
+    }
+    const Eigen::Matrix<Scalar, 2, 1> x = target * (tan(theta) / rd);
+    const Scalar residual = (distort(x) - target).norm();
+    // theta_d must still be increasing there, else the solution is past a fold.
+    return {x, residual <= options.tolerance && theta_d_derivative(theta) > Scalar(0), step, residual};
+  }
+};
+
+}  // namespace rtf

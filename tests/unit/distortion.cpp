@@ -1,0 +1,147 @@
+// Tests for rtf/camera/distortion.hpp and distorted cameras: OpenCV's radial-tangential and
+// fisheye models, their Jacobians, their inverses over the image, and OpenCV's own numbers.
+#include <rtf/camera/camera.hpp>
+#include <rtf/camera/distortion.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "catch.hpp"
+#include "reference_data.hpp"
+#include "rtf_test.hpp"
+
+using namespace rtf_test;
+using V2 = Eigen::Vector2d;
+
+namespace {
+rtf::RadialTangential<double> sample_radtan() { return {-0.28, 0.07, 8e-4, -5e-4, -0.006}; }
+rtf::Fisheye<double> sample_fisheye() { return {0.03, -0.012, 0.004, -0.001}; }
+
+template <class Model>
+Eigen::Matrix2d numeric_jacobian(const Model& model, const V2& x) {
+  const double h = 1e-7;
+  Eigen::Matrix2d j;
+  for (int i = 0; i < 2; ++i) {
+    const V2 d = V2::Unit(i) * h;
+    j.col(i) = (model.distort(x + d) - model.distort(x - d)) / (2 * h);
+  }
+  return j;
+}
+}  // namespace
+
+TEST_CASE("distortion: radial-tangential is OpenCV's formula") {
+  const auto m = sample_radtan();
+  const double x = 0.31, y = -0.22, r2 = x * x + y * y;
+  const double radial = 1 + m.k1 * r2 + m.k2 * r2 * r2 + m.k3 * r2 * r2 * r2;
+  const V2 expected(x * radial + 2 * m.p1 * x * y + m.p2 * (r2 + 2 * x * x),
+                    y * radial + m.p1 * (r2 + 2 * y * y) + 2 * m.p2 * x * y);
+  CHECK(max_abs_diff(m.distort(V2(x, y)), expected) < 1e-16);
+  CHECK(rtf::RadialTangential<double>{}.distort(V2(x, y)) == V2(x, y));
+}
+
+TEST_CASE("distortion: fisheye is OpenCV's equidistant formula") {
+  const auto m = sample_fisheye();
+  const V2 p(0.8, -0.5);
+  const double r = p.norm(), t = std::atan(r);
+  const double td = t * (1 + m.k1 * t * t + m.k2 * std::pow(t, 4) + m.k3 * std::pow(t, 6) + m.k4 * std::pow(t, 8));
+  CHECK(max_abs_diff(m.distort(p), p * (td / r)) < 1e-15);
+  CHECK(max_abs_diff(m.distort(V2(1e-12, 0)), V2(1e-12, 0)) < 1e-28);
+  CHECK(m.distort(V2::Zero()) == V2::Zero());
+}
+
+TEST_CASE("distortion: analytic Jacobians match central differences") {
+  Random random;
+  for (int i = 0; i < 200; ++i) {
+    const V2 x(random.uniform(-0.6, 0.6), random.uniform(-0.6, 0.6));
+    CHECK(max_abs_diff(sample_radtan().jacobian(x), numeric_jacobian(sample_radtan(), x)) < 1e-8);
+    const V2 wide(random.uniform(-1.5, 1.5), random.uniform(-1.5, 1.5));
+    CHECK(max_abs_diff(sample_fisheye().jacobian(wide), numeric_jacobian(sample_fisheye(), wide)) < 1e-8);
+  }
+  CHECK(max_abs_diff(sample_fisheye().jacobian(V2::Zero()), Eigen::Matrix2d::Identity()) == 0.0);
+}
+
+TEST_CASE("distortion: undistortion inverts distortion within 1e-10 px over the whole image") {
+  const rtf::Intrinsics<double> k(900, 880, 640, 360, 1.5);
+  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> radtan(
+      k, rtf::Transform<Camera, World>(), sample_radtan());
+  const rtf::Camera<Camera, World, double, rtf::Fisheye<double>> fisheye(k, rtf::Transform<Camera, World>(),
+                                                                         sample_fisheye());
+  double worst_radtan = 0, worst_fisheye = 0;
+  for (double u = 0; u <= 1280; u += 40) {
+    for (double v = 0; v <= 720; v += 40) {
+      const rtf::Pixel<double> px(u, v);
+      for (int model = 0; model < 2; ++model) {
+        const auto n = model == 0 ? radtan.undistort(px) : fisheye.undistort(px);
+        CAPTURE(u, v, model);
+        REQUIRE(n.converged);
+        const V2 d = model == 0 ? sample_radtan().distort(n.point) : sample_fisheye().distort(n.point);
+        const double error = (k.to_pixel(d.x(), d.y()).eigen() - px.eigen()).cwiseAbs().maxCoeff();
+        (model == 0 ? worst_radtan : worst_fisheye) = std::max(model == 0 ? worst_radtan : worst_fisheye, error);
+      }
+    }
+  }
+  CHECK(worst_radtan < 1e-10);
+  CHECK(worst_fisheye < 1e-10);
+}
+
+TEST_CASE("distortion: when the iteration fails it says so and returns the best iterate") {
+  // A strong barrel model folds over: r (1 - r^2 / 2) peaks at 0.544 (r = 0.816). Beyond
+  // that the only solutions lie past the fold, where the model is not a lens; they are
+  // rejected (the Jacobian there is orientation-reversing).
+  const rtf::RadialTangential<double> folded{-0.5, 0, 0, 0, 0};
+  const auto result = folded.undistort(V2(3.0, 0.0));
+  CHECK_FALSE(result.converged);
+  CHECK(result.point.allFinite());
+  // What Newton found solves the equation but lies past the fold, on the far side.
+  CHECK(result.point.x() < -0.816);
+  CHECK(result.iterations <= rtf::UndistortOptions<double>{}.max_iterations);
+  // Fisheye: no angle below 90 degrees reaches this radius.
+  const rtf::Fisheye<double> shrinking{-0.3, 0, 0, 0};
+  CHECK_FALSE(shrinking.undistort(V2(5.0, 0.0)).converged);
+  // Back-projection refuses such a pixel rather than return a wrong point.
+  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
+      rtf::Intrinsics<double>(100, 100, 0, 0), rtf::Transform<Camera, World>(), folded);
+  CHECK_THROWS_AS(camera.backproject(rtf::Pixel<double>(300, 0), 1.0), rtf::InvalidArgument);
+  CHECK_THROWS_AS(camera.ray(rtf::Pixel<double>(300, 0)), rtf::InvalidArgument);
+}
+
+TEST_CASE("distortion: distorted cameras agree with cv2.projectPoints and its inverses") {
+  const auto rows = read_csv("camera_distortion.csv");
+  REQUIRE(rows.size() == 1000);
+  int undistort_checked = 0;
+  for (const auto& row : rows) {
+    std::vector<double> v;
+    for (std::size_t i = 1; i < row.size(); ++i) v.push_back(std::stod(row[i]));
+    const bool is_fisheye = v[0] == 1.0;
+    const rtf::Intrinsics<double> k(v[1], v[2], v[3], v[4], v[5]);
+    const rtf::Transform<Camera, World> extrinsics(
+        rtf::Rotation<Camera, World>::from_rotation_vector(Eigen::Vector3d(v[11], v[12], v[13])),
+        rtf::Vector<Camera>(v[14], v[15], v[16]));
+    const rtf::Point<World> point(v[17], v[18], v[19]);
+    const rtf::Pixel<double> expected(v[20], v[21]);
+    const V2 cv_undistorted(v[22], v[23]), truth(v[24], v[25]);
+    CAPTURE(row[0], is_fisheye);
+    rtf::Pixel<double> px;
+    rtf::Undistorted<double> n{};
+    if (is_fisheye) {
+      const rtf::Camera<Camera, World, double, rtf::Fisheye<double>> camera(k, extrinsics, {v[6], v[7], v[8], v[9]});
+      px = camera.project(point);
+      n = camera.undistort(expected);
+    } else {
+      const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
+          k, extrinsics, {v[6], v[7], v[8], v[9], v[10]});
+      px = camera.project(point);
+      n = camera.undistort(expected);
+    }
+    CHECK(std::abs(px.u() - expected.u()) < 1e-9);
+    CHECK(std::abs(px.v() - expected.v()) < 1e-9);
+    REQUIRE(n.converged);
+    CHECK(max_abs_diff(n.point, truth) < 1e-12);
+    if (cv_undistorted.allFinite()) {
+      CHECK(max_abs_diff(n.point, cv_undistorted) < 1e-12);
+      ++undistort_checked;
+    }
+  }
+  CHECK(undistort_checked == 750);
+}
