@@ -14,6 +14,7 @@
 #include <string>
 #include <type_traits>
 
+#include "rtf/camera/detail/project_kernel.hpp"
 #include "rtf/camera/distortion.hpp"
 #include "rtf/camera/intrinsics.hpp"
 #include "rtf/camera/pixel.hpp"
@@ -202,11 +203,7 @@ class Camera {
         valid += store(project(Point<World, Scalar>(q[0], q[1], q[2])), uv[2 * i], uv[2 * i + 1]);
       }
     } else {
-      const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
-      for (std::size_t i = 0; i < n; ++i) {
-        const Scalar* q = xyz + 3 * i;
-        valid += project_one(p, q[0], q[1], q[2], uv[2 * i], uv[2 * i + 1]);
-      }
+      valid = detail::project_interleaved(projection_rows(), xyz, n, uv);
     }
     return valid;
   }
@@ -217,8 +214,7 @@ class Camera {
     if constexpr (has_distortion) {
       for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
     } else {
-      const Eigen::Matrix<Scalar, 3, 4> p = projection_matrix();
-      for (std::size_t i = 0; i < n; ++i) valid += project_one(p, x[i], y[i], z[i], u[i], v[i]);
+      valid = detail::project_soa(projection_rows(), x, y, z, n, u, v);
     }
     return valid;
   }
@@ -299,20 +295,13 @@ class Camera {
     return px.is_valid() ? 1 : 0;
   }
 
-  // One point through P: returns 1 and writes the pixel if z > 0, else writes NaN.
-  static std::size_t project_one(const Eigen::Matrix<Scalar, 3, 4>& p, Scalar x, Scalar y, Scalar z, Scalar& u,
-                                 Scalar& v) {
-    const Scalar a = p(0, 0) * x + p(0, 1) * y + p(0, 2) * z + p(0, 3);
-    const Scalar b = p(1, 0) * x + p(1, 1) * y + p(1, 2) * z + p(1, 3);
-    const Scalar w = p(2, 0) * x + p(2, 1) * y + p(2, 2) * z + p(2, 3);
-    if (!(w > Scalar(0))) {
-      u = v = std::numeric_limits<Scalar>::quiet_NaN();
-      return 0;
-    }
-    const Scalar inv_w = Scalar(1) / w;
-    u = a * inv_w;
-    v = b * inv_w;
-    return (u == u && v == v) ? 1 : 0;
+  // P = K [R | t] row-major, for the batched kernels (composed once per call).
+  detail::ProjectionRows<Scalar> projection_rows() const {
+    const projection_matrix_type p = projection_matrix();
+    detail::ProjectionRows<Scalar> rows;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
+    return rows;
   }
 
   Intrinsics<Scalar> k_;
