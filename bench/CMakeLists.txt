@@ -8,6 +8,18 @@ file(GLOB _bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(rtf_bench ${_bench_sources})
 target_link_libraries(rtf_bench PRIVATE rtf::rtf rtf_warnings benchmark::benchmark)
 
+# cv::projectPoints is the baseline vision users know; the bench builds without it
+# (Debian/Ubuntu: libopencv-dev).
+find_package(OpenCV QUIET COMPONENTS core calib3d)
+if(OpenCV_FOUND)
+  target_link_libraries(rtf_bench PRIVATE ${OpenCV_LIBS})
+  target_include_directories(rtf_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(rtf_bench PRIVATE RTF_BENCH_HAVE_OPENCV=1)
+  message(STATUS "rtf: rtf_bench compares with OpenCV ${OpenCV_VERSION}")
+else()
+  message(STATUS "rtf: OpenCV not found; rtf_bench runs without the cv::projectPoints baseline")
+endif()
+
 # The bench preset's run: medians of 5 repetitions, randomly interleaved so that no
 # benchmark always runs first (shared machines drift), summarised as ratios.
 set(RTF_BENCH_ARGS

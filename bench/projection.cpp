@@ -1,0 +1,233 @@
+// bench/projection.cpp: batched pinhole projection over N points, rtf's layouts against the
+// per-point Eigen Isometry3 loop, Eigen's batched one-liner, cv::projectPoints (when OpenCV
+// is found) and two floors measured in the same run: a streaming copy of the same bytes
+// (memory) and a loop of one division per point (arithmetic).
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <rtf/rtf.hpp>
+
+#include <cstddef>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if RTF_BENCH_HAVE_OPENCV
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#endif
+
+#include "ratio_reporter.hpp"
+
+namespace {
+
+RTF_FRAME(World);
+RTF_FRAME(Cam);
+
+template <class S>
+struct Scene {
+  rtf::Camera<Cam, World, S> camera;
+  std::vector<S> xyz, x, y, z, uv, u, v;
+  explicit Scene(std::size_t n)
+      : camera(rtf::Intrinsics<S>(S(800), S(780), S(320), S(240)),
+               rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.1, -0.2, 0.3),
+                                          rtf::Vector<Cam>(0.1, -0.2, 4.0))
+                   .template cast<S>()),
+        xyz(3 * n), x(n), y(n), z(n), uv(2 * n), u(n), v(n) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> d(-2.0, 2.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      xyz[3 * i] = x[i] = S(d(rng));
+      xyz[3 * i + 1] = y[i] = S(d(rng));
+      xyz[3 * i + 2] = z[i] = S(d(rng));
+    }
+  }
+};
+
+template <class S>
+void set_counters(benchmark::State& state, std::size_t n) {
+  const auto points = static_cast<benchmark::IterationCount>(n);
+  state.SetItemsProcessed(state.iterations() * points);
+  state.SetBytesProcessed(state.iterations() * points * static_cast<benchmark::IterationCount>(5 * sizeof(S)));
+  // Seconds per point, printed with an SI prefix (e.g. "1.2ns").
+  state.counters["per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+template <class S>
+void rtf_soa(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.camera.project(s.x.data(), s.y.data(), s.z.data(), n, s.u.data(), s.v.data()));
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+template <class S>
+void rtf_interleaved(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.camera.project(s.xyz.data(), n, s.uv.data()));
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+// What users write today: an Isometry3 and K applied to each point.
+template <class S>
+void naive_isometry_loop(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  const Eigen::Transform<S, 3, Eigen::Isometry> iso = s.camera.extrinsics().to_isometry();
+  const Eigen::Matrix<S, 3, 3> k = s.camera.intrinsics().matrix();
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Matrix<S, 3, 1> pc = iso * Eigen::Matrix<S, 3, 1>(s.xyz[3 * i], s.xyz[3 * i + 1], s.xyz[3 * i + 2]);
+      const Eigen::Matrix<S, 3, 1> q = k * pc;
+      s.uv[2 * i] = q.x() / q.z();
+      s.uv[2 * i + 1] = q.y() / q.z();
+    }
+    benchmark::DoNotOptimize(s.uv.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+// Eigen's batched one-liner: (P * X.colwise().homogeneous()).colwise().hnormalized().
+template <class S>
+void eigen_one_liner(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  const Eigen::Map<const Eigen::Matrix<S, 3, Eigen::Dynamic>> points(s.xyz.data(), 3, static_cast<Eigen::Index>(n));
+  const Eigen::Matrix<S, 3, 4> p = s.camera.projection_matrix();
+  for (auto _ : state) {
+    Eigen::Matrix<S, 2, Eigen::Dynamic> pixels = (p * points.colwise().homogeneous()).colwise().hnormalized();
+    benchmark::DoNotOptimize(pixels.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+#if RTF_BENCH_HAVE_OPENCV
+template <class S>
+void opencv_project_points(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  constexpr int type = sizeof(S) == 8 ? CV_64FC3 : CV_32FC3;
+  const cv::Mat points(static_cast<int>(n), 1, type, s.xyz.data());
+  const Eigen::Matrix<double, 3, 1> rvec_e = s.camera.extrinsics().rotation().template cast<double>().log();
+  const Eigen::Matrix<double, 3, 1> tvec_e = s.camera.extrinsics().translation().eigen().template cast<double>();
+  const cv::Mat rvec = (cv::Mat_<double>(3, 1) << rvec_e.x(), rvec_e.y(), rvec_e.z());
+  const cv::Mat tvec = (cv::Mat_<double>(3, 1) << tvec_e.x(), tvec_e.y(), tvec_e.z());
+  const Eigen::Matrix3d k_e = s.camera.intrinsics().matrix().template cast<double>();
+  cv::Mat k(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) k.at<double>(r, c) = k_e(r, c);
+  cv::Mat out;
+  for (auto _ : state) {
+    cv::projectPoints(points, rvec, tvec, k, cv::noArray(), out);
+    benchmark::DoNotOptimize(out.data);
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+#endif
+
+// The memory floor: read the same 3N scalars and write 2N, stores bypassing the cache
+// where SSE2 allows (as a large projection's output must), nothing computed.
+template <class S>
+void floor_memory_copy(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  for (auto _ : state) {
+    const S* in = s.xyz.data();
+    S* out = s.uv.data();
+#if defined(__SSE2__)
+    if constexpr (sizeof(S) == 8) {
+      std::size_t i = 0;
+      for (; i + 2 <= n && (reinterpret_cast<std::uintptr_t>(out + 2 * i) % 16) == 0; i += 2) {
+        _mm_stream_pd(out + 2 * i, _mm_loadu_pd(in + 3 * i));
+        _mm_stream_pd(out + 2 * i + 2, _mm_loadu_pd(in + 3 * i + 3));
+      }
+      for (; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
+      _mm_sfence();
+    } else {
+      std::size_t i = 0;
+      for (; i + 2 <= n && (reinterpret_cast<std::uintptr_t>(out + 2 * i) % 16) == 0; i += 2) {
+        _mm_stream_ps(out + 2 * i, _mm_loadu_ps(in + 3 * i));
+      }
+      for (; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
+      _mm_sfence();
+    }
+#else
+    for (std::size_t i = 0; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
+#endif
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+// The arithmetic floor: one division per point (u = z / (z + 1)), nothing else.
+template <class S>
+void floor_divide(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) s.u[i] = s.z[i] / (s.z[i] + S(4));
+    benchmark::DoNotOptimize(s.u.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (long n : {100L, 1'000L, 10'000L, 100'000L, 1'000'000L, 10'000'000L}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+
+BENCHMARK_TEMPLATE(rtf_soa, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(naive_isometry_loop, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(eigen_one_liner, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(floor_memory_copy, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(floor_divide, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(naive_isometry_loop, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(eigen_one_liner, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(floor_memory_copy, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(floor_divide, float)->Apply(sizes);
+#if RTF_BENCH_HAVE_OPENCV
+BENCHMARK_TEMPLATE(opencv_project_points, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(opencv_project_points, float)->Apply(sizes);
+#endif
+
+namespace {
+const bool registered = [] {
+  for (const char* scalar : {"double", "float"}) {
+    for (const char* n : {"100", "1000", "10000", "100000", "1000000", "10000000"}) {
+      const auto name = [&](const char* kernel) { return std::string(kernel) + "<" + scalar + ">/" + n; };
+      for (const char* subject : {"rtf_soa", "rtf_interleaved"}) {
+#if RTF_BENCH_HAVE_OPENCV
+        rtf_bench::compare(name(subject), name("opencv_project_points"));
+#endif
+        rtf_bench::compare(name(subject), name("naive_isometry_loop"));
+        rtf_bench::compare(name(subject), name("eigen_one_liner"));
+        rtf_bench::compare(name(subject), name("floor_memory_copy"));
+        rtf_bench::compare(name(subject), name("floor_divide"));
+      }
+    }
+  }
+  return true;
+}();
+}  // namespace
