@@ -51,7 +51,7 @@ inline std::size_t project_tile(const ProjectionRows<Scalar>& m, const Scalar* R
     const Scalar inv_w = Scalar(1) / w;
     const Scalar pu = a * inv_w;
     const Scalar pv = b * inv_w;
-    const bool ok = (w > Scalar(0)) & (std::fabs(pu) <= largest) & (std::fabs(pv) <= largest);
+    const bool ok = w > Scalar(0) && std::fabs(pu) <= largest && std::fabs(pv) <= largest;
     u[i] = ok ? pu : nan;
     v[i] = ok ? pv : nan;
     valid += ok ? 1u : 0u;
