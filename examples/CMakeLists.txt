@@ -16,5 +16,7 @@ function(rtf_add_example name)
 endfunction()
 
 rtf_add_example(quickstart EXPECT "tool tip in World: Point<World>\\(1\\.5, 0\\.5, 1\\)")
+rtf_add_example(robot_arm EXPECT "forward kinematics agree")
+rtf_add_example(interop EXPECT "interop ok")
 
 set(RTF_EXAMPLES ${RTF_EXAMPLES} PARENT_SCOPE)
