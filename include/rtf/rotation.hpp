@@ -289,7 +289,6 @@ class Rotation {
 
   static Eigen::Quaternion<Scalar> checked_unit(const Eigen::Quaternion<Scalar>& q) {
     const Scalar n = q.norm();
-    using std::isfinite;
     if (!q.coeffs().allFinite() || !(n > Scalar(0))) {
       throw InvalidArgument("rtf::Rotation: quaternion is zero or not finite; it has no rotation");
     }

@@ -54,6 +54,9 @@ Mat3<S> lecture_rz(S t) {
   return m;
 }
 
+/// |a - b| as angles: the distance on the circle, in [0, pi].
+inline double wrapped_difference(double a, double b) { return std::abs(std::remainder(a - b, 2 * pi)); }
+
 /// The message of the rtf::InvalidArgument that f throws, or "(no exception)".
 template <class F>
 std::string message_of(F&& f) {

@@ -25,11 +25,6 @@ Eigen::Matrix3d basic(char axis, double angle) {
   return axis == 'x' ? lecture_rx(angle) : axis == 'y' ? lecture_ry(angle) : lecture_rz(angle);
 }
 
-double wrapped_difference(double a, double b) {
-  const double d = std::remainder(a - b, 2 * pi);
-  return std::abs(d);
-}
-
 // One entry per sequence, with the generic functions instantiated for it.
 struct Sequence {
   std::string name;  // "intrinsic_zyz", ...

@@ -11,10 +11,6 @@
 using namespace rtf_test;
 using R = rtf::Rotation<World, Body>;
 
-namespace {
-double wrapped_difference(double a, double b) { return std::abs(std::remainder(a - b, 2 * pi)); }
-}  // namespace
-
 TEST_CASE("lecture_inverse: z-y-z, both branches, against their closed forms and to_euler") {
   Random random;
   for (int i = 0; i < 1000; ++i) {

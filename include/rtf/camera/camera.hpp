@@ -196,27 +196,27 @@ class Camera {
   /// interleaved (u0 v0 u1 ...), in caller memory. Returns how many are valid; the
   /// others get (NaN, NaN). xyz and uv must not overlap.
   std::size_t project(const Scalar* xyz, std::size_t n, Scalar* uv) const {
-    std::size_t valid = 0;
     if constexpr (has_distortion) {
+      std::size_t valid = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        const Scalar* q = xyz + 3 * i;
-        valid += store(project(Point<World, Scalar>(q[0], q[1], q[2])), uv[2 * i], uv[2 * i + 1]);
+        valid += store(project(Point<World, Scalar>(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2])), uv[2 * i],
+                       uv[2 * i + 1]);
       }
+      return valid;
     } else {
-      valid = detail::project_interleaved(projection_rows(), xyz, n, uv);
+      return detail::project_interleaved(projection_rows(), xyz, n, uv);
     }
-    return valid;
   }
   /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
   /// Returns how many are valid; the others get (NaN, NaN). Outputs must not overlap inputs.
   std::size_t project(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u, Scalar* v) const {
-    std::size_t valid = 0;
     if constexpr (has_distortion) {
+      std::size_t valid = 0;
       for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
+      return valid;
     } else {
-      valid = detail::project_soa(projection_rows(), x, y, z, n, u, v);
+      return detail::project_soa(projection_rows(), x, y, z, n, u, v);
     }
-    return valid;
   }
 
   /// project(p) with its Jacobians (see ProjectionJacobians), by the chain rule
