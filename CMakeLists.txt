@@ -18,6 +18,8 @@ option(RTF_BUILD_TESTS "Build the rtf tests" ${PROJECT_IS_TOP_LEVEL})
 option(RTF_BUILD_BENCH "Build the rtf_bench benchmark binary" ${PROJECT_IS_TOP_LEVEL})
 option(RTF_BUILD_EXAMPLES "Build the rtf examples" ${PROJECT_IS_TOP_LEVEL})
 option(RTF_INSTALL "Generate the rtf install and package-config rules" ${PROJECT_IS_TOP_LEVEL})
+option(RTF_ENABLE_OPENMP
+  "Split large batched projections across OpenMP threads (rtf::rtf then links OpenMP::OpenMP_CXX)" OFF)
 if(DEFINED ENV{RTF_WARNINGS_AS_ERRORS})
   set(_rtf_werror_default "$ENV{RTF_WARNINGS_AS_ERRORS}")
 else()
@@ -42,6 +44,14 @@ add_library(rtf INTERFACE)
 add_library(rtf::rtf ALIAS rtf)
 target_compile_features(rtf INTERFACE cxx_std_17)
 target_link_libraries(rtf INTERFACE Eigen3::Eigen)
+if(RTF_ENABLE_OPENMP)
+  rtf_require_package(OpenMP
+    DEBIAN "libgomp1 (g++) or libomp-dev (clang++)" BREW libomp VCPKG "(the compiler's own)"
+    WHY "RTF_ENABLE_OPENMP splits batched projections across OpenMP threads"
+    ARGS COMPONENTS CXX)
+  target_link_libraries(rtf INTERFACE OpenMP::OpenMP_CXX)
+  target_compile_definitions(rtf INTERFACE RTF_ENABLE_OPENMP)
+endif()
 file(GLOB_RECURSE _rtf_headers CONFIGURE_DEPENDS
   RELATIVE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/include/rtf/*.hpp")
 target_sources(rtf INTERFACE

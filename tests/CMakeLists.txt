@@ -20,16 +20,19 @@ include(Catch)
 # same ground without it.
 find_path(RTF_CERES_INCLUDE_DIR ceres/jet.h)
 
-add_library(rtf_test_support INTERFACE)
-target_include_directories(rtf_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/support")
-target_compile_definitions(rtf_test_support INTERFACE
+# rtf_test_common: tests/support and Catch2 without a main; rtf_test_support adds Catch's main.
+add_library(rtf_test_common INTERFACE)
+target_include_directories(rtf_test_common INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_compile_definitions(rtf_test_common INTERFACE
   RTF_CATCH2_MAJOR=${RTF_CATCH2_MAJOR}
   RTF_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(rtf_test_support INTERFACE rtf::rtf rtf_warnings Catch2::Catch2WithMain)
+target_link_libraries(rtf_test_common INTERFACE rtf::rtf rtf_warnings Catch2::Catch2)
 if(RTF_CERES_INCLUDE_DIR)
-  target_include_directories(rtf_test_support SYSTEM INTERFACE "${RTF_CERES_INCLUDE_DIR}")
-  target_compile_definitions(rtf_test_support INTERFACE RTF_HAVE_CERES_JET=1)
+  target_include_directories(rtf_test_common SYSTEM INTERFACE "${RTF_CERES_INCLUDE_DIR}")
+  target_compile_definitions(rtf_test_common INTERFACE RTF_HAVE_CERES_JET=1)
 endif()
+add_library(rtf_test_support INTERFACE)
+target_link_libraries(rtf_test_support INTERFACE rtf_test_common Catch2::Catch2WithMain)
 
 # One executable per folder; each test case becomes its own ctest test.
 foreach(_kind unit property)
@@ -39,6 +42,7 @@ foreach(_kind unit property)
   catch_discover_tests(rtf_${_kind}_tests)
 endforeach()
 
+add_subdirectory(kernel)
 add_subdirectory(compile_fail)
 # The consumer tests install rtf, so they need its install rules.
 if(RTF_INSTALL)

@@ -1,47 +1,226 @@
-// rtf/camera/detail/simd.hpp: the few vector operations the projection kernel needs, on
-// x86 SSE2 (every x86-64 CPU) and AVX when the compiler targets it; absent elsewhere, where
-// the kernel's portable loop is used instead.
+// rtf/camera/detail/simd.hpp: the few vector operations the projection kernel needs, for
+// the widest x86 vector unit the compiler targets (AVX-512F, AVX, or SSE2, which every
+// x86-64 CPU has), fused multiply-add where the target has it. Elsewhere (ARM, or with
+// RTF_DISABLE_SIMD defined) nothing is defined and the kernel uses its portable loop.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__AVX__)
+#if !defined(RTF_DISABLE_SIMD)
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#define RTF_SIMD_AVX512 1
+#elif defined(__AVX__)
 #include <immintrin.h>
 #define RTF_SIMD_AVX 1
 #elif defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
 #include <emmintrin.h>
 #define RTF_SIMD_SSE2 1
 #endif
+#endif
+
+// a * b + c rounded once, in every path of the kernel (the portable loop uses std::fma),
+// so that all paths of one build give the same bits.
+#if defined(RTF_SIMD_AVX512) || (defined(__FMA__) && (defined(RTF_SIMD_AVX) || defined(RTF_SIMD_SSE2)))
+#define RTF_SIMD_FMA 1
+#endif
 
 namespace rtf::detail::simd {
 
-/// vec<Scalar> is undefined where no vector unit is known; `available` says which.
+/// The instruction set the projection kernel was compiled for, for reports.
+inline constexpr const char* instruction_set =
+#if defined(RTF_SIMD_AVX512)
+    "AVX-512F + FMA";
+#elif defined(RTF_SIMD_AVX) && defined(RTF_SIMD_FMA)
+    "AVX + FMA";
+#elif defined(RTF_SIMD_AVX)
+    "AVX";
+#elif defined(RTF_SIMD_SSE2) && defined(RTF_SIMD_FMA)
+    "SSE2 + FMA";
+#elif defined(RTF_SIMD_SSE2)
+    "SSE2";
+#else
+    "portable C++";
+#endif
+
+/// vec<Scalar> describes one vector register of Scalar; `available` is false where no
+/// vector unit is known. Every specialization offers the same operations:
+///   set1, load, madd (a * b + c), div, mul, valid (w > 0, |u| and |v| finite),
+///   select (a where the mask is set, else b), bits (one bit per lane),
+///   load_xyz (width interleaved points into x, y, z), store/stream, store_uv/stream_uv
+///   (u, v interleaved; stream bypasses the cache and needs `alignment`-aligned addresses).
 template <class Scalar>
 struct vec {
   static constexpr bool available = false;
 };
 
-#if defined(RTF_SIMD_AVX)
+#if defined(RTF_SIMD_AVX512)
+namespace avx512 {
+// Lane indices for _mm512_permutex2var: from 3 * width interleaved scalars (in three
+// registers r0 r1 r2), coordinate c of point k sits at 3k + c. Step one picks what lies in
+// r0 r1 (index 3k + c < 2 width), step two keeps those and fills the rest from r2.
+template <class Index, std::size_t Width>
+struct Deinterleave {
+  Index first[3][Width];
+  Index second[3][Width];
+  Index interleave_low[Width];
+  Index interleave_high[Width];
+};
+template <class Index, std::size_t Width>
+constexpr Deinterleave<Index, Width> deinterleave_indices() {
+  Deinterleave<Index, Width> d{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t k = 0; k < Width; ++k) {
+      const std::size_t at = 3 * k + c;
+      d.first[c][k] = static_cast<Index>(at < 2 * Width ? at : 0);
+      d.second[c][k] = static_cast<Index>(at < 2 * Width ? k : Width + (at - 2 * Width));
+    }
+  }
+  // u0 v0 u1 v1 ...: lane 2j takes u[j], lane 2j + 1 takes v[j] (index Width + j).
+  for (std::size_t k = 0; k < Width; ++k) {
+    const std::size_t j = k / 2;
+    d.interleave_low[k] = static_cast<Index>(k % 2 == 0 ? j : Width + j);
+    d.interleave_high[k] = static_cast<Index>(k % 2 == 0 ? Width / 2 + j : Width + Width / 2 + j);
+  }
+  return d;
+}
+inline constexpr Deinterleave<std::int64_t, 8> double_indices = deinterleave_indices<std::int64_t, 8>();
+inline constexpr Deinterleave<std::int32_t, 16> float_indices = deinterleave_indices<std::int32_t, 16>();
+}  // namespace avx512
+
+template <>
+struct vec<double> {
+  static constexpr bool available = true;
+  static constexpr std::size_t width = 8;
+  static constexpr std::size_t alignment = 64;
+  using type = __m512d;
+  using mask = __mmask8;
+  static type set1(double a) { return _mm512_set1_pd(a); }
+  static type load(const double* p) { return _mm512_loadu_pd(p); }
+  static void store(double* p, type a) { _mm512_storeu_pd(p, a); }
+  static void stream(double* p, type a) { _mm512_stream_pd(p, a); }
+  static type madd(type a, type b, type c) { return _mm512_fmadd_pd(a, b, c); }
+  static type mul(type a, type b) { return _mm512_mul_pd(a, b); }
+  static type div(type a, type b) { return _mm512_div_pd(a, b); }
+  static mask valid(type w, type u, type v) {
+    const type largest = _mm512_set1_pd(1.7976931348623157e308);
+    return _mm512_cmp_pd_mask(w, _mm512_setzero_pd(), _CMP_GT_OQ) &
+           _mm512_cmp_pd_mask(_mm512_abs_pd(u), largest, _CMP_LE_OQ) &
+           _mm512_cmp_pd_mask(_mm512_abs_pd(v), largest, _CMP_LE_OQ);
+  }
+  static type select(mask m, type a, type b) { return _mm512_mask_blend_pd(m, b, a); }
+  static unsigned bits(mask m) { return static_cast<unsigned>(m); }
+  static __m512i index(const std::int64_t* i) { return _mm512_loadu_si512(static_cast<const void*>(i)); }
+  static void load_xyz(const double* p, type& x, type& y, type& z) {
+    const auto& d = avx512::double_indices;
+    const type r0 = load(p), r1 = load(p + 8), r2 = load(p + 16);
+    x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(r0, index(d.first[0]), r1), index(d.second[0]), r2);
+    y = _mm512_permutex2var_pd(_mm512_permutex2var_pd(r0, index(d.first[1]), r1), index(d.second[1]), r2);
+    z = _mm512_permutex2var_pd(_mm512_permutex2var_pd(r0, index(d.first[2]), r1), index(d.second[2]), r2);
+  }
+  static void store_uv(double* p, type u, type v) {
+    const auto& d = avx512::double_indices;
+    store(p, _mm512_permutex2var_pd(u, index(d.interleave_low), v));
+    store(p + 8, _mm512_permutex2var_pd(u, index(d.interleave_high), v));
+  }
+  static void stream_uv(double* p, type u, type v) {
+    const auto& d = avx512::double_indices;
+    stream(p, _mm512_permutex2var_pd(u, index(d.interleave_low), v));
+    stream(p + 8, _mm512_permutex2var_pd(u, index(d.interleave_high), v));
+  }
+};
+template <>
+struct vec<float> {
+  static constexpr bool available = true;
+  static constexpr std::size_t width = 16;
+  static constexpr std::size_t alignment = 64;
+  using type = __m512;
+  using mask = __mmask16;
+  static type set1(float a) { return _mm512_set1_ps(a); }
+  static type load(const float* p) { return _mm512_loadu_ps(p); }
+  static void store(float* p, type a) { _mm512_storeu_ps(p, a); }
+  static void stream(float* p, type a) { _mm512_stream_ps(p, a); }
+  static type madd(type a, type b, type c) { return _mm512_fmadd_ps(a, b, c); }
+  static type mul(type a, type b) { return _mm512_mul_ps(a, b); }
+  static type div(type a, type b) { return _mm512_div_ps(a, b); }
+  static mask valid(type w, type u, type v) {
+    const type largest = _mm512_set1_ps(3.40282347e38f);
+    return _mm512_cmp_ps_mask(w, _mm512_setzero_ps(), _CMP_GT_OQ) &
+           _mm512_cmp_ps_mask(_mm512_abs_ps(u), largest, _CMP_LE_OQ) &
+           _mm512_cmp_ps_mask(_mm512_abs_ps(v), largest, _CMP_LE_OQ);
+  }
+  static type select(mask m, type a, type b) { return _mm512_mask_blend_ps(m, b, a); }
+  static unsigned bits(mask m) { return static_cast<unsigned>(m); }
+  static __m512i index(const std::int32_t* i) { return _mm512_loadu_si512(static_cast<const void*>(i)); }
+  static void load_xyz(const float* p, type& x, type& y, type& z) {
+    const auto& d = avx512::float_indices;
+    const type r0 = load(p), r1 = load(p + 16), r2 = load(p + 32);
+    x = _mm512_permutex2var_ps(_mm512_permutex2var_ps(r0, index(d.first[0]), r1), index(d.second[0]), r2);
+    y = _mm512_permutex2var_ps(_mm512_permutex2var_ps(r0, index(d.first[1]), r1), index(d.second[1]), r2);
+    z = _mm512_permutex2var_ps(_mm512_permutex2var_ps(r0, index(d.first[2]), r1), index(d.second[2]), r2);
+  }
+  static void store_uv(float* p, type u, type v) {
+    const auto& d = avx512::float_indices;
+    store(p, _mm512_permutex2var_ps(u, index(d.interleave_low), v));
+    store(p + 16, _mm512_permutex2var_ps(u, index(d.interleave_high), v));
+  }
+  static void stream_uv(float* p, type u, type v) {
+    const auto& d = avx512::float_indices;
+    stream(p, _mm512_permutex2var_ps(u, index(d.interleave_low), v));
+    stream(p + 16, _mm512_permutex2var_ps(u, index(d.interleave_high), v));
+  }
+};
+inline void stream_fence() { _mm_sfence(); }
+
+#elif defined(RTF_SIMD_AVX)
 template <>
 struct vec<double> {
   static constexpr bool available = true;
   static constexpr std::size_t width = 4;
   static constexpr std::size_t alignment = 32;
   using type = __m256d;
+  using mask = __m256d;
   static type set1(double a) { return _mm256_set1_pd(a); }
   static type load(const double* p) { return _mm256_loadu_pd(p); }
   static void store(double* p, type a) { _mm256_storeu_pd(p, a); }
   static void stream(double* p, type a) { _mm256_stream_pd(p, a); }
-  static type add(type a, type b) { return _mm256_add_pd(a, b); }
+#if defined(RTF_SIMD_FMA)
+  static type madd(type a, type b, type c) { return _mm256_fmadd_pd(a, b, c); }
+#else
+  static type madd(type a, type b, type c) { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
+#endif
   static type mul(type a, type b) { return _mm256_mul_pd(a, b); }
   static type div(type a, type b) { return _mm256_div_pd(a, b); }
-  static type greater(type a, type b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
-  static type less_equal(type a, type b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
-  static type bit_and(type a, type b) { return _mm256_and_pd(a, b); }
-  static type and_not(type a, type b) { return _mm256_andnot_pd(a, b); }  // ~a & b
-  static type bit_or(type a, type b) { return _mm256_or_pd(a, b); }
-  static int mask(type a) { return _mm256_movemask_pd(a); }
+  static mask valid(type w, type u, type v) {
+    const type largest = _mm256_set1_pd(1.7976931348623157e308), sign = _mm256_set1_pd(-0.0);
+    return _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(w, _mm256_setzero_pd(), _CMP_GT_OQ),
+                                       _mm256_cmp_pd(_mm256_andnot_pd(sign, u), largest, _CMP_LE_OQ)),
+                         _mm256_cmp_pd(_mm256_andnot_pd(sign, v), largest, _CMP_LE_OQ));
+  }
+  static type select(mask m, type a, type b) { return _mm256_blendv_pd(b, a, m); }
+  static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_pd(m)); }
+  // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: regroup the 128-bit halves into
+  // (x0 y0 | x2 y2), (z0 x1 | z2 x3), (y1 z1 | y3 z3), then pick one double from each pair.
+  static void load_xyz(const double* p, type& x, type& y, type& z) {
+    const type r0 = load(p), r1 = load(p + 4), r2 = load(p + 8);
+    const type a = _mm256_blend_pd(r0, r1, 0xC);
+    const type b = _mm256_permute2f128_pd(r0, r2, 0x21);
+    const type c = _mm256_blend_pd(r1, r2, 0xC);
+    x = _mm256_shuffle_pd(a, b, 0xA);
+    y = _mm256_shuffle_pd(a, c, 0x5);
+    z = _mm256_shuffle_pd(b, c, 0xA);
+  }
+  static void store_uv(double* p, type u, type v) {
+    const type low = _mm256_unpacklo_pd(u, v), high = _mm256_unpackhi_pd(u, v);  // u0 v0 u2 v2, u1 v1 u3 v3
+    store(p, _mm256_permute2f128_pd(low, high, 0x20));
+    store(p + 4, _mm256_permute2f128_pd(low, high, 0x31));
+  }
+  static void stream_uv(double* p, type u, type v) {
+    const type low = _mm256_unpacklo_pd(u, v), high = _mm256_unpackhi_pd(u, v);
+    stream(p, _mm256_permute2f128_pd(low, high, 0x20));
+    stream(p + 4, _mm256_permute2f128_pd(low, high, 0x31));
+  }
 };
 template <>
 struct vec<float> {
@@ -49,20 +228,52 @@ struct vec<float> {
   static constexpr std::size_t width = 8;
   static constexpr std::size_t alignment = 32;
   using type = __m256;
+  using mask = __m256;
   static type set1(float a) { return _mm256_set1_ps(a); }
   static type load(const float* p) { return _mm256_loadu_ps(p); }
   static void store(float* p, type a) { _mm256_storeu_ps(p, a); }
   static void stream(float* p, type a) { _mm256_stream_ps(p, a); }
-  static type add(type a, type b) { return _mm256_add_ps(a, b); }
+#if defined(RTF_SIMD_FMA)
+  static type madd(type a, type b, type c) { return _mm256_fmadd_ps(a, b, c); }
+#else
+  static type madd(type a, type b, type c) { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+#endif
   static type mul(type a, type b) { return _mm256_mul_ps(a, b); }
   static type div(type a, type b) { return _mm256_div_ps(a, b); }
-  static type greater(type a, type b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
-  static type less_equal(type a, type b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
-  static type bit_and(type a, type b) { return _mm256_and_ps(a, b); }
-  static type and_not(type a, type b) { return _mm256_andnot_ps(a, b); }
-  static type bit_or(type a, type b) { return _mm256_or_ps(a, b); }
-  static int mask(type a) { return _mm256_movemask_ps(a); }
+  static mask valid(type w, type u, type v) {
+    const type largest = _mm256_set1_ps(3.40282347e38f), sign = _mm256_set1_ps(-0.0f);
+    return _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(w, _mm256_setzero_ps(), _CMP_GT_OQ),
+                                       _mm256_cmp_ps(_mm256_andnot_ps(sign, u), largest, _CMP_LE_OQ)),
+                         _mm256_cmp_ps(_mm256_andnot_ps(sign, v), largest, _CMP_LE_OQ));
+  }
+  static type select(mask m, type a, type b) { return _mm256_blendv_ps(b, a, m); }
+  static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
+  // Points 0-3 in the low 128-bit lanes, 4-7 in the high ones; then the SSE scheme per lane.
+  static type halves(const float* low, const float* high) {
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(low)), _mm_loadu_ps(high), 1);
+  }
+  static void load_xyz(const float* p, type& x, type& y, type& z) {
+    const type r0 = halves(p, p + 12), r1 = halves(p + 4, p + 16), r2 = halves(p + 8, p + 20);
+    x = _mm256_shuffle_ps(_mm256_shuffle_ps(r0, r0, _MM_SHUFFLE(3, 3, 0, 0)),
+                          _mm256_shuffle_ps(r1, r2, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 2, 0));
+    y = _mm256_shuffle_ps(_mm256_shuffle_ps(r0, r1, _MM_SHUFFLE(0, 0, 1, 1)),
+                          _mm256_shuffle_ps(r1, r2, _MM_SHUFFLE(2, 2, 3, 3)), _MM_SHUFFLE(2, 0, 2, 0));
+    z = _mm256_shuffle_ps(_mm256_shuffle_ps(r0, r1, _MM_SHUFFLE(1, 1, 2, 2)),
+                          _mm256_shuffle_ps(r2, r2, _MM_SHUFFLE(3, 3, 0, 0)), _MM_SHUFFLE(2, 0, 2, 0));
+  }
+  static void store_uv(float* p, type u, type v) {
+    const type low = _mm256_unpacklo_ps(u, v), high = _mm256_unpackhi_ps(u, v);  // u0 v0 u1 v1 | u4 v4 u5 v5, ...
+    store(p, _mm256_permute2f128_ps(low, high, 0x20));
+    store(p + 8, _mm256_permute2f128_ps(low, high, 0x31));
+  }
+  static void stream_uv(float* p, type u, type v) {
+    const type low = _mm256_unpacklo_ps(u, v), high = _mm256_unpackhi_ps(u, v);
+    stream(p, _mm256_permute2f128_ps(low, high, 0x20));
+    stream(p + 8, _mm256_permute2f128_ps(low, high, 0x31));
+  }
 };
+inline void stream_fence() { _mm_sfence(); }
+
 #elif defined(RTF_SIMD_SSE2)
 template <>
 struct vec<double> {
@@ -70,19 +281,40 @@ struct vec<double> {
   static constexpr std::size_t width = 2;
   static constexpr std::size_t alignment = 16;
   using type = __m128d;
+  using mask = __m128d;
   static type set1(double a) { return _mm_set1_pd(a); }
   static type load(const double* p) { return _mm_loadu_pd(p); }
   static void store(double* p, type a) { _mm_storeu_pd(p, a); }
   static void stream(double* p, type a) { _mm_stream_pd(p, a); }
-  static type add(type a, type b) { return _mm_add_pd(a, b); }
+#if defined(RTF_SIMD_FMA)
+  static type madd(type a, type b, type c) { return _mm_fmadd_pd(a, b, c); }
+#else
+  static type madd(type a, type b, type c) { return _mm_add_pd(_mm_mul_pd(a, b), c); }
+#endif
   static type mul(type a, type b) { return _mm_mul_pd(a, b); }
   static type div(type a, type b) { return _mm_div_pd(a, b); }
-  static type greater(type a, type b) { return _mm_cmpgt_pd(a, b); }
-  static type less_equal(type a, type b) { return _mm_cmple_pd(a, b); }
-  static type bit_and(type a, type b) { return _mm_and_pd(a, b); }
-  static type and_not(type a, type b) { return _mm_andnot_pd(a, b); }
-  static type bit_or(type a, type b) { return _mm_or_pd(a, b); }
-  static int mask(type a) { return _mm_movemask_pd(a); }
+  static mask valid(type w, type u, type v) {
+    const type largest = _mm_set1_pd(1.7976931348623157e308), sign = _mm_set1_pd(-0.0);
+    return _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(w, _mm_setzero_pd()), _mm_cmple_pd(_mm_andnot_pd(sign, u), largest)),
+                      _mm_cmple_pd(_mm_andnot_pd(sign, v), largest));
+  }
+  static type select(mask m, type a, type b) { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); }
+  static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_pd(m)); }
+  // r0 = x0 y0, r1 = z0 x1, r2 = y1 z1.
+  static void load_xyz(const double* p, type& x, type& y, type& z) {
+    const type r0 = load(p), r1 = load(p + 2), r2 = load(p + 4);
+    x = _mm_shuffle_pd(r0, r1, 0x2);
+    y = _mm_shuffle_pd(r0, r2, 0x1);
+    z = _mm_shuffle_pd(r1, r2, 0x2);
+  }
+  static void store_uv(double* p, type u, type v) {
+    store(p, _mm_unpacklo_pd(u, v));
+    store(p + 2, _mm_unpackhi_pd(u, v));
+  }
+  static void stream_uv(double* p, type u, type v) {
+    stream(p, _mm_unpacklo_pd(u, v));
+    stream(p + 2, _mm_unpackhi_pd(u, v));
+  }
 };
 template <>
 struct vec<float> {
@@ -90,27 +322,60 @@ struct vec<float> {
   static constexpr std::size_t width = 4;
   static constexpr std::size_t alignment = 16;
   using type = __m128;
+  using mask = __m128;
   static type set1(float a) { return _mm_set1_ps(a); }
   static type load(const float* p) { return _mm_loadu_ps(p); }
   static void store(float* p, type a) { _mm_storeu_ps(p, a); }
   static void stream(float* p, type a) { _mm_stream_ps(p, a); }
-  static type add(type a, type b) { return _mm_add_ps(a, b); }
+#if defined(RTF_SIMD_FMA)
+  static type madd(type a, type b, type c) { return _mm_fmadd_ps(a, b, c); }
+#else
+  static type madd(type a, type b, type c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+#endif
   static type mul(type a, type b) { return _mm_mul_ps(a, b); }
   static type div(type a, type b) { return _mm_div_ps(a, b); }
-  static type greater(type a, type b) { return _mm_cmpgt_ps(a, b); }
-  static type less_equal(type a, type b) { return _mm_cmple_ps(a, b); }
-  static type bit_and(type a, type b) { return _mm_and_ps(a, b); }
-  static type and_not(type a, type b) { return _mm_andnot_ps(a, b); }
-  static type bit_or(type a, type b) { return _mm_or_ps(a, b); }
-  static int mask(type a) { return _mm_movemask_ps(a); }
+  static mask valid(type w, type u, type v) {
+    const type largest = _mm_set1_ps(3.40282347e38f), sign = _mm_set1_ps(-0.0f);
+    return _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(w, _mm_setzero_ps()), _mm_cmple_ps(_mm_andnot_ps(sign, u), largest)),
+                      _mm_cmple_ps(_mm_andnot_ps(sign, v), largest));
+  }
+  static type select(mask m, type a, type b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+  static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
+  // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: each coordinate is first
+  // gathered in pairs (x0 x0 x1 x1, x2 x2 x3 x3), then the pairs are joined.
+  static void load_xyz(const float* p, type& x, type& y, type& z) {
+    const type r0 = load(p), r1 = load(p + 4), r2 = load(p + 8);
+    x = _mm_shuffle_ps(_mm_shuffle_ps(r0, r0, _MM_SHUFFLE(3, 3, 0, 0)), _mm_shuffle_ps(r1, r2, _MM_SHUFFLE(1, 1, 2, 2)),
+                       _MM_SHUFFLE(2, 0, 2, 0));
+    y = _mm_shuffle_ps(_mm_shuffle_ps(r0, r1, _MM_SHUFFLE(0, 0, 1, 1)), _mm_shuffle_ps(r1, r2, _MM_SHUFFLE(2, 2, 3, 3)),
+                       _MM_SHUFFLE(2, 0, 2, 0));
+    z = _mm_shuffle_ps(_mm_shuffle_ps(r0, r1, _MM_SHUFFLE(1, 1, 2, 2)), _mm_shuffle_ps(r2, r2, _MM_SHUFFLE(3, 3, 0, 0)),
+                       _MM_SHUFFLE(2, 0, 2, 0));
+  }
+  static void store_uv(float* p, type u, type v) {
+    store(p, _mm_unpacklo_ps(u, v));
+    store(p + 4, _mm_unpackhi_ps(u, v));
+  }
+  static void stream_uv(float* p, type u, type v) {
+    stream(p, _mm_unpacklo_ps(u, v));
+    stream(p + 4, _mm_unpackhi_ps(u, v));
+  }
 };
+inline void stream_fence() { _mm_sfence(); }
+#else
+inline void stream_fence() {}
 #endif
 
-/// Bits set in an 8-bit lane mask.
-inline std::size_t popcount8(int m) {
-  std::size_t c = 0;
-  for (int i = 0; i < 8; ++i) c += static_cast<std::size_t>((m >> i) & 1);
-  return c;
+/// Number of set bits (a tile's valid points).
+inline std::size_t popcount(std::uint32_t b) {
+#if defined(__POPCNT__) && (defined(__GNUC__) || defined(__clang__))
+  return static_cast<std::size_t>(__builtin_popcount(b));
+#else
+  b = b - ((b >> 1) & 0x55555555u);
+  b = (b & 0x33333333u) + ((b >> 2) & 0x33333333u);
+  b = (b + (b >> 4)) & 0x0F0F0F0Fu;
+  return static_cast<std::size_t>((b * 0x01010101u) >> 24);
+#endif
 }
 
 }  // namespace rtf::detail::simd

@@ -1,0 +1,46 @@
+# The batched projection kernel, built once per instruction set it has a path for, each
+# run on this machine when its CPU has the instructions (else the test reports SKIPPED):
+#   native   the build's own flags (SSE2 on any x86-64 without -march)
+#   portable RTF_DISABLE_SIMD: the plain C++ loop used on other CPUs
+#   avx2     -mavx2 -mfma: 256-bit tiles with fused multiply-add
+#   avx512   -mavx512f -mfma: 512-bit tiles, mask registers, permute-based deinterleave
+#   openmp   RTF_ENABLE_OPENMP with a 64-point threshold and 3 threads, so that the public
+#            overloads take the parallel split with uneven chunks
+include(CheckCXXCompilerFlag)
+
+function(rtf_add_kernel_test variant)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "OPTIONS;DEFINITIONS;LIBRARIES;ENVIRONMENT")
+  set(target rtf_kernel_tests_${variant})
+  add_executable(${target} main.cpp projection_paths.cpp)
+  target_link_libraries(${target} PRIVATE rtf_test_common ${arg_LIBRARIES})
+  target_compile_options(${target} PRIVATE ${arg_OPTIONS})
+  target_compile_definitions(${target} PRIVATE ${arg_DEFINITIONS})
+  add_test(NAME "projection kernel, ${variant} build: every path gives the reference's bits" COMMAND ${target})
+  # main.cpp returns 77 when the CPU lacks the instructions the build targets.
+  set_tests_properties("projection kernel, ${variant} build: every path gives the reference's bits" PROPERTIES
+    SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}")
+endfunction()
+
+rtf_add_kernel_test(native)
+rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
+
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
+  check_cxx_compiler_flag("-mavx2 -mfma" RTF_COMPILER_HAS_AVX2)
+  if(RTF_COMPILER_HAS_AVX2)
+    rtf_add_kernel_test(avx2 OPTIONS -mavx2 -mfma)
+  endif()
+  check_cxx_compiler_flag("-mavx512f -mfma" RTF_COMPILER_HAS_AVX512)
+  if(RTF_COMPILER_HAS_AVX512)
+    rtf_add_kernel_test(avx512 OPTIONS -mavx512f -mfma)
+  endif()
+endif()
+
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  rtf_add_kernel_test(openmp
+    DEFINITIONS RTF_ENABLE_OPENMP RTF_PROJECTION_PARALLEL_POINTS=64
+    LIBRARIES OpenMP::OpenMP_CXX
+    ENVIRONMENT OMP_NUM_THREADS=3)
+else()
+  message(STATUS "rtf: OpenMP not found; the parallel projection path is tested serially only")
+endif()

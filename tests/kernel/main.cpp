@@ -1,0 +1,42 @@
+// tests/kernel/main.cpp: Catch's runner, after checking that this CPU executes the
+// instructions the build targets; 77 (reported by ctest as skipped) when it does not.
+#if RTF_CATCH2_MAJOR == 3
+#include <catch2/catch_session.hpp>
+#else
+#define CATCH_CONFIG_RUNNER
+#include <catch2/catch.hpp>
+#endif
+
+#include <rtf/camera/detail/simd.hpp>
+
+#include <cstdio>
+
+namespace {
+// The first instruction-set extension this build needs that the CPU lacks, or nullptr.
+const char* missing_instructions() {
+#if defined(__GNUC__) || defined(__clang__)
+#if defined(__AVX512F__)
+  if (!__builtin_cpu_supports("avx512f")) return "AVX-512F";
+#endif
+#if defined(__AVX2__)
+  if (!__builtin_cpu_supports("avx2")) return "AVX2";
+#endif
+#if defined(__AVX__)
+  if (!__builtin_cpu_supports("avx")) return "AVX";
+#endif
+#if defined(__FMA__)
+  if (!__builtin_cpu_supports("fma")) return "FMA";
+#endif
+#endif
+  return nullptr;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (const char* missing = missing_instructions()) {
+    std::printf("skipped: this CPU lacks %s, which this build of the kernel targets\n", missing);
+    return 77;
+  }
+  std::printf("projection kernel built for %s\n", rtf::detail::simd::instruction_set);
+  return Catch::Session().run(argc, argv);
+}

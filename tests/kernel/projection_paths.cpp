@@ -1,0 +1,292 @@
+// Tests for rtf/camera/detail/project_kernel.hpp, built once per instruction set (see
+// tests/kernel/CMakeLists.txt): every path of the batched projection (vector tiles,
+// padded prologue/tail tiles, streaming stores, the OpenMP split, both layouts, the public
+// Camera overloads) gives exactly the bits of the one-point reference, and the reference
+// is within its rounding bound of an independent long-double K (R X + t).
+#include <rtf/camera/camera.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "catch.hpp"
+#include "rtf_test.hpp"
+
+using namespace rtf_test;
+
+namespace {
+
+using rtf::detail::never;
+using rtf::detail::ProjectionPolicy;
+
+// Same bits, or both NaN (the payload of a NaN is not part of the contract).
+template <class S>
+bool same(S a, S b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::memcmp(&a, &b, sizeof(S)) == 0;
+}
+
+enum class Awkward { none, nan, inf, behind, on_plane, denormal, huge };
+
+template <class S>
+struct Scene {
+  rtf::Camera<Camera, World, S> camera;
+  std::vector<S> x, y, z;
+  std::vector<Awkward> kind;
+  std::size_t size() const { return x.size(); }
+};
+
+// A random camera and n points, most in front of it, with every awkward input sprinkled in.
+template <class S>
+Scene<S> random_scene(std::size_t n, Random& random) {
+  Scene<S> s{rtf::Camera<Camera, World, S>(
+                 rtf::Intrinsics<S>(S(random.uniform(300, 1500)), S(random.uniform(300, 1500)), S(320), S(240), S(1.5)),
+                 rtf::Transform<Camera, World>(rtf::Rotation<Camera, World>(random.rotation()),
+                                               rtf::Vector<Camera>(random.vector(1.0)))
+                     .template cast<S>()),
+             {},
+             {},
+             {},
+             {}};
+  const rtf::Transform<World, Camera> pose = s.camera.pose().template cast<double>();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Awkward kind = i % 13 == 3   ? Awkward::nan
+                         : i % 13 == 5 ? Awkward::inf
+                         : i % 13 == 7 ? Awkward::behind
+                         : i % 13 == 8 ? Awkward::on_plane
+                         : i % 13 == 9 ? Awkward::denormal
+                         : i % 13 == 11 ? Awkward::huge
+                                        : Awkward::none;
+    double depth = random.uniform(0.2, 20);
+    if (kind == Awkward::behind) depth = -depth;
+    if (kind == Awkward::on_plane) depth = 0;
+    Eigen::Vector3d q = (pose * rtf::Point<Camera>(random.uniform(-3, 3), random.uniform(-3, 3), depth)).eigen();
+    if (kind == Awkward::nan) q[static_cast<Eigen::Index>(i % 3)] = std::numeric_limits<double>::quiet_NaN();
+    if (kind == Awkward::inf) q[static_cast<Eigen::Index>(i % 3)] = -std::numeric_limits<double>::infinity();
+    Eigen::Matrix<S, 3, 1> qs = q.cast<S>();
+    if (kind == Awkward::denormal) qs *= std::numeric_limits<S>::min() / S(64);  // mostly subnormal
+    if (kind == Awkward::huge) qs *= std::numeric_limits<S>::max() / S(4);
+    s.x.push_back(qs.x());
+    s.y.push_back(qs.y());
+    s.z.push_back(qs.z());
+    s.kind.push_back(kind);
+  }
+  return s;
+}
+
+template <class S>
+rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Camera, World, S>& camera) {
+  const Eigen::Matrix<S, 3, 4> p = camera.projection_matrix();
+  rtf::detail::ProjectionRows<S> rows{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
+  return rows;
+}
+
+// Runs one layout under one policy with outputs starting `offset` scalars into their
+// buffers (so that the streaming prologue meets every misalignment), and compares every
+// pixel with the reference bits.
+template <class S>
+void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t offset) {
+  const std::size_t n = s.size();
+  const rtf::detail::ProjectionRows<S> rows = rows_of(s.camera);
+  std::vector<S> ru(n), rv(n);
+  std::size_t reference_valid = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    reference_valid += rtf::detail::project_point(rows, s.x[i], s.y[i], s.z[i], ru[i], rv[i]);
+  }
+
+  std::vector<S> xyz(3 * n + 3 * offset);
+  for (std::size_t i = 0; i < n; ++i) {
+    xyz[3 * (offset + i)] = s.x[i];
+    xyz[3 * (offset + i) + 1] = s.y[i];
+    xyz[3 * (offset + i) + 2] = s.z[i];
+  }
+  std::vector<S> u(n + offset + 1, S(-7)), v(n + offset + 1, S(-7)), uv(2 * (n + offset) + 1, S(-7));
+  const std::size_t soa_valid = rtf::detail::project_soa(rows, s.x.data(), s.y.data(), s.z.data(), n,
+                                                         u.data() + offset, v.data() + offset, policy);
+  const std::size_t interleaved_valid =
+      rtf::detail::project_interleaved(rows, xyz.data() + 3 * offset, n, uv.data() + 2 * offset, policy);
+
+  CAPTURE(n, offset, policy.stream_above_bytes, policy.parallel_above_points);
+  CHECK(soa_valid == reference_valid);
+  CHECK(interleaved_valid == reference_valid);
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool ok = same(u[offset + i], ru[i]) && same(v[offset + i], rv[i]) && same(uv[2 * (offset + i)], ru[i]) &&
+                    same(uv[2 * (offset + i) + 1], rv[i]);
+    if (!ok) {
+      CAPTURE(i, u[offset + i], ru[i], v[offset + i], rv[i], uv[2 * (offset + i)], uv[2 * (offset + i) + 1]);
+      CHECK(ok);
+    }
+    mismatches += ok ? 0 : 1;
+  }
+  CHECK(mismatches == 0);
+  // Nothing written outside [offset, offset + n).
+  for (std::size_t i = 0; i < offset; ++i) CHECK((u[i] == S(-7) && v[i] == S(-7)));
+  CHECK(u[offset + n] == S(-7));
+  CHECK(v[offset + n] == S(-7));
+  CHECK(uv[2 * (offset + n)] == S(-7));
+}
+
+const std::size_t sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32, 33, 47, 100, 1021, 4099};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float, double) {
+  Random random(11);
+  INFO("instruction set: " << rtf::detail::simd::instruction_set);
+  const ProjectionPolicy policies[] = {
+      {never, never},  // normal stores, one thread
+      {0, never},      // streaming stores from the first point
+      {never, 0},      // split across threads (one thread where OpenMP is off)
+      {0, 0},          // both
+  };
+  for (std::size_t n : sizes) {
+    const Scene<TestType> s = random_scene<TestType>(n, random);
+    for (const ProjectionPolicy& policy : policies) {
+      for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) check_paths(s, policy, offset);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default policy", "", float, double) {
+  Random random(12);
+  for (std::size_t n : {std::size_t(0), std::size_t(37), std::size_t(1000)}) {
+    const Scene<TestType> s = random_scene<TestType>(n, random);
+    std::vector<TestType> u(n), v(n), uv(2 * n), ku(n), kv(n);
+    const std::size_t valid = s.camera.project(s.x.data(), s.y.data(), s.z.data(), n, u.data(), v.data());
+    const std::size_t expected = rtf::detail::project_soa(rows_of(s.camera), s.x.data(), s.y.data(), s.z.data(), n,
+                                                          ku.data(), kv.data(), {never, never});
+    CHECK(valid == expected);
+    Eigen::Matrix<TestType, 3, Eigen::Dynamic> cloud(3, static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) cloud.col(static_cast<Eigen::Index>(i)) << s.x[i], s.y[i], s.z[i];
+    CHECK(s.camera.project(cloud.data(), n, uv.data()) == expected);
+    const rtf::Pixels<TestType> pixels = s.camera.project(rtf::Points<World, TestType>(cloud));
+    for (std::size_t i = 0; i < n; ++i) {
+      CAPTURE(n, i);
+      CHECK(same(u[i], ku[i]));
+      CHECK(same(v[i], kv[i]));
+      CHECK(same(uv[2 * i], ku[i]));
+      CHECK(same(uv[2 * i + 1], kv[i]));
+      CHECK(same(pixels[i].u(), ku[i]));
+      CHECK(same(pixels[i].v(), kv[i]));
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in long double", "", float, double) {
+  using S = TestType;
+  Random random(13);
+  const S eps = std::numeric_limits<S>::epsilon();
+  for (int trial = 0; trial < 20; ++trial) {
+    const Scene<S> s = random_scene<S>(500, random);
+    const rtf::detail::ProjectionRows<S> rows = rows_of(s.camera);
+    // Independent: the camera's own K, R, t (not P), applied in long double.
+    const Eigen::Matrix<long double, 3, 3> k = s.camera.intrinsics().matrix().template cast<long double>();
+    const Eigen::Matrix<long double, 3, 3> r = s.camera.extrinsics().rotation().matrix().template cast<long double>();
+    const Eigen::Matrix<long double, 3, 1> t = s.camera.extrinsics().translation().eigen().template cast<long double>();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      S u, v;
+      const bool ok = rtf::detail::project_point(rows, s.x[i], s.y[i], s.z[i], u, v);
+      const Eigen::Matrix<long double, 3, 1> X(s.x[i], s.y[i], s.z[i]);
+      const Eigen::Matrix<long double, 3, 1> q = k * (r * X + t);
+      CAPTURE(trial, i, static_cast<int>(s.kind[i]), s.x[i], s.y[i], s.z[i], u, v);
+      switch (s.kind[i]) {
+        case Awkward::on_plane:  // w is the rounding noise of a zero: NaN, or any pixel
+          if (!ok) CHECK((std::isnan(u) && std::isnan(v)));
+          continue;
+        case Awkward::nan:
+        case Awkward::inf:
+        case Awkward::behind:
+          CHECK_FALSE(ok);
+          CHECK(std::isnan(u));
+          CHECK(std::isnan(v));
+          continue;
+        case Awkward::huge:  // P X overflows or not, but never a wrong finite pixel
+          if (!ok) {
+            CHECK(std::isnan(u));
+            CHECK(std::isnan(v));
+            continue;
+          }
+          break;
+        default:
+          break;
+      }
+      if (s.kind[i] == Awkward::denormal && !(q.z() > 0)) {  // a point at the world origin, behind
+        CHECK_FALSE(ok);
+        continue;
+      }
+      REQUIRE(ok);
+      // Rounding bound: P itself is rounded (K [R|t] in S), then three fused or unfused
+      // multiply-adds per row, one reciprocal, one product. Each error is a few eps of the
+      // magnitudes involved; 16 eps of (|row| . |X~|) / w covers them with margin.
+      const Eigen::Matrix<long double, 3, 1> abs_x(std::fabs(X.x()), std::fabs(X.y()), std::fabs(X.z()));
+      const Eigen::Matrix<long double, 3, 3> abs_kr = (k * r).cwiseAbs();
+      const Eigen::Matrix<long double, 3, 1> scale = abs_kr * abs_x + (k.cwiseAbs() * t.cwiseAbs());
+      const long double w = q.z();
+      const long double exact_u = q.x() / w, exact_v = q.y() / w;
+      const long double bound_u = 16 * eps * (scale.x() + std::fabs(exact_u) * scale.z()) / w;
+      const long double bound_v = 16 * eps * (scale.y() + std::fabs(exact_v) * scale.z()) / w;
+      CHECK(std::fabs(u - exact_u) <= bound_u);
+      CHECK(std::fabs(v - exact_v) <= bound_v);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("points behind the camera, on its plane, NaN or Inf give NaN pixels and are not counted", "", float,
+                   double) {
+  using S = TestType;
+  const rtf::Camera<Camera, World, S> camera(rtf::Intrinsics<S>(S(500), S(500), S(320), S(240)),
+                                             rtf::Transform<Camera, World>::identity().template cast<S>());
+  const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
+  // 19 points: not a multiple of any vector width, so the padded tail is exercised too.
+  const std::vector<S> x = {0, 1, 0, 0, nan, 0, inf, 1, 0, 2, -1, 0, 0, 0, 1, 0, 0, 3, 0};
+  const std::vector<S> y = {0, 1, 0, 0, 0, nan, 0, 1, 0, 2, -1, 0, inf, 0, 1, 0, 0, 3, 0};
+  const std::vector<S> z = {1, 2, -1, 0, 1, 1, 1, -S(0.5), nan, 4, 2, -inf, 1, inf, 1, S(-0.0), 5, 6, 1};
+  std::vector<S> u(19), v(19);
+  const std::size_t valid = camera.project(x.data(), y.data(), z.data(), 19, u.data(), v.data());
+  // (0, 0, +inf): a = 320 inf = inf and w = inf, so u = inf (1 / inf) = NaN: not a pixel.
+  const bool expected[19] = {true, true, false, false, false, false, false, false, false, true,
+                             true, false, false, false, true,  false, true,  true,  true};
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < 19; ++i) {
+    CAPTURE(i);
+    CHECK(std::isfinite(u[i]) == expected[i]);
+    CHECK(std::isfinite(v[i]) == expected[i]);
+    if (!expected[i]) CHECK((std::isnan(u[i]) && std::isnan(v[i])));
+    count += expected[i];
+  }
+  CHECK(valid == count);
+  CHECK(u[0] == S(320));
+  CHECK(v[0] == S(240));
+  CHECK(u[9] == S(320 + 250));
+}
+
+TEMPLATE_TEST_CASE("denormal coordinates project like the reference", "", float, double) {
+  using S = TestType;
+  const rtf::Camera<Camera, World, S> camera(rtf::Intrinsics<S>(S(500), S(500), S(320), S(240)),
+                                             rtf::Transform<Camera, World>::identity().template cast<S>());
+  const S tiny = std::numeric_limits<S>::denorm_min();
+  const std::size_t n = 37;
+  std::vector<S> x(n), y(n), z(n, S(1)), u(n), v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = tiny * S(static_cast<int>(i) - 18);
+    y[i] = std::numeric_limits<S>::min() / S(1 << (i % 20));  // min normal down into the denormals
+  }
+  const std::size_t valid = camera.project(x.data(), y.data(), z.data(), n, u.data(), v.data());
+  CHECK(valid == n);
+  const rtf::detail::ProjectionRows<S> rows = rows_of(camera);
+  for (std::size_t i = 0; i < n; ++i) {
+    S ru, rv;
+    rtf::detail::project_point(rows, x[i], y[i], z[i], ru, rv);
+    CHECK(same(u[i], ru));
+    CHECK(same(v[i], rv));
+    // 500 * denormal + 320 rounds to 320 in both scalars.
+    CHECK(u[i] == S(320));
+    CHECK(v[i] == S(240));
+  }
+}
