@@ -26,6 +26,16 @@ set(RTF_BENCH_ARGS
   "--benchmark_repetitions=5;--benchmark_enable_random_interleaving=true;--benchmark_report_aggregates_only=true;--benchmark_min_time=0.1"
   CACHE STRING "Arguments for rtf_bench when the bench preset runs it (a ;-list)")
 
+# rtf's parallel projection split and the all-core memory floor are measured when OpenMP
+# is found (g++ has it; clang++ needs libomp-dev). Camera::project itself stays serial
+# here: only RTF_ENABLE_OPENMP makes the library split by default.
+find_package(OpenMP QUIET COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(rtf_bench PRIVATE OpenMP::OpenMP_CXX)
+else()
+  message(STATUS "rtf: OpenMP not found; rtf_bench runs without the parallel projection benchmarks")
+endif()
+
 # `compile_time`: the cost of including rtf, against <Eigen/Geometry> alone (see the script).
 get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET _eigen_includes 0 _eigen_include)

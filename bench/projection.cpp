@@ -1,20 +1,25 @@
 // bench/projection.cpp: batched pinhole projection over N points, rtf's layouts against the
 // per-point Eigen Isometry3 loop, Eigen's batched one-liner, cv::projectPoints (when OpenCV
 // is found) and two floors measured in the same run: a streaming copy of the same bytes
-// (memory) and a loop of one division per point (arithmetic).
+// (memory) and a loop of one division per point (arithmetic). With OpenMP, rtf's parallel
+// split is measured against the same copy on every thread (the all-core memory floor),
+// and a denormal-input run shows whether subnormal coordinates slow the kernel down.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
 #include <rtf/rtf.hpp>
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(_OPENMP)
+#include <omp.h>
 #endif
 #if RTF_BENCH_HAVE_OPENCV
 #include <opencv2/calib3d.hpp>
@@ -32,7 +37,8 @@ template <class S>
 struct Scene {
   rtf::Camera<Cam, World, S> camera;
   std::vector<S> xyz, x, y, z, uv, u, v;
-  explicit Scene(std::size_t n)
+  // `scale` multiplies every coordinate: min() / 4 makes them all subnormal.
+  explicit Scene(std::size_t n, S scale = S(1))
       : camera(rtf::Intrinsics<S>(S(800), S(780), S(320), S(240)),
                rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.1, -0.2, 0.3),
                                           rtf::Vector<Cam>(0.1, -0.2, 4.0))
@@ -41,9 +47,9 @@ struct Scene {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> d(-2.0, 2.0);
     for (std::size_t i = 0; i < n; ++i) {
-      xyz[3 * i] = x[i] = S(d(rng));
-      xyz[3 * i + 1] = y[i] = S(d(rng));
-      xyz[3 * i + 2] = z[i] = S(d(rng));
+      xyz[3 * i] = x[i] = scale * S(d(rng));
+      xyz[3 * i + 1] = y[i] = scale * S(d(rng));
+      xyz[3 * i + 2] = z[i] = scale * S(d(rng));
     }
   }
 };
@@ -75,6 +81,55 @@ void rtf_interleaved(benchmark::State& state) {
   Scene<S> s(n);
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.camera.project(s.xyz.data(), n, s.uv.data()));
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+// The same kernel split across the OpenMP threads (Camera::project does this when rtf is
+// built with RTF_ENABLE_OPENMP; called here through the kernel so that one binary measures
+// both). Wall-clock time.
+template <class S>
+rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Cam, World, S>& camera) {
+  const Eigen::Matrix<S, 3, 4> p = camera.projection_matrix();
+  rtf::detail::ProjectionRows<S> rows{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
+  return rows;
+}
+constexpr rtf::detail::ProjectionPolicy parallel_policy{RTF_PROJECTION_STREAM_BYTES, 0};
+
+template <class S>
+void rtf_soa_parallel(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rtf::detail::project_soa(rows_of(s.camera), s.x.data(), s.y.data(), s.z.data(), n,
+                                                      s.u.data(), s.v.data(), parallel_policy));
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+template <class S>
+void rtf_interleaved_parallel(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        rtf::detail::project_interleaved(rows_of(s.camera), s.xyz.data(), n, s.uv.data(), parallel_policy));
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+// rtf_soa on subnormal coordinates (x, y, z all below numeric_limits<S>::min()).
+template <class S>
+void rtf_soa_denormal(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n, std::numeric_limits<S>::min() / S(4));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.camera.project(s.x.data(), s.y.data(), s.z.data(), n, s.u.data(), s.v.data()));
     benchmark::ClobberMemory();
   }
   set_counters<S>(state, n);
@@ -140,40 +195,69 @@ void opencv_project_points(benchmark::State& state) {
 }
 #endif
 
-// The memory floor: read the same 3N scalars and write 2N, stores bypassing the cache
-// where SSE2 allows (as a large projection's output must), nothing computed.
+// The memory floor: read the same 3N scalars and write 2N, nothing computed but one
+// multiply-add per vector so that no load is dead. The fastest such copy this file knows:
+// the widest vector unit, stores that bypass the cache, four regions walked at once (one
+// sequential read stream is slower on the reference machine, see BENCH.md) and a
+// software prefetch 128 points ahead.
+template <class S>
+void streaming_copy(const S* in, std::size_t n, S* out) {
+  using V = rtf::detail::simd::vec<S>;
+  std::size_t i = 0;
+  if constexpr (V::available) {
+    constexpr std::size_t w = V::width, regions = 4;
+    for (; i < n && reinterpret_cast<std::uintptr_t>(out + 2 * i) % V::alignment != 0; ++i) {
+      out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
+    }
+    const std::size_t per_region = (n - i) / w / regions * w;
+    for (std::size_t t = 0; t < per_region; t += w) {
+      for (std::size_t r = 0; r < regions; ++r) {
+        const std::size_t at = i + r * per_region + t;
+        if (at + 128 + w <= n) rtf::detail::simd::prefetch(in + 3 * (at + 128), 3 * w * sizeof(S));
+        const auto a = V::load(in + 3 * at), b = V::load(in + 3 * at + w), c = V::load(in + 3 * at + 2 * w);
+        V::stream(out + 2 * at, V::madd(a, b, c));
+        V::stream(out + 2 * at + w, V::madd(c, b, a));
+      }
+    }
+    i += regions * per_region;
+  }
+  for (; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
+  rtf::detail::simd::stream_fence();
+}
+
 template <class S>
 void floor_memory_copy(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   Scene<S> s(n);
   for (auto _ : state) {
-    const S* in = s.xyz.data();
-    S* out = s.uv.data();
-#if defined(__SSE2__)
-    if constexpr (sizeof(S) == 8) {
-      std::size_t i = 0;
-      for (; i + 2 <= n && (reinterpret_cast<std::uintptr_t>(out + 2 * i) % 16) == 0; i += 2) {
-        _mm_stream_pd(out + 2 * i, _mm_loadu_pd(in + 3 * i));
-        _mm_stream_pd(out + 2 * i + 2, _mm_loadu_pd(in + 3 * i + 3));
-      }
-      for (; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
-      _mm_sfence();
-    } else {
-      std::size_t i = 0;
-      for (; i + 2 <= n && (reinterpret_cast<std::uintptr_t>(out + 2 * i) % 16) == 0; i += 2) {
-        _mm_stream_ps(out + 2 * i, _mm_loadu_ps(in + 3 * i));
-      }
-      for (; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
-      _mm_sfence();
-    }
-#else
-    for (std::size_t i = 0; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
-#endif
-    benchmark::DoNotOptimize(out);
+    streaming_copy(s.xyz.data(), n, s.uv.data());
+    benchmark::DoNotOptimize(s.uv.data());
     benchmark::ClobberMemory();
   }
   set_counters<S>(state, n);
 }
+
+#if defined(_OPENMP)
+// The all-core memory floor: the same copy, one contiguous chunk per OpenMP thread.
+template <class S>
+void floor_memory_copy_parallel(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  for (auto _ : state) {
+#pragma omp parallel
+    {
+      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t chunk = (n + threads - 1) / threads / 16 * 16 + 16;
+      const std::size_t begin = std::min(n, thread * chunk), end = std::min(n, begin + chunk);
+      streaming_copy(s.xyz.data() + 3 * begin, end - begin, s.uv.data() + 2 * begin);
+    }
+    benchmark::DoNotOptimize(s.uv.data());
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+#endif
 
 // The arithmetic floor: one division per point (u = z / (z + 1)), nothing else.
 template <class S>
@@ -211,6 +295,20 @@ BENCHMARK_TEMPLATE(floor_divide, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points, float)->Apply(sizes);
 #endif
+BENCHMARK_TEMPLATE(rtf_soa_denormal, double)->Arg(10'000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(rtf_soa_denormal, float)->Arg(10'000)->Unit(benchmark::kMicrosecond);
+#if defined(_OPENMP)
+void large_sizes(benchmark::internal::Benchmark* b) {
+  for (long n : {1'000'000L, 10'000'000L}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond)->UseRealTime();
+}
+BENCHMARK_TEMPLATE(rtf_soa_parallel, double)->Apply(large_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_parallel, double)->Apply(large_sizes);
+BENCHMARK_TEMPLATE(floor_memory_copy_parallel, double)->Apply(large_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_parallel, float)->Apply(large_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_parallel, float)->Apply(large_sizes);
+BENCHMARK_TEMPLATE(floor_memory_copy_parallel, float)->Apply(large_sizes);
+#endif
 
 namespace {
 const bool registered = [] {
@@ -227,6 +325,19 @@ const bool registered = [] {
         rtf_bench::compare(name(subject), name("floor_divide"));
       }
     }
+    rtf_bench::compare(std::string("rtf_soa_denormal<") + scalar + ">/10000",
+                       std::string("rtf_soa<") + scalar + ">/10000");
+#if defined(_OPENMP)
+    for (const char* n : {"1000000", "10000000"}) {
+      for (const char* layout : {"soa", "interleaved"}) {
+        const std::string suffix = std::string("<") + scalar + ">/" + n;
+        rtf_bench::compare(std::string("rtf_") + layout + "_parallel" + suffix + "/real_time",
+                           "floor_memory_copy_parallel" + suffix + "/real_time", rtf_bench::Clock::wall);
+        rtf_bench::compare(std::string("rtf_") + layout + "_parallel" + suffix + "/real_time",
+                           std::string("rtf_") + layout + suffix, rtf_bench::Clock::wall);
+      }
+    }
+#endif
   }
   return true;
 }();

@@ -14,9 +14,14 @@ namespace rtf_bench {
 
 /// One line of the summary: `subject` compared with `baseline`, both benchmark names
 /// (including any "/N" argument suffix).
+/// Which time a comparison divides: CPU time of the benchmark thread (robust to a shared
+/// machine's preemption), or wall-clock time (for benchmarks that run on several threads).
+enum class Clock { cpu, wall };
+
 struct Comparison {
   std::string subject;
   std::string baseline;
+  Clock clock;
 };
 
 /// The comparisons registered by the benchmark files, printed after the table.
@@ -25,8 +30,8 @@ inline std::vector<Comparison>& comparisons() {
   return all;
 }
 
-inline void compare(std::string subject, std::string baseline) {
-  comparisons().push_back({std::move(subject), std::move(baseline)});
+inline void compare(std::string subject, std::string baseline, Clock clock = Clock::cpu) {
+  comparisons().push_back({std::move(subject), std::move(baseline), clock});
 }
 
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -36,9 +41,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
       if (run.run_type == Run::RT_Iteration && !run.error_occurred && run.iterations > 0) {
         // Per-iteration CPU time; with repetitions, the last one wins (use the median
         // aggregates of --benchmark_repetitions for noisy machines).
-        cpu_ns_[run.benchmark_name()] = run.GetAdjustedCPUTime();
+        last_[static_cast<std::size_t>(Clock::cpu)][run.benchmark_name()] = run.GetAdjustedCPUTime();
+        last_[static_cast<std::size_t>(Clock::wall)][run.benchmark_name()] = run.GetAdjustedRealTime();
       } else if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
-        median_ns_[run.run_name.str()] = run.GetAdjustedCPUTime();
+        median_[static_cast<std::size_t>(Clock::cpu)][run.run_name.str()] = run.GetAdjustedCPUTime();
+        median_[static_cast<std::size_t>(Clock::wall)][run.run_name.str()] = run.GetAdjustedRealTime();
       }
     }
     ConsoleReporter::ReportRuns(runs);
@@ -48,22 +55,27 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::Finalize();
     std::printf("\nrtf_bench summary: time ratio subject / baseline (1.00 = same cost; < 1 = rtf faster)\n");
     for (const Comparison& c : comparisons()) {
-      const double* subject = find(c.subject);
-      const double* baseline = find(c.baseline);
+      const double* subject = find(c.subject, c.clock);
+      const double* baseline = find(c.baseline, c.clock);
       if (subject == nullptr || baseline == nullptr) continue;  // filtered out of this run
-      std::printf("  %-44s / %-44s = %6.3f\n", c.subject.c_str(), c.baseline.c_str(), *subject / *baseline);
+      std::printf("  %-44s / %-44s = %6.3f%s\n", c.subject.c_str(), c.baseline.c_str(), *subject / *baseline,
+                  c.clock == Clock::wall ? "  (wall clock)" : "");
     }
   }
 
  private:
-  const double* find(const std::string& name) const {
-    if (auto it = median_ns_.find(name); it != median_ns_.end()) return &it->second;
-    if (auto it = cpu_ns_.find(name); it != cpu_ns_.end()) return &it->second;
+  const double* find(const std::string& name, Clock clock) const {
+    const auto& median = median_[static_cast<std::size_t>(clock)];
+    const auto& last = last_[static_cast<std::size_t>(clock)];
+    if (auto it = median.find(name); it != median.end()) return &it->second;
+    if (auto it = last.find(name); it != last.end()) return &it->second;
     return nullptr;
   }
 
-  std::map<std::string, double> cpu_ns_;
-  std::map<std::string, double> median_ns_;
+  // Indexed by Clock: one run per benchmark (no repetitions), and the median aggregate of
+  // --benchmark_repetitions.
+  std::map<std::string, double> last_[2];
+  std::map<std::string, double> median_[2];
 };
 
 }  // namespace rtf_bench

@@ -195,6 +195,13 @@ class Camera {
   /// Projects n points stored interleaved (x0 y0 z0 x1 ...) into n pixels stored
   /// interleaved (u0 v0 u1 ...), in caller memory. Returns how many are valid; the
   /// others get (NaN, NaN). xyz and uv must not overlap.
+  ///
+  /// Without distortion this is the batched kernel (rtf/camera/detail/project_kernel.hpp):
+  /// P = K [R | t] composed once, one reciprocal per point, vector tiles for the widest
+  /// unit the compiler targets (AVX-512F, AVX, SSE2; plain C++ elsewhere), no allocation.
+  /// Outputs of RTF_PROJECTION_STREAM_BYTES (8 MiB) or more are written past the cache;
+  /// with RTF_ENABLE_OPENMP, batches of RTF_PROJECTION_PARALLEL_POINTS (131072) or more are
+  /// split across the OpenMP threads. Every path gives the same bits.
   std::size_t project(const Scalar* xyz, std::size_t n, Scalar* uv) const {
     if constexpr (has_distortion) {
       std::size_t valid = 0;
@@ -209,6 +216,7 @@ class Camera {
   }
   /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
   /// Returns how many are valid; the others get (NaN, NaN). Outputs must not overlap inputs.
+  /// The same kernel as the interleaved overload; the fastest layout (no shuffles).
   std::size_t project(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u, Scalar* v) const {
     if constexpr (has_distortion) {
       std::size_t valid = 0;

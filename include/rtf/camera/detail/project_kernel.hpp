@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -49,6 +50,8 @@ namespace rtf::detail {
 /// Points per tile: a multiple of every vector width (2, 4, 8 doubles; 4, 8, 16 floats),
 /// so a full tile has a compile-time trip count and needs no epilogue.
 inline constexpr std::size_t projection_tile = 16;
+/// One bit per point of a tile; the tile functions return the points with a pixel.
+inline constexpr std::uint32_t full_tile = (std::uint32_t{1} << projection_tile) - 1;
 
 /// How a batched call may run; Camera::project uses default_projection_policy().
 struct ProjectionPolicy {
@@ -79,10 +82,25 @@ inline Scalar madd(Scalar a, Scalar b, Scalar c) noexcept {
   return a * b + c;
 }
 
+/// The NaN written for a point without a pixel: all bits set (what a vector compare
+/// mask is, so the vector paths write it with one OR).
+template <class Scalar>
+inline Scalar invalid_pixel_coordinate() noexcept {
+  using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+  static_assert(sizeof(Bits) == sizeof(Scalar));
+  const Bits ones = ~Bits{0};
+  Scalar nan;
+  std::memcpy(&nan, &ones, sizeof nan);
+  return nan;
+}
+
 /// The reference for one point: a = P0 . X, b = P1 . X, w = P2 . X (as
 /// ((p0 x + p3) + p1 y) + p2 z), one reciprocal of w, u = a / w and v = b / w by two
-/// products; (NaN, NaN) where the pixel does not exist: w <= 0 (behind the camera or on its
-/// plane), or NaN/Inf in the input or the result. Returns whether the pixel is valid.
+/// products. The pixel exists when 0 < w and u, v are finite, tested in one comparison:
+/// (u - u) + (v - v) is 0 for finite u, v and NaN otherwise, and "(that) < w" is false for
+/// NaN, for w <= 0 (behind the camera or on its plane) and for a NaN w. Where it does not
+/// exist both coordinates are NaN (all bits set). Returns whether it exists. Needs IEEE
+/// arithmetic: -ffinite-math-only (part of -ffast-math) folds u - u to 0.
 template <class Scalar>
 inline bool project_point(const ProjectionRows<Scalar>& m, Scalar x, Scalar y, Scalar z, Scalar& u,
                           Scalar& v) noexcept {
@@ -92,11 +110,9 @@ inline bool project_point(const ProjectionRows<Scalar>& m, Scalar x, Scalar y, S
   const Scalar inv_w = Scalar(1) / w;
   const Scalar pu = a * inv_w;
   const Scalar pv = b * inv_w;
-  const Scalar largest = std::numeric_limits<Scalar>::max();
-  const bool ok = w > Scalar(0) && std::fabs(pu) <= largest && std::fabs(pv) <= largest;
-  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-  u = ok ? pu : nan;
-  v = ok ? pv : nan;
+  const bool ok = (pu - pu) + (pv - pv) < w;
+  u = ok ? pu : invalid_pixel_coordinate<Scalar>();
+  v = ok ? pv : invalid_pixel_coordinate<Scalar>();
   return ok;
 }
 
@@ -144,26 +160,26 @@ struct Tiles<Scalar, true> {
     for (int i = 0; i < 12; ++i) p[i] = V::set1(m.p[i]);
   }
 
+  // project_point on every lane; returns the lanes without a pixel.
   typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
     const T a = V::madd(p[2], z, V::madd(p[1], y, V::madd(p[0], x, p[3])));
     const T b = V::madd(p[6], z, V::madd(p[5], y, V::madd(p[4], x, p[7])));
     const T w = V::madd(p[10], z, V::madd(p[9], y, V::madd(p[8], x, p[11])));
     const T inv_w = V::div(V::set1(Scalar(1)), w);
     const T pu = V::mul(a, inv_w), pv = V::mul(b, inv_w);
-    const typename V::mask ok = V::valid(w, pu, pv);
-    const T nan = V::set1(std::numeric_limits<Scalar>::quiet_NaN());
-    u = V::select(ok, pu, nan);
-    v = V::select(ok, pv, nan);
-    return ok;
+    const typename V::mask invalid = V::invalid(w, pu, pv);
+    u = V::nan_where(invalid, pu);
+    v = V::nan_where(invalid, pv);
+    return invalid;
   }
 
   template <bool Stream>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
-    std::uint32_t bits = 0;
+    std::uint32_t invalid_bits = 0;
     for (std::size_t i = 0; i < projection_tile; i += V::width) {
       T pu, pv;
-      const auto ok = project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
+      const auto invalid = project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
       if constexpr (Stream) {
         V::stream(u + i, pu);
         V::stream(v + i, pv);
@@ -171,32 +187,32 @@ struct Tiles<Scalar, true> {
         V::store(u + i, pu);
         V::store(v + i, pv);
       }
-      bits |= V::bits(ok) << i;
+      invalid_bits |= V::bits(invalid) << i;
     }
-    return bits;
+    return ~invalid_bits & full_tile;
   }
   template <bool Stream>
   std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
-    std::uint32_t bits = 0;
+    std::uint32_t invalid_bits = 0;
     for (std::size_t i = 0; i < projection_tile; i += V::width) {
       T x, y, z, pu, pv;
       V::load_xyz(xyz + 3 * i, x, y, z);
-      const auto ok = project(x, y, z, pu, pv);
+      const auto invalid = project(x, y, z, pu, pv);
       if constexpr (Stream) {
         V::stream_uv(uv + 2 * i, pu, pv);
       } else {
         V::store_uv(uv + 2 * i, pu, pv);
       }
-      bits |= V::bits(ok) << i;
+      invalid_bits |= V::bits(invalid) << i;
     }
-    return bits;
+    return ~invalid_bits & full_tile;
   }
 
   T p[12];
 };
 
 /// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
-/// (which projects to NaN and is not counted), projected by the same code, copied back.
+/// (which has no pixel and is not counted), projected by the same code, copied back.
 template <class Scalar, class K>
 std::size_t project_partial_soa(const K& tiles, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t count,
                                 Scalar* u, Scalar* v) noexcept {
@@ -237,6 +253,28 @@ std::size_t points_until_aligned(const Scalar* out, std::size_t step, std::size_
   return never;
 }
 
+/// How far ahead of its use each streamed tile's input is prefetched, in points.
+inline constexpr std::size_t prefetch_ahead = 8 * projection_tile;
+
+/// Calls f(at) for the start of every whole tile in [begin, n) and returns the first point
+/// after them. For streamed (large) batches: the tiles are taken from four equal regions
+/// in turn, because one sequential read stream is held back by the per-stream hardware
+/// prefetch: on the reference machine (BENCH.md) a streaming copy of one interleaved
+/// array ran at 2/3 of the speed of the same copy walking four regions. With the regions
+/// and a software prefetch of each tile `prefetch_ahead` points early, both layouts come
+/// within a few tenths of the memory floor there (figures in BENCH.md).
+template <class F>
+std::size_t for_each_streamed_tile(std::size_t begin, std::size_t n, F f) {
+  constexpr std::size_t tile = projection_tile, regions = 4;
+  const std::size_t per_region = (n - begin) / tile / regions * tile;
+  for (std::size_t t = 0; t < per_region; t += tile) {
+    for (std::size_t r = 0; r < regions; ++r) f(begin + r * per_region + t);
+  }
+  std::size_t i = begin + regions * per_region;
+  for (; i + tile <= n; i += tile) f(i);
+  return i;
+}
+
 /// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
 /// written with streaming stores after a prologue that aligns u (and v, when their
 /// addresses allow; otherwise normal stores are used).
@@ -253,9 +291,14 @@ std::size_t project_soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
   if (prologue != never && points_until_aligned(v, 1, K::alignment) != prologue) prologue = never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += project_partial_soa(tiles, x, y, z, prologue, u, v);
-    for (i = prologue; i + tile <= n; i += tile) {
-      valid += simd::popcount(tiles.template soa<true>(x + i, y + i, z + i, u + i, v + i));
-    }
+    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
+      if (at + prefetch_ahead + tile <= n) {
+        simd::prefetch(x + at + prefetch_ahead, tile * sizeof(Scalar));
+        simd::prefetch(y + at + prefetch_ahead, tile * sizeof(Scalar));
+        simd::prefetch(z + at + prefetch_ahead, tile * sizeof(Scalar));
+      }
+      valid += simd::popcount(tiles.template soa<true>(x + at, y + at, z + at, u + at, v + at));
+    });
     simd::stream_fence();
   } else {
     for (; i + tile <= n; i += tile) {
@@ -279,9 +322,10 @@ std::size_t project_interleaved_serial(const ProjectionRows<Scalar>& m, const Sc
   const std::size_t prologue = stream ? points_until_aligned(uv, 2, K::alignment) : never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += project_partial_interleaved(tiles, xyz, prologue, uv);
-    for (i = prologue; i + tile <= n; i += tile) {
-      valid += simd::popcount(tiles.template interleaved<true>(xyz + 3 * i, uv + 2 * i));
-    }
+    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
+      if (at + prefetch_ahead + tile <= n) simd::prefetch(xyz + 3 * (at + prefetch_ahead), 3 * tile * sizeof(Scalar));
+      valid += simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
+    });
     simd::stream_fence();
   } else {
     for (; i + tile <= n; i += tile) {

@@ -46,8 +46,9 @@ inline constexpr const char* instruction_set =
 
 /// vec<Scalar> describes one vector register of Scalar; `available` is false where no
 /// vector unit is known. Every specialization offers the same operations:
-///   set1, load, madd (a * b + c), div, mul, valid (w > 0, |u| and |v| finite),
-///   select (a where the mask is set, else b), bits (one bit per lane),
+///   set1, load, madd (a * b + c), div, mul,
+///   invalid (the lanes without a pixel, !((u - u) + (v - v) < w): see project_point),
+///   nan_where (all bits set, a NaN, in the masked lanes), bits (one bit per lane),
 ///   load_xyz (width interleaved points into x, y, z), store/stream, store_uv/stream_uv
 ///   (u, v interleaved; stream bypasses the cache and needs `alignment`-aligned addresses).
 template <class Scalar>
@@ -103,13 +104,10 @@ struct vec<double> {
   static type madd(type a, type b, type c) { return _mm512_fmadd_pd(a, b, c); }
   static type mul(type a, type b) { return _mm512_mul_pd(a, b); }
   static type div(type a, type b) { return _mm512_div_pd(a, b); }
-  static mask valid(type w, type u, type v) {
-    const type largest = _mm512_set1_pd(1.7976931348623157e308);
-    return _mm512_cmp_pd_mask(w, _mm512_setzero_pd(), _CMP_GT_OQ) &
-           _mm512_cmp_pd_mask(_mm512_abs_pd(u), largest, _CMP_LE_OQ) &
-           _mm512_cmp_pd_mask(_mm512_abs_pd(v), largest, _CMP_LE_OQ);
+  static mask invalid(type w, type u, type v) {
+    return _mm512_cmp_pd_mask(_mm512_add_pd(_mm512_sub_pd(u, u), _mm512_sub_pd(v, v)), w, _CMP_NLT_UQ);
   }
-  static type select(mask m, type a, type b) { return _mm512_mask_blend_pd(m, b, a); }
+  static type nan_where(mask m, type a) { return _mm512_mask_mov_pd(a, m, _mm512_castsi512_pd(_mm512_set1_epi64(-1))); }
   static unsigned bits(mask m) { return static_cast<unsigned>(m); }
   static __m512i index(const std::int64_t* i) { return _mm512_loadu_si512(static_cast<const void*>(i)); }
   static void load_xyz(const double* p, type& x, type& y, type& z) {
@@ -144,13 +142,10 @@ struct vec<float> {
   static type madd(type a, type b, type c) { return _mm512_fmadd_ps(a, b, c); }
   static type mul(type a, type b) { return _mm512_mul_ps(a, b); }
   static type div(type a, type b) { return _mm512_div_ps(a, b); }
-  static mask valid(type w, type u, type v) {
-    const type largest = _mm512_set1_ps(3.40282347e38f);
-    return _mm512_cmp_ps_mask(w, _mm512_setzero_ps(), _CMP_GT_OQ) &
-           _mm512_cmp_ps_mask(_mm512_abs_ps(u), largest, _CMP_LE_OQ) &
-           _mm512_cmp_ps_mask(_mm512_abs_ps(v), largest, _CMP_LE_OQ);
+  static mask invalid(type w, type u, type v) {
+    return _mm512_cmp_ps_mask(_mm512_add_ps(_mm512_sub_ps(u, u), _mm512_sub_ps(v, v)), w, _CMP_NLT_UQ);
   }
-  static type select(mask m, type a, type b) { return _mm512_mask_blend_ps(m, b, a); }
+  static type nan_where(mask m, type a) { return _mm512_mask_mov_ps(a, m, _mm512_castsi512_ps(_mm512_set1_epi32(-1))); }
   static unsigned bits(mask m) { return static_cast<unsigned>(m); }
   static __m512i index(const std::int32_t* i) { return _mm512_loadu_si512(static_cast<const void*>(i)); }
   static void load_xyz(const float* p, type& x, type& y, type& z) {
@@ -192,13 +187,10 @@ struct vec<double> {
 #endif
   static type mul(type a, type b) { return _mm256_mul_pd(a, b); }
   static type div(type a, type b) { return _mm256_div_pd(a, b); }
-  static mask valid(type w, type u, type v) {
-    const type largest = _mm256_set1_pd(1.7976931348623157e308), sign = _mm256_set1_pd(-0.0);
-    return _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(w, _mm256_setzero_pd(), _CMP_GT_OQ),
-                                       _mm256_cmp_pd(_mm256_andnot_pd(sign, u), largest, _CMP_LE_OQ)),
-                         _mm256_cmp_pd(_mm256_andnot_pd(sign, v), largest, _CMP_LE_OQ));
+  static mask invalid(type w, type u, type v) {
+    return _mm256_cmp_pd(_mm256_add_pd(_mm256_sub_pd(u, u), _mm256_sub_pd(v, v)), w, _CMP_NLT_UQ);
   }
-  static type select(mask m, type a, type b) { return _mm256_blendv_pd(b, a, m); }
+  static type nan_where(mask m, type a) { return _mm256_or_pd(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_pd(m)); }
   // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: regroup the 128-bit halves into
   // (x0 y0 | x2 y2), (z0 x1 | z2 x3), (y1 z1 | y3 z3), then pick one double from each pair.
@@ -240,13 +232,10 @@ struct vec<float> {
 #endif
   static type mul(type a, type b) { return _mm256_mul_ps(a, b); }
   static type div(type a, type b) { return _mm256_div_ps(a, b); }
-  static mask valid(type w, type u, type v) {
-    const type largest = _mm256_set1_ps(3.40282347e38f), sign = _mm256_set1_ps(-0.0f);
-    return _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(w, _mm256_setzero_ps(), _CMP_GT_OQ),
-                                       _mm256_cmp_ps(_mm256_andnot_ps(sign, u), largest, _CMP_LE_OQ)),
-                         _mm256_cmp_ps(_mm256_andnot_ps(sign, v), largest, _CMP_LE_OQ));
+  static mask invalid(type w, type u, type v) {
+    return _mm256_cmp_ps(_mm256_add_ps(_mm256_sub_ps(u, u), _mm256_sub_ps(v, v)), w, _CMP_NLT_UQ);
   }
-  static type select(mask m, type a, type b) { return _mm256_blendv_ps(b, a, m); }
+  static type nan_where(mask m, type a) { return _mm256_or_ps(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
   // Points 0-3 in the low 128-bit lanes, 4-7 in the high ones; then the SSE scheme per lane.
   static type halves(const float* low, const float* high) {
@@ -293,12 +282,10 @@ struct vec<double> {
 #endif
   static type mul(type a, type b) { return _mm_mul_pd(a, b); }
   static type div(type a, type b) { return _mm_div_pd(a, b); }
-  static mask valid(type w, type u, type v) {
-    const type largest = _mm_set1_pd(1.7976931348623157e308), sign = _mm_set1_pd(-0.0);
-    return _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(w, _mm_setzero_pd()), _mm_cmple_pd(_mm_andnot_pd(sign, u), largest)),
-                      _mm_cmple_pd(_mm_andnot_pd(sign, v), largest));
+  static mask invalid(type w, type u, type v) {
+    return _mm_cmpnlt_pd(_mm_add_pd(_mm_sub_pd(u, u), _mm_sub_pd(v, v)), w);
   }
-  static type select(mask m, type a, type b) { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); }
+  static type nan_where(mask m, type a) { return _mm_or_pd(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_pd(m)); }
   // r0 = x0 y0, r1 = z0 x1, r2 = y1 z1.
   static void load_xyz(const double* p, type& x, type& y, type& z) {
@@ -334,12 +321,10 @@ struct vec<float> {
 #endif
   static type mul(type a, type b) { return _mm_mul_ps(a, b); }
   static type div(type a, type b) { return _mm_div_ps(a, b); }
-  static mask valid(type w, type u, type v) {
-    const type largest = _mm_set1_ps(3.40282347e38f), sign = _mm_set1_ps(-0.0f);
-    return _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(w, _mm_setzero_ps()), _mm_cmple_ps(_mm_andnot_ps(sign, u), largest)),
-                      _mm_cmple_ps(_mm_andnot_ps(sign, v), largest));
+  static mask invalid(type w, type u, type v) {
+    return _mm_cmpnlt_ps(_mm_add_ps(_mm_sub_ps(u, u), _mm_sub_ps(v, v)), w);
   }
-  static type select(mask m, type a, type b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+  static type nan_where(mask m, type a) { return _mm_or_ps(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
   // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: each coordinate is first
   // gathered in pairs (x0 x0 x1 x1, x2 x2 x3 x3), then the pairs are joined.
@@ -365,6 +350,17 @@ inline void stream_fence() { _mm_sfence(); }
 #else
 inline void stream_fence() {}
 #endif
+
+/// Asks for the cache lines of [p, p + bytes) ahead of their use (no-op without x86).
+inline void prefetch(const void* p, std::size_t bytes) {
+#if defined(RTF_SIMD_AVX512) || defined(RTF_SIMD_AVX) || defined(RTF_SIMD_SSE2)
+  const char* at = static_cast<const char*>(p);
+  for (std::size_t line = 0; line < bytes; line += 64) _mm_prefetch(at + line, _MM_HINT_T0);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 /// Number of set bits (a tile's valid points).
 inline std::size_t popcount(std::uint32_t b) {
