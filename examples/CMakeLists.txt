@@ -10,7 +10,9 @@ function(rtf_add_example name)
   target_link_libraries(${name} PRIVATE rtf::rtf rtf_warnings)
   if(RTF_BUILD_TESTS)
     add_test(NAME "example: ${name}" COMMAND ${name})
-    set_tests_properties("example: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${arg_EXPECT}")
+    # (A pass expression makes ctest ignore the exit code, so failures must print.)
+    set_tests_properties("example: ${name}" PROPERTIES
+      PASS_REGULAR_EXPRESSION "${arg_EXPECT}" FAIL_REGULAR_EXPRESSION "MISMATCH|FAILED")
   endif()
   set(RTF_EXAMPLES ${RTF_EXAMPLES} ${name} PARENT_SCOPE)
 endfunction()
@@ -18,5 +20,17 @@ endfunction()
 rtf_add_example(quickstart EXPECT "tool tip in World: Point<World>\\(1\\.5, 0\\.5, 1\\)")
 rtf_add_example(robot_arm EXPECT "forward kinematics agree")
 rtf_add_example(interop EXPECT "interop ok")
+
+rtf_add_example(lecture_walkthrough EXPECT "lecture walkthrough: all [0-9]+ checks match the lecture")
+rtf_add_example(camera_rig EXPECT "camera rig ok")
+
+# autodiff needs ceres::Jet (header only; Debian/Ubuntu: libceres-dev).
+find_path(RTF_CERES_INCLUDE_DIR ceres/jet.h)
+if(RTF_CERES_INCLUDE_DIR)
+  rtf_add_example(autodiff EXPECT "autodiff and analytic Jacobians agree")
+  target_include_directories(autodiff SYSTEM PRIVATE "${RTF_CERES_INCLUDE_DIR}")
+else()
+  message(STATUS "rtf: ceres/jet.h not found; the autodiff example is not built")
+endif()
 
 set(RTF_EXAMPLES ${RTF_EXAMPLES} PARENT_SCOPE)

@@ -32,11 +32,14 @@
 
 /// Outputs of at least this many bytes (u and v together) are written with streaming
 /// (non-temporal) stores, which do not read the destination lines into the cache first:
-/// a large result will not be read again before it is evicted, and skipping the read
-/// removes a third of the memory traffic. Below it, normal stores keep the result in
-/// cache for the caller. Override by defining it before including rtf.
+/// a result larger than the core's L2 cache will not be read again before it is evicted,
+/// and skipping the read removes a third of the memory traffic. Below it, normal stores
+/// keep the result in cache for the caller. 1 MiB is where streaming began to win on the
+/// reference machine (BENCH.md: 2 MiB L2; at 1.5 MiB of doubles, 1.1 against 1.7 ns per
+/// point; at 160 KiB, 0.87 against 0.65 interleaved). Override by defining it before
+/// including rtf.
 #if !defined(RTF_PROJECTION_STREAM_BYTES)
-#define RTF_PROJECTION_STREAM_BYTES (std::size_t{8} << 20)
+#define RTF_PROJECTION_STREAM_BYTES (std::size_t{1} << 20)
 #endif
 
 /// With RTF_ENABLE_OPENMP, batches of at least this many points are split across the
