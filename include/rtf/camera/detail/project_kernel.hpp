@@ -127,7 +127,6 @@ struct Tiles;
 template <class Scalar>
 struct Tiles<Scalar, false> {
   explicit Tiles(const ProjectionRows<Scalar>& m) noexcept : rows(m) {}
-  static constexpr std::size_t alignment = alignof(Scalar);
 
   template <bool Stream>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
@@ -157,7 +156,6 @@ template <class Scalar>
 struct Tiles<Scalar, true> {
   using V = simd::vec<Scalar>;
   using T = typename V::type;
-  static constexpr std::size_t alignment = V::alignment;
 
   explicit Tiles(const ProjectionRows<Scalar>& m) noexcept {
     for (int i = 0; i < 12; ++i) p[i] = V::set1(m.p[i]);
@@ -245,6 +243,13 @@ std::size_t project_partial_interleaved(const K& tiles, const Scalar* xyz, std::
   return simd::popcount(bits);
 }
 
+/// Streaming stores start on a cache line: a write-combining buffer is written to memory
+/// as one burst only when its whole 64-byte line has been filled, and the four regions of
+/// for_each_streamed_tile keep several lines open at once. With 16-byte (SSE2) stores
+/// aligned to 16 only, lines straddled tiles and were flushed half-filled: at -O2 without
+/// -march the 1e7-point structure-of-arrays kernel ran at 3x the memory floor.
+inline constexpr std::size_t stream_alignment = 64;
+
 /// Points to process before `out` (advancing `step` scalars per point) is aligned to
 /// `alignment` bytes, or `never` if it cannot become aligned.
 template <class Scalar>
@@ -290,8 +295,8 @@ std::size_t project_soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
   const K tiles(m);
   std::size_t valid = 0;
   std::size_t i = 0;
-  std::size_t prologue = stream ? points_until_aligned(u, 1, K::alignment) : never;
-  if (prologue != never && points_until_aligned(v, 1, K::alignment) != prologue) prologue = never;
+  std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
+  if (prologue != never && points_until_aligned(v, 1, stream_alignment) != prologue) prologue = never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += project_partial_soa(tiles, x, y, z, prologue, u, v);
     i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
@@ -322,7 +327,7 @@ std::size_t project_interleaved_serial(const ProjectionRows<Scalar>& m, const Sc
   const K tiles(m);
   std::size_t valid = 0;
   std::size_t i = 0;
-  const std::size_t prologue = stream ? points_until_aligned(uv, 2, K::alignment) : never;
+  const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += project_partial_interleaved(tiles, xyz, prologue, uv);
     i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
