@@ -56,8 +56,12 @@ const Inputs& inputs() {
 
 void compose_rtf(benchmark::State& state) {
   const Inputs& in = inputs();
+  // Reserved, so that the three arrays are allocated in the same order and sizes as the
+  // baselines' (their relative addresses decide 4K-aliasing stalls).
   std::vector<rtf::Transform<World, Body>> a;
   std::vector<rtf::Transform<Body, Tool>> b;
+  a.reserve(batch);
+  b.reserve(batch);
   for (std::size_t i = 0; i < batch; ++i) {
     a.emplace_back(rtf::Rotation<World, Body>::from_matrix_unchecked(in.r1[i]), rtf::Vector<World>(in.t1[i]));
     b.emplace_back(rtf::Rotation<Body, Tool>::from_matrix_unchecked(in.r2[i]), rtf::Vector<Body>(in.t2[i]));
@@ -120,7 +124,8 @@ void point_rtf(benchmark::State& state) {
   const Inputs& in = inputs();
   const rtf::Transform<World, Body> t(rtf::Rotation<World, Body>::from_matrix_unchecked(in.r1[0]),
                                       rtf::Vector<World>(in.t1[0]));
-  std::vector<rtf::Point<Body>> p;
+  std::vector<rtf::Point<Body>> p;  // a copy, as the baselines make (same allocation pattern)
+  p.reserve(in.points.size());
   for (const auto& x : in.points) p.emplace_back(x);
   std::vector<rtf::Point<World>> out(batch);
   for (auto _ : state) {
@@ -136,9 +141,10 @@ void point_eigen_isometry(benchmark::State& state) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = in.r1[0];
   t.translation() = in.t1[0];
+  const std::vector<Eigen::Vector3d> p(in.points.begin(), in.points.end());
   std::vector<Eigen::Vector3d> out(batch);
   for (auto _ : state) {
-    for (std::size_t i = 0; i < batch; ++i) out[i] = t * in.points[i];
+    for (std::size_t i = 0; i < batch; ++i) out[i] = t * p[i];
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -149,9 +155,10 @@ void point_eigen_matrix_vector(benchmark::State& state) {
   const Inputs& in = inputs();
   const Eigen::Matrix3d r = in.r1[0];
   const Eigen::Vector3d d = in.t1[0];
+  const std::vector<Eigen::Vector3d> p(in.points.begin(), in.points.end());
   std::vector<Eigen::Vector3d> out(batch);
   for (auto _ : state) {
-    for (std::size_t i = 0; i < batch; ++i) out[i] = r * in.points[i] + d;
+    for (std::size_t i = 0; i < batch; ++i) out[i] = r * p[i] + d;
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
