@@ -97,7 +97,7 @@ rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Cam, World, S>& camera)
     for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
   return rows;
 }
-constexpr rtf::detail::ProjectionPolicy parallel_policy{RTF_PROJECTION_STREAM_BYTES, 0};
+const rtf::detail::ProjectionPolicy parallel_policy{RTF_PROJECTION_STREAM_BYTES, 0};
 
 template <class S>
 void rtf_soa_parallel(benchmark::State& state) {
@@ -195,34 +195,49 @@ void opencv_project_points(benchmark::State& state) {
 }
 #endif
 
-// The memory floor: read the same 3N scalars and write 2N, nothing computed but one
-// multiply-add per vector so that no load is dead. The fastest such copy this file knows:
-// the widest vector unit, stores that bypass the cache, four regions walked at once (one
-// sequential read stream is slower on the reference machine, see BENCH.md) and a
-// software prefetch 128 points ahead.
+// The memory floor's copy (bench/streaming_copy.hpp), on the same instruction set as the
+// kernel it is compared with.
+namespace scalar_copy {
+using rtf::detail::simd::scalar::vec;
+#include "streaming_copy.hpp"
+}  // namespace scalar_copy
+#if defined(RTF_SIMD_X86)
+namespace sse2_copy {
+using rtf::detail::simd::sse2::vec;
+#include "streaming_copy.hpp"
+}  // namespace sse2_copy
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+RTF_SIMD_BEGIN_AVX
+namespace avx_copy {
+using rtf::detail::simd::avx::vec;
+#include "streaming_copy.hpp"
+}  // namespace avx_copy
+RTF_SIMD_END
+#endif
+#if defined(RTF_SIMD_HAVE_AVX512)
+RTF_SIMD_BEGIN_AVX512
+namespace avx512_copy {
+using rtf::detail::simd::avx512::vec;
+#include "streaming_copy.hpp"
+}  // namespace avx512_copy
+RTF_SIMD_END
+#endif
+
 template <class S>
 void streaming_copy(const S* in, std::size_t n, S* out) {
-  using V = rtf::detail::simd::vec<S>;
-  std::size_t i = 0;
-  if constexpr (V::available) {
-    constexpr std::size_t w = V::width, regions = 4;
-    for (; i < n && reinterpret_cast<std::uintptr_t>(out + 2 * i) % V::alignment != 0; ++i) {
-      out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
-    }
-    const std::size_t per_region = (n - i) / w / regions * w;
-    for (std::size_t t = 0; t < per_region; t += w) {
-      for (std::size_t r = 0; r < regions; ++r) {
-        const std::size_t at = i + r * per_region + t;
-        if (at + 128 + w <= n) rtf::detail::simd::prefetch(in + 3 * (at + 128), 3 * w * sizeof(S));
-        const auto a = V::load(in + 3 * at), b = V::load(in + 3 * at + w), c = V::load(in + 3 * at + 2 * w);
-        V::stream(out + 2 * at, V::madd(a, b, c));
-        V::stream(out + 2 * at + w, V::madd(c, b, a));
-      }
-    }
-    i += regions * per_region;
+  switch (rtf::detail::simd::best_isa()) {
+#if defined(RTF_SIMD_HAVE_AVX512)
+    case rtf::detail::simd::Isa::avx512: return avx512_copy::streaming_copy(in, n, out);
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+    case rtf::detail::simd::Isa::avx: return avx_copy::streaming_copy(in, n, out);
+#endif
+#if defined(RTF_SIMD_X86)
+    case rtf::detail::simd::Isa::sse2: return sse2_copy::streaming_copy(in, n, out);
+#endif
+    default: return scalar_copy::streaming_copy(in, n, out);
   }
-  for (; i < n; ++i) out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];
-  rtf::detail::simd::stream_fence();
 }
 
 template <class S>

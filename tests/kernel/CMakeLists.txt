@@ -1,6 +1,9 @@
 # The batched projection kernel, built once per instruction set it has a path for, each
 # run on this machine when its CPU has the instructions (else the test reports SKIPPED):
-#   native   the build's own flags (SSE2 on any x86-64 without -march)
+#   native   the build's own flags (SSE2 baseline on x86-64 without -march; the AVX and
+#            AVX-512 kernels are compiled too and each is tested where the CPU runs it)
+#   optimized the same at -O2, where g++ would fuse a multiply and an add into an FMA if
+#            the kernel let it (the test preset itself builds at -O0)
 #   portable RTF_DISABLE_SIMD: the plain C++ loop used on other CPUs
 #   avx2     -mavx2 -mfma: 256-bit tiles with fused multiply-add
 #   avx512   -mavx512f -mfma: 512-bit tiles, mask registers, permute-based deinterleave
@@ -22,6 +25,9 @@ function(rtf_add_kernel_test variant)
 endfunction()
 
 rtf_add_kernel_test(native)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  rtf_add_kernel_test(optimized OPTIONS -O2)
+endif()
 rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
 
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")

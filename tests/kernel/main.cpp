@@ -37,6 +37,6 @@ int main(int argc, char** argv) {
     std::printf("skipped: this CPU lacks %s, which this build of the kernel targets\n", missing);
     return 77;
   }
-  std::printf("projection kernel built for %s\n", rtf::detail::simd::instruction_set);
+  std::printf("projection kernel: %s on this CPU\n", rtf::detail::simd::isa_name(rtf::detail::simd::best_isa()));
   return Catch::Session().run(argc, argv);
 }

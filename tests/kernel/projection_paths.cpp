@@ -111,7 +111,7 @@ void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t 
   const std::size_t interleaved_valid =
       rtf::detail::project_interleaved(rows, xyz.data() + 3 * offset, n, uv.data() + 2 * offset, policy);
 
-  CAPTURE(n, offset, policy.stream_above_bytes, policy.parallel_above_points);
+  CAPTURE(n, offset, policy.stream_above_bytes, policy.parallel_above_points, static_cast<int>(policy.isa));
   CHECK(soa_valid == reference_valid);
   CHECK(interleaved_valid == reference_valid);
   std::size_t mismatches = 0;
@@ -136,21 +136,45 @@ const std::size_t sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32, 33, 47, 10
 
 }  // namespace
 
+// Every kernel this build has and this CPU runs: the dispatched AVX and AVX-512 ones too.
+std::vector<rtf::detail::simd::Isa> runnable_isas() {
+  using rtf::detail::simd::Isa;
+  std::vector<Isa> isas;
+  for (Isa isa : {Isa::scalar, Isa::sse2, Isa::avx, Isa::avx512}) {
+    if (rtf::detail::simd::runnable(isa)) isas.push_back(isa);
+  }
+  return isas;
+}
+
 TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float, double) {
   Random random(11);
-  INFO("instruction set: " << rtf::detail::simd::instruction_set);
-  const ProjectionPolicy policies[] = {
-      {never, never},  // normal stores, one thread
-      {0, never},      // streaming stores from the first point
-      {never, 0},      // split across threads (one thread where OpenMP is off)
-      {0, 0},          // both
-  };
-  for (std::size_t n : sizes) {
-    const Scene<TestType> s = random_scene<TestType>(n, random);
-    for (const ProjectionPolicy& policy : policies) {
-      for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) check_paths(s, policy, offset);
+  for (const rtf::detail::simd::Isa isa : runnable_isas()) {
+    INFO("kernel: " << rtf::detail::simd::isa_name(isa));
+    const ProjectionPolicy policies[] = {
+        {never, never, isa},  // normal stores, one thread
+        {0, never, isa},      // streaming stores from the first point
+        {never, 0, isa},      // split across threads (one thread where OpenMP is off)
+        {0, 0, isa},          // both
+    };
+    for (std::size_t n : sizes) {
+      const Scene<TestType> s = random_scene<TestType>(n, random);
+      for (const ProjectionPolicy& policy : policies) {
+        for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) check_paths(s, policy, offset);
+      }
     }
   }
+}
+
+TEST_CASE("the widest kernel the CPU runs is the default, and the portable one is always there") {
+  using rtf::detail::simd::Isa;
+  const std::vector<Isa> isas = runnable_isas();
+  REQUIRE(!isas.empty());
+  CHECK(isas.front() == Isa::scalar);
+  CHECK(rtf::detail::simd::best_isa() == (isas.size() == 1 ? Isa::scalar : isas.back()));
+  CHECK(rtf::detail::default_projection_policy().isa == rtf::detail::simd::best_isa());
+#if defined(__x86_64__) && !defined(RTF_DISABLE_SIMD)
+  CHECK(rtf::detail::simd::runnable(Isa::sse2));
+#endif
 }
 
 TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default policy", "", float, double) {

@@ -1,11 +1,12 @@
 // rtf/camera/detail/project_kernel.hpp: the batched pinhole projection kernels behind
 // Camera::project, for structure-of-arrays and interleaved buffers, in fixed-size tiles,
-// with cache-bypassing stores for large outputs and an optional OpenMP split.
+// with cache-bypassing stores for large outputs and an optional OpenMP split; one kernel
+// per instruction set (project_kernel_tiles.hpp), the widest the CPU has chosen at run time.
 //
-// Every path (vector tiles, the padded tile used for prologues and tails, streaming or
-// not, serial or parallel, either layout) evaluates each point with the same operations in
-// the same order as project_point, so one build gives the same bits whichever path a
-// point takes.
+// Every path (any instruction set, the padded tile used for prologues and tails, streaming
+// or not, serial or parallel, either layout) evaluates each point with the same operations
+// in the same order as project_point, so one build gives the same bits whichever path a
+// point takes, on whichever CPU it runs.
 #pragma once
 
 #include <cmath>
@@ -60,9 +61,11 @@ inline constexpr std::uint32_t full_tile = (std::uint32_t{1} << projection_tile)
 struct ProjectionPolicy {
   std::size_t stream_above_bytes;     ///< streaming stores for outputs at least this large
   std::size_t parallel_above_points;  ///< OpenMP split for batches at least this large
+  /// The kernel to run (one this CPU runs: simd::runnable); by default the widest.
+  simd::Isa isa = simd::best_isa();
 };
 inline constexpr std::size_t never = std::numeric_limits<std::size_t>::max();
-inline constexpr ProjectionPolicy default_projection_policy() {
+inline ProjectionPolicy default_projection_policy() {
 #if defined(RTF_ENABLE_OPENMP)
   return {RTF_PROJECTION_STREAM_BYTES, RTF_PROJECTION_PARALLEL_POINTS};
 #else
@@ -119,130 +122,6 @@ inline bool project_point(const ProjectionRows<Scalar>& m, Scalar x, Scalar y, S
   return ok;
 }
 
-template <class Scalar, bool Vectorized = simd::vec<Scalar>::available>
-struct Tiles;
-
-/// Without a known vector unit: the reference in a loop of fixed trip count, written as
-/// selects, which compilers vectorize where the target allows.
-template <class Scalar>
-struct Tiles<Scalar, false> {
-  explicit Tiles(const ProjectionRows<Scalar>& m) noexcept : rows(m) {}
-
-  template <bool Stream>
-  std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
-                    Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
-    std::uint32_t bits = 0;
-    for (std::size_t i = 0; i < projection_tile; ++i) {
-      bits |= static_cast<std::uint32_t>(project_point(rows, x[i], y[i], z[i], u[i], v[i])) << i;
-    }
-    return bits;
-  }
-  template <bool Stream>
-  std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
-    std::uint32_t bits = 0;
-    for (std::size_t i = 0; i < projection_tile; ++i) {
-      bits |= static_cast<std::uint32_t>(
-                  project_point(rows, xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], uv[2 * i], uv[2 * i + 1]))
-              << i;
-    }
-    return bits;
-  }
-
-  ProjectionRows<Scalar> rows;
-};
-
-/// With a vector unit: P's coefficients broadcast once, project_point's operations lane-wise.
-template <class Scalar>
-struct Tiles<Scalar, true> {
-  using V = simd::vec<Scalar>;
-  using T = typename V::type;
-
-  explicit Tiles(const ProjectionRows<Scalar>& m) noexcept {
-    for (int i = 0; i < 12; ++i) p[i] = V::set1(m.p[i]);
-  }
-
-  // project_point on every lane; returns the lanes without a pixel.
-  typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
-    const T a = V::madd(p[2], z, V::madd(p[1], y, V::madd(p[0], x, p[3])));
-    const T b = V::madd(p[6], z, V::madd(p[5], y, V::madd(p[4], x, p[7])));
-    const T w = V::madd(p[10], z, V::madd(p[9], y, V::madd(p[8], x, p[11])));
-    const T inv_w = V::div(V::set1(Scalar(1)), w);
-    const T pu = V::mul(a, inv_w), pv = V::mul(b, inv_w);
-    const typename V::mask invalid = V::invalid(w, pu, pv);
-    u = V::nan_where(invalid, pu);
-    v = V::nan_where(invalid, pv);
-    return invalid;
-  }
-
-  template <bool Stream>
-  std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
-                    Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
-    std::uint32_t invalid_bits = 0;
-    for (std::size_t i = 0; i < projection_tile; i += V::width) {
-      T pu, pv;
-      const auto invalid = project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
-      if constexpr (Stream) {
-        V::stream(u + i, pu);
-        V::stream(v + i, pv);
-      } else {
-        V::store(u + i, pu);
-        V::store(v + i, pv);
-      }
-      invalid_bits |= V::bits(invalid) << i;
-    }
-    return ~invalid_bits & full_tile;
-  }
-  template <bool Stream>
-  std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
-    std::uint32_t invalid_bits = 0;
-    for (std::size_t i = 0; i < projection_tile; i += V::width) {
-      T x, y, z, pu, pv;
-      V::load_xyz(xyz + 3 * i, x, y, z);
-      const auto invalid = project(x, y, z, pu, pv);
-      if constexpr (Stream) {
-        V::stream_uv(uv + 2 * i, pu, pv);
-      } else {
-        V::store_uv(uv + 2 * i, pu, pv);
-      }
-      invalid_bits |= V::bits(invalid) << i;
-    }
-    return ~invalid_bits & full_tile;
-  }
-
-  T p[12];
-};
-
-/// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
-/// (which has no pixel and is not counted), projected by the same code, copied back.
-template <class Scalar, class K>
-std::size_t project_partial_soa(const K& tiles, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t count,
-                                Scalar* u, Scalar* v) noexcept {
-  constexpr std::size_t tile = projection_tile;
-  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-  alignas(64) Scalar tx[tile], ty[tile], tz[tile], tu[tile], tv[tile];
-  for (std::size_t j = 0; j < tile; ++j) {
-    tx[j] = j < count ? x[j] : nan;
-    ty[j] = j < count ? y[j] : nan;
-    tz[j] = j < count ? z[j] : nan;
-  }
-  const std::uint32_t bits = tiles.template soa<false>(tx, ty, tz, tu, tv);
-  for (std::size_t j = 0; j < count; ++j) {
-    u[j] = tu[j];
-    v[j] = tv[j];
-  }
-  return simd::popcount(bits);
-}
-template <class Scalar, class K>
-std::size_t project_partial_interleaved(const K& tiles, const Scalar* xyz, std::size_t count, Scalar* uv) noexcept {
-  constexpr std::size_t tile = projection_tile;
-  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-  alignas(64) Scalar txyz[3 * tile], tuv[2 * tile];
-  for (std::size_t j = 0; j < 3 * tile; ++j) txyz[j] = j < 3 * count ? xyz[j] : nan;
-  const std::uint32_t bits = tiles.template interleaved<false>(txyz, tuv);
-  for (std::size_t j = 0; j < 2 * count; ++j) uv[j] = tuv[j];
-  return simd::popcount(bits);
-}
-
 /// Streaming stores start on a cache line: a write-combining buffer is written to memory
 /// as one burst only when its whole 64-byte line has been filled, and the four regions of
 /// for_each_streamed_tile keep several lines open at once. With 16-byte (SSE2) stores
@@ -264,84 +143,71 @@ std::size_t points_until_aligned(const Scalar* out, std::size_t step, std::size_
 /// How far ahead of its use each streamed tile's input is prefetched, in points.
 inline constexpr std::size_t prefetch_ahead = 8 * projection_tile;
 
-/// Calls f(at) for the start of every whole tile in [begin, n) and returns the first point
-/// after them. For streamed (large) batches: the tiles are taken from four equal regions
-/// in turn, because one sequential read stream is held back by the per-stream hardware
-/// prefetch: on the reference machine (BENCH.md) a streaming copy of one interleaved
-/// array ran at 2/3 of the speed of the same copy walking four regions. With the regions
-/// and a software prefetch of each tile `prefetch_ahead` points early, both layouts come
-/// within a few tenths of the memory floor there (figures in BENCH.md).
-template <class F>
-std::size_t for_each_streamed_tile(std::size_t begin, std::size_t n, F f) {
-  constexpr std::size_t tile = projection_tile, regions = 4;
-  const std::size_t per_region = (n - begin) / tile / regions * tile;
-  for (std::size_t t = 0; t < per_region; t += tile) {
-    for (std::size_t r = 0; r < regions; ++r) f(begin + r * per_region + t);
+
+// The tiles, once per instruction set (see project_kernel_tiles.hpp).
+#define RTF_DETAIL_PROJECTION_TILES 1
+namespace scalar_kernel {
+using simd::scalar::vec;
+#include "rtf/camera/detail/project_kernel_tiles.hpp"
+}  // namespace scalar_kernel
+#if defined(RTF_SIMD_X86)
+namespace sse2_kernel {
+using simd::sse2::vec;
+#include "rtf/camera/detail/project_kernel_tiles.hpp"
+}  // namespace sse2_kernel
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+RTF_SIMD_BEGIN_AVX
+namespace avx_kernel {
+using simd::avx::vec;
+#include "rtf/camera/detail/project_kernel_tiles.hpp"
+}  // namespace avx_kernel
+RTF_SIMD_END
+#endif
+#if defined(RTF_SIMD_HAVE_AVX512)
+RTF_SIMD_BEGIN_AVX512
+namespace avx512_kernel {
+using simd::avx512::vec;
+#include "rtf/camera/detail/project_kernel_tiles.hpp"
+}  // namespace avx512_kernel
+RTF_SIMD_END
+#endif
+#undef RTF_DETAIL_PROJECTION_TILES
+
+/// Structure of arrays, one thread, on the kernel for `isa`.
+template <class Scalar>
+std::size_t project_soa_serial(simd::Isa isa, const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y,
+                               const Scalar* z, std::size_t n, Scalar* u, Scalar* v, bool stream) noexcept {
+  switch (isa) {
+#if defined(RTF_SIMD_HAVE_AVX512)
+    case simd::Isa::avx512: return avx512_kernel::soa_serial(m, x, y, z, n, u, v, stream);
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+    case simd::Isa::avx: return avx_kernel::soa_serial(m, x, y, z, n, u, v, stream);
+#endif
+#if defined(RTF_SIMD_X86)
+    case simd::Isa::sse2: return sse2_kernel::soa_serial(m, x, y, z, n, u, v, stream);
+#endif
+    default: return scalar_kernel::soa_serial(m, x, y, z, n, u, v, stream);
   }
-  std::size_t i = begin + regions * per_region;
-  for (; i + tile <= n; i += tile) f(i);
-  return i;
 }
 
-/// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
-/// written with streaming stores after a prologue that aligns u (and v, when their
-/// addresses allow; otherwise normal stores are used).
+/// Interleaved, one thread, on the kernel for `isa`.
 template <class Scalar>
-std::size_t project_soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRICT x,
-                               const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z, std::size_t n,
-                               Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v, bool stream) noexcept {
-  using K = Tiles<Scalar>;
-  constexpr std::size_t tile = projection_tile;
-  const K tiles(m);
-  std::size_t valid = 0;
-  std::size_t i = 0;
-  std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
-  if (prologue != never && points_until_aligned(v, 1, stream_alignment) != prologue) prologue = never;
-  if (prologue != never && prologue < n) {
-    if (prologue > 0) valid += project_partial_soa(tiles, x, y, z, prologue, u, v);
-    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
-      if (at + prefetch_ahead + tile <= n) {
-        simd::prefetch(x + at + prefetch_ahead, tile * sizeof(Scalar));
-        simd::prefetch(y + at + prefetch_ahead, tile * sizeof(Scalar));
-        simd::prefetch(z + at + prefetch_ahead, tile * sizeof(Scalar));
-      }
-      valid += simd::popcount(tiles.template soa<true>(x + at, y + at, z + at, u + at, v + at));
-    });
-    simd::stream_fence();
-  } else {
-    for (; i + tile <= n; i += tile) {
-      valid += simd::popcount(tiles.template soa<false>(x + i, y + i, z + i, u + i, v + i));
-    }
+std::size_t project_interleaved_serial(simd::Isa isa, const ProjectionRows<Scalar>& m, const Scalar* xyz,
+                                       std::size_t n, Scalar* uv, bool stream) noexcept {
+  switch (isa) {
+#if defined(RTF_SIMD_HAVE_AVX512)
+    case simd::Isa::avx512: return avx512_kernel::interleaved_serial(m, xyz, n, uv, stream);
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+    case simd::Isa::avx: return avx_kernel::interleaved_serial(m, xyz, n, uv, stream);
+#endif
+#if defined(RTF_SIMD_X86)
+    case simd::Isa::sse2: return sse2_kernel::interleaved_serial(m, xyz, n, uv, stream);
+#endif
+    default: return scalar_kernel::interleaved_serial(m, xyz, n, uv, stream);
   }
-  if (i < n) valid += project_partial_soa(tiles, x + i, y + i, z + i, n - i, u + i, v + i);
-  return valid;
-}
-
-/// Interleaved, one thread: x0 y0 z0 x1 ... in, u0 v0 u1 ... out; each vector of points is
-/// split into x, y, z by shuffles in registers, and u, v are joined the same way.
-template <class Scalar>
-std::size_t project_interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRICT xyz,
-                                       std::size_t n, Scalar* RTF_RESTRICT uv, bool stream) noexcept {
-  using K = Tiles<Scalar>;
-  constexpr std::size_t tile = projection_tile;
-  const K tiles(m);
-  std::size_t valid = 0;
-  std::size_t i = 0;
-  const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
-  if (prologue != never && prologue < n) {
-    if (prologue > 0) valid += project_partial_interleaved(tiles, xyz, prologue, uv);
-    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
-      if (at + prefetch_ahead + tile <= n) simd::prefetch(xyz + 3 * (at + prefetch_ahead), 3 * tile * sizeof(Scalar));
-      valid += simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
-    });
-    simd::stream_fence();
-  } else {
-    for (; i + tile <= n; i += tile) {
-      valid += simd::popcount(tiles.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
-    }
-  }
-  if (i < n) valid += project_partial_interleaved(tiles, xyz + 3 * i, n - i, uv + 2 * i);
-  return valid;
 }
 
 /// Calls f(begin, end) for contiguous chunks of [0, n), one per OpenMP thread, each a
@@ -376,10 +242,11 @@ std::size_t project_soa(const ProjectionRows<Scalar>& m, const Scalar* x, const 
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   if (n >= policy.parallel_above_points) {
     return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
-      return project_soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
+      return project_soa_serial(policy.isa, m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin,
+                                stream);
     });
   }
-  return project_soa_serial(m, x, y, z, n, u, v, stream);
+  return project_soa_serial(policy.isa, m, x, y, z, n, u, v, stream);
 }
 
 /// Interleaved: x0 y0 z0 x1 ... in, u0 v0 u1 ... out, following `policy`. Returns the
@@ -390,10 +257,10 @@ std::size_t project_interleaved(const ProjectionRows<Scalar>& m, const Scalar* x
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   if (n >= policy.parallel_above_points) {
     return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
-      return project_interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
+      return project_interleaved_serial(policy.isa, m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
     });
   }
-  return project_interleaved_serial(m, xyz, n, uv, stream);
+  return project_interleaved_serial(policy.isa, m, xyz, n, uv, stream);
 }
 
 }  // namespace rtf::detail

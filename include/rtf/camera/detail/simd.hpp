@@ -1,63 +1,76 @@
-// rtf/camera/detail/simd.hpp: the few vector operations the projection kernel needs, for
-// the widest x86 vector unit the compiler targets (AVX-512F, AVX, or SSE2, which every
-// x86-64 CPU has), fused multiply-add where the target has it. Elsewhere (ARM, or with
-// RTF_DISABLE_SIMD defined) nothing is defined and the kernel uses its portable loop.
+// rtf/camera/detail/simd.hpp: the few vector operations the projection kernel needs, per
+// x86 instruction set: SSE2 (every x86-64 CPU), AVX and AVX-512F, fused multiply-add where
+// the build's baseline has it, and a scalar stand-in with the same interface for other CPUs
+// (or RTF_DISABLE_SIMD).
+//
+// With g++ and clang++ the AVX and AVX-512 versions are compiled even when the build does
+// not target them (function target attributes, applied by RTF_SIMD_BEGIN_*), and the kernel
+// picks the widest one the CPU has at run time (RTF_DISABLE_SIMD_DISPATCH turns that off).
+// They fuse multiply-adds only when the baseline does, so every path of a build rounds
+// alike and the output does not depend on the CPU the program runs on.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
-#if !defined(RTF_DISABLE_SIMD)
-#if defined(__AVX512F__)
+#if !defined(RTF_DISABLE_SIMD) && \
+    (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
 #include <immintrin.h>
-#define RTF_SIMD_AVX512 1
-#elif defined(__AVX__)
-#include <immintrin.h>
-#define RTF_SIMD_AVX 1
-#elif defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
-#include <emmintrin.h>
-#define RTF_SIMD_SSE2 1
+#define RTF_SIMD_X86 1
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(RTF_DISABLE_SIMD_DISPATCH)
+#define RTF_SIMD_DISPATCH 1
 #endif
+#if defined(__AVX__) || defined(RTF_SIMD_DISPATCH)
+#define RTF_SIMD_HAVE_AVX 1
 #endif
-
-// a * b + c rounded once, in every path of the kernel (the portable loop uses std::fma),
-// so that all paths of one build give the same bits.
-#if defined(RTF_SIMD_AVX512) || (defined(__FMA__) && (defined(RTF_SIMD_AVX) || defined(RTF_SIMD_SSE2)))
+#if defined(__AVX512F__) || defined(RTF_SIMD_DISPATCH)
+#define RTF_SIMD_HAVE_AVX512 1
+#endif
+// a * b + c rounded once, in every path of the kernel (the scalar path uses std::fma).
+#if defined(__FMA__) || defined(__AVX512F__)
 #define RTF_SIMD_FMA 1
+#endif
+#endif
+
+// Regions of code compiled for an instruction set the baseline may lack.
+#if defined(RTF_SIMD_DISPATCH) && defined(__clang__)
+#define RTF_SIMD_BEGIN_AVX _Pragma("clang attribute push(__attribute__((target(\"avx\"))), apply_to = function)")
+#define RTF_SIMD_BEGIN_AVX512 \
+  _Pragma("clang attribute push(__attribute__((target(\"avx512f,avx2,avx\"))), apply_to = function)")
+#define RTF_SIMD_END _Pragma("clang attribute pop")
+#elif defined(RTF_SIMD_DISPATCH)
+#define RTF_SIMD_BEGIN_AVX _Pragma("GCC push_options") _Pragma("GCC target(\"avx\")")
+#define RTF_SIMD_BEGIN_AVX512 _Pragma("GCC push_options") _Pragma("GCC target(\"avx512f,avx2,avx\")")
+#define RTF_SIMD_END _Pragma("GCC pop_options")
+#else
+#define RTF_SIMD_BEGIN_AVX
+#define RTF_SIMD_BEGIN_AVX512
+#define RTF_SIMD_END
+#endif
+
+// Keeps a product rounded on its own: g++ fuses a multiply intrinsic and an add intrinsic
+// into an FMA when the target has one (-ffp-contract=fast, its GNU-mode default), which
+// would make the dispatched paths round differently from the baseline ones.
+#if defined(__GNUC__) || defined(__clang__)
+#define RTF_SIMD_ROUNDED(x) __asm__("" : "+v"(x))
+#else
+#define RTF_SIMD_ROUNDED(x) ((void)0)
 #endif
 
 namespace rtf::detail::simd {
 
-/// The instruction set the projection kernel was compiled for, for reports.
-inline constexpr const char* instruction_set =
-#if defined(RTF_SIMD_AVX512)
-    "AVX-512F + FMA";
-#elif defined(RTF_SIMD_AVX) && defined(RTF_SIMD_FMA)
-    "AVX + FMA";
-#elif defined(RTF_SIMD_AVX)
-    "AVX";
-#elif defined(RTF_SIMD_SSE2) && defined(RTF_SIMD_FMA)
-    "SSE2 + FMA";
-#elif defined(RTF_SIMD_SSE2)
-    "SSE2";
-#else
-    "portable C++";
-#endif
+// Each namespace below has vec<float> and vec<double>, describing one vector register:
+//   width, type, mask, set1, load, madd (a * b + c), div, mul,
+//   invalid (the lanes without a pixel, !((u - u) + (v - v) < w): see project_point),
+//   nan_where (all bits set, a NaN, in the masked lanes), bits (one bit per lane),
+//   load_xyz (width interleaved points into x, y, z), store/stream, store_uv/stream_uv
+//   (u, v interleaved; stream bypasses the cache).
 
-/// vec<Scalar> describes one vector register of Scalar; `available` is false where no
-/// vector unit is known. Every specialization offers the same operations:
-///   set1, load, madd (a * b + c), div, mul,
-///   invalid (the lanes without a pixel, !((u - u) + (v - v) < w): see project_point),
-///   nan_where (all bits set, a NaN, in the masked lanes), bits (one bit per lane),
-///   load_xyz (width interleaved points into x, y, z), store/stream, store_uv/stream_uv
-///   (u, v interleaved; stream bypasses the cache and needs `alignment`-aligned addresses).
-template <class Scalar>
-struct vec {
-  static constexpr bool available = false;
-};
-
-#if defined(RTF_SIMD_AVX512)
-namespace avx512 {
+#if defined(RTF_SIMD_HAVE_AVX512)
+namespace avx512_indices {
 // Lane indices for _mm512_permutex2var: from 3 * width interleaved scalars (in three
 // registers r0 r1 r2), coordinate c of point k sits at 3k + c. Step one picks what lies in
 // r0 r1 (index 3k + c < 2 width), step two keeps those and fills the rest from r2.
@@ -88,11 +101,14 @@ constexpr Deinterleave<Index, Width> deinterleave_indices() {
 }
 inline constexpr Deinterleave<std::int64_t, 8> double_indices = deinterleave_indices<std::int64_t, 8>();
 inline constexpr Deinterleave<std::int32_t, 16> float_indices = deinterleave_indices<std::int32_t, 16>();
-}  // namespace avx512
+}  // namespace avx512_indices
 
+RTF_SIMD_BEGIN_AVX512
+namespace avx512 {
+template <class Scalar>
+struct vec;
 template <>
 struct vec<double> {
-  static constexpr bool available = true;
   static constexpr std::size_t width = 8;
   static constexpr std::size_t alignment = 64;
   using type = __m512d;
@@ -101,7 +117,15 @@ struct vec<double> {
   static type load(const double* p) { return _mm512_loadu_pd(p); }
   static void store(double* p, type a) { _mm512_storeu_pd(p, a); }
   static void stream(double* p, type a) { _mm512_stream_pd(p, a); }
+#if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm512_fmadd_pd(a, b, c); }
+#else
+  static type madd(type a, type b, type c) {
+    type product = _mm512_mul_pd(a, b);
+    RTF_SIMD_ROUNDED(product);
+    return _mm512_add_pd(product, c);
+  }
+#endif
   static type mul(type a, type b) { return _mm512_mul_pd(a, b); }
   static type div(type a, type b) { return _mm512_div_pd(a, b); }
   static mask invalid(type w, type u, type v) {
@@ -111,26 +135,25 @@ struct vec<double> {
   static unsigned bits(mask m) { return static_cast<unsigned>(m); }
   static __m512i index(const std::int64_t* i) { return _mm512_loadu_si512(static_cast<const void*>(i)); }
   static void load_xyz(const double* p, type& x, type& y, type& z) {
-    const auto& d = avx512::double_indices;
+    const auto& d = avx512_indices::double_indices;
     const type r0 = load(p), r1 = load(p + 8), r2 = load(p + 16);
     x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(r0, index(d.first[0]), r1), index(d.second[0]), r2);
     y = _mm512_permutex2var_pd(_mm512_permutex2var_pd(r0, index(d.first[1]), r1), index(d.second[1]), r2);
     z = _mm512_permutex2var_pd(_mm512_permutex2var_pd(r0, index(d.first[2]), r1), index(d.second[2]), r2);
   }
   static void store_uv(double* p, type u, type v) {
-    const auto& d = avx512::double_indices;
+    const auto& d = avx512_indices::double_indices;
     store(p, _mm512_permutex2var_pd(u, index(d.interleave_low), v));
     store(p + 8, _mm512_permutex2var_pd(u, index(d.interleave_high), v));
   }
   static void stream_uv(double* p, type u, type v) {
-    const auto& d = avx512::double_indices;
+    const auto& d = avx512_indices::double_indices;
     stream(p, _mm512_permutex2var_pd(u, index(d.interleave_low), v));
     stream(p + 8, _mm512_permutex2var_pd(u, index(d.interleave_high), v));
   }
 };
 template <>
 struct vec<float> {
-  static constexpr bool available = true;
   static constexpr std::size_t width = 16;
   static constexpr std::size_t alignment = 64;
   using type = __m512;
@@ -139,7 +162,15 @@ struct vec<float> {
   static type load(const float* p) { return _mm512_loadu_ps(p); }
   static void store(float* p, type a) { _mm512_storeu_ps(p, a); }
   static void stream(float* p, type a) { _mm512_stream_ps(p, a); }
+#if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm512_fmadd_ps(a, b, c); }
+#else
+  static type madd(type a, type b, type c) {
+    type product = _mm512_mul_ps(a, b);
+    RTF_SIMD_ROUNDED(product);
+    return _mm512_add_ps(product, c);
+  }
+#endif
   static type mul(type a, type b) { return _mm512_mul_ps(a, b); }
   static type div(type a, type b) { return _mm512_div_ps(a, b); }
   static mask invalid(type w, type u, type v) {
@@ -149,29 +180,34 @@ struct vec<float> {
   static unsigned bits(mask m) { return static_cast<unsigned>(m); }
   static __m512i index(const std::int32_t* i) { return _mm512_loadu_si512(static_cast<const void*>(i)); }
   static void load_xyz(const float* p, type& x, type& y, type& z) {
-    const auto& d = avx512::float_indices;
+    const auto& d = avx512_indices::float_indices;
     const type r0 = load(p), r1 = load(p + 16), r2 = load(p + 32);
     x = _mm512_permutex2var_ps(_mm512_permutex2var_ps(r0, index(d.first[0]), r1), index(d.second[0]), r2);
     y = _mm512_permutex2var_ps(_mm512_permutex2var_ps(r0, index(d.first[1]), r1), index(d.second[1]), r2);
     z = _mm512_permutex2var_ps(_mm512_permutex2var_ps(r0, index(d.first[2]), r1), index(d.second[2]), r2);
   }
   static void store_uv(float* p, type u, type v) {
-    const auto& d = avx512::float_indices;
+    const auto& d = avx512_indices::float_indices;
     store(p, _mm512_permutex2var_ps(u, index(d.interleave_low), v));
     store(p + 16, _mm512_permutex2var_ps(u, index(d.interleave_high), v));
   }
   static void stream_uv(float* p, type u, type v) {
-    const auto& d = avx512::float_indices;
+    const auto& d = avx512_indices::float_indices;
     stream(p, _mm512_permutex2var_ps(u, index(d.interleave_low), v));
     stream(p + 16, _mm512_permutex2var_ps(u, index(d.interleave_high), v));
   }
 };
-inline void stream_fence() { _mm_sfence(); }
+}  // namespace avx512
+RTF_SIMD_END
+#endif
 
-#elif defined(RTF_SIMD_AVX)
+#if defined(RTF_SIMD_HAVE_AVX)
+RTF_SIMD_BEGIN_AVX
+namespace avx {
+template <class Scalar>
+struct vec;
 template <>
 struct vec<double> {
-  static constexpr bool available = true;
   static constexpr std::size_t width = 4;
   static constexpr std::size_t alignment = 32;
   using type = __m256d;
@@ -183,7 +219,11 @@ struct vec<double> {
 #if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm256_fmadd_pd(a, b, c); }
 #else
-  static type madd(type a, type b, type c) { return _mm256_add_pd(_mm256_mul_pd(a, b), c); }
+  static type madd(type a, type b, type c) {
+    type product = _mm256_mul_pd(a, b);
+    RTF_SIMD_ROUNDED(product);
+    return _mm256_add_pd(product, c);
+  }
 #endif
   static type mul(type a, type b) { return _mm256_mul_pd(a, b); }
   static type div(type a, type b) { return _mm256_div_pd(a, b); }
@@ -216,7 +256,6 @@ struct vec<double> {
 };
 template <>
 struct vec<float> {
-  static constexpr bool available = true;
   static constexpr std::size_t width = 8;
   static constexpr std::size_t alignment = 32;
   using type = __m256;
@@ -228,7 +267,11 @@ struct vec<float> {
 #if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm256_fmadd_ps(a, b, c); }
 #else
-  static type madd(type a, type b, type c) { return _mm256_add_ps(_mm256_mul_ps(a, b), c); }
+  static type madd(type a, type b, type c) {
+    type product = _mm256_mul_ps(a, b);
+    RTF_SIMD_ROUNDED(product);
+    return _mm256_add_ps(product, c);
+  }
 #endif
   static type mul(type a, type b) { return _mm256_mul_ps(a, b); }
   static type div(type a, type b) { return _mm256_div_ps(a, b); }
@@ -261,12 +304,16 @@ struct vec<float> {
     stream(p + 8, _mm256_permute2f128_ps(low, high, 0x31));
   }
 };
-inline void stream_fence() { _mm_sfence(); }
+}  // namespace avx
+RTF_SIMD_END
+#endif
 
-#elif defined(RTF_SIMD_SSE2)
+#if defined(RTF_SIMD_X86)
+namespace sse2 {
+template <class Scalar>
+struct vec;
 template <>
 struct vec<double> {
-  static constexpr bool available = true;
   static constexpr std::size_t width = 2;
   static constexpr std::size_t alignment = 16;
   using type = __m128d;
@@ -278,7 +325,11 @@ struct vec<double> {
 #if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm_fmadd_pd(a, b, c); }
 #else
-  static type madd(type a, type b, type c) { return _mm_add_pd(_mm_mul_pd(a, b), c); }
+  static type madd(type a, type b, type c) {
+    type product = _mm_mul_pd(a, b);
+    RTF_SIMD_ROUNDED(product);
+    return _mm_add_pd(product, c);
+  }
 #endif
   static type mul(type a, type b) { return _mm_mul_pd(a, b); }
   static type div(type a, type b) { return _mm_div_pd(a, b); }
@@ -305,7 +356,6 @@ struct vec<double> {
 };
 template <>
 struct vec<float> {
-  static constexpr bool available = true;
   static constexpr std::size_t width = 4;
   static constexpr std::size_t alignment = 16;
   using type = __m128;
@@ -317,7 +367,11 @@ struct vec<float> {
 #if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm_fmadd_ps(a, b, c); }
 #else
-  static type madd(type a, type b, type c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+  static type madd(type a, type b, type c) {
+    type product = _mm_mul_ps(a, b);
+    RTF_SIMD_ROUNDED(product);
+    return _mm_add_ps(product, c);
+  }
 #endif
   static type mul(type a, type b) { return _mm_mul_ps(a, b); }
   static type div(type a, type b) { return _mm_div_ps(a, b); }
@@ -346,14 +400,118 @@ struct vec<float> {
     stream(p + 4, _mm_unpackhi_ps(u, v));
   }
 };
-inline void stream_fence() { _mm_sfence(); }
-#else
-inline void stream_fence() {}
+}  // namespace sse2
 #endif
+
+
+namespace scalar {
+/// One point at a time, with the vector interface: the kernel for CPUs without a known
+/// vector unit, written so that compilers may still vectorize its fixed-size loops.
+template <class Scalar>
+struct vec {
+  static constexpr std::size_t width = 1;
+  using type = Scalar;
+  using mask = bool;
+  static type set1(Scalar a) { return a; }
+  static type load(const Scalar* p) { return *p; }
+  static void store(Scalar* p, type a) { *p = a; }
+  static void stream(Scalar* p, type a) { *p = a; }
+  static type madd(type a, type b, type c) {
+#if defined(RTF_SIMD_FMA)
+    return std::fma(a, b, c);
+#else
+    return a * b + c;
+#endif
+  }
+  static type mul(type a, type b) { return a * b; }
+  static type div(type a, type b) { return a / b; }
+  static mask invalid(type w, type u, type v) { return !((u - u) + (v - v) < w); }
+  static type nan_where(mask m, type a) {
+    using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+    const Bits ones = ~Bits{0};
+    Scalar nan;
+    std::memcpy(&nan, &ones, sizeof nan);
+    return m ? nan : a;
+  }
+  static unsigned bits(mask m) { return m ? 1u : 0u; }
+  static void load_xyz(const Scalar* p, type& x, type& y, type& z) {
+    x = p[0];
+    y = p[1];
+    z = p[2];
+  }
+  static void store_uv(Scalar* p, type u, type v) {
+    p[0] = u;
+    p[1] = v;
+  }
+  static void stream_uv(Scalar* p, type u, type v) { store_uv(p, u, v); }
+};
+}  // namespace scalar
+
+/// The kernels, narrowest first.
+enum class Isa { scalar, sse2, avx, avx512 };
+
+inline const char* isa_name(Isa isa) {
+#if defined(RTF_SIMD_FMA)
+  constexpr bool fma = true;
+#else
+  constexpr bool fma = false;
+#endif
+  switch (isa) {
+    case Isa::avx512: return fma ? "AVX-512F + FMA" : "AVX-512F";
+    case Isa::avx: return fma ? "AVX + FMA" : "AVX";
+    case Isa::sse2: return fma ? "SSE2 + FMA" : "SSE2";
+    default: return "portable C++";
+  }
+}
+
+/// Whether this build has the kernel for `isa` and this CPU can run it.
+inline bool runnable(Isa isa) {
+  switch (isa) {
+    case Isa::scalar: return true;
+#if defined(RTF_SIMD_X86)
+    case Isa::sse2: return true;
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+    case Isa::avx:
+#if defined(__AVX__)
+      return true;
+#else
+      return __builtin_cpu_supports("avx");
+#endif
+#endif
+#if defined(RTF_SIMD_HAVE_AVX512)
+    case Isa::avx512:
+#if defined(__AVX512F__)
+      return true;
+#else
+      return __builtin_cpu_supports("avx512f");
+#endif
+#endif
+    default: return false;
+  }
+}
+
+/// The widest kernel this CPU runs, found once.
+inline Isa best_isa() {
+  static const Isa best = [] {
+    for (Isa isa : {Isa::avx512, Isa::avx, Isa::sse2}) {
+      if (runnable(isa)) return isa;
+    }
+    return Isa::scalar;
+  }();
+  return best;
+}
+
+/// Orders the streaming stores issued so far before later stores (no-op without x86).
+inline void stream_fence() {
+#if defined(RTF_SIMD_X86)
+  _mm_sfence();
+#endif
+}
 
 /// Asks for the cache lines of [p, p + bytes) ahead of their use (no-op without x86).
 inline void prefetch(const void* p, std::size_t bytes) {
-#if defined(RTF_SIMD_AVX512) || defined(RTF_SIMD_AVX) || defined(RTF_SIMD_SSE2)
+#if defined(RTF_SIMD_X86)
   const char* at = static_cast<const char*>(p);
   for (std::size_t line = 0; line < bytes; line += 64) _mm_prefetch(at + line, _MM_HINT_T0);
 #else

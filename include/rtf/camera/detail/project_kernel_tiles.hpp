@@ -1,0 +1,184 @@
+// rtf/camera/detail/project_kernel_tiles.hpp: the tiles of the batched projection kernel,
+// written once against a vector interface `vec<Scalar>` (rtf/camera/detail/simd.hpp) and
+// compiled once per instruction set: project_kernel.hpp includes this file inside one
+// namespace per set, within that set's target region, with RTF_DETAIL_PROJECTION_TILES
+// defined. Included any other way it is empty.
+//
+// No include guard: it is meant to be included several times.
+#if defined(RTF_DETAIL_PROJECTION_TILES)
+
+/// P's coefficients broadcast once; project_point's operations lane by lane.
+template <class Scalar>
+struct Tiles {
+  using V = vec<Scalar>;
+  using T = typename V::type;
+
+  explicit Tiles(const ProjectionRows<Scalar>& m) noexcept {
+    for (int i = 0; i < 12; ++i) p[i] = V::set1(m.p[i]);
+  }
+
+  // project_point on every lane; returns the lanes without a pixel.
+  typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+    const T a = V::madd(p[2], z, V::madd(p[1], y, V::madd(p[0], x, p[3])));
+    const T b = V::madd(p[6], z, V::madd(p[5], y, V::madd(p[4], x, p[7])));
+    const T w = V::madd(p[10], z, V::madd(p[9], y, V::madd(p[8], x, p[11])));
+    const T inv_w = V::div(V::set1(Scalar(1)), w);
+    const T pu = V::mul(a, inv_w), pv = V::mul(b, inv_w);
+    const typename V::mask invalid = V::invalid(w, pu, pv);
+    u = V::nan_where(invalid, pu);
+    v = V::nan_where(invalid, pv);
+    return invalid;
+  }
+
+  // One tile of structure-of-arrays points; returns one bit per point with a pixel.
+  template <bool Stream>
+  std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
+                    Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
+    std::uint32_t invalid_bits = 0;
+    for (std::size_t i = 0; i < projection_tile; i += V::width) {
+      T pu, pv;
+      const auto invalid = project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
+      if constexpr (Stream) {
+        V::stream(u + i, pu);
+        V::stream(v + i, pv);
+      } else {
+        V::store(u + i, pu);
+        V::store(v + i, pv);
+      }
+      invalid_bits |= V::bits(invalid) << i;
+    }
+    return ~invalid_bits & full_tile;
+  }
+
+  // One tile of interleaved points: each vector of points is split into x, y, z by
+  // shuffles in registers, and u, v are joined the same way.
+  template <bool Stream>
+  std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
+    std::uint32_t invalid_bits = 0;
+    for (std::size_t i = 0; i < projection_tile; i += V::width) {
+      T x, y, z, pu, pv;
+      V::load_xyz(xyz + 3 * i, x, y, z);
+      const auto invalid = project(x, y, z, pu, pv);
+      if constexpr (Stream) {
+        V::stream_uv(uv + 2 * i, pu, pv);
+      } else {
+        V::store_uv(uv + 2 * i, pu, pv);
+      }
+      invalid_bits |= V::bits(invalid) << i;
+    }
+    return ~invalid_bits & full_tile;
+  }
+
+  T p[12];
+};
+
+/// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
+/// (which has no pixel and is not counted), projected by the same code, copied back.
+template <class Scalar>
+std::size_t partial_soa(const Tiles<Scalar>& tiles, const Scalar* x, const Scalar* y, const Scalar* z,
+                        std::size_t count, Scalar* u, Scalar* v) noexcept {
+  constexpr std::size_t tile = projection_tile;
+  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+  alignas(64) Scalar tx[tile], ty[tile], tz[tile], tu[tile], tv[tile];
+  for (std::size_t j = 0; j < tile; ++j) {
+    tx[j] = j < count ? x[j] : nan;
+    ty[j] = j < count ? y[j] : nan;
+    tz[j] = j < count ? z[j] : nan;
+  }
+  const std::uint32_t bits = tiles.template soa<false>(tx, ty, tz, tu, tv);
+  for (std::size_t j = 0; j < count; ++j) {
+    u[j] = tu[j];
+    v[j] = tv[j];
+  }
+  return simd::popcount(bits);
+}
+template <class Scalar>
+std::size_t partial_interleaved(const Tiles<Scalar>& tiles, const Scalar* xyz, std::size_t count,
+                                Scalar* uv) noexcept {
+  constexpr std::size_t tile = projection_tile;
+  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+  alignas(64) Scalar txyz[3 * tile], tuv[2 * tile];
+  for (std::size_t j = 0; j < 3 * tile; ++j) txyz[j] = j < 3 * count ? xyz[j] : nan;
+  const std::uint32_t bits = tiles.template interleaved<false>(txyz, tuv);
+  for (std::size_t j = 0; j < 2 * count; ++j) uv[j] = tuv[j];
+  return simd::popcount(bits);
+}
+
+/// Calls f(at) for the start of every whole tile in [begin, n) and returns the first point
+/// after them. For streamed (large) batches: the tiles are taken from four equal regions
+/// in turn, because one sequential read stream is held back by the per-stream hardware
+/// prefetch: on the reference machine (BENCH.md) a streaming copy of one interleaved
+/// array ran at 2/3 of the speed of the same copy walking four regions. With the regions
+/// and a software prefetch of each tile `prefetch_ahead` points early, both layouts come
+/// within a few tenths of the memory floor there (figures in BENCH.md).
+template <class F>
+std::size_t for_each_streamed_tile(std::size_t begin, std::size_t n, F f) noexcept {
+  constexpr std::size_t tile = projection_tile, regions = 4;
+  const std::size_t per_region = (n - begin) / tile / regions * tile;
+  for (std::size_t t = 0; t < per_region; t += tile) {
+    for (std::size_t r = 0; r < regions; ++r) f(begin + r * per_region + t);
+  }
+  std::size_t i = begin + regions * per_region;
+  for (; i + tile <= n; i += tile) f(i);
+  return i;
+}
+
+/// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
+/// written with streaming stores after a prologue that aligns u and v to a cache line
+/// (when their addresses allow it; otherwise normal stores are used).
+template <class Scalar>
+std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
+                       const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
+                       bool stream) noexcept {
+  constexpr std::size_t tile = projection_tile;
+  const Tiles<Scalar> tiles(m);
+  std::size_t valid = 0;
+  std::size_t i = 0;
+  std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
+  if (prologue != never && points_until_aligned(v, 1, stream_alignment) != prologue) prologue = never;
+  if (prologue != never && prologue < n) {
+    if (prologue > 0) valid += partial_soa(tiles, x, y, z, prologue, u, v);
+    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
+      if (at + prefetch_ahead + tile <= n) {
+        simd::prefetch(x + at + prefetch_ahead, tile * sizeof(Scalar));
+        simd::prefetch(y + at + prefetch_ahead, tile * sizeof(Scalar));
+        simd::prefetch(z + at + prefetch_ahead, tile * sizeof(Scalar));
+      }
+      valid += simd::popcount(tiles.template soa<true>(x + at, y + at, z + at, u + at, v + at));
+    });
+    simd::stream_fence();
+  } else {
+    for (; i + tile <= n; i += tile) {
+      valid += simd::popcount(tiles.template soa<false>(x + i, y + i, z + i, u + i, v + i));
+    }
+  }
+  if (i < n) valid += partial_soa(tiles, x + i, y + i, z + i, n - i, u + i, v + i);
+  return valid;
+}
+
+/// Interleaved, one thread: x0 y0 z0 x1 ... in, u0 v0 u1 ... out; streaming as above.
+template <class Scalar>
+std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
+                               Scalar* RTF_RESTRICT uv, bool stream) noexcept {
+  constexpr std::size_t tile = projection_tile;
+  const Tiles<Scalar> tiles(m);
+  std::size_t valid = 0;
+  std::size_t i = 0;
+  const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
+  if (prologue != never && prologue < n) {
+    if (prologue > 0) valid += partial_interleaved(tiles, xyz, prologue, uv);
+    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
+      if (at + prefetch_ahead + tile <= n) simd::prefetch(xyz + 3 * (at + prefetch_ahead), 3 * tile * sizeof(Scalar));
+      valid += simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
+    });
+    simd::stream_fence();
+  } else {
+    for (; i + tile <= n; i += tile) {
+      valid += simd::popcount(tiles.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
+    }
+  }
+  if (i < n) valid += partial_interleaved(tiles, xyz + 3 * i, n - i, uv + 2 * i);
+  return valid;
+}
+
+#endif  // RTF_DETAIL_PROJECTION_TILES
