@@ -198,7 +198,8 @@ class Camera {
   ///
   /// Without distortion this is the batched kernel (rtf/camera/detail/project_kernel.hpp):
   /// P = K [R | t] composed once, one reciprocal per point, vector tiles for the widest
-  /// unit the compiler targets (AVX-512F, AVX, SSE2; plain C++ elsewhere), no allocation.
+  /// unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and clang++; plain
+  /// C++ on other CPUs), no allocation.
   /// Outputs of RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache;
   /// with RTF_ENABLE_OPENMP, batches of RTF_PROJECTION_PARALLEL_POINTS (131072) or more are
   /// split across the OpenMP threads. Every path gives the same bits.
