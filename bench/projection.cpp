@@ -91,11 +91,7 @@ void rtf_interleaved(benchmark::State& state) {
 // both). Wall-clock time.
 template <class S>
 rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Cam, World, S>& camera) {
-  const Eigen::Matrix<S, 3, 4> p = camera.projection_matrix();
-  rtf::detail::ProjectionRows<S> rows{};
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
-  return rows;
+  return rtf::detail::projection_rows(camera.projection_matrix());
 }
 const rtf::detail::ProjectionPolicy parallel_policy{RTF_PROJECTION_STREAM_BYTES, 0};
 

@@ -79,11 +79,7 @@ Scene<S> random_scene(std::size_t n, Random& random) {
 
 template <class S>
 rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Camera, World, S>& camera) {
-  const Eigen::Matrix<S, 3, 4> p = camera.projection_matrix();
-  rtf::detail::ProjectionRows<S> rows{};
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
-  return rows;
+  return rtf::detail::projection_rows(camera.projection_matrix());
 }
 
 // Runs one layout under one policy with outputs starting `offset` scalars into their

@@ -305,13 +305,7 @@ class Camera {
   }
 
   // P = K [R | t] row-major, for the batched kernels (composed once per call).
-  detail::ProjectionRows<Scalar> projection_rows() const {
-    const projection_matrix_type p = projection_matrix();
-    detail::ProjectionRows<Scalar> rows;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
-    return rows;
-  }
+  detail::ProjectionRows<Scalar> projection_rows() const { return detail::projection_rows(projection_matrix()); }
 
   Intrinsics<Scalar> k_;
   extrinsics_type extrinsics_;

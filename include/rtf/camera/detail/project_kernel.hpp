@@ -16,6 +16,8 @@
 #include <limits>
 #include <type_traits>
 
+#include <Eigen/Core>
+
 #include "rtf/camera/detail/simd.hpp"
 
 #if defined(RTF_ENABLE_OPENMP) && !defined(_OPENMP)
@@ -78,6 +80,16 @@ template <class Scalar>
 struct ProjectionRows {
   Scalar p[12];
 };
+
+/// The rows of a 3x4 projection matrix, row-major.
+template <class Derived>
+ProjectionRows<typename Derived::Scalar> projection_rows(const Eigen::MatrixBase<Derived>& p) {
+  static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4, "rtf: P must be 3x4");
+  ProjectionRows<typename Derived::Scalar> rows{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) rows.p[4 * r + c] = p(r, c);
+  return rows;
+}
 
 /// a * b + c, rounded once exactly where the vector paths fuse it.
 template <class Scalar>
