@@ -91,27 +91,6 @@ ProjectionRows<typename Derived::Scalar> projection_rows(const Eigen::MatrixBase
   return rows;
 }
 
-/// a * b + c, rounded once exactly where the vector paths fuse it.
-template <class Scalar>
-inline Scalar madd(Scalar a, Scalar b, Scalar c) noexcept {
-#if defined(RTF_SIMD_FMA)
-  if constexpr (std::is_floating_point_v<Scalar>) return std::fma(a, b, c);
-#endif
-  return a * b + c;
-}
-
-/// The NaN written for a point without a pixel: all bits set (what a vector compare
-/// mask is, so the vector paths write it with one OR).
-template <class Scalar>
-inline Scalar invalid_pixel_coordinate() noexcept {
-  using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
-  static_assert(sizeof(Bits) == sizeof(Scalar));
-  const Bits ones = ~Bits{0};
-  Scalar nan;
-  std::memcpy(&nan, &ones, sizeof nan);
-  return nan;
-}
-
 /// The reference for one point: a = P0 . X, b = P1 . X, w = P2 . X (as
 /// ((p0 x + p3) + p1 y) + p2 z), one reciprocal of w, u = a / w and v = b / w by two
 /// products. The pixel exists when 0 < w and u, v are finite, tested in one comparison:
@@ -122,15 +101,15 @@ inline Scalar invalid_pixel_coordinate() noexcept {
 template <class Scalar>
 inline bool project_point(const ProjectionRows<Scalar>& m, Scalar x, Scalar y, Scalar z, Scalar& u,
                           Scalar& v) noexcept {
-  const Scalar a = madd(m.p[2], z, madd(m.p[1], y, madd(m.p[0], x, m.p[3])));
-  const Scalar b = madd(m.p[6], z, madd(m.p[5], y, madd(m.p[4], x, m.p[7])));
-  const Scalar w = madd(m.p[10], z, madd(m.p[9], y, madd(m.p[8], x, m.p[11])));
+  const Scalar a = simd::madd(m.p[2], z, simd::madd(m.p[1], y, simd::madd(m.p[0], x, m.p[3])));
+  const Scalar b = simd::madd(m.p[6], z, simd::madd(m.p[5], y, simd::madd(m.p[4], x, m.p[7])));
+  const Scalar w = simd::madd(m.p[10], z, simd::madd(m.p[9], y, simd::madd(m.p[8], x, m.p[11])));
   const Scalar inv_w = Scalar(1) / w;
   const Scalar pu = a * inv_w;
   const Scalar pv = b * inv_w;
   const bool ok = (pu - pu) + (pv - pv) < w;
-  u = ok ? pu : invalid_pixel_coordinate<Scalar>();
-  v = ok ? pv : invalid_pixel_coordinate<Scalar>();
+  u = ok ? pu : simd::all_bits_set<Scalar>();
+  v = ok ? pv : simd::all_bits_set<Scalar>();
   return ok;
 }
 

@@ -29,10 +29,12 @@
 #if defined(__AVX512F__) || defined(RTF_SIMD_DISPATCH)
 #define RTF_SIMD_HAVE_AVX512 1
 #endif
-// a * b + c rounded once, in every path of the kernel (the scalar path uses std::fma).
-#if defined(__FMA__) || defined(__AVX512F__)
-#define RTF_SIMD_FMA 1
 #endif
+
+// a * b + c rounded once, in every path of the kernel (the scalar one with std::fma), when
+// the baseline has fused multiply-add; otherwise rounded twice, again in every path.
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+#define RTF_SIMD_FMA 1
 #endif
 
 // Regions of code compiled for an instruction set the baseline may lack.
@@ -404,6 +406,27 @@ struct vec<float> {
 #endif
 
 
+/// a * b + c for one scalar, rounded once exactly where the vector paths fuse it.
+template <class Scalar>
+inline Scalar madd(Scalar a, Scalar b, Scalar c) noexcept {
+#if defined(RTF_SIMD_FMA)
+  if constexpr (std::is_floating_point_v<Scalar>) return std::fma(a, b, c);
+#endif
+  return a * b + c;
+}
+
+/// The NaN the kernel writes for a point without a pixel: all bits set (what a vector
+/// compare mask is, so the vector paths write it with one OR).
+template <class Scalar>
+inline Scalar all_bits_set() noexcept {
+  using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+  static_assert(sizeof(Bits) == sizeof(Scalar));
+  const Bits ones = ~Bits{0};
+  Scalar nan;
+  std::memcpy(&nan, &ones, sizeof nan);
+  return nan;
+}
+
 namespace scalar {
 /// One point at a time, with the vector interface: the kernel for CPUs without a known
 /// vector unit, written so that compilers may still vectorize its fixed-size loops.
@@ -416,23 +439,11 @@ struct vec {
   static type load(const Scalar* p) { return *p; }
   static void store(Scalar* p, type a) { *p = a; }
   static void stream(Scalar* p, type a) { *p = a; }
-  static type madd(type a, type b, type c) {
-#if defined(RTF_SIMD_FMA)
-    return std::fma(a, b, c);
-#else
-    return a * b + c;
-#endif
-  }
+  static type madd(type a, type b, type c) { return simd::madd(a, b, c); }
   static type mul(type a, type b) { return a * b; }
   static type div(type a, type b) { return a / b; }
   static mask invalid(type w, type u, type v) { return !((u - u) + (v - v) < w); }
-  static type nan_where(mask m, type a) {
-    using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
-    const Bits ones = ~Bits{0};
-    Scalar nan;
-    std::memcpy(&nan, &ones, sizeof nan);
-    return m ? nan : a;
-  }
+  static type nan_where(mask m, type a) { return m ? all_bits_set<Scalar>() : a; }
   static unsigned bits(mask m) { return m ? 1u : 0u; }
   static void load_xyz(const Scalar* p, type& x, type& y, type& z) {
     x = p[0];
