@@ -9,12 +9,9 @@
 // point takes, on whichever CPU it runs.
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <limits>
-#include <type_traits>
 
 #include <Eigen/Core>
 

@@ -112,7 +112,6 @@ struct vec;
 template <>
 struct vec<double> {
   static constexpr std::size_t width = 8;
-  static constexpr std::size_t alignment = 64;
   using type = __m512d;
   using mask = __mmask8;
   static type set1(double a) { return _mm512_set1_pd(a); }
@@ -157,7 +156,6 @@ struct vec<double> {
 template <>
 struct vec<float> {
   static constexpr std::size_t width = 16;
-  static constexpr std::size_t alignment = 64;
   using type = __m512;
   using mask = __mmask16;
   static type set1(float a) { return _mm512_set1_ps(a); }
@@ -211,7 +209,6 @@ struct vec;
 template <>
 struct vec<double> {
   static constexpr std::size_t width = 4;
-  static constexpr std::size_t alignment = 32;
   using type = __m256d;
   using mask = __m256d;
   static type set1(double a) { return _mm256_set1_pd(a); }
@@ -259,7 +256,6 @@ struct vec<double> {
 template <>
 struct vec<float> {
   static constexpr std::size_t width = 8;
-  static constexpr std::size_t alignment = 32;
   using type = __m256;
   using mask = __m256;
   static type set1(float a) { return _mm256_set1_ps(a); }
@@ -317,7 +313,6 @@ struct vec;
 template <>
 struct vec<double> {
   static constexpr std::size_t width = 2;
-  static constexpr std::size_t alignment = 16;
   using type = __m128d;
   using mask = __m128d;
   static type set1(double a) { return _mm_set1_pd(a); }
@@ -359,7 +354,6 @@ struct vec<double> {
 template <>
 struct vec<float> {
   static constexpr std::size_t width = 4;
-  static constexpr std::size_t alignment = 16;
   using type = __m128;
   using mask = __m128;
   static type set1(float a) { return _mm_set1_ps(a); }
