@@ -82,11 +82,12 @@ rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Camera, World, S>& came
   return rtf::detail::projection_rows(camera.projection_matrix());
 }
 
-// Runs one layout under one policy with outputs starting `offset` scalars into their
-// buffers (so that the streaming prologue meets every misalignment), and compares every
-// pixel with the reference bits.
+// Runs one layout under one policy with outputs starting `offset` scalars past a cache
+// line (so that the streaming prologue meets every misalignment) and v a further
+// `v_shift` scalars along (so that u and v are aligned differently, as two std::vectors
+// usually are), and compares every pixel with the reference bits.
 template <class S>
-void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t offset) {
+void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t offset, std::size_t v_shift) {
   const std::size_t n = s.size();
   const rtf::detail::ProjectionRows<S> rows = rows_of(s.camera);
   std::vector<S> ru(n), rv(n);
@@ -101,30 +102,41 @@ void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t 
     xyz[3 * (offset + i) + 1] = s.y[i];
     xyz[3 * (offset + i) + 2] = s.z[i];
   }
-  std::vector<S> u(n + offset + 1, S(-7)), v(n + offset + 1, S(-7)), uv(2 * (n + offset) + 1, S(-7));
-  const std::size_t soa_valid = rtf::detail::project_soa(rows, s.x.data(), s.y.data(), s.z.data(), n,
-                                                         u.data() + offset, v.data() + offset, policy);
+  // u at a cache line + offset, v at a later cache line + offset + v_shift, -7 around both.
+  constexpr std::size_t line = 64 / sizeof(S);
+  const std::size_t stride = (n + offset + v_shift + 2 * line) / line * line;
+  std::vector<S> outputs(2 * stride + 2 * line, S(-7));
+  const std::size_t to_line = rtf::detail::points_until_aligned(outputs.data(), 1, 64);
+  REQUIRE(to_line != never);
+  S* const u = outputs.data() + to_line + offset;
+  S* const v = outputs.data() + to_line + stride + offset + v_shift;
+  std::vector<S> uv(2 * (n + offset) + 1, S(-7));
+  const std::size_t soa_valid = rtf::detail::project_soa(rows, s.x.data(), s.y.data(), s.z.data(), n, u, v, policy);
   const std::size_t interleaved_valid =
       rtf::detail::project_interleaved(rows, xyz.data() + 3 * offset, n, uv.data() + 2 * offset, policy);
 
-  CAPTURE(n, offset, policy.stream_above_bytes, policy.parallel_above_points, static_cast<int>(policy.isa));
+  CAPTURE(n, offset, v_shift, policy.stream_above_bytes, policy.parallel_above_points, static_cast<int>(policy.isa));
   CHECK(soa_valid == reference_valid);
   CHECK(interleaved_valid == reference_valid);
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool ok = same(u[offset + i], ru[i]) && same(v[offset + i], rv[i]) && same(uv[2 * (offset + i)], ru[i]) &&
+    const bool ok = same(u[i], ru[i]) && same(v[i], rv[i]) && same(uv[2 * (offset + i)], ru[i]) &&
                     same(uv[2 * (offset + i) + 1], rv[i]);
     if (!ok) {
-      CAPTURE(i, u[offset + i], ru[i], v[offset + i], rv[i], uv[2 * (offset + i)], uv[2 * (offset + i) + 1]);
+      CAPTURE(i, u[i], ru[i], v[i], rv[i], uv[2 * (offset + i)], uv[2 * (offset + i) + 1]);
       CHECK(ok);
     }
     mismatches += ok ? 0 : 1;
   }
   CHECK(mismatches == 0);
-  // Nothing written outside [offset, offset + n).
-  for (std::size_t i = 0; i < offset; ++i) CHECK((u[i] == S(-7) && v[i] == S(-7)));
-  CHECK(u[offset + n] == S(-7));
-  CHECK(v[offset + n] == S(-7));
+  // Nothing written outside u[0, n), v[0, n) and uv[2 offset, 2 (offset + n)).
+  std::size_t written_outside = 0;
+  for (const S* p = outputs.data(); p != outputs.data() + outputs.size(); ++p) {
+    const bool inside = (p >= u && p < u + n) || (p >= v && p < v + n);
+    if (!inside && *p != S(-7)) ++written_outside;
+  }
+  CHECK(written_outside == 0);
+  for (std::size_t i = 0; i < 2 * offset; ++i) CHECK(uv[i] == S(-7));
   CHECK(uv[2 * (offset + n)] == S(-7));
 }
 
@@ -155,7 +167,9 @@ TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float
     for (std::size_t n : sizes) {
       const Scene<TestType> s = random_scene<TestType>(n, random);
       for (const ProjectionPolicy& policy : policies) {
-        for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) check_paths(s, policy, offset);
+        for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) {
+          for (std::size_t v_shift : {0u, 1u, 6u, 13u}) check_paths(s, policy, offset, v_shift);
+        }
       }
     }
   }

@@ -30,21 +30,17 @@ struct Tiles {
     return invalid;
   }
 
-  // One tile of structure-of-arrays points; returns one bit per point with a pixel.
-  template <bool Stream>
+  // One tile of structure-of-arrays points, u and v each written with streaming or with
+  // normal stores; returns one bit per point with a pixel.
+  template <bool StreamU, bool StreamV>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
     std::uint32_t invalid_bits = 0;
     for (std::size_t i = 0; i < projection_tile; i += V::width) {
       T pu, pv;
       const auto invalid = project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
-      if constexpr (Stream) {
-        V::stream(u + i, pu);
-        V::stream(v + i, pv);
-      } else {
-        V::store(u + i, pu);
-        V::store(v + i, pv);
-      }
+      put<StreamU>(u + i, pu);
+      put<StreamV>(v + i, pv);
       invalid_bits |= V::bits(invalid) << i;
     }
     return ~invalid_bits & full_tile;
@@ -70,6 +66,53 @@ struct Tiles {
   }
 
   T p[12];
+
+ private:
+  template <bool Stream>
+  static void put(Scalar* to, T a) noexcept {
+    if constexpr (Stream) {
+      V::stream(to, a);
+    } else {
+      V::store(to, a);
+    }
+  }
+};
+
+/// Streams an output whose cache lines start `shift` points (0 < shift < a tile) after
+/// the tiles do, for one region of consecutive tiles: each tile writes its values into
+/// `stage`, after the previous tile's, and the vectors between the two that start on the
+/// output's lines are streamed from there. The points before the first such vector and
+/// after the last are stored normally. Structure-of-arrays outputs whose u and v have
+/// different alignments (two std::vector<double>, three times in four) are streamed so.
+template <class Scalar>
+struct ShiftedStream {
+  using V = vec<Scalar>;
+  static constexpr std::size_t tile = projection_tile;
+
+  /// Where the tile that writes to `out` puts its values.
+  Scalar* tile_values() noexcept { return stage + tile; }
+
+  /// After the tile at `out` has written tile_values(): streams the vectors that the
+  /// previous tile of the region (at `out` - tile) and this one complete.
+  void tile_written(Scalar* out) noexcept {
+    if (previous == nullptr) {
+      for (std::size_t j = 0; j < shift; ++j) out[j] = stage[tile + j];
+    } else {
+      for (std::size_t k = 0; k < tile; k += V::width) V::stream(previous + shift + k, V::load(stage + shift + k));
+    }
+    for (std::size_t k = 0; k < tile; k += V::width) V::store(stage + k, V::load(stage + tile + k));
+    previous = out;
+  }
+
+  /// After the last tile of the region: its values past the last streamed vector.
+  void finish() noexcept {
+    if (previous == nullptr) return;
+    for (std::size_t j = shift; j < tile; ++j) previous[j] = stage[j];
+  }
+
+  std::size_t shift = 0;
+  Scalar* previous = nullptr;  // the output of the region's previous tile
+  alignas(64) Scalar stage[2 * tile];  // the previous tile's values, then this tile's
 };
 
 /// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
@@ -85,7 +128,7 @@ std::size_t partial_soa(const Tiles<Scalar>& tiles, const Scalar* x, const Scala
     ty[j] = j < count ? y[j] : nan;
     tz[j] = j < count ? z[j] : nan;
   }
-  const std::uint32_t bits = tiles.template soa<false>(tx, ty, tz, tu, tv);
+  const std::uint32_t bits = tiles.template soa<false, false>(tx, ty, tz, tu, tv);
   for (std::size_t j = 0; j < count; ++j) {
     u[j] = tu[j];
     v[j] = tv[j];
@@ -104,28 +147,32 @@ std::size_t partial_interleaved(const Tiles<Scalar>& tiles, const Scalar* xyz, s
   return simd::popcount(bits);
 }
 
-/// Calls f(at) for the start of every whole tile in [begin, n) and returns the first point
-/// after them. For streamed (large) batches: the tiles are taken from four equal regions
-/// in turn, because one sequential read stream is held back by the per-stream hardware
+/// Calls f(at, region) for the start of every whole tile in [begin, n) and returns the
+/// first point after them. For streamed (large) batches: the tiles are taken from four
+/// equal regions in turn (`region` 0 to 3; the tiles left after the four follow the last
+/// region's, and belong to it), because one sequential read stream is held back by the per-stream hardware
 /// prefetch: on the reference machine (BENCH.md) a streaming copy of one interleaved
 /// array ran at 2/3 of the speed of the same copy walking four regions. With the regions
 /// and a software prefetch of each tile `prefetch_ahead` points early, both layouts come
 /// within a few tenths of the memory floor there (figures in BENCH.md).
+inline constexpr std::size_t streamed_regions = 4;
 template <class F>
 std::size_t for_each_streamed_tile(std::size_t begin, std::size_t n, F f) noexcept {
-  constexpr std::size_t tile = projection_tile, regions = 4;
+  constexpr std::size_t tile = projection_tile;
+  constexpr std::size_t regions = streamed_regions;
   const std::size_t per_region = (n - begin) / tile / regions * tile;
   for (std::size_t t = 0; t < per_region; t += tile) {
-    for (std::size_t r = 0; r < regions; ++r) f(begin + r * per_region + t);
+    for (std::size_t r = 0; r < regions; ++r) f(begin + r * per_region + t, r);
   }
   std::size_t i = begin + regions * per_region;
-  for (; i + tile <= n; i += tile) f(i);
+  for (; i + tile <= n; i += tile) f(i, regions - 1);
   return i;
 }
 
 /// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
-/// written with streaming stores after a prologue that aligns u and v to a cache line
-/// (when their addresses allow it; otherwise normal stores are used).
+/// written with streaming stores after a prologue that aligns u to a cache line; v is
+/// streamed directly when that aligns it too, through ShiftedStream otherwise. (Normal
+/// stores are used when u or v is not aligned to its scalar.)
 template <class Scalar>
 std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
@@ -134,22 +181,38 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
   const Tiles<Scalar> tiles(m);
   std::size_t valid = 0;
   std::size_t i = 0;
-  std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
-  if (prologue != never && points_until_aligned(v, 1, stream_alignment) != prologue) prologue = never;
-  if (prologue != never && prologue < n) {
+  const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
+  const std::size_t shift = prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment)
+                                                              : never;
+  const auto prefetch = [&](std::size_t at) {
+    if (at + prefetch_ahead + tile <= n) {
+      simd::prefetch(x + at + prefetch_ahead, tile * sizeof(Scalar));
+      simd::prefetch(y + at + prefetch_ahead, tile * sizeof(Scalar));
+      simd::prefetch(z + at + prefetch_ahead, tile * sizeof(Scalar));
+    }
+  };
+  if (shift == 0) {
     if (prologue > 0) valid += partial_soa(tiles, x, y, z, prologue, u, v);
-    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
-      if (at + prefetch_ahead + tile <= n) {
-        simd::prefetch(x + at + prefetch_ahead, tile * sizeof(Scalar));
-        simd::prefetch(y + at + prefetch_ahead, tile * sizeof(Scalar));
-        simd::prefetch(z + at + prefetch_ahead, tile * sizeof(Scalar));
-      }
-      valid += simd::popcount(tiles.template soa<true>(x + at, y + at, z + at, u + at, v + at));
+    i = for_each_streamed_tile(prologue, n, [&](std::size_t at, std::size_t) {
+      prefetch(at);
+      valid += simd::popcount(tiles.template soa<true, true>(x + at, y + at, z + at, u + at, v + at));
     });
+    simd::stream_fence();
+  } else if (shift != never) {
+    if (prologue > 0) valid += partial_soa(tiles, x, y, z, prologue, u, v);
+    ShiftedStream<Scalar> shifted[streamed_regions];
+    for (auto& s : shifted) s.shift = shift;
+    i = for_each_streamed_tile(prologue, n, [&](std::size_t at, std::size_t region) {
+      prefetch(at);
+      ShiftedStream<Scalar>& s = shifted[region];
+      valid += simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
+      s.tile_written(v + at);
+    });
+    for (auto& s : shifted) s.finish();
     simd::stream_fence();
   } else {
     for (; i + tile <= n; i += tile) {
-      valid += simd::popcount(tiles.template soa<false>(x + i, y + i, z + i, u + i, v + i));
+      valid += simd::popcount(tiles.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
     }
   }
   if (i < n) valid += partial_soa(tiles, x + i, y + i, z + i, n - i, u + i, v + i);
@@ -167,7 +230,7 @@ std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
   const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += partial_interleaved(tiles, xyz, prologue, uv);
-    i = for_each_streamed_tile(prologue, n, [&](std::size_t at) {
+    i = for_each_streamed_tile(prologue, n, [&](std::size_t at, std::size_t) {
       if (at + prefetch_ahead + tile <= n) simd::prefetch(xyz + 3 * (at + prefetch_ahead), 3 * tile * sizeof(Scalar));
       valid += simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
     });
