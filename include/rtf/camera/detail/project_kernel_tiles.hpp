@@ -117,8 +117,11 @@ struct ShiftedStream {
 
 /// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
 /// (which has no pixel and is not counted), projected by the same code, copied back.
+/// (Their own Tiles: the callers' stays private to their loops, which then keep P's
+/// coefficients in registers; stores to u or v could otherwise overwrite an object whose
+/// address has escaped, as far as the compiler knows, and it reloaded all twelve per tile.)
 template <class Scalar>
-std::size_t partial_soa(const Tiles<Scalar>& tiles, const Scalar* x, const Scalar* y, const Scalar* z,
+std::size_t partial_soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
                         std::size_t count, Scalar* u, Scalar* v) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
@@ -128,7 +131,7 @@ std::size_t partial_soa(const Tiles<Scalar>& tiles, const Scalar* x, const Scala
     ty[j] = j < count ? y[j] : nan;
     tz[j] = j < count ? z[j] : nan;
   }
-  const std::uint32_t bits = tiles.template soa<false, false>(tx, ty, tz, tu, tv);
+  const std::uint32_t bits = Tiles<Scalar>(m).template soa<false, false>(tx, ty, tz, tu, tv);
   for (std::size_t j = 0; j < count; ++j) {
     u[j] = tu[j];
     v[j] = tv[j];
@@ -136,37 +139,50 @@ std::size_t partial_soa(const Tiles<Scalar>& tiles, const Scalar* x, const Scala
   return simd::popcount(bits);
 }
 template <class Scalar>
-std::size_t partial_interleaved(const Tiles<Scalar>& tiles, const Scalar* xyz, std::size_t count,
+std::size_t partial_interleaved(const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t count,
                                 Scalar* uv) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
   alignas(64) Scalar txyz[3 * tile], tuv[2 * tile];
   for (std::size_t j = 0; j < 3 * tile; ++j) txyz[j] = j < 3 * count ? xyz[j] : nan;
-  const std::uint32_t bits = tiles.template interleaved<false>(txyz, tuv);
+  const std::uint32_t bits = Tiles<Scalar>(m).template interleaved<false>(txyz, tuv);
   for (std::size_t j = 0; j < 2 * count; ++j) uv[j] = tuv[j];
   return simd::popcount(bits);
 }
 
-/// Calls f(at, region) for the start of every whole tile in [begin, n) and returns the
-/// first point after them. For streamed (large) batches: the tiles are taken from four
-/// equal regions in turn (`region` 0 to 3; the tiles left after the four follow the last
-/// region's, and belong to it), because one sequential read stream is held back by the per-stream hardware
-/// prefetch: on the reference machine (BENCH.md) a streaming copy of one interleaved
-/// array ran at 2/3 of the speed of the same copy walking four regions. With the regions
-/// and a software prefetch of each tile `prefetch_ahead` points early, both layouts come
-/// within a few tenths of the memory floor there (figures in BENCH.md).
+/// Prefetches the `scalars` consecutive scalars per point of the tile `prefetch_ahead`
+/// points after the one at `at`, when it lies before `n`. A macro, not a function: g++ 12
+/// deems a function whose only effect is a conditional prefetch free of side effects
+/// (-fipa-pure-const) and deletes every call to it.
+#define RTF_DETAIL_PREFETCH_AHEAD(p, scalars, at, n)                                                  \
+  do {                                                                                              \
+    if ((at) + prefetch_ahead + projection_tile <= (n)) {                                           \
+      simd::prefetch((p) + (scalars) * ((at) + prefetch_ahead), (scalars)*projection_tile * sizeof(*(p))); \
+    }                                                                                               \
+  } while (false)
+
+/// Sums f(at, region) over the start `at` of every whole tile in [begin, n) and sets
+/// `end` to the first point after them. For streamed (large) batches: the tiles are taken
+/// from four equal regions in turn (`region` 0 to 3; the tiles left after the four follow
+/// the last region's, and belong to it), because one sequential read stream is held back
+/// by the per-stream hardware prefetch: on the reference machine (BENCH.md) a streaming
+/// copy of one interleaved array ran at 2/3 of the speed of the same copy walking four
+/// regions. With the regions and a software prefetch of each tile `prefetch_ahead` points
+/// early, both layouts come within a few tenths of the memory floor there (BENCH.md).
 inline constexpr std::size_t streamed_regions = 4;
 template <class F>
-std::size_t for_each_streamed_tile(std::size_t begin, std::size_t n, F f) noexcept {
+std::size_t sum_over_streamed_tiles(std::size_t begin, std::size_t n, std::size_t& end, F f) noexcept {
   constexpr std::size_t tile = projection_tile;
   constexpr std::size_t regions = streamed_regions;
   const std::size_t per_region = (n - begin) / tile / regions * tile;
+  std::size_t sum = 0;
   for (std::size_t t = 0; t < per_region; t += tile) {
-    for (std::size_t r = 0; r < regions; ++r) f(begin + r * per_region + t, r);
+    for (std::size_t r = 0; r < regions; ++r) sum += f(begin + r * per_region + t, r);
   }
   std::size_t i = begin + regions * per_region;
-  for (; i + tile <= n; i += tile) f(i, regions - 1);
-  return i;
+  for (; i + tile <= n; i += tile) sum += f(i, regions - 1);
+  end = i;
+  return sum;
 }
 
 /// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
@@ -178,44 +194,44 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
                        bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
-  const Tiles<Scalar> tiles(m);
+  const Tiles<Scalar> tiles(m);  // copied into the loops' closures, never referred to
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
   const std::size_t shift = prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment)
                                                               : never;
-  const auto prefetch = [&](std::size_t at) {
-    if (at + prefetch_ahead + tile <= n) {
-      simd::prefetch(x + at + prefetch_ahead, tile * sizeof(Scalar));
-      simd::prefetch(y + at + prefetch_ahead, tile * sizeof(Scalar));
-      simd::prefetch(z + at + prefetch_ahead, tile * sizeof(Scalar));
-    }
-  };
   if (shift == 0) {
-    if (prologue > 0) valid += partial_soa(tiles, x, y, z, prologue, u, v);
-    i = for_each_streamed_tile(prologue, n, [&](std::size_t at, std::size_t) {
-      prefetch(at);
-      valid += simd::popcount(tiles.template soa<true, true>(x + at, y + at, z + at, u + at, v + at));
+    if (prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
+    valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {
+      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
+      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
+      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n);
+      return simd::popcount(tiles.template soa<true, true>(x + at, y + at, z + at, u + at, v + at));
     });
     simd::stream_fence();
   } else if (shift != never) {
-    if (prologue > 0) valid += partial_soa(tiles, x, y, z, prologue, u, v);
+    if (prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
     ShiftedStream<Scalar> shifted[streamed_regions];
     for (auto& s : shifted) s.shift = shift;
-    i = for_each_streamed_tile(prologue, n, [&](std::size_t at, std::size_t region) {
-      prefetch(at);
+    valid += sum_over_streamed_tiles(prologue, n, i, [=, &shifted](std::size_t at, std::size_t region) {
+      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
+      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
+      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n);
       ShiftedStream<Scalar>& s = shifted[region];
-      valid += simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
+      const std::size_t count =
+          simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
       s.tile_written(v + at);
+      return count;
     });
     for (auto& s : shifted) s.finish();
     simd::stream_fence();
   } else {
+    const Tiles<Scalar> local = tiles;
     for (; i + tile <= n; i += tile) {
-      valid += simd::popcount(tiles.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
+      valid += simd::popcount(local.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
     }
   }
-  if (i < n) valid += partial_soa(tiles, x + i, y + i, z + i, n - i, u + i, v + i);
+  if (i < n) valid += partial_soa(m, x + i, y + i, z + i, n - i, u + i, v + i);
   return valid;
 }
 
@@ -224,24 +240,27 @@ template <class Scalar>
 std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
                                Scalar* RTF_RESTRICT uv, bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
-  const Tiles<Scalar> tiles(m);
+  const Tiles<Scalar> tiles(m);  // copied into the loops' closures, never referred to
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
   if (prologue != never && prologue < n) {
-    if (prologue > 0) valid += partial_interleaved(tiles, xyz, prologue, uv);
-    i = for_each_streamed_tile(prologue, n, [&](std::size_t at, std::size_t) {
-      if (at + prefetch_ahead + tile <= n) simd::prefetch(xyz + 3 * (at + prefetch_ahead), 3 * tile * sizeof(Scalar));
-      valid += simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
+    if (prologue > 0) valid += partial_interleaved(m, xyz, prologue, uv);
+    valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {
+      RTF_DETAIL_PREFETCH_AHEAD(xyz, 3, at, n);
+      return simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
     });
     simd::stream_fence();
   } else {
+    const Tiles<Scalar> local = tiles;
     for (; i + tile <= n; i += tile) {
-      valid += simd::popcount(tiles.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
+      valid += simd::popcount(local.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
     }
   }
-  if (i < n) valid += partial_interleaved(tiles, xyz + 3 * i, n - i, uv + 2 * i);
+  if (i < n) valid += partial_interleaved(m, xyz + 3 * i, n - i, uv + 2 * i);
   return valid;
 }
+
+#undef RTF_DETAIL_PREFETCH_AHEAD
 
 #endif  // RTF_DETAIL_PROJECTION_TILES
