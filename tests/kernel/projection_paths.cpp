@@ -324,3 +324,64 @@ TEMPLATE_TEST_CASE("denormal coordinates project like the reference", "", float,
     CHECK(v[i] == S(240));
   }
 }
+
+TEMPLATE_TEST_CASE("a pixel with one coordinate that overflows is not a pixel, on every path", "", float, double) {
+  using S = TestType;
+  // P = [I | 0]: a = x, b = y, w = z, so u = x / z and v = y / z can be made to overflow
+  // one at a time, with finite inputs and w > 0.
+  const rtf::detail::ProjectionRows<S> rows{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}};
+  const S big = std::numeric_limits<S>::max() / 2, tiny = std::numeric_limits<S>::denorm_min();
+  struct Case {
+    S x, y, z;
+  };
+  const Case cases[] = {
+      {1, 2, 4},              // a pixel
+      {big, 1, S(1e-3)},      // u overflows to +inf, v = 1000
+      {1, big, S(1e-3)},      // v overflows
+      {-big, 1, S(1e-3)},     // u overflows to -inf
+      {1, -big, S(1e-3)},     // v overflows to -inf
+      {1, 1, tiny},           // 1 / w overflows: both
+      {big, 0, 1},            // large but finite: a pixel
+      {1, 1, 0},              // on the camera plane
+      {1, 1, S(-0.0)},        // on the camera plane, negative zero
+      {1, 1, -1},             // behind
+      {std::numeric_limits<S>::quiet_NaN(), 1, 1},
+  };
+  constexpr std::size_t kinds = sizeof(cases) / sizeof(cases[0]);
+  const std::size_t n = 67;  // every kind in every lane position of every vector width
+  std::vector<S> x(n), y(n), z(n);
+  std::size_t expected_valid = 0;
+  std::vector<bool> expected(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Case& c = cases[(i * 5) % kinds];
+    x[i] = c.x, y[i] = c.y, z[i] = c.z;
+    // Independently: w > 0 and both exact quotients within the scalar's range.
+    const long double lx = c.x, ly = c.y, lz = c.z, max = std::numeric_limits<S>::max();
+    expected[i] = std::isfinite(lx) && lz > 0 && std::fabs(lx / lz) <= max && std::fabs(ly / lz) <= max;
+    expected_valid += expected[i];
+  }
+  for (const rtf::detail::simd::Isa isa : runnable_isas()) {
+    INFO("kernel: " << rtf::detail::simd::isa_name(isa));
+    const ProjectionPolicy policies[] = {{never, never, isa}, {0, never, isa}, {never, 0, isa}, {0, 0, isa}};
+    for (const ProjectionPolicy& policy : policies) {
+      std::vector<S> u(n), v(n), uv(2 * n), xyz(3 * n);
+      for (std::size_t i = 0; i < n; ++i) xyz[3 * i] = x[i], xyz[3 * i + 1] = y[i], xyz[3 * i + 2] = z[i];
+      CHECK(rtf::detail::project_soa(rows, x.data(), y.data(), z.data(), n, u.data(), v.data(), policy) ==
+            expected_valid);
+      CHECK(rtf::detail::project_interleaved(rows, xyz.data(), n, uv.data(), policy) == expected_valid);
+      for (std::size_t i = 0; i < n; ++i) {
+        CAPTURE(i, x[i], y[i], z[i], u[i], v[i], policy.stream_above_bytes, policy.parallel_above_points);
+        CHECK(std::isfinite(u[i]) == expected[i]);
+        CHECK(std::isfinite(v[i]) == expected[i]);
+        CHECK(same(uv[2 * i], u[i]));
+        CHECK(same(uv[2 * i + 1], v[i]));
+        if (expected[i]) {
+          CHECK(u[i] == x[i] * (S(1) / z[i]));
+          CHECK(v[i] == y[i] * (S(1) / z[i]));
+        } else {
+          CHECK((std::isnan(u[i]) && std::isnan(v[i])));
+        }
+      }
+    }
+  }
+}

@@ -91,10 +91,10 @@ ProjectionRows<typename Derived::Scalar> projection_rows(const Eigen::MatrixBase
 /// The reference for one point: a = P0 . X, b = P1 . X, w = P2 . X (as
 /// ((p0 x + p3) + p1 y) + p2 z), one reciprocal of w, u = a / w and v = b / w by two
 /// products. The pixel exists when 0 < w and u, v are finite, tested in one comparison:
-/// (u - u) + (v - v) is 0 for finite u, v and NaN otherwise, and "(that) < w" is false for
-/// NaN, for w <= 0 (behind the camera or on its plane) and for a NaN w. Where it does not
-/// exist both coordinates are NaN (all bits set). Returns whether it exists. Needs IEEE
-/// arithmetic: -ffinite-math-only (part of -ffast-math) folds u - u to 0.
+/// v * 0 + u * 0 (one product and one multiply-add, both exact) is +-0 for finite u, v and
+/// NaN otherwise, and "(that) < w" is false for NaN, for w <= 0 (behind the camera or on
+/// its plane) and for a NaN w. Where it does not exist both coordinates are NaN (all bits
+/// set). Returns whether it exists. Needs IEEE arithmetic: -ffast-math folds u * 0 to 0.
 template <class Scalar>
 inline bool project_point(const ProjectionRows<Scalar>& m, Scalar x, Scalar y, Scalar z, Scalar& u,
                           Scalar& v) noexcept {
@@ -104,7 +104,7 @@ inline bool project_point(const ProjectionRows<Scalar>& m, Scalar x, Scalar y, S
   const Scalar inv_w = Scalar(1) / w;
   const Scalar pu = a * inv_w;
   const Scalar pv = b * inv_w;
-  const bool ok = (pu - pu) + (pv - pv) < w;
+  const bool ok = simd::madd(pv, Scalar(0), pu * Scalar(0)) < w;
   u = ok ? pu : simd::all_bits_set<Scalar>();
   v = ok ? pv : simd::all_bits_set<Scalar>();
   return ok;
