@@ -154,11 +154,12 @@ std::size_t partial_interleaved(const ProjectionRows<Scalar>& m, const Scalar* x
 /// points after the one at `at`, when it lies before `n`. A macro, not a function: g++ 12
 /// deems a function whose only effect is a conditional prefetch free of side effects
 /// (-fipa-pure-const) and deletes every call to it.
-#define RTF_DETAIL_PREFETCH_AHEAD(p, scalars, at, n)                                                  \
-  do {                                                                                              \
-    if ((at) + prefetch_ahead + projection_tile <= (n)) {                                           \
-      simd::prefetch((p) + (scalars) * ((at) + prefetch_ahead), (scalars)*projection_tile * sizeof(*(p))); \
-    }                                                                                               \
+#define RTF_DETAIL_PREFETCH_AHEAD(p, scalars, at, n)                                    \
+  do {                                                                                \
+    if ((at) + prefetch_ahead + projection_tile <= (n)) {                             \
+      const std::size_t bytes = (scalars) * projection_tile * sizeof(*(p));           \
+      simd::prefetch((p) + (scalars) * ((at) + prefetch_ahead), bytes);               \
+    }                                                                                 \
   } while (false)
 
 /// Sums f(at, region) over the start `at` of every whole tile in [begin, n) and sets
@@ -194,7 +195,7 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
                        bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
-  const Tiles<Scalar> tiles(m);  // copied into the loops' closures, never referred to
+  const Tiles<Scalar> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
@@ -226,9 +227,8 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
     for (auto& s : shifted) s.finish();
     simd::stream_fence();
   } else {
-    const Tiles<Scalar> local = tiles;
     for (; i + tile <= n; i += tile) {
-      valid += simd::popcount(local.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
+      valid += simd::popcount(tiles.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
     }
   }
   if (i < n) valid += partial_soa(m, x + i, y + i, z + i, n - i, u + i, v + i);
@@ -240,7 +240,7 @@ template <class Scalar>
 std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
                                Scalar* RTF_RESTRICT uv, bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
-  const Tiles<Scalar> tiles(m);  // copied into the loops' closures, never referred to
+  const Tiles<Scalar> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
@@ -252,9 +252,8 @@ std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
     });
     simd::stream_fence();
   } else {
-    const Tiles<Scalar> local = tiles;
     for (; i + tile <= n; i += tile) {
-      valid += simd::popcount(local.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
+      valid += simd::popcount(tiles.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
     }
   }
   if (i < n) valid += partial_interleaved(m, xyz + 3 * i, n - i, uv + 2 * i);
