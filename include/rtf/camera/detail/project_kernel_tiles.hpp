@@ -201,8 +201,8 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
   const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
   const std::size_t shift = prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment)
                                                               : never;
+  if (shift != never && prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
   if (shift == 0) {
-    if (prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
     valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
       RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
@@ -211,7 +211,6 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
     });
     simd::stream_fence();
   } else if (shift != never) {
-    if (prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
     ShiftedStream<Scalar> shifted[streamed_regions];
     for (auto& s : shifted) s.shift = shift;
     valid += sum_over_streamed_tiles(prologue, n, i, [=, &shifted](std::size_t at, std::size_t region) {
