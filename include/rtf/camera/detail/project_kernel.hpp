@@ -112,7 +112,7 @@ inline bool project_point(const ProjectionRows<Scalar>& m, Scalar x, Scalar y, S
 
 /// Streaming stores start on a cache line: a write-combining buffer is written to memory
 /// as one burst only when its whole 64-byte line has been filled, and the four regions of
-/// for_each_streamed_tile keep several lines open at once. With 16-byte (SSE2) stores
+/// sum_over_streamed_tiles keep several lines open at once. With 16-byte (SSE2) stores
 /// aligned to 16 only, lines straddled tiles and were flushed half-filled: at -O2 without
 /// -march the 1e7-point structure-of-arrays kernel ran at 3x the memory floor.
 inline constexpr std::size_t stream_alignment = 64;
