@@ -17,16 +17,29 @@ struct Tiles {
     for (int i = 0; i < 12; ++i) p[i] = V::set1(m.p[i]);
   }
 
-  // project_point on every lane; returns the lanes without a pixel.
-  typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+  /// project_point's first half on every lane: the three rows of P X and the reciprocal
+  /// of w, the division that bounds the kernel in cache (see sum_one_vector_ahead).
+  struct Ahead {
+    T a, b, w, inv_w;
+  };
+  RTF_SIMD_INLINE Ahead front(T x, T y, T z) const noexcept {
     const T a = V::madd(p[2], z, V::madd(p[1], y, V::madd(p[0], x, p[3])));
     const T b = V::madd(p[6], z, V::madd(p[5], y, V::madd(p[4], x, p[7])));
     const T w = V::madd(p[10], z, V::madd(p[9], y, V::madd(p[8], x, p[11])));
-    const T inv_w = V::div(V::set1(Scalar(1)), w);
-    const T pu = V::mul(a, inv_w), pv = V::mul(b, inv_w);
-    const typename V::mask invalid = V::invalid(w, pu, pv);
-    u = V::nan_where(invalid, pu);
-    v = V::nan_where(invalid, pv);
+    return {a, b, w, V::div(V::set1(Scalar(1)), w)};
+  }
+  /// The second half: u and v by two products; returns the lanes without a pixel (where
+  /// u and v are not yet NaN).
+  RTF_SIMD_INLINE typename V::mask back(const Ahead& f, T& u, T& v) const noexcept {
+    u = V::mul(f.a, f.inv_w);
+    v = V::mul(f.b, f.inv_w);
+    return V::invalid(f.w, u, v);
+  }
+  /// project_point on every lane, NaN where there is no pixel; returns those lanes.
+  typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+    const typename V::mask invalid = back(front(x, y, z), u, v);
+    u = V::nan_where(invalid, u);
+    v = V::nan_where(invalid, v);
     return invalid;
   }
 
@@ -186,6 +199,83 @@ std::size_t sum_over_streamed_tiles(std::size_t begin, std::size_t n, std::size_
   return sum;
 }
 
+/// The vectors of points of an in-cache batch, structure of arrays, for one_vector_ahead.
+template <class Scalar>
+struct SoaVectors {
+  using V = vec<Scalar>;
+  using Ahead = typename Tiles<Scalar>::Ahead;
+  RTF_SIMD_INLINE Ahead front(std::size_t at) const noexcept { return tiles.front(V::load(x + at), V::load(y + at), V::load(z + at)); }
+  // Returns the points without a pixel.
+  RTF_SIMD_INLINE std::size_t back(const Ahead& ahead, std::size_t at) const noexcept {
+    typename V::type pu, pv;
+    const typename V::mask invalid = tiles.back(ahead, pu, pv);
+    V::store_nan_where(u + at, invalid, pu);
+    V::store_nan_where(v + at, invalid, pv);
+    return simd::popcount(V::bits(invalid));
+  }
+  Tiles<Scalar> tiles;
+  const Scalar* RTF_RESTRICT x;
+  const Scalar* RTF_RESTRICT y;
+  const Scalar* RTF_RESTRICT z;
+  Scalar* RTF_RESTRICT u;
+  Scalar* RTF_RESTRICT v;
+};
+/// The same, interleaved.
+template <class Scalar>
+struct InterleavedVectors {
+  using V = vec<Scalar>;
+  using Ahead = typename Tiles<Scalar>::Ahead;
+  RTF_SIMD_INLINE Ahead front(std::size_t at) const noexcept {
+    typename V::type x, y, z;
+    V::load_xyz(xyz + 3 * at, x, y, z);
+    return tiles.front(x, y, z);
+  }
+  RTF_SIMD_INLINE std::size_t back(const Ahead& ahead, std::size_t at) const noexcept {
+    typename V::type pu, pv;
+    const typename V::mask invalid = tiles.back(ahead, pu, pv);
+    V::store_uv(uv + 2 * at, V::nan_where(invalid, pu), V::nan_where(invalid, pv));
+    return simd::popcount(V::bits(invalid));
+  }
+  Tiles<Scalar> tiles;
+  const Scalar* RTF_RESTRICT xyz;
+  Scalar* RTF_RESTRICT uv;
+};
+
+/// Projects the n points (whole vectors) of `vectors` in cache, calling each vector's
+/// front one vector ahead of its back; returns the points with a pixel. In cache the
+/// kernel is bound by the division (the divide floor of BENCH.md), and program order is
+/// the order in which the out-of-order core fills its scheduler: with the next vector's
+/// multiply-adds and division placed before this vector's products, test and stores, the
+/// division's inputs are ready sooner and the divider idles less. Two vectors per
+/// iteration, so that `even` and `odd` keep their registers (handing the next vector's
+/// values to the current one cost a register copy each). Two vectors in flight and P's
+/// twelve coefficients take about 24 registers: for AVX-512's 32 (on the reference machine,
+/// 1000 points, the ratio to the divide floor went from 1.39 to 1.27 in float, 1.87 to
+/// 1.78 interleaved, and 1.10 to 1.08, 1.23 to 1.14 in double); AVX's and SSE2's 16 spilled
+/// and ran 5-20% slower, and they keep the tile loop.
+template <class Vectors>
+std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
+  constexpr std::size_t step = Vectors::V::width;
+  if (n == 0) return 0;
+  std::size_t invalid = 0;
+  std::size_t at = 0;
+  auto even = vectors.front(at);
+  for (; at + 2 * step < n; at += 2 * step) {
+    const auto odd = vectors.front(at + step);
+    invalid += vectors.back(even, at);
+    even = vectors.front(at + 2 * step);
+    invalid += vectors.back(odd, at + step);
+  }
+  if (at + step < n) {
+    const auto odd = vectors.front(at + step);
+    invalid += vectors.back(even, at);
+    invalid += vectors.back(odd, at + step);
+  } else {
+    invalid += vectors.back(even, at);
+  }
+  return n - invalid;
+}
+
 /// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
 /// written with streaming stores after a prologue that aligns u to a cache line; v is
 /// streamed directly when that aligns it too, through ShiftedStream otherwise. (Normal
@@ -225,10 +315,13 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
     });
     for (auto& s : shifted) s.finish();
     simd::stream_fence();
-  } else {
+  } else if constexpr (vec<Scalar>::registers < 32) {  // see one_vector_ahead
     for (; i + tile <= n; i += tile) {
       valid += simd::popcount(tiles.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
     }
+  } else {
+    i = n / tile * tile;
+    valid += one_vector_ahead(SoaVectors<Scalar>{tiles, x, y, z, u, v}, i);
   }
   if (i < n) valid += partial_soa(m, x + i, y + i, z + i, n - i, u + i, v + i);
   return valid;
@@ -250,10 +343,13 @@ std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
       return simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
     });
     simd::stream_fence();
-  } else {
+  } else if constexpr (vec<Scalar>::registers < 32) {
     for (; i + tile <= n; i += tile) {
       valid += simd::popcount(tiles.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
     }
+  } else {
+    i = n / tile * tile;
+    valid += one_vector_ahead(InterleavedVectors<Scalar>{tiles, xyz, uv}, i);
   }
   if (i < n) valid += partial_interleaved(m, xyz + 3 * i, n - i, uv + 2 * i);
   return valid;

@@ -53,6 +53,17 @@
 #define RTF_SIMD_END
 #endif
 
+// For the kernel's small per-vector functions whose call sites g++ would otherwise leave
+// out of line (one_vector_ahead calls each half three times): a call per vector of points
+// costs more than the vector's arithmetic.
+#if defined(__GNUC__) || defined(__clang__)
+#define RTF_SIMD_INLINE __attribute__((always_inline)) inline
+#elif defined(_MSC_VER)
+#define RTF_SIMD_INLINE __forceinline
+#else
+#define RTF_SIMD_INLINE inline
+#endif
+
 // Keeps a product rounded on its own: g++ fuses a multiply intrinsic and an add intrinsic
 // into an FMA when the target has one (-ffp-contract=fast, its GNU-mode default), which
 // would make the dispatched paths round differently from the baseline ones.
@@ -65,11 +76,11 @@
 namespace rtf::detail::simd {
 
 // Each namespace below has vec<float> and vec<double>, describing one vector register:
-//   width, type, mask, set1, load, madd (a * b + c), div, mul,
-//   invalid (the lanes without a pixel, !(v * 0 + u * 0 < w): see project_point),
-//   nan_where (all bits set, a NaN, in the masked lanes), bits (one bit per lane),
-//   load_xyz (width interleaved points into x, y, z), store/stream, store_uv/stream_uv
-//   (u, v interleaved; stream bypasses the cache).
+//   width, registers (how many the instruction set has), type, mask, set1, load,
+//   madd (a * b + c), div, mul, invalid (the lanes without a pixel, !(v * 0 + u * 0 < w):
+//   see project_point), nan_where (all bits set, a NaN, in the masked lanes), bits (one bit per lane),
+//   load_xyz (width interleaved points into x, y, z), store/stream, store_nan_where
+//   (store of nan_where), store_uv/stream_uv (u, v interleaved; stream bypasses the cache).
 
 #if defined(RTF_SIMD_HAVE_AVX512)
 namespace avx512_indices {
@@ -112,12 +123,19 @@ struct vec;
 template <>
 struct vec<double> {
   static constexpr std::size_t width = 8;
+  static constexpr std::size_t registers = 32;
   using type = __m512d;
   using mask = __mmask8;
   static type set1(double a) { return _mm512_set1_pd(a); }
   static type load(const double* p) { return _mm512_loadu_pd(p); }
   static void store(double* p, type a) { _mm512_storeu_pd(p, a); }
   static void stream(double* p, type a) { _mm512_stream_pd(p, a); }
+  // A store, then the NaN over it in the masked lanes: the select costs no vector
+  // operation (the vector ports bound the kernel in cache; stores have their own).
+  static void store_nan_where(double* p, mask m, type a) {
+    _mm512_storeu_pd(p, a);
+    _mm512_mask_storeu_pd(p, m, _mm512_castsi512_pd(_mm512_set1_epi64(-1)));
+  }
 #if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm512_fmadd_pd(a, b, c); }
 #else
@@ -156,12 +174,17 @@ struct vec<double> {
 template <>
 struct vec<float> {
   static constexpr std::size_t width = 16;
+  static constexpr std::size_t registers = 32;
   using type = __m512;
   using mask = __mmask16;
   static type set1(float a) { return _mm512_set1_ps(a); }
   static type load(const float* p) { return _mm512_loadu_ps(p); }
   static void store(float* p, type a) { _mm512_storeu_ps(p, a); }
   static void stream(float* p, type a) { _mm512_stream_ps(p, a); }
+  static void store_nan_where(float* p, mask m, type a) {
+    _mm512_storeu_ps(p, a);
+    _mm512_mask_storeu_ps(p, m, _mm512_castsi512_ps(_mm512_set1_epi32(-1)));
+  }
 #if defined(RTF_SIMD_FMA)
   static type madd(type a, type b, type c) { return _mm512_fmadd_ps(a, b, c); }
 #else
@@ -209,6 +232,7 @@ struct vec;
 template <>
 struct vec<double> {
   static constexpr std::size_t width = 4;
+  static constexpr std::size_t registers = 16;  // on x86-64
   using type = __m256d;
   using mask = __m256d;
   static type set1(double a) { return _mm256_set1_pd(a); }
@@ -230,6 +254,7 @@ struct vec<double> {
     return _mm256_cmp_pd(madd(v, _mm256_setzero_pd(), mul(u, _mm256_setzero_pd())), w, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm256_or_pd(a, m); }
+  static void store_nan_where(double* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_pd(m)); }
   // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: regroup the 128-bit halves into
   // (x0 y0 | x2 y2), (z0 x1 | z2 x3), (y1 z1 | y3 z3), then pick one double from each pair.
@@ -256,6 +281,7 @@ struct vec<double> {
 template <>
 struct vec<float> {
   static constexpr std::size_t width = 8;
+  static constexpr std::size_t registers = 16;  // on x86-64
   using type = __m256;
   using mask = __m256;
   static type set1(float a) { return _mm256_set1_ps(a); }
@@ -277,6 +303,7 @@ struct vec<float> {
     return _mm256_cmp_ps(madd(v, _mm256_setzero_ps(), mul(u, _mm256_setzero_ps())), w, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm256_or_ps(a, m); }
+  static void store_nan_where(float* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
   // Points 0-3 in the low 128-bit lanes, 4-7 in the high ones; then the SSE scheme per lane.
   static type halves(const float* low, const float* high) {
@@ -313,6 +340,7 @@ struct vec;
 template <>
 struct vec<double> {
   static constexpr std::size_t width = 2;
+  static constexpr std::size_t registers = 16;  // on x86-64
   using type = __m128d;
   using mask = __m128d;
   static type set1(double a) { return _mm_set1_pd(a); }
@@ -334,6 +362,7 @@ struct vec<double> {
     return _mm_cmpnlt_pd(madd(v, _mm_setzero_pd(), mul(u, _mm_setzero_pd())), w);
   }
   static type nan_where(mask m, type a) { return _mm_or_pd(a, m); }
+  static void store_nan_where(double* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_pd(m)); }
   // r0 = x0 y0, r1 = z0 x1, r2 = y1 z1.
   static void load_xyz(const double* p, type& x, type& y, type& z) {
@@ -354,6 +383,7 @@ struct vec<double> {
 template <>
 struct vec<float> {
   static constexpr std::size_t width = 4;
+  static constexpr std::size_t registers = 16;  // on x86-64
   using type = __m128;
   using mask = __m128;
   static type set1(float a) { return _mm_set1_ps(a); }
@@ -375,6 +405,7 @@ struct vec<float> {
     return _mm_cmpnlt_ps(madd(v, _mm_setzero_ps(), mul(u, _mm_setzero_ps())), w);
   }
   static type nan_where(mask m, type a) { return _mm_or_ps(a, m); }
+  static void store_nan_where(float* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
   // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: each coordinate is first
   // gathered in pairs (x0 x0 x1 x1, x2 x2 x3 x3), then the pairs are joined.
@@ -427,6 +458,7 @@ namespace scalar {
 template <class Scalar>
 struct vec {
   static constexpr std::size_t width = 1;
+  static constexpr std::size_t registers = 0;  // none: its tiles are left to the compiler
   using type = Scalar;
   using mask = bool;
   static type set1(Scalar a) { return a; }
@@ -438,6 +470,7 @@ struct vec {
   static type div(type a, type b) { return a / b; }
   static mask invalid(type w, type u, type v) { return !(madd(v, Scalar(0), u * Scalar(0)) < w); }
   static type nan_where(mask m, type a) { return m ? all_bits_set<Scalar>() : a; }
+  static void store_nan_where(Scalar* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return m ? 1u : 0u; }
   static void load_xyz(const Scalar* p, type& x, type& y, type& z) {
     x = p[0];
