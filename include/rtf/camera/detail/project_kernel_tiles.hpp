@@ -18,7 +18,7 @@ struct Tiles {
   }
 
   /// project_point's first half on every lane: the three rows of P X and the reciprocal
-  /// of w, the division that bounds the kernel in cache (see sum_one_vector_ahead).
+  /// of w, the division that bounds the kernel in cache (see one_vector_ahead).
   struct Ahead {
     T a, b, w, inv_w;
   };
@@ -204,7 +204,9 @@ template <class Scalar>
 struct SoaVectors {
   using V = vec<Scalar>;
   using Ahead = typename Tiles<Scalar>::Ahead;
-  RTF_SIMD_INLINE Ahead front(std::size_t at) const noexcept { return tiles.front(V::load(x + at), V::load(y + at), V::load(z + at)); }
+  RTF_SIMD_INLINE Ahead front(std::size_t at) const noexcept {
+    return tiles.front(V::load(x + at), V::load(y + at), V::load(z + at));
+  }
   // Returns the points without a pixel.
   RTF_SIMD_INLINE std::size_t back(const Ahead& ahead, std::size_t at) const noexcept {
     typename V::type pu, pv;

@@ -78,9 +78,11 @@ namespace rtf::detail::simd {
 // Each namespace below has vec<float> and vec<double>, describing one vector register:
 //   width, registers (how many the instruction set has), type, mask, set1, load,
 //   madd (a * b + c), div, mul, invalid (the lanes without a pixel, !(v * 0 + u * 0 < w):
-//   see project_point), nan_where (all bits set, a NaN, in the masked lanes), bits (one bit per lane),
-//   load_xyz (width interleaved points into x, y, z), store/stream, store_nan_where
-//   (store of nan_where), store_uv/stream_uv (u, v interleaved; stream bypasses the cache).
+//   see project_point), nan_where (all bits set, a NaN, in the masked lanes), bits (one
+//   bit per lane), load_xyz (width interleaved points into x, y, z), store/stream,
+//   store_nan_where (a store of nan_where; only the in-cache loop of the kernels with 32
+//   registers calls it, the others have it so that any vec runs every loop), store_uv/
+//   stream_uv (u, v interleaved; stream bypasses the cache).
 
 #if defined(RTF_SIMD_HAVE_AVX512)
 namespace avx512_indices {
