@@ -268,13 +268,13 @@ std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
     even = vectors.front(at + 2 * step);
     invalid += vectors.back(odd, at + step);
   }
-  if (at + step < n) {
+  if (at + step < n) {  // an even count: one vector left after `even`
     const auto odd = vectors.front(at + step);
     invalid += vectors.back(even, at);
-    invalid += vectors.back(odd, at + step);
-  } else {
-    invalid += vectors.back(even, at);
+    even = odd;
+    at += step;
   }
+  invalid += vectors.back(even, at);
   return n - invalid;
 }
 

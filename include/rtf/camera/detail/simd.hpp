@@ -54,7 +54,7 @@
 #endif
 
 // For the kernel's small per-vector functions whose call sites g++ would otherwise leave
-// out of line (one_vector_ahead calls each half three times): a call per vector of points
+// out of line (one_vector_ahead calls each half at four places): a call per vector of points
 // costs more than the vector's arithmetic.
 #if defined(__GNUC__) || defined(__clang__)
 #define RTF_SIMD_INLINE __attribute__((always_inline)) inline
