@@ -37,7 +37,7 @@ struct Samples {
       matrices.push_back(q.toRotationMatrix());
       rotations.push_back(R::from_matrix_unchecked(matrices.back()));
       quaternions.push_back(q);
-      rotation_vectors.push_back(rotations.back().log());
+      rotation_vectors.push_back(rotations.back().to_rotation_vector());
       euler_zyx.push_back(Eigen::Vector3d(normal(rng), 0.5 * normal(rng), normal(rng)));
       Eigen::Matrix<double, 6, 1> xi;
       xi << normal(rng), normal(rng), normal(rng), rotation_vectors.back();
@@ -107,7 +107,7 @@ void so3_exp_eigen(benchmark::State& s) {
   run(s, samples().rotation_vectors,
       [](const Eigen::Vector3d& w) { return Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix(); });
 }
-void so3_log_rtf(benchmark::State& s) { run(s, samples().rotations, [](const R& r) { return r.log(); }); }
+void so3_log_rtf(benchmark::State& s) { run(s, samples().rotations, [](const R& r) { return r.to_rotation_vector(); }); }
 void so3_log_eigen(benchmark::State& s) {
   run(s, samples().matrices, [](const Eigen::Matrix3d& m) {
     const Eigen::AngleAxisd aa(m);

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <rtf/camera/batched.hpp>
 #include <rtf/rtf.hpp>
 
 #include <algorithm>
@@ -173,7 +174,7 @@ void opencv_project_points(benchmark::State& state) {
   Scene<S> s(n);
   constexpr int type = sizeof(S) == 8 ? CV_64FC3 : CV_32FC3;
   const cv::Mat points(static_cast<int>(n), 1, type, s.xyz.data());
-  const Eigen::Matrix<double, 3, 1> rvec_e = s.camera.extrinsics().rotation().template cast<double>().log();
+  const Eigen::Matrix<double, 3, 1> rvec_e = s.camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
   const Eigen::Matrix<double, 3, 1> tvec_e = s.camera.extrinsics().translation().eigen().template cast<double>();
   const cv::Mat rvec = (cv::Mat_<double>(3, 1) << rvec_e.x(), rvec_e.y(), rvec_e.z());
   const cv::Mat tvec = (cv::Mat_<double>(3, 1) << tvec_e.x(), tvec_e.y(), tvec_e.z());

@@ -2,6 +2,7 @@
 // Projects a point cloud into both, backprojects one pixel at its depth, triangulates the
 // same point from the two pixels, recovers a camera from its projection matrix, and shows
 // what a point behind the cameras gives.
+#include <rtf/camera/batched.hpp>  // Camera::project of a batch of points
 #include <rtf/rtf.hpp>
 
 #include <cmath>

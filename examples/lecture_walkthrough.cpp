@@ -4,6 +4,8 @@
 // prints and which value is right; rtf follows the slide's equations.
 #include <rtf/rtf.hpp>
 
+#include "lecture_formulas.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <string>

@@ -41,6 +41,8 @@ foreach(_kind unit property)
   target_link_libraries(rtf_${_kind}_tests PRIVATE rtf_test_support)
   catch_discover_tests(rtf_${_kind}_tests)
 endforeach()
+# The lecture's closed-form formulas live with the lecture walkthrough example.
+target_include_directories(rtf_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/examples")
 
 add_subdirectory(kernel)
 add_subdirectory(compile_fail)

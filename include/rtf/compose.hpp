@@ -81,14 +81,14 @@ struct step_frame_must_be {
 
 template <class World, class Body, class Result, class M>
 Result apply_step(const Result& pose, const CurrentFrameMotion<M>& step) {
-  // About the current frame: post-multiply (lecture: R_2^0 = R_1^0 R_2^1).
+  // About the current frame: post-multiply (R_2^0 = R_1^0 R_2^1, Spong et al., 2.4.1).
   static_assert(step_frame_must_be<Body, typename motion_traits<M>::frame>::value);
   return pose * motion_traits<M>::template retag<Body>(step.motion);
 }
 
 template <class World, class Body, class Result, class M>
 Result apply_step(const Result& pose, const FixedFrameMotion<M>& step) {
-  // About the fixed frame: pre-multiply (lecture: R_2^0 = R R_1^0).
+  // About the fixed frame: pre-multiply (R_2^0 = R R_1^0, Spong et al., 2.4.2).
   static_assert(step_frame_must_be<World, typename motion_traits<M>::frame>::value);
   return motion_traits<M>::template retag<World>(step.motion) * pose;
 }
@@ -132,13 +132,13 @@ FixedFrameMotion<Motion> fixed(const Motion& motion) {
 /// frames and applied in the order given: each current(m) is post-multiplied (a motion
 /// about Body's current axes, retagged Transform<Body, Body>), each fixed(m) is
 /// pre-multiplied (about World's fixed axes, retagged Transform<World, World>). This is
-/// the lecture's composition law ("Rules for Composition of Rotational Transformations").
+/// the composition law of Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.4.
 /// Unwrapped steps already tagged <Body, Body> or <World, World> go to their side.
 ///
 /// The result is a Rotation<World, Body> when every step is a rotation, else a
 /// Transform<World, Body>. All steps must share one scalar type.
 ///
-///     // The lecture's five-step sequence, R = Rx(d) Rz(a) Rx(t) Rz(p) Ry(b):
+///     // Spong et al.'s five-step example (2.4), R = Rx(d) Rz(a) Rx(t) Rz(p) Ry(b):
 ///     auto r = compose<World, Body>(current(rot_x(t)), current(rot_z(p)), fixed(rot_z(a)),
 ///                                   current(rot_y(b)), fixed(rot_x(d)));
 template <class World, class Body, class... Steps>

@@ -82,11 +82,15 @@ struct chain_diagnosis {
   static constexpr bool shape_known = fixed_motion_on_right || current_motion_on_left;
   // b * a would chain: b's From frame is a's To frame.
   static constexpr bool reversed = !chains && !shape_known && same_frame<RightFrom, LeftTo>;
+  // a and b map the same two frames: both relative transforms chain, to different frames.
+  static constexpr bool same_frames =
+      !chains && !shape_known && !reversed && same_frame<LeftFrom, RightFrom> && same_frame<LeftTo, RightTo>;
   static constexpr bool share_from =
-      !chains && !shape_known && !reversed && same_frame<LeftFrom, RightFrom>;
+      !chains && !shape_known && !reversed && !same_frames && same_frame<LeftFrom, RightFrom>;
   static constexpr bool share_to =
-      !chains && !shape_known && !reversed && !share_from && same_frame<LeftTo, RightTo>;
-  static constexpr bool unrelated = !chains && !shape_known && !reversed && !share_from && !share_to;
+      !chains && !shape_known && !reversed && !same_frames && !share_from && same_frame<LeftTo, RightTo>;
+  static constexpr bool unrelated =
+      !chains && !shape_known && !reversed && !same_frames && !share_from && !share_to;
 };
 
 /// The check behind every `left * right` of frame-tagged maps.
@@ -104,6 +108,10 @@ struct frames_must_chain {
   static_assert(!diagnosis::reversed,
                 "rtf: frame mismatch: the operands chain the other way round; "
                 "did you mean b * a?");
+  static_assert(!diagnosis::same_frames,
+                "rtf: frame mismatch: a and b map the same two frames, X<A, B> * X<A, B>; the "
+                "transform between them is a.inverse() * b (an X<B, B>, in B) or a * b.inverse() "
+                "(an X<A, A>, in A)");
   static_assert(!diagnosis::share_from,
                 "rtf: frame mismatch: a * b needs a's From frame to equal b's To frame, but "
                 "a and b share their From frame; did you mean a * b.inverse()?");
@@ -140,8 +148,9 @@ struct frames_must_be_equal {
   static constexpr bool equal = same_frame<To, OtherTo> && same_frame<From, OtherFrom>;
   static constexpr bool swapped = !equal && same_frame<To, OtherFrom> && same_frame<From, OtherTo>;
   static_assert(!swapped,
-                "rtf: frame mismatch: X<A, B> cannot become X<B, A>; that is the inverse: "
-                "call .inverse()");
+                "rtf: frame mismatch: the value maps the other way round (X<B, A> where X<A, B> "
+                "is declared): it is the inverse of what is wanted; add .inverse() to the value, "
+                "or remove the one it has");
   static_assert(equal || swapped,
                 "rtf: frame mismatch: conversion between different frames; if the relabelling "
                 "is really meant, say so with .relabel<NewTo, NewFrom>()");

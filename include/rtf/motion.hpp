@@ -7,7 +7,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "rtf/error.hpp"
+#include "rtf/detail/so3.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
 #include "rtf/rotation.hpp"
@@ -43,7 +43,7 @@ Rotation<F, F, Scalar> rot_x(Scalar angle) {
 }
 
 /// Rotation by `angle` about the y axis of F: [[c,0,s],[0,1,0],[-s,0,c]]
-/// (z' = z c - x s, x' = z s + x c; the lecture's printed 4x4 for this one is wrong).
+/// (z' = z c - x s, x' = z s + x c; Spong et al., 2.2.2).
 template <class F = DefaultFrame, class Scalar>
 Rotation<F, F, Scalar> rot_y(Scalar angle) {
   detail::check_angle_type<Scalar>();
@@ -102,7 +102,7 @@ auto trans(const Eigen::MatrixBase<Derived>& v) {
   }
 }
 
-/// Translation by d along the x axis of F (the lecture's Trans_x,d).
+/// Translation by d along the x axis of F (Spong et al.'s Trans_x,d, 2.7).
 template <class F = DefaultFrame, class Scalar>
 Transform<F, F, Scalar> trans_x(Scalar d) {
   return trans(Vector<F, Scalar>(d, Scalar(0), Scalar(0)));
@@ -119,7 +119,7 @@ Transform<F, F, Scalar> trans_z(Scalar d) {
 }
 
 /// Rotation by `angle` about the line through `point` along `direction` (right-hand rule
-/// about direction): the lecture's translate, rotate, translate back,
+/// about direction): translate the line to the origin, rotate, translate back,
 /// Trans(p) Rot(k, angle) Trans(-p) = [R, p - R p]. Throws rtf::InvalidArgument for a
 /// zero or non-finite direction, or a NaN or Inf angle.
 template <class F, class Scalar>
@@ -138,16 +138,15 @@ Transform<F, F, typename D1::Scalar> rot_about_line(const Eigen::MatrixBase<D1>&
                         Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(direction)), angle);
 }
 
-/// Rotation of the plane F by `angle` (radians, counter-clockwise) about its origin: the
-/// lecture's R_theta. Like rot_x, it never throws (a NaN angle gives a NaN matrix).
+/// Rotation of the plane F by `angle` (radians, counter-clockwise) about its origin. Like
+/// rot_x, it never throws (a NaN angle gives a NaN matrix).
 template <class F = DefaultFrame, class Scalar>
 Rotation2<F, F, Scalar> rot(Scalar angle) {
   detail::check_angle_type<Scalar>();
   return Rotation2<F, F, Scalar>::exp(angle);
 }
 
-/// Rotation of the plane F by `angle` about the point p: the lecture's
-/// T_x,y R_theta T_-x,-y ("Why Homogeneous Coordinates?") = [R, p - R p].
+/// Rotation of the plane F by `angle` about the point p: T(p) R(angle) T(-p) = [R, p - R p].
 template <class F, class Scalar>
 Transform2<F, F, Scalar> rot_about_point(const Point2<F, Scalar>& p, typename Point2<F, Scalar>::scalar_type angle) {
   const Rotation2<F, F, Scalar> r = rot<F>(angle);

@@ -11,18 +11,17 @@
 #include <type_traits>
 #include <utility>
 
+#include "rtf/detail/space.hpp"
 #include "rtf/frame.hpp"
 
 namespace rtf {
 
-template <class F, class Scalar = double>
-class Vector;
-template <class F, class Scalar = double>
-class Point;
-template <class F, class Scalar = double>
-class Vector2;
-template <class F, class Scalar = double>
-class Point2;
+/// The Cartesian point type of dimension Dim (2 or 3) in frame F: Point2 or Point.
+template <class F, class Scalar, int Dim>
+using point_t = typename detail::space<Dim>::template point<F, Scalar>;
+/// The free vector type of dimension Dim (2 or 3) in frame F: Vector2 or Vector.
+template <class F, class Scalar, int Dim>
+using vector_t = typename detail::space<Dim>::template vector<F, Scalar>;
 
 namespace detail {
 
@@ -86,6 +85,8 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
 
  public:
   using typename Base::eigen_type;
+  /// A direction: rigid and affine maps rotate (and scale) it, but do not translate it.
+  static constexpr bool is_position = false;
 
   Scalar norm() const { return this->c_.norm(); }
   Scalar squared_norm() const { return this->c_.squaredNorm(); }
@@ -125,6 +126,8 @@ class PointOps : public Coordinates<Self, F, Scalar, Dim> {
   using Base = Coordinates<Self, F, Scalar, Dim>;
 
  public:
+  /// A position: rigid and affine maps translate it.
+  static constexpr bool is_position = true;
   /// The origin of F.
   static Self<F, Scalar> origin() { return Self<F, Scalar>(); }
   /// The displacement from the origin of F to this point.

@@ -1,110 +1,75 @@
-// rtf/rotation.hpp: Rotation<To, From>, an element of SO(3) mapping From coordinates to To.
+// rtf/rotation.hpp: Rotation<To, From>, an element of SO(3) mapping From coordinates to To, with
+// its parameterizations (axis-angle, rotation vector, quaternion, Euler angles).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include <array>
 #include <cmath>
-#include <optional>
+#include <limits>
 #include <ostream>
-#include <string>
-#include <type_traits>
+#include <string_view>
 
-#include "rtf/detail/rotation_check.hpp"
+#include "rtf/detail/euler.hpp"
+#include "rtf/detail/quaternion.hpp"
+#include "rtf/detail/rotation_base.hpp"
+#include "rtf/detail/so3.hpp"
 #include "rtf/error.hpp"
+#include "rtf/euler.hpp"
 #include "rtf/frame.hpp"
-#include "rtf/parameterize/axis_angle.hpp"
-#include "rtf/parameterize/euler.hpp"
-#include "rtf/parameterize/quaternion.hpp"
 #include "rtf/point.hpp"
 #include "rtf/tolerance.hpp"
 
 namespace rtf {
 
-namespace detail {
-/// Tag of the constructors that skip validation: products and inverses of rotations are
-/// rotations by construction, and checking them again would cost on the hot path.
-struct trusted_t {
-  explicit trusted_t() = default;
+/// A rotation by `angle` (radians, right-hand rule) about the unit vector `axis`.
+/// `Rotation::to_axis_angle()` returns angle in [0, pi]; at angle 0 the axis is
+/// undetermined and reported as (1, 0, 0); at angle pi, where k and -k give the same
+/// rotation, the axis's largest-magnitude component is positive.
+template <class Scalar>
+struct AxisAngle {
+  Eigen::Matrix<Scalar, 3, 1> axis;
+  Scalar angle;
 };
-inline constexpr trusted_t trusted{};
-}  // namespace detail
 
 /// A rotation, element of SO(3), that maps coordinates in `From` to coordinates in `To`:
 /// p_To = R p_From. Equally, the orientation of frame From relative to frame To: its
-/// columns are From's x, y, z axes written in To (the lecture's R_From^To, "Rotations
-/// in Three Dimensions"). Active convention, column vectors.
+/// columns are From's x, y, z axes written in To (R_From^To of Spong, Hutchinson &
+/// Vidyasagar, Robot Modeling and Control, 2.2). Active convention, column vectors.
 ///
 /// Invariant: matrix() is orthonormal with det +1, to the tolerance it was checked with.
 /// Composition follows the frames, `Rotation<A, B> * Rotation<B, C> -> Rotation<A, C>`;
-/// any other pairing is a compile error naming both frames.
-template <class To, class From, class Scalar = double>
-class Rotation {
+/// any other pairing is a compile error naming the rule (rtf/detail/rotation_base.hpp
+/// holds what Rotation shares with Rotation2).
+template <class To, class From, class Scalar>
+class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
+  using Base = detail::RotationBase<To, From, Scalar, 3>;
+
  public:
-  using scalar_type = Scalar;
-  using to_frame = To;
-  using from_frame = From;
-  using matrix_type = Eigen::Matrix<Scalar, 3, 3>;
+  using typename Base::matrix_type;
+  using vector_type = Eigen::Matrix<Scalar, 3, 1>;
+  static constexpr std::string_view kind_name = "Rotation";
 
   /// The identity.
-  Rotation() : r_(matrix_type::Identity()) {}
-
+  Rotation() = default;
   /// From a 3x3 matrix, checked like `from_matrix` (throws rtf::InvalidArgument).
   template <class Derived>
-  explicit Rotation(const Eigen::MatrixBase<Derived>& m) : Rotation(from_matrix(m)) {}
-
+  explicit Rotation(const Eigen::MatrixBase<Derived>& m) : Rotation(Base::from_matrix(m)) {}
   /// From a quaternion, as from_quaternion (normalized; zero or non-finite throws).
   explicit Rotation(const Eigen::Quaternion<Scalar>& q) : Rotation(from_quaternion(q)) {}
-
   /// From an Eigen angle-axis, as from_axis_angle. The axis is normalized (Eigen requires
   /// the caller to do it); a zero or non-finite axis or angle throws rtf::InvalidArgument.
   explicit Rotation(const Eigen::AngleAxis<Scalar>& aa) : Rotation(from_axis_angle(aa.axis(), aa.angle())) {}
-
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
   template <class Derived>
-  Rotation(detail::trusted_t, const Eigen::MatrixBase<Derived>& m) : r_(m) {}
-
+  Rotation(detail::trusted_t, const Eigen::MatrixBase<Derived>& m) : Base(detail::trusted, m) {}
   /// Rotations of other frames or scalars never convert implicitly; this overload exists
   /// to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>
-  Rotation(const Rotation<OtherTo, OtherFrom, OtherScalar>&) {
-    static_assert(detail::frames_must_be_equal<To, From, OtherTo, OtherFrom>::value);
-    static_assert(detail::scalars_must_match<Scalar, OtherScalar>::value);
-  }
-
-  static Rotation identity() { return Rotation(); }
-
-  /// Checked construction: M must be finite, max |M^T M - I| <= tolerance and
-  /// |det M - 1| <= tolerance. Throws rtf::InvalidArgument naming the defect and its size.
-  template <class Derived>
-  static Rotation from_matrix(const Eigen::MatrixBase<Derived>& m,
-                              Scalar tolerance = default_tolerance<Scalar>()) {
-    check_shape<Derived>();
-    const std::string defect = detail::rotation_matrix_defect(m, tolerance);
-    if (!defect.empty()) throw InvalidArgument("rtf::Rotation::from_matrix: " + defect);
-    return Rotation(detail::trusted, m);
-  }
-
-  /// As from_matrix, but std::nullopt instead of an exception.
-  template <class Derived>
-  static std::optional<Rotation> try_from_matrix(const Eigen::MatrixBase<Derived>& m,
-                                                 Scalar tolerance = default_tolerance<Scalar>()) {
-    check_shape<Derived>();
-    if (!detail::rotation_matrix_defect(m, tolerance).empty()) return std::nullopt;
-    return Rotation(detail::trusted, m);
-  }
-
-  /// For callers who guarantee M is in SO(3): checked by an assertion in debug builds
-  /// only. Garbage in gives garbage out in release builds.
-  template <class Derived>
-  static Rotation from_matrix_unchecked(const Eigen::MatrixBase<Derived>& m) {
-    check_shape<Derived>();
-    RTF_ASSERT(detail::rotation_matrix_defect(m, default_tolerance<Scalar>()).empty() &&
-               "rtf::Rotation::from_matrix_unchecked: matrix is not in SO(3)");
-    return Rotation(detail::trusted, m);
-  }
+  Rotation(const Rotation<OtherTo, OtherFrom, OtherScalar>& other) : Base(other) {}
 
   /// The rotation nearest to M in the Frobenius norm: U diag(1, 1, det(U V^T)) V^T from
   /// the SVD M = U S V^T (the polar factor, with a reflection turned into the nearest
@@ -112,7 +77,7 @@ class Rotation {
   /// the nearest rotation is not unique.
   template <class Derived>
   static Rotation nearest(const Eigen::MatrixBase<Derived>& m) {
-    check_shape<Derived>();
+    Base::template check_shape<Derived>();
     if (!m.allFinite()) throw InvalidArgument("rtf::Rotation::nearest: matrix has a NaN or Inf entry");
     const matrix_type a = m;
     const Eigen::JacobiSVD<matrix_type> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -128,14 +93,13 @@ class Rotation {
 
   /// Re-orthonormalizes a rotation that drifted from SO(3) through long chains of
   /// products: Newton's iteration X <- (X + X^-T) / 2 for the orthogonal polar factor,
-  /// which is the nearest rotation when det > 0. Converges quadratically; a drift of
-  /// 1e-10 is gone after two steps. Precondition: the matrix is near SO(3) (any product
-  /// of rtf rotations is); for arbitrary matrices use nearest(). Interval: in double,
-  /// once every 1000 products keeps a chain in SO(3) to 1e-9 or better (tested over 1e5
-  /// products).
+  /// which is the nearest rotation when det > 0 (Higham, Functions of Matrices, 8.3).
+  /// Converges quadratically; a drift of 1e-10 is gone after two steps. Precondition: the
+  /// matrix is near SO(3) (any product of rtf rotations is); for arbitrary matrices use
+  /// nearest(). Interval: in double, once every 1000 products keeps a chain in SO(3) to
+  /// 1e-9 or better (tested over 1e5 products).
   Rotation normalized() const {
-    using std::abs;
-    matrix_type x = r_;
+    matrix_type x = this->r_;
     for (int step = 0; step < 8; ++step) {
       const matrix_type next = Scalar(0.5) * (x + x.inverse().transpose());
       const Scalar change = (next - x).cwiseAbs().maxCoeff();
@@ -145,34 +109,39 @@ class Rotation {
     return Rotation(detail::trusted, x);
   }
 
-  // -- Axis-angle and rotation vector (DESIGN 5; lecture "Axis/Angle Representation") ----
+  // -- Axis-angle and rotation vector (Spong et al., 2.5.3) -----------------------------
 
   /// The rotation by `angle` (radians, right-hand rule) about `axis` (any non-zero
-  /// length; normalized here), by Rodrigues' formula R_k,theta. Throws
-  /// rtf::InvalidArgument for a zero or non-finite axis or a NaN or Inf angle.
+  /// length; normalized here), by Rodrigues' formula. Throws rtf::InvalidArgument for a
+  /// zero or non-finite axis or a NaN or Inf angle.
   template <class Derived>
   static Rotation from_axis_angle(const Eigen::MatrixBase<Derived>& axis, Scalar angle) {
-    const Eigen::Matrix<Scalar, 3, 1> k = checked_axis(axis);
+    const vector_type k = checked_axis(axis);
     return Rotation(detail::trusted, detail::rodrigues(k, checked_angle(angle)));
   }
   static Rotation from_axis_angle(const AxisAngle<Scalar>& aa) { return from_axis_angle(aa.axis, aa.angle); }
 
   /// Axis and angle with the angle in [0, pi] (see AxisAngle for the axis at 0 and pi).
   /// Exact at every angle: see detail::so3_log for the method near 0 and near pi.
-  AxisAngle<Scalar> to_axis_angle() const { return detail::axis_angle_from_matrix(r_); }
+  AxisAngle<Scalar> to_axis_angle() const {
+    AxisAngle<Scalar> aa;
+    detail::so3_axis_angle(this->r_, aa.axis, aa.angle);
+    return aa;
+  }
 
   /// The rotation angle in [0, pi].
   Scalar angle() const { return to_axis_angle().angle; }
 
-  /// From the rotation vector r = angle * axis (the lecture's r = theta k). Throws
-  /// rtf::InvalidArgument if r has a NaN or Inf component; r = 0 is the identity.
+  /// From the rotation vector r = angle * axis. Throws rtf::InvalidArgument if r has a NaN
+  /// or Inf component; r = 0 is the identity.
   template <class Derived>
   static Rotation from_rotation_vector(const Eigen::MatrixBase<Derived>& r) {
     if (!r.allFinite()) throw InvalidArgument("rtf::Rotation::from_rotation_vector: vector has a NaN or Inf entry");
     return exp(r);
   }
-  /// The rotation vector angle * axis, with angle in [0, pi].
-  Eigen::Matrix<Scalar, 3, 1> to_rotation_vector() const { return detail::so3_log(r_); }
+  /// The rotation vector angle * axis with angle in [0, pi]: the log of SO(3), the inverse
+  /// of exp, exact near 0 and near pi.
+  vector_type to_rotation_vector() const { return detail::so3_log(this->r_); }
 
   /// exp of so(3): the rotation by |omega| about omega, Taylor series near 0 so that
   /// autodiff scalars stay finite at the identity. Unchecked, for optimizers: a NaN or
@@ -180,10 +149,8 @@ class Rotation {
   template <class Derived>
   static Rotation exp(const Eigen::MatrixBase<Derived>& omega) {
     static_assert(Derived::SizeAtCompileTime == 3, "rtf: Rotation::exp takes a 3-vector");
-    return Rotation(detail::trusted, detail::so3_exp(Eigen::Matrix<Scalar, 3, 1>(omega)));
+    return Rotation(detail::trusted, detail::so3_exp(vector_type(omega)));
   }
-  /// log of SO(3): the rotation vector omega with |omega| in [0, pi], exact near 0 and pi.
-  Eigen::Matrix<Scalar, 3, 1> log() const { return detail::so3_log(r_); }
 
   // -- Quaternions (Hamilton convention, as Eigen's: v' = q v q*) ---------------------
 
@@ -203,9 +170,9 @@ class Rotation {
   }
   /// The unit quaternion, canonical w >= 0, by Shepperd's method (stable in all four
   /// branches; see detail::quaternion_from_matrix).
-  Eigen::Quaternion<Scalar> to_quaternion() const { return detail::quaternion_from_matrix(r_); }
+  Eigen::Quaternion<Scalar> to_quaternion() const { return detail::quaternion_from_matrix(this->r_); }
 
-  // -- Euler angles (DESIGN 5; lecture "Euler Angles" and "Roll, Pitch, Yaw") -----------
+  // -- Euler angles (Spong et al., 2.5.1 and 2.5.2; all 12 sequences) -------------------
 
   /// From Euler angles in the order the rotations are applied: intrinsic<A, B, C> gives
   /// R_A(a1) R_B(a2) R_C(a3), extrinsic<A, B, C> gives R_C(a3) R_B(a2) R_A(a1). Throws
@@ -224,50 +191,13 @@ class Rotation {
   /// Both Euler-angle solutions for the sequence, and gimbal lock (see EulerAngles).
   template <class Seq>
   EulerAngles<Scalar> to_euler() const {
-    return detail::euler_from_matrix<Seq>(r_);
+    return detail::euler_from_matrix<Seq>(this->r_);
   }
 
-  /// The 3x3 matrix R_From^To.
-  const matrix_type& matrix() const noexcept { return r_; }
-
-  /// From's axes written in To: the columns of the matrix (the lecture's n, s, a).
-  Vector<To, Scalar> x_axis() const { return Vector<To, Scalar>(r_.col(0)); }
-  Vector<To, Scalar> y_axis() const { return Vector<To, Scalar>(r_.col(1)); }
-  Vector<To, Scalar> z_axis() const { return Vector<To, Scalar>(r_.col(2)); }
-
-  /// R^-1 = R^T, with the frames swapped.
-  Rotation<From, To, Scalar> inverse() const {
-    return Rotation<From, To, Scalar>(detail::trusted, r_.transpose());
-  }
-
-  /// The same motion written in another frame (similarity transformation, lecture
-  /// "Similarity Transformations"): for this A : Rotation<F0, F0> and R01 : Rotation<F0, F1>,
-  /// A.expressed_in(R01) = R01^-1 A R01 : Rotation<F1, F1>.
-  template <class F1>
-  Rotation<F1, F1, Scalar> expressed_in(const Rotation<To, F1, Scalar>& r01) const {
-    static_assert(detail::same_frame<To, From>,
-                  "rtf: frame mismatch: expressed_in applies to a motion Rotation<F, F>, "
-                  "not to a rotation between two frames");
-    return Rotation<F1, F1, Scalar>(detail::trusted, r01.matrix().transpose() * r_ * r01.matrix());
-  }
-
-  /// The same matrix with other frame tags: the one explicit, greppable way to say that
-  /// a rotation between two frames also relates two others.
-  template <class NewTo, class NewFrom>
-  Rotation<NewTo, NewFrom, Scalar> relabel() const {
-    return Rotation<NewTo, NewFrom, Scalar>(detail::trusted, r_);
-  }
-
-  /// The same rotation in another scalar type (float <-> double, or an autodiff type).
-  template <class NewScalar>
-  Rotation<To, From, NewScalar> cast() const {
-    return Rotation<To, From, NewScalar>(detail::trusted, r_.template cast<NewScalar>());
-  }
-
-  /// True if every entry of the two matrices differs by at most `tolerance`.
-  bool is_approx(const Rotation& other, Scalar tolerance = default_tolerance<Scalar>()) const {
-    return (r_ - other.r_).cwiseAbs().maxCoeff() <= tolerance;
-  }
+  /// From's axes written in To: the columns of the matrix (Spong et al.'s n, s, a).
+  Vector<To, Scalar> x_axis() const { return Vector<To, Scalar>(this->r_.col(0)); }
+  Vector<To, Scalar> y_axis() const { return Vector<To, Scalar>(this->r_.col(1)); }
+  Vector<To, Scalar> z_axis() const { return Vector<To, Scalar>(this->r_.col(2)); }
 
   /// Eigen's quaternion of this rotation (to_quaternion: Hamilton, w >= 0).
   explicit operator Eigen::Quaternion<Scalar>() const { return to_quaternion(); }
@@ -278,15 +208,6 @@ class Rotation {
   }
 
  private:
-  template <class Derived>
-  static constexpr void check_shape() {
-    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 3,
-                  "rtf: a Rotation is built from a 3x3 matrix");
-    static_assert(std::is_same_v<typename Derived::Scalar, Scalar>,
-                  "rtf: scalar mismatch: the matrix's scalar type differs from the Rotation's; "
-                  "cast the matrix first");
-  }
-
   static Eigen::Quaternion<Scalar> checked_unit(const Eigen::Quaternion<Scalar>& q) {
     const Scalar n = q.norm();
     if (!q.coeffs().allFinite() || !(n > Scalar(0))) {
@@ -295,9 +216,9 @@ class Rotation {
     return Eigen::Quaternion<Scalar>(q.coeffs() / n);
   }
   template <class Derived>
-  static Eigen::Matrix<Scalar, 3, 1> checked_axis(const Eigen::MatrixBase<Derived>& axis_in) {
+  static vector_type checked_axis(const Eigen::MatrixBase<Derived>& axis_in) {
     static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation axis is a 3-vector");
-    const Eigen::Matrix<Scalar, 3, 1> axis = axis_in;
+    const vector_type axis = axis_in;
     const Scalar n = axis.norm();
     if (!axis.allFinite() || !(n > Scalar(0))) {
       throw InvalidArgument("rtf::Rotation: rotation axis is zero or not finite");
@@ -309,70 +230,32 @@ class Rotation {
     if (!isfinite(angle)) throw InvalidArgument("rtf::Rotation: rotation angle is NaN or Inf");
     return angle;
   }
-
-  matrix_type r_;
 };
 
-/// Rotation<A, B> * Rotation<B, C> -> Rotation<A, C> (the lecture's R_2^0 = R_1^0 R_2^1).
-template <class A, class B, class C, class D, class S1, class S2>
-Rotation<A, D, S1> operator*(const Rotation<A, B, S1>& left, const Rotation<C, D, S2>& right) {
-  constexpr bool ok = detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
-  if constexpr (ok) {
-    return Rotation<A, D, S1>(detail::trusted, left.matrix() * right.matrix());
-  } else {
-    return {};
-  }
+/// The left Jacobian of SO(3), J_l(w) = I + B [w]x + C [w]x^2 with
+/// B = (1 - cos t)/t^2, C = (t - sin t)/t^3, t = |w|: exp(w + d) = exp(J_l(w) d) exp(w)
+/// to first order in d. It is also the V of SE(3)'s exp: translation = J_l(omega) rho.
+/// Taylor series in t^2 near 0 (Barfoot, State Estimation for Robotics, eq. 7.77).
+template <class Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian(const Eigen::MatrixBase<Derived>& w) {
+  static_assert(Derived::SizeAtCompileTime == 3, "rtf: so3_left_jacobian takes a 3-vector");
+  return detail::so3_left_jacobian(Eigen::Matrix<typename Derived::Scalar, 3, 1>(w));
 }
 
-/// Rotation<A, B> applied to a free vector in B gives the same vector in A.
-template <class A, class B, class F, class S1, class S2>
-Vector<A, S1> operator*(const Rotation<A, B, S1>& r, const Vector<F, S2>& v) {
-  constexpr bool ok = detail::map_must_accept<B, F>::value && detail::scalars_must_match<S1, S2>::value;
-  if constexpr (ok) {
-    return Vector<A, S1>(Eigen::Matrix<S1, 3, 1>(r.matrix() * v.eigen()));
-  } else {
-    return {};
-  }
-}
-
-/// Rotation<A, B> applied to a point in B (about the common origin of A and B).
-template <class A, class B, class F, class S1, class S2>
-Point<A, S1> operator*(const Rotation<A, B, S1>& r, const Point<F, S2>& p) {
-  constexpr bool ok = detail::map_must_accept<B, F>::value && detail::scalars_must_match<S1, S2>::value;
-  if constexpr (ok) {
-    return Point<A, S1>(Eigen::Matrix<S1, 3, 1>(r.matrix() * p.eigen()));
-  } else {
-    return {};
-  }
-}
-
-/// Rotation<A, B> applied to a batch of points in B, as one matrix product.
-template <class A, class B, class F, class S1, class S2>
-Points<A, S1> operator*(const Rotation<A, B, S1>& r, const Points<F, S2>& p) {
-  constexpr bool ok = detail::map_must_accept<B, F>::value && detail::scalars_must_match<S1, S2>::value;
-  if constexpr (ok) {
-    return Points<A, S1>(r.matrix() * p.eigen());
-  } else {
-    return {};
-  }
-}
-
-/// Exact equality of the matrices (use is_approx to compare computed rotations).
-template <class To, class From, class S>
-bool operator==(const Rotation<To, From, S>& a, const Rotation<To, From, S>& b) {
-  return a.matrix() == b.matrix();
-}
-template <class To, class From, class S>
-bool operator!=(const Rotation<To, From, S>& a, const Rotation<To, From, S>& b) {
-  return !(a == b);
+/// The inverse of so3_left_jacobian: J_l^-1(w) = I - [w]x / 2 + D [w]x^2 with
+/// D = (1 - t sin t / (2 (1 - cos t))) / t^2; Taylor series in t^2 near 0. Finite for
+/// |w| < 2 pi, which covers every rotation vector returned by log (|w| <= pi).
+template <class Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian_inverse(const Eigen::MatrixBase<Derived>& w) {
+  static_assert(Derived::SizeAtCompileTime == 3, "rtf: so3_left_jacobian_inverse takes a 3-vector");
+  return detail::so3_left_jacobian_inverse(Eigen::Matrix<typename Derived::Scalar, 3, 1>(w));
 }
 
 /// Prints "Rotation<To, From>" and the matrix.
 template <class To, class From, class S>
 std::ostream& operator<<(std::ostream& os, const Rotation<To, From, S>& r) {
   const Eigen::IOFormat format(Eigen::StreamPrecision, 0, ", ", "\n", "  [", "]");
-  return os << "Rotation<" << frame_name<To>() << ", " << frame_name<From>() << ">\n"
-            << r.matrix().format(format);
+  return os << "Rotation<" << frame_name<To>() << ", " << frame_name<From>() << ">\n" << r.matrix().format(format);
 }
 
 /// Frame-free aliases, all on rtf::DefaultFrame.

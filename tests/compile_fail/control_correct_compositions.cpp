@@ -25,6 +25,14 @@ int main() {
                                                             rtf::current(rtf::rot_x<Body>(0.3)));
   const rtf::Rotation<Body, Body> similar = rtf::rot_z<World>(0.3).expressed_in(pose.rotation());
   const rtf::Transform<World, Body> via_inverse = chained * T_camera_link.inverse() * T_body_camera.inverse();
+  rtf::Transform<World, Body> moved = pose;
+  moved *= rtf::trans_x<Body>(0.1);
+  moved *= rtf::rot_z<Body>(0.2);
+  rtf::Rotation<World, Body> turned = pose.rotation();
+  turned *= rtf::rot_x<Body>(0.3);
+  rtf::Transform2<World, Body> pose2;
+  pose2 *= rtf::rot<Body>(0.4);
+  (void)moved, (void)turned, (void)pose2;
   (void)chained, (void)about_world, (void)about_body, (void)q, (void)r_product, (void)r_inverse;
   (void)relabelled, (void)fixed_then_current, (void)similar, (void)via_inverse;
 }

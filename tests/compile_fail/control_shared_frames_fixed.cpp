@@ -1,5 +1,6 @@
 // expect: compiles
-// The suggested fixes compile: a * b.inverse(), a.inverse() * b, b * a.
+// The suggested fixes compile: a * b.inverse(), a.inverse() * b, b * a, and both relative
+// transforms of two maps between the same frames.
 #include <rtf/rtf.hpp>
 struct World {};
 struct Body {};
@@ -14,5 +15,9 @@ int main() {
   const rtf::Transform<Body, Camera> c;
   const rtf::Transform<World, Body> d;
   const rtf::Transform<World, Camera> swapped = d * c;
-  (void)fixed_from, (void)fixed_to, (void)swapped;
+  const rtf::Transform<World, Camera> e;
+  const rtf::Transform<Camera, Camera> in_camera = a.inverse() * e;
+  const rtf::Transform<World, World> in_world = a * e.inverse();
+  const rtf::Transform<Camera, World> was_inverted = a.inverse().inverse().inverse();
+  (void)fixed_from, (void)fixed_to, (void)swapped, (void)in_camera, (void)in_world, (void)was_inverted;
 }

@@ -1,5 +1,5 @@
 // expect: rtf: frame mismatch
-// expect: expressed_in applies to a motion Rotation<F, F>
+// expect: expressed_in applies to a motion X<F, F>
 #include <rtf/rtf.hpp>
 struct World {};
 struct Body {};

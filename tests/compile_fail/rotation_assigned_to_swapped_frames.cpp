@@ -1,5 +1,6 @@
 // expect: rtf: frame mismatch
-// expect: X<A, B> cannot become X<B, A>
+// expect: the value maps the other way round
+// expect: add .inverse() to the value, or remove the one it has
 // expect: frames_must_be_equal<B, A, A, B>
 // Rotation<A, B> and Rotation<B, A> are inverses of each other, not the same thing.
 #include <rtf/rtf.hpp>

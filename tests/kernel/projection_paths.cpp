@@ -3,7 +3,7 @@
 // padded prologue/tail tiles, streaming stores, the OpenMP split, both layouts, the public
 // Camera overloads) gives exactly the bits of the one-point reference, and the reference
 // is within its rounding bound of an independent long-double K (R X + t).
-#include <rtf/camera/camera.hpp>
+#include <rtf/camera/batched.hpp>
 
 #include <algorithm>
 #include <cmath>

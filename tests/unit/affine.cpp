@@ -93,7 +93,7 @@ TEST_CASE("affine: composition, inverse and the singular case") {
 }
 
 TEST_CASE("affine: vectors ignore the translation and points at infinity stay at infinity") {
-  const A3 m = A3::translation(Eigen::Vector3d(1, 2, 3)) * A3::scaling(2.0);
+  const A3 m = A3::from_translation(Eigen::Vector3d(1, 2, 3)) * A3::scaling(2.0);
   CHECK(m * rtf::Vector<World>(1, 0, 0) == rtf::Vector<World>(2, 0, 0));
   CHECK(m * rtf::Point<World>(1, 0, 0) == rtf::Point<World>(3, 2, 3));
   const auto far = rtf::Homogeneous<World>::at_infinity(rtf::Vector<World>(1, 1, 0));

@@ -1,4 +1,4 @@
-// Tests for rtf/parameterize/axis_angle.hpp through Rotation: axis-angle, rotation vector,
+// Tests for rtf/detail/so3.hpp through Rotation: axis-angle, rotation vector,
 // exp/log of SO(3) and its left Jacobian, exact at 0 and at pi.
 #include <rtf/motion.hpp>
 #include <rtf/rotation.hpp>
@@ -90,7 +90,7 @@ TEST_CASE("axis_angle: round trips are exact at and near 0 and pi, about every s
       // The rotation vector and exp/log agree with it.
       const Eigen::Vector3d w = r.to_rotation_vector();
       CHECK(max_abs_diff(R::from_rotation_vector(w).matrix(), r.matrix()) < 1e-12);
-      CHECK(max_abs_diff(R::exp(r.log()).matrix(), r.matrix()) < 1e-12);
+      CHECK(max_abs_diff(R::exp(r.to_rotation_vector()).matrix(), r.matrix()) < 1e-12);
       if (t < pi) CHECK(max_abs_diff(w, t * k) < 1e-10);
     }
   }
@@ -156,7 +156,7 @@ TEMPLATE_TEST_CASE("axis_angle: round trips on 10^4 random rotations", "", float
     // The axis of a rotation by t is determined to about eps / sin(t); skip t within
     // 1e-3 of pi in float, where that exceeds the bound.
     if (std::is_same_v<S, double> || t < S(pi - 1e-2)) CHECK(max_abs_diff(aa.axis, k) <= param_tol * 10);
-    const auto via_log = rtf::Rotation<World, Body, S>::exp(r.log());
+    const auto via_log = rtf::Rotation<World, Body, S>::exp(r.to_rotation_vector());
     CHECK(max_abs_diff(via_log.matrix(), r.matrix()) <= matrix_tol);
   }
 }
@@ -173,7 +173,7 @@ TEST_CASE("axis_angle: the left Jacobian is the derivative of exp, and its inver
       const Eigen::Vector3d d = Eigen::Vector3d::Unit(axis) * h;
       const Eigen::Matrix3d forward = R::exp(w + d).matrix() * R::exp(w).matrix().transpose();
       const Eigen::Matrix3d backward = R::exp(w - d).matrix() * R::exp(w).matrix().transpose();
-      const Eigen::Vector3d numeric = (R::from_matrix(forward, 1e-9).log() - R::from_matrix(backward, 1e-9).log()) / (2 * h);
+      const Eigen::Vector3d numeric = (R::from_matrix(forward, 1e-9).to_rotation_vector() - R::from_matrix(backward, 1e-9).to_rotation_vector()) / (2 * h);
       CHECK(max_abs_diff(numeric, j.col(axis)) < 1e-8);
     }
   }

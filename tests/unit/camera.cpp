@@ -1,5 +1,6 @@
 // Tests for rtf/camera/camera.hpp: the lecture's mappings world -> camera -> retina ->
 // image, P = K [R | t], decomposition, look_at, back-projection and rays, and OpenCV.
+#include <rtf/camera/batched.hpp>
 #include <rtf/camera/camera.hpp>
 #include <rtf/motion.hpp>
 

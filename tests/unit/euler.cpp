@@ -1,4 +1,4 @@
-// Tests for rtf/parameterize/euler.hpp through Rotation: all 12 axis sequences, intrinsic
+// Tests for rtf/euler.hpp and rtf/detail/euler.hpp through Rotation: all 12 axis sequences, intrinsic
 // and extrinsic, both solutions, canonical ranges, gimbal lock and its neighbourhood.
 #include <rtf/compose.hpp>
 #include <rtf/motion.hpp>

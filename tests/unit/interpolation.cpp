@@ -1,6 +1,6 @@
-// Tests for rtf/parameterize/interpolation.hpp: slerp and screw interpolation.
+// Tests for rtf/interpolation.hpp: slerp and screw interpolation.
 #include <rtf/motion.hpp>
-#include <rtf/parameterize/interpolation.hpp>
+#include <rtf/interpolation.hpp>
 
 #include <Eigen/Geometry>
 

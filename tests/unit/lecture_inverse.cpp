@@ -1,6 +1,6 @@
-// Tests for rtf/parameterize/lecture_inverse.hpp: the lecture's closed-form inverse
+// Tests for examples/lecture_formulas.hpp: the lecture's closed-form inverse
 // solutions, and to_euler compared with them.
-#include <rtf/parameterize/lecture_inverse.hpp>
+#include "lecture_formulas.hpp"
 #include <rtf/rotation.hpp>
 
 #include <cmath>

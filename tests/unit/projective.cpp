@@ -18,7 +18,7 @@ TEST_CASE("projective: translations l, m, n in the last column") {
   Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
   t.topRightCorner<3, 1>() << 1, -2, 0.5;  // l, m, n
   const P3 h(t);
-  CHECK(h.translation_column() == Eigen::Vector3d(1, -2, 0.5));
+  CHECK(h.translation() == Eigen::Vector3d(1, -2, 0.5));
   CHECK((h * H3(rtf::Point<World>(1, 1, 1))).to_point() == rtf::Point<World>(2, -1, 1.5));
 }
 
@@ -26,7 +26,7 @@ TEST_CASE("projective: the top-left block does local scaling, shear, rotation, r
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   m.topLeftCorner<3, 3>() << 2, 0.5, 0, 0, -1, 0, 0, 0, 3;  // a d g / b e i / c f j
   const P3 h(m);
-  CHECK(h.linear_block() == m.topLeftCorner<3, 3>());
+  CHECK(h.linear() == m.topLeftCorner<3, 3>());
   CHECK((h * H3(rtf::Point<World>(1, 2, 1))).to_point() == rtf::Point<World>(3, -2, 3));
 }
 

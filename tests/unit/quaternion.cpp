@@ -1,4 +1,4 @@
-// Tests for rtf/parameterize/quaternion.hpp through Rotation: Hamilton quaternions, named
+// Tests for rtf/detail/quaternion.hpp through Rotation: Hamilton quaternions, named
 // storage orders, the canonical sign and Shepperd's four branches.
 #include <rtf/rotation.hpp>
 

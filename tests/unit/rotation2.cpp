@@ -1,5 +1,5 @@
 // Tests for rtf/rotation2.hpp: SO(2), its angle, composition, checks and application.
-#include <rtf/parameterize/interpolation.hpp>
+#include <rtf/interpolation.hpp>
 #include <rtf/rotation2.hpp>
 
 #include <Eigen/Geometry>
@@ -29,8 +29,7 @@ TEST_CASE("rotation2: from_angle is the lecture's R_theta and angle() inverts it
     const R2 r = R2::from_angle(t);
     CHECK(max_abs_diff(r.matrix(), lecture_r2(t)) == 0.0);
     CHECK(std::abs(r.angle() - t) < 1e-15);
-    CHECK(r.to_angle() == r.angle());
-    CHECK(r.log() == r.angle());
+    CHECK(R2::exp(r.angle()) == r);
   }
   // Angles wrap into (-pi, pi].
   CHECK(R2::from_angle(3 * pi / 2).angle() == Approx(-pi / 2));

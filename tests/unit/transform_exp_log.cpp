@@ -83,7 +83,7 @@ TEST_CASE("transform exp/log: derivatives through exp stay finite at the zero tw
   CHECK(t.translation().x().b == Approx(1));
   CHECK(t.translation().z().b == Approx(3));
   CHECK(t.rotation().matrix()(1, 0).b == Approx(0.3));  // [omega]x entry (1, 0) = omega_z
-  const auto w = rtf::Rotation<World, Body, D>::exp(Eigen::Matrix<D, 3, 1>(D(0, 1), D(0), D(0))).log();
+  const auto w = rtf::Rotation<World, Body, D>::exp(Eigen::Matrix<D, 3, 1>(D(0, 1), D(0), D(0))).to_rotation_vector();
   CHECK(w.x().b == Approx(1));
   CHECK(std::isfinite(w.y().b));
 }

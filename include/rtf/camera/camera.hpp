@@ -14,17 +14,38 @@
 #include <string>
 #include <type_traits>
 
-#include "rtf/camera/detail/project_kernel.hpp"
+#include "rtf/camera/detail/project_point.hpp"
 #include "rtf/camera/distortion.hpp"
 #include "rtf/camera/intrinsics.hpp"
 #include "rtf/camera/pixel.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
+#include "rtf/detail/so3.hpp"
 #include "rtf/rotation.hpp"
 #include "rtf/transform.hpp"
 
 namespace rtf {
+
+namespace detail {
+/// The batched Camera::project calls run the SIMD kernel of <rtf/camera/batched.hpp>, which
+/// specializes this for float and double with `available = true` and the kernel's entry
+/// points. It is kept out of camera.hpp and rtf.hpp because it costs every includer compile
+/// time (<immintrin.h> and one kernel per instruction set).
+template <class Scalar>
+struct batched_projection {
+  static constexpr bool available = false;
+};
+
+template <bool Available>
+struct batched_projection_must_be_included {
+  static_assert(Available,
+                "rtf: Camera's batched project() runs the projection kernel of <rtf/camera/batched.hpp>; "
+                "#include <rtf/camera/batched.hpp> before the call (it is kept out of <rtf/rtf.hpp>, "
+                "which it would make slower to compile)");
+  static constexpr bool value = Available;
+};
+}  // namespace detail
 
 /// A ray in frame F: origin + s direction for s >= 0, direction of unit length.
 template <class F, class Scalar = double>
@@ -49,9 +70,9 @@ struct ProjectionJacobians {
   Eigen::Matrix<Scalar, 2, 5> J_pixel_intrinsics;
 };
 
-/// A pinhole camera: the extrinsics Transform<Cam, World> (the lecture's mapping 1,
-/// Q_c = [R t; 0 1] Q with t = -R C, C the centre of projection in World) followed by
-/// the perspective division and K (mappings 2 and 3): q ~ K [R | t] Q.
+/// A pinhole camera: the extrinsics Transform<Cam, World> (Q_c = [R t; 0 1] Q with
+/// t = -R C, C the centre of projection in World) followed by the perspective division
+/// and K: q ~ K [R | t] Q (Hartley & Zisserman, Multiple View Geometry, 6.1).
 ///
 /// Camera axes as OpenCV's: x right, y down, z forward (the optical axis); a point is in
 /// front of the camera when its camera-frame z > 0. A point with z <= 0 has no image: its
@@ -111,7 +132,7 @@ class Camera {
   }
 
   /// Decomposes a 3x4 projection matrix P ~ K [R | t] (any non-zero scale, either sign)
-  /// by RQ decomposition of its left 3x3 block: K upper triangular with positive diagonal
+  /// by RQ decomposition of its left 3x3 block (Hartley & Zisserman, 6.2.4): K upper triangular with positive diagonal
   /// and K(2, 2) = 1, R in SO(3), t = -R C. Skew is kept. Throws rtf::InvalidArgument for a
   /// non-finite P or one whose left 3x3 block is singular (rank-deficient: no camera).
   template <class Derived>
@@ -166,8 +187,8 @@ class Camera {
   /// The centre of projection C in World: -R^T t.
   Point<World, Scalar> center() const { return pose().origin(); }
 
-  /// P = K [R | t], the lecture's perspective projection matrix (3x4); it describes the
-  /// camera completely only without distortion.
+  /// P = K [R | t], the finite projective camera (3x4; Hartley & Zisserman, 6.1); it
+  /// describes the camera completely only without distortion.
   projection_matrix_type projection_matrix() const { return k_.matrix() * extrinsics_.matrix3x4(); }
 
   /// The pixel of a world point, or (NaN, NaN) if it is not in front of the camera
@@ -185,10 +206,12 @@ class Camera {
     if (!px.is_valid()) return std::nullopt;
     return px;
   }
-  /// The pixels of a batch (NaN for points without an image).
+  /// The pixels of a batch (NaN for points without an image), by the interleaved kernel
+  /// below. Needs <rtf/camera/batched.hpp>.
+  template <class Kernel = detail::batched_projection<Scalar>>
   Pixels<Scalar> project(const Points<World, Scalar>& points) const {
     Pixels<Scalar> out(points.size());
-    project(points.eigen().data(), points.size(), out.eigen().data());
+    project<Kernel>(points.eigen().data(), points.size(), out.eigen().data());
     return out;
   }
 
@@ -196,14 +219,16 @@ class Camera {
   /// interleaved (u0 v0 u1 ...), in caller memory. Returns how many are valid; the
   /// others get (NaN, NaN). xyz and uv must not overlap.
   ///
-  /// Without distortion this is the batched kernel (rtf/camera/detail/project_kernel.hpp):
-  /// P = K [R | t] composed once, one reciprocal per point, vector tiles for the widest
-  /// unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and clang++; plain
-  /// C++ on other CPUs), no allocation.
-  /// Outputs of RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache;
-  /// with RTF_ENABLE_OPENMP, batches of RTF_PROJECTION_PARALLEL_POINTS (131072) or more are
+  /// Without distortion this is the batched kernel of <rtf/camera/batched.hpp>, which the
+  /// call needs: P = K [R | t] composed once, one reciprocal per point, vector tiles for
+  /// the widest unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and
+  /// clang++; plain C++ on other CPUs), no allocation. Outputs of
+  /// RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache; with
+  /// RTF_ENABLE_OPENMP, batches of RTF_PROJECTION_PARALLEL_POINTS (131072) or more are
   /// split across the OpenMP threads. Every path gives the same bits.
+  template <class Kernel = detail::batched_projection<Scalar>>
   std::size_t project(const Scalar* xyz, std::size_t n, Scalar* uv) const {
+    static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
     if constexpr (has_distortion) {
       std::size_t valid = 0;
       for (std::size_t i = 0; i < n; ++i) {
@@ -212,19 +237,21 @@ class Camera {
       }
       return valid;
     } else {
-      return detail::project_interleaved(projection_rows(), xyz, n, uv);
+      return Kernel::interleaved(projection_rows(), xyz, n, uv);
     }
   }
   /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
   /// Returns how many are valid; the others get (NaN, NaN). Outputs must not overlap inputs.
   /// The same kernel as the interleaved overload; the fastest layout (no shuffles).
+  template <class Kernel = detail::batched_projection<Scalar>>
   std::size_t project(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u, Scalar* v) const {
+    static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
     if constexpr (has_distortion) {
       std::size_t valid = 0;
       for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
       return valid;
     } else {
-      return detail::project_soa(projection_rows(), x, y, z, n, u, v);
+      return Kernel::soa(projection_rows(), x, y, z, n, u, v);
     }
   }
 

@@ -18,7 +18,7 @@ namespace rtf {
 /// The intrinsic (internal) parameters of a pinhole camera, the calibration matrix
 ///     K = [[fx, skew, cx], [0, fy, cy], [0, 0, 1]]
 /// mapping normalized image coordinates (x, y) = (X/Z, Y/Z) to pixels:
-/// u = fx x + skew y + cx, v = fy y + cy (the lecture's mappings 2 and 3 combined, with
+/// u = fx x + skew y + cx, v = fy y + cy (Hartley & Zisserman, Multiple View Geometry, 6.1, with
 /// fx = fy = f k for square pixels). Invariant: fx, fy > 0, all finite.
 template <class Scalar = double>
 class Intrinsics {
@@ -40,7 +40,7 @@ class Intrinsics {
     }
   }
 
-  /// The lecture's mapping 3 with square pixels: focal length f (e.g. mm), pixel density
+  /// Square pixels from the physical camera: focal length f (e.g. mm), pixel density
   /// k (pixels per mm) and principal point (x0, y0): K = [[f k, 0, x0], [0, f k, y0], [0, 0, 1]].
   static Intrinsics from_focal(Scalar f, Scalar k, Scalar x0, Scalar y0) { return Intrinsics(f * k, f * k, x0, y0); }
 

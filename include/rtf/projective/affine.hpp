@@ -6,13 +6,13 @@
 #include <Eigen/LU>
 
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <type_traits>
 
+#include "rtf/detail/invertible.hpp"
+#include "rtf/detail/space.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
@@ -25,41 +25,9 @@
 
 namespace rtf {
 
-namespace detail {
-template <class To, class From, class Scalar, int Dim>
-struct rigid_types;
-template <class To, class From, class Scalar>
-struct rigid_types<To, From, Scalar, 2> {
-  using rotation = Rotation2<To, From, Scalar>;
-  using transform = Transform2<To, From, Scalar>;
-};
-template <class To, class From, class Scalar>
-struct rigid_types<To, From, Scalar, 3> {
-  using rotation = Rotation<To, From, Scalar>;
-  using transform = Transform<To, From, Scalar>;
-};
-
-/// Throws if the square matrix m is singular: |det m| <= 16 eps max|m|^n (relative to its
-/// scale, so a uniformly tiny but regular matrix still inverts).
-template <class Derived>
-void check_invertible(const Eigen::MatrixBase<Derived>& m, const char* function) {
-  using Scalar = typename Derived::Scalar;
-  using std::abs;
-  using std::pow;
-  constexpr int n = Derived::RowsAtCompileTime;
-  const Scalar scale = m.cwiseAbs().maxCoeff();
-  const Scalar det = m.determinant();
-  if (!(abs(det) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * pow(scale, Scalar(n)))) {
-    std::ostringstream why;
-    why << function << ": the matrix is singular (det = " << det << ") and has no inverse";
-    throw InvalidArgument(why.str());
-  }
-}
-}  // namespace detail
-
 /// An affine map p_To = A p_From + b of dimension Dim (2 or 3), A any matrix, b a
-/// translation: the lecture's "basic transformation matrices" (scaling, shear,
-/// reflection, translation, rotation) and their products. Points get A p + b, free
+/// translation: scaling, shear, reflection, translation, rotation and their products
+/// (Hartley & Zisserman, Multiple View Geometry, 2.4.3). Points get A p + b, free
 /// vectors only A v, homogeneous points (x, w) -> (A x + b w, w): points at infinity stay
 /// at infinity. Stored as the Dim x (Dim + 1) matrix [A b].
 template <class To, class From, class Scalar = double, int Dim = 3>
@@ -75,6 +43,8 @@ class Affine {
   using translation_type = Eigen::Matrix<Scalar, Dim, 1>;
   using affine_matrix_type = Eigen::Matrix<Scalar, Dim, Dim + 1>;
   using matrix_type = Eigen::Matrix<Scalar, Dim + 1, Dim + 1>;
+  using rotation_type = typename detail::space<Dim>::template rotation<To, From, Scalar>;
+  using transform_type = typename detail::space<Dim>::template transform<To, From, Scalar>;
 
   /// The identity.
   Affine() : m_(affine_matrix_type::Identity()) {}
@@ -106,10 +76,10 @@ class Affine {
     check_finite();
   }
   /// Every rotation and rigid transform is an affine map (freely, no check needed).
-  explicit Affine(const typename detail::rigid_types<To, From, Scalar, Dim>::rotation& r) {
+  explicit Affine(const rotation_type& r) {
     m_ << r.matrix(), translation_type::Zero();
   }
-  explicit Affine(const typename detail::rigid_types<To, From, Scalar, Dim>::transform& t) {
+  explicit Affine(const transform_type& t) {
     m_ << t.rotation().matrix(), t.translation().eigen();
   }
   template <class OtherTo, class OtherFrom, class OtherScalar, int OtherDim>
@@ -121,7 +91,7 @@ class Affine {
 
   static Affine identity() { return Affine(); }
 
-  // -- The lecture's basic transformations (each a map of one frame, To = From) --------
+  // -- The basic transformations (each a map of one frame, To = From) -----------------
 
   /// Isotropic scaling by s about the origin.
   static Affine scaling(Scalar s) { return Affine(linear_type(linear_type::Identity() * s), translation_type::Zero()); }
@@ -131,7 +101,7 @@ class Affine {
     return Affine(linear_type(translation_type(factors).asDiagonal()), translation_type::Zero());
   }
   /// Shear: coordinate `target` gains factor times coordinate `source` (target != source),
-  /// the others unchanged. In 2-D, shear(0, 1, sh_x) is the lecture's X' = X + sh_x Y,
+  /// the others unchanged. In 2-D, shear(0, 1, sh_x) is X' = X + sh_x Y,
   /// Y' = Y; in 3-D, e.g. shear(0, 2, k) is x' = x + k z.
   static Affine shear(int target, int source, Scalar factor) {
     if (target < 0 || target >= Dim || source < 0 || source >= Dim || target == source) {
@@ -163,7 +133,7 @@ class Affine {
   }
   /// Translation by d.
   template <class Derived>
-  static Affine translation(const Eigen::MatrixBase<Derived>& d) {
+  static Affine from_translation(const Eigen::MatrixBase<Derived>& d) {
     return Affine(linear_type::Identity(), translation_type(d));
   }
 
@@ -190,15 +160,13 @@ class Affine {
 
   /// The rigid transform this is, if A is a rotation (within `tolerance`); else
   /// rtf::InvalidArgument naming the defect (scaling, shear or reflection).
-  typename detail::rigid_types<To, From, Scalar, Dim>::transform to_transform(
+  transform_type to_transform(
       Scalar tolerance = default_tolerance<Scalar>()) const {
-    using T = typename detail::rigid_types<To, From, Scalar, Dim>::transform;
-    return T::from_matrix(matrix(), tolerance);
+    return transform_type::from_matrix(matrix(), tolerance);
   }
-  std::optional<typename detail::rigid_types<To, From, Scalar, Dim>::transform> try_to_transform(
+  std::optional<transform_type> try_to_transform(
       Scalar tolerance = default_tolerance<Scalar>()) const {
-    using T = typename detail::rigid_types<To, From, Scalar, Dim>::transform;
-    return T::try_from_matrix(matrix(), tolerance);
+    return transform_type::try_from_matrix(matrix(), tolerance);
   }
 
   template <class NewTo, class NewFrom>
@@ -245,10 +213,10 @@ Self<A, S1> operator*(const Affine<A, B, S1, D1>& map, const detail::Coordinates
                       detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
     using E = Eigen::Matrix<S1, D1, 1>;
-    if constexpr (std::is_base_of_v<detail::VectorOps<Self, F, S2, D2>, Self<F, S2>>) {
-      return Self<A, S1>(E(map.linear() * x.eigen()));
-    } else {
+    if constexpr (Self<F, S2>::is_position) {
       return Self<A, S1>(E(map.linear() * x.eigen() + map.translation()));
+    } else {
+      return Self<A, S1>(E(map.linear() * x.eigen()));
     }
   } else {
     return {};

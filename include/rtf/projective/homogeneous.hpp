@@ -16,31 +16,9 @@
 
 namespace rtf {
 
-namespace detail {
-template <class F, class Scalar, int Dim>
-struct cartesian_types;
-template <class F, class Scalar>
-struct cartesian_types<F, Scalar, 2> {
-  using point = Point2<F, Scalar>;
-  using vector = Vector2<F, Scalar>;
-};
-template <class F, class Scalar>
-struct cartesian_types<F, Scalar, 3> {
-  using point = Point<F, Scalar>;
-  using vector = Vector<F, Scalar>;
-};
-}  // namespace detail
-
-/// The Cartesian point type of dimension Dim in frame F (Point2 or Point).
-template <class F, class Scalar, int Dim>
-using point_t = typename detail::cartesian_types<F, Scalar, Dim>::point;
-/// The free vector type of dimension Dim in frame F (Vector2 or Vector).
-template <class F, class Scalar, int Dim>
-using vector_t = typename detail::cartesian_types<F, Scalar, Dim>::vector;
-
 /// Homogeneous coordinates (x, y, w) (Dim = 2) or (x, y, z, w) (Dim = 3) of a point in F,
-/// defined up to a non-zero scale: (x, y, w) <-> (x/w, y/w) (the lecture's "Easy to
-/// switch between Homogeneous and Cartesian coordinate"). w = 0 is a point at infinity,
+/// defined up to a non-zero scale: (x, y, w) <-> (x/w, y/w) (Hartley & Zisserman, Multiple
+/// View Geometry, 2.2.1 and 3.1). w = 0 is a point at infinity,
 /// the common point of all lines (or planes) parallel to its direction; it has no
 /// Cartesian coordinates, so to_point() throws for it and try_to_point() returns nullopt,
 /// never inf. The all-zero vector is no point and is rejected where it would arise.

@@ -1,5 +1,5 @@
 // rtf/projective/projective.hpp: Projective<To, From, S, Dim>, a general homogeneous matrix
-// (homography), the lecture's "generalized transformation matrix" with a perspective row.
+// (homography) with a perspective row.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +11,8 @@
 #include <string>
 #include <type_traits>
 
+#include "rtf/detail/invertible.hpp"
+#include "rtf/detail/space.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
@@ -22,11 +24,11 @@
 namespace rtf {
 
 /// A projective map of the plane (Dim = 2, 3x3) or space (Dim = 3, 4x4) acting on
-/// homogeneous points, defined up to a non-zero scale. In the lecture's layout for
-/// Dim = 3,
+/// homogeneous points, defined up to a non-zero scale (Hartley & Zisserman, Multiple View
+/// Geometry, 2.3 and 3.2). Laid out for Dim = 3,
 ///     [a d g l]
-///     [b e i m]    top-left 3x3: local scaling, shear, rotation, reflection (linear_block)
-///     [c f j n]    (l, m, n): translation (translation_column)
+///     [b e i m]    top-left 3x3: local scaling, shear, rotation, reflection (linear)
+///     [c f j n]    (l, m, n): translation (translation)
 ///     [p q r s]    (p, q, r): perspective (perspective_row), s: overall scale (overall_scale)
 /// A point (x, y, z, 1) maps to (..., p x + q y + r z + s): the perspective row makes w
 /// depend on the point; s alone divides every Cartesian coordinate by s. Points at
@@ -42,6 +44,8 @@ class Projective {
   using from_frame = From;
   static constexpr int dimension = Dim;
   using matrix_type = Eigen::Matrix<Scalar, Dim + 1, Dim + 1>;
+  using rotation_type = typename detail::space<Dim>::template rotation<To, From, Scalar>;
+  using transform_type = typename detail::space<Dim>::template transform<To, From, Scalar>;
 
   /// The identity.
   Projective() : h_(matrix_type::Identity()) {}
@@ -54,9 +58,9 @@ class Projective {
   }
   /// Every affine map, rotation and rigid transform is a projective map (freely).
   explicit Projective(const Affine<To, From, Scalar, Dim>& a) : h_(a.matrix()) {}
-  explicit Projective(const typename detail::rigid_types<To, From, Scalar, Dim>::rotation& r)
+  explicit Projective(const rotation_type& r)
       : h_(Affine<To, From, Scalar, Dim>(r).matrix()) {}
-  explicit Projective(const typename detail::rigid_types<To, From, Scalar, Dim>::transform& t)
+  explicit Projective(const transform_type& t)
       : h_(Affine<To, From, Scalar, Dim>(t).matrix()) {}
   template <class OtherTo, class OtherFrom, class OtherScalar, int OtherDim>
   Projective(const Projective<OtherTo, OtherFrom, OtherScalar, OtherDim>&) {
@@ -68,9 +72,9 @@ class Projective {
   static Projective identity() { return Projective(); }
 
   const matrix_type& matrix() const noexcept { return h_; }
-  /// The lecture's blocks of the generalized matrix.
-  Eigen::Matrix<Scalar, Dim, Dim> linear_block() const { return h_.template topLeftCorner<Dim, Dim>(); }
-  Eigen::Matrix<Scalar, Dim, 1> translation_column() const { return h_.template topRightCorner<Dim, 1>(); }
+  /// The blocks of the matrix, named as Affine names them.
+  Eigen::Matrix<Scalar, Dim, Dim> linear() const { return h_.template topLeftCorner<Dim, Dim>(); }
+  Eigen::Matrix<Scalar, Dim, 1> translation() const { return h_.template topRightCorner<Dim, 1>(); }
   Eigen::Matrix<Scalar, 1, Dim> perspective_row() const { return h_.template bottomLeftCorner<1, Dim>(); }
   Scalar overall_scale() const { return h_(Dim, Dim); }
 
@@ -98,11 +102,11 @@ class Projective {
     return Affine<To, From, Scalar, Dim>(top);
   }
   /// The rigid transform this is, if it passes the affine and then the SO(n)/SE(n) check.
-  typename detail::rigid_types<To, From, Scalar, Dim>::transform to_transform(
+  transform_type to_transform(
       Scalar tolerance = default_tolerance<Scalar>()) const {
     return to_affine(tolerance).to_transform(tolerance);
   }
-  std::optional<typename detail::rigid_types<To, From, Scalar, Dim>::transform> try_to_transform(
+  std::optional<transform_type> try_to_transform(
       Scalar tolerance = default_tolerance<Scalar>()) const {
     const auto a = try_to_affine(tolerance);
     if (!a) return std::nullopt;

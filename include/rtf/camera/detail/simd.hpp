@@ -10,11 +10,10 @@
 // alike and the output does not depend on the CPU the program runs on.
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <type_traits>
+
+#include "rtf/camera/detail/project_point.hpp"
 
 #if !defined(RTF_DISABLE_SIMD) && \
     (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
@@ -31,11 +30,6 @@
 #endif
 #endif
 
-// a * b + c rounded once, in every path of the kernel (the scalar one with std::fma), when
-// the baseline has fused multiply-add; otherwise rounded twice, again in every path.
-#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
-#define RTF_SIMD_FMA 1
-#endif
 
 // Regions of code compiled for an instruction set the baseline may lack.
 #if defined(RTF_SIMD_DISPATCH) && defined(__clang__)
@@ -432,27 +426,6 @@ struct vec<float> {
 }  // namespace sse2
 #endif
 
-
-/// a * b + c for one scalar, rounded once exactly where the vector paths fuse it.
-template <class Scalar>
-inline Scalar madd(Scalar a, Scalar b, Scalar c) noexcept {
-#if defined(RTF_SIMD_FMA)
-  if constexpr (std::is_floating_point_v<Scalar>) return std::fma(a, b, c);
-#endif
-  return a * b + c;
-}
-
-/// The NaN the kernel writes for a point without a pixel: all bits set (what a vector
-/// compare mask is, so the vector paths write it with one OR).
-template <class Scalar>
-inline Scalar all_bits_set() noexcept {
-  using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
-  static_assert(sizeof(Bits) == sizeof(Scalar));
-  const Bits ones = ~Bits{0};
-  Scalar nan;
-  std::memcpy(&nan, &ones, sizeof nan);
-  return nan;
-}
 
 namespace scalar {
 /// One point at a time, with the vector interface: the kernel for CPUs without a known

@@ -1,8 +1,9 @@
-// rtf/parameterize/interpolation.hpp: slerp of rotations and screw interpolation of rigid
+// rtf/interpolation.hpp: slerp of rotations and screw interpolation of rigid
 // transforms, both along the group's geodesic (exp/log).
 #pragma once
 
 #include <cmath>
+#include <string>
 
 #include "rtf/error.hpp"
 #include "rtf/rotation.hpp"
@@ -30,7 +31,7 @@ Rotation<To, From, Scalar> slerp(const Rotation<To, From, Scalar>& r0, const Rot
                                  typename Rotation<To, From, Scalar>::scalar_type t) {
   detail::check_interpolation_parameter(t, "rtf::slerp");
   const Rotation<From, From, Scalar> relative = r0.inverse() * r1;
-  return r0 * Rotation<From, From, Scalar>::exp(t * relative.log());
+  return r0 * Rotation<From, From, Scalar>::exp(t * relative.to_rotation_vector());
 }
 
 /// Interpolation of plane rotations along the shorter arc: R0 exp(t log(R0^-1 R1)).
@@ -40,7 +41,7 @@ template <class To, class From, class Scalar>
 Rotation2<To, From, Scalar> slerp(const Rotation2<To, From, Scalar>& r0, const Rotation2<To, From, Scalar>& r1,
                                   typename Rotation2<To, From, Scalar>::scalar_type t) {
   detail::check_interpolation_parameter(t, "rtf::slerp");
-  return r0 * Rotation2<From, From, Scalar>::exp(t * (r0.inverse() * r1).log());
+  return r0 * Rotation2<From, From, Scalar>::exp(t * (r0.inverse() * r1).angle());
 }
 
 /// Screw interpolation of rigid motions: T(t) = T0 exp(t log(T0^-1 T1)), which moves

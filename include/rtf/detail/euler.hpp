@@ -1,117 +1,20 @@
-// rtf/parameterize/euler.hpp: Euler angles for all 12 axis sequences, about current
-// (intrinsic) or fixed (extrinsic) axes, with both solutions and gimbal lock made explicit.
+// rtf/detail/euler.hpp: the Euler-angle math behind Rotation::from_euler and to_euler: axis
+// rotations, and the solver that stays exact near gimbal lock.
 #pragma once
 
 #include <Eigen/Core>
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <utility>
 
-namespace rtf {
+#include "rtf/detail/so2.hpp"
+#include "rtf/detail/so3.hpp"
+#include "rtf/euler.hpp"
 
-/// A coordinate axis of a rotation sequence.
-enum class Axis { x = 0, y = 1, z = 2 };
-
-/// A sequence of rotations about the current (body) axes: intrinsic<A1, A2, A3> with
-/// angles (a1, a2, a3) is R = R_A1(a1) R_A2(a2) R_A3(a3), each rotation about an axis of
-/// the frame the previous ones produced (the lecture's Euler angles are intrinsic z-y-z).
-template <Axis A1, Axis A2, Axis A3>
-struct intrinsic {
-  static_assert(A1 != A2 && A2 != A3, "rtf: consecutive axes of an Euler sequence must differ");
-  static constexpr std::array<Axis, 3> axes{A1, A2, A3};
-  static constexpr bool is_intrinsic = true;
-};
-
-/// A sequence of rotations about the fixed axes: extrinsic<A1, A2, A3> with angles
-/// (a1, a2, a3) applies R_A1(a1) first, about the fixed A1 axis, then A2, then A3:
-/// R = R_A3(a3) R_A2(a2) R_A1(a1) (scipy's lower-case convention). The same matrix as
-/// intrinsic<A3, A2, A1> with the angles reversed.
-template <Axis A1, Axis A2, Axis A3>
-struct extrinsic {
-  static_assert(A1 != A2 && A2 != A3, "rtf: consecutive axes of an Euler sequence must differ");
-  static constexpr std::array<Axis, 3> axes{A1, A2, A3};
-  static constexpr bool is_intrinsic = false;
-};
-
-/// The lecture's Euler angles (phi, theta, psi): R = Rz(phi) Ry(theta) Rz(psi), about
-/// current axes. (The lecture labels this product R_ZYX; it is z-y-z.)
-using euler_zyz = intrinsic<Axis::z, Axis::y, Axis::z>;
-
-/// Roll, pitch and yaw about the fixed axes x, y, z: angles (a_x, a_y, a_z) give
-/// R = Rz(a_z) Ry(a_y) Rx(a_x), the lecture's R_xyz = R_z,phi R_y,theta R_x,psi.
-/// ROS and aerospace call the x angle roll and the z angle yaw; the lecture names them
-/// the other way round (yaw about x_0, roll about z_0). The matrix is the same; rtf's
-/// angle order is always the order of application: x first.
-using rpy = extrinsic<Axis::x, Axis::y, Axis::z>;
-
-/// Which combination of the first and third angles a rotation in gimbal lock determines.
-enum class EulerLock {
-  none,        ///< not in lock: all three angles are determined
-  sum,         ///< only a1 + a3 is determined
-  difference,  ///< only a1 - a3 is determined
-};
-
-/// The result of `Rotation::to_euler<Seq>()`, angles in the sequence's order.
-///
-/// `angles` is in the canonical ranges: a1, a3 in (-pi, pi]; a2 in [-pi/2, pi/2] for
-/// Tait-Bryan sequences (three different axes), in [0, pi] for proper Euler sequences
-/// (first axis = third). `alternate` is the other solution (a1 + pi, pi - a2, a3 + pi)
-/// resp. (a1 + pi, -a2, a3 + pi), wrapped; its middle angle is outside the canonical range.
-///
-/// In gimbal lock (middle angle at +-pi/2 resp. 0 or pi, to within 64 epsilon in its
-/// cosine resp. sine) `angles` is one exact solution with the third angle 0,
-/// `alternate` equals it, and `lock` says whether a1 + a3 or a1 - a3 is what R
-/// determines. Near lock the angles are exact solutions (R is reproduced to rounding)
-/// but a1 and a3 are individually ill-conditioned: R fixes them only to about
-/// epsilon / cos(a2) (Tait-Bryan) or epsilon / sin(a2) (proper).
-template <class Scalar>
-struct EulerAngles {
-  std::array<Scalar, 3> angles;
-  std::array<Scalar, 3> alternate;
-  bool gimbal_lock;
-  EulerLock lock;
-};
-
-namespace detail {
-
-template <class Scalar>
-Scalar pi_v() {
-  return Scalar(3.141592653589793238462643383279502884L);
-}
-
-/// Wraps an angle into (-pi, pi].
-template <class Scalar>
-Scalar wrap_angle(Scalar a) {
-  const Scalar pi = pi_v<Scalar>();
-  if (a > pi) a -= Scalar(2) * pi;
-  if (a <= -pi) a += Scalar(2) * pi;
-  return a;
-}
-
-/// The rotation about coordinate axis `axis` by `angle`.
-template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> axis_rotation(int axis, Scalar angle) {
-  using std::cos;
-  using std::sin;
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  Eigen::Matrix<Scalar, 3, 3> r = Eigen::Matrix<Scalar, 3, 3>::Zero();
-  const Scalar c = cos(angle), s = sin(angle);
-  r(axis, axis) = Scalar(1);
-  r(a1, a1) = c;
-  r(a2, a2) = c;
-  r(a2, a1) = s;
-  r(a1, a2) = -s;
-  return r;
-}
-
-/// Angle of the rotation about coordinate axis `axis` that R is (to rounding).
-template <class Scalar>
-Scalar axis_rotation_angle(int axis, const Eigen::Matrix<Scalar, 3, 3>& r) {
-  using std::atan2;
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  return atan2(r(a2, a1) - r(a1, a2), r(a1, a1) + r(a2, a2));
-}
+namespace rtf::detail {
 
 /// R = R_i(a) R_j(b) R_k(c) (intrinsic order), i != j != k.
 template <class Scalar>
@@ -224,5 +127,4 @@ EulerAngles<Scalar> euler_from_matrix(const Eigen::Matrix<Scalar, 3, 3>& r) {
   }
 }
 
-}  // namespace detail
-}  // namespace rtf
+}  // namespace rtf::detail

@@ -1,31 +1,51 @@
-// rtf/parameterize/axis_angle.hpp: axis-angle and rotation-vector forms of SO(3): Rodrigues'
-// formula, and the inverse that stays exact at 0 and at pi.
+// rtf/detail/so3.hpp: the SO(3) math behind Rotation: the skew matrix, Rodrigues' formula,
+// exp and log exact at 0 and at pi, and the left Jacobian and its inverse.
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
-#include <limits>
 
-namespace rtf {
+namespace rtf::detail {
 
-/// A rotation by `angle` (radians, right-hand rule) about the unit vector `axis`.
-/// `Rotation::to_axis_angle()` returns angle in [0, pi]; at angle 0 the axis is
-/// undetermined and reported as (1, 0, 0); at angle pi, where k and -k give the same
-/// rotation, the axis's largest-magnitude component is positive.
-template <class Scalar>
-struct AxisAngle {
-  Eigen::Matrix<Scalar, 3, 1> axis;
-  Scalar angle;
-};
-
-namespace detail {
-
+/// [v]x, the matrix of the cross product with v: skew(v) x = v x x.
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 3> skew(const Eigen::Matrix<Scalar, 3, 1>& v) {
   Eigen::Matrix<Scalar, 3, 3> m;
   m << Scalar(0), -v.z(), v.y(), v.z(), Scalar(0), -v.x(), -v.y(), v.x(), Scalar(0);
   return m;
+}
+
+/// I + a [w]x + b [w]x^2.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> so3_polynomial(const Eigen::Matrix<Scalar, 3, 1>& w, Scalar a, Scalar b) {
+  const Eigen::Matrix<Scalar, 3, 3> k = skew(w);
+  return Eigen::Matrix<Scalar, 3, 3>::Identity() + a * k + b * (k * k);
+}
+
+/// The rotation about coordinate axis `axis` (0, 1, 2 for x, y, z) by `angle`: the basic
+/// rotations R_x, R_y, R_z of Spong, Hutchinson & Vidyasagar, 2.2.2.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> axis_rotation(int axis, Scalar angle) {
+  using std::cos;
+  using std::sin;
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  Eigen::Matrix<Scalar, 3, 3> r = Eigen::Matrix<Scalar, 3, 3>::Zero();
+  const Scalar c = cos(angle), s = sin(angle);
+  r(axis, axis) = Scalar(1);
+  r(a1, a1) = c;
+  r(a2, a2) = c;
+  r(a2, a1) = s;
+  r(a1, a2) = -s;
+  return r;
+}
+
+/// Angle of the rotation about coordinate axis `axis` that R is (to rounding).
+template <class Scalar>
+Scalar axis_rotation_angle(int axis, const Eigen::Matrix<Scalar, 3, 3>& r) {
+  using std::atan2;
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  return atan2(r(a2, a1) - r(a1, a2), r(a1, a1) + r(a2, a2));
 }
 
 /// Below this squared angle the closed forms of exp/log and their Jacobians switch to
@@ -37,7 +57,7 @@ Scalar series_threshold() {
   return Scalar(1e-6);
 }
 
-/// Rodrigues' formula in the lecture's form ("Axis/Angle Representation"):
+/// Rodrigues' formula (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.5.3):
 /// R = c I + s [k]x + v k k^T with v = vers(angle) = 1 - cos(angle), written as
 /// 2 sin^2(angle / 2) so that small angles keep their relative precision; s and c come
 /// from the same half-angle sine and cosine (one sincos). k is unit.
@@ -78,8 +98,7 @@ Eigen::Matrix<Scalar, 3, 3> so3_exp(const Eigen::Matrix<Scalar, 3, 1>& w) {
     a = Scalar(2) * sh * ch / t;
     b = Scalar(2) * sh * sh / t2;
   }
-  const Eigen::Matrix<Scalar, 3, 3> k = skew(w);
-  return Eigen::Matrix<Scalar, 3, 3>::Identity() + a * k + b * (k * k);
+  return so3_polynomial(w, a, b);
 }
 
 /// The parts of a rotation matrix that log and axis-angle share: v = vee(R - R^T) / 2
@@ -134,11 +153,11 @@ Scalar near_pi_cosine() {
 
 /// log of SO(3): the rotation vector w = angle * axis with angle in [0, pi].
 ///
-/// The angle is atan2(|v|, c), accurate at every angle (the lecture's
+/// The angle is atan2(|v|, c), accurate at every angle (the textbook
 /// acos((tr R - 1) / 2) loses half the digits near 0 and near pi). Away from pi,
 /// w = (angle / sin(angle)) v, the factor by its series asin(s)/s in s^2 = |v|^2 near 0
 /// (no square root, so autodiff derivatives stay finite at the identity); near pi,
-/// where v vanishes, w = angle * axis_near_pi (the lecture's 1 / (2 sin) formula is
+/// where v vanishes, w = angle * axis_near_pi (the textbook axis [R - R^T]v / (2 sin) is
 /// singular at both ends).
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 1> so3_log(const Eigen::Matrix<Scalar, 3, 3>& r) {
@@ -159,70 +178,69 @@ Eigen::Matrix<Scalar, 3, 1> so3_log(const Eigen::Matrix<Scalar, 3, 3>& r) {
   return atan2(sqrt(s2), p.c) * axis_near_pi(r, p);
 }
 
-/// Axis and angle of a rotation matrix, angle = atan2(|v|, c) in [0, pi] (see so3_log).
+/// Axis and angle of a rotation matrix, angle = atan2(|v|, c) in [0, pi] (see so3_log). At
+/// angle 0 the axis is undetermined and reported as (1, 0, 0); near pi it is axis_near_pi.
 template <class Scalar>
-AxisAngle<Scalar> axis_angle_from_matrix(const Eigen::Matrix<Scalar, 3, 3>& r) {
+void so3_axis_angle(const Eigen::Matrix<Scalar, 3, 3>& r, Eigen::Matrix<Scalar, 3, 1>& axis, Scalar& angle) {
   using std::atan2;
   using std::sqrt;
   const So3Parts<Scalar> p = so3_parts(r);
   const Scalar s = sqrt(p.half_v.squaredNorm());
-  const Scalar angle = atan2(s, p.c);
-  if (p.c > near_pi_cosine<Scalar>()) {
-    if (!(s > Scalar(0))) return {Eigen::Matrix<Scalar, 3, 1>::UnitX(), Scalar(0)};
-    return {p.half_v / s, angle};
+  angle = atan2(s, p.c);
+  if (!(p.c > near_pi_cosine<Scalar>())) {
+    axis = axis_near_pi(r, p);
+  } else if (s > Scalar(0)) {
+    axis = p.half_v / s;
+  } else {
+    axis = Eigen::Matrix<Scalar, 3, 1>::UnitX();
   }
-  return {axis_near_pi(r, p), angle};
 }
 
-}  // namespace detail
-
-/// The left Jacobian of SO(3), J_l(w) = I + B [w]x + C [w]x^2 with
-/// B = (1 - cos t)/t^2, C = (t - sin t)/t^3, t = |w|: exp(w + d) = exp(J_l(w) d) exp(w)
-/// to first order in d. It is also the V of SE(3)'s exp: translation = J_l(omega) rho.
-/// Taylor series in t^2 near 0 (Barfoot, "State Estimation for Robotics", eq. 7.77).
+/// The coefficients (A, B) of I + A [w]x + B [w]x^2 in the left Jacobian and in its
+/// inverse share one preamble: t^2 = |w|^2 and whether the series applies.
+template <class Scalar>
+struct So3Angle {
+  Scalar t2;
+  bool series;
+};
 template <class Derived>
-Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian(const Eigen::MatrixBase<Derived>& w_in) {
+So3Angle<typename Derived::Scalar> so3_angle(const Eigen::MatrixBase<Derived>& w) {
   using Scalar = typename Derived::Scalar;
-  using std::cos;
+  const Scalar t2 = w.squaredNorm();
+  return {t2, t2 < series_threshold<Scalar>()};
+}
+
+/// The left Jacobian of SO(3), J_l(w) = I + B [w]x + C [w]x^2 with B = (1 - cos t)/t^2,
+/// C = (t - sin t)/t^3, t = |w| (Barfoot, State Estimation for Robotics, eq. 7.77).
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> so3_left_jacobian(const Eigen::Matrix<Scalar, 3, 1>& w) {
   using std::sin;
   using std::sqrt;
-  const Eigen::Matrix<Scalar, 3, 1> w = w_in;
-  const Scalar t2 = w.squaredNorm();
-  Scalar b, c;
-  if (t2 < detail::series_threshold<Scalar>()) {
-    b = Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720);
-    c = Scalar(1) / Scalar(6) - t2 / Scalar(120) + t2 * t2 / Scalar(5040);
-  } else {
-    const Scalar t = sqrt(t2);
-    const Scalar half = sin(t / Scalar(2));
-    b = Scalar(2) * half * half / t2;
-    c = (t - sin(t)) / (t2 * t);
+  const So3Angle<Scalar> angle = so3_angle(w);
+  const Scalar t2 = angle.t2;
+  if (angle.series) {
+    return so3_polynomial(w, Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720),
+                          Scalar(1) / Scalar(6) - t2 / Scalar(120) + t2 * t2 / Scalar(5040));
   }
-  const Eigen::Matrix<Scalar, 3, 3> k = detail::skew(w);
-  return Eigen::Matrix<Scalar, 3, 3>::Identity() + b * k + c * (k * k);
+  const Scalar t = sqrt(t2);
+  const Scalar half = sin(t / Scalar(2));
+  return so3_polynomial(w, Scalar(2) * half * half / t2, (t - sin(t)) / (t2 * t));
 }
 
-/// The inverse of so3_left_jacobian: J_l^-1(w) = I - [w]x / 2 + D [w]x^2 with
-/// D = (1 - t sin t / (2 (1 - cos t))) / t^2; Taylor series in t^2 near 0. Finite for
-/// |w| < 2 pi, which covers every rotation vector returned by log (|w| <= pi).
-template <class Derived>
-Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian_inverse(const Eigen::MatrixBase<Derived>& w_in) {
-  using Scalar = typename Derived::Scalar;
-  using std::cos;
+/// J_l^-1(w) = I - [w]x / 2 + D [w]x^2 with D = (1 - t sin t / (2 (1 - cos t))) / t^2.
+/// Finite for |w| < 2 pi, which covers every rotation vector log returns (|w| <= pi).
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> so3_left_jacobian_inverse(const Eigen::Matrix<Scalar, 3, 1>& w) {
   using std::sin;
   using std::sqrt;
-  const Eigen::Matrix<Scalar, 3, 1> w = w_in;
-  const Scalar t2 = w.squaredNorm();
-  Scalar d;
-  if (t2 < detail::series_threshold<Scalar>()) {
-    d = Scalar(1) / Scalar(12) + t2 / Scalar(720) + t2 * t2 / Scalar(30240);
-  } else {
-    const Scalar t = sqrt(t2);
-    const Scalar half = sin(t / Scalar(2));
-    d = (Scalar(1) - t * sin(t) / (Scalar(4) * half * half)) / t2;
+  const So3Angle<Scalar> angle = so3_angle(w);
+  const Scalar t2 = angle.t2;
+  if (angle.series) {
+    return so3_polynomial(w, Scalar(-0.5), Scalar(1) / Scalar(12) + t2 / Scalar(720) + t2 * t2 / Scalar(30240));
   }
-  const Eigen::Matrix<Scalar, 3, 3> k = detail::skew(w);
-  return Eigen::Matrix<Scalar, 3, 3>::Identity() - k / Scalar(2) + d * (k * k);
+  const Scalar t = sqrt(t2);
+  const Scalar half = sin(t / Scalar(2));
+  return so3_polynomial(w, Scalar(-0.5), (Scalar(1) - t * sin(t) / (Scalar(4) * half * half)) / t2);
 }
 
-}  // namespace rtf
+}  // namespace rtf::detail

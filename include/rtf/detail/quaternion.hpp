@@ -1,5 +1,5 @@
-// rtf/parameterize/quaternion.hpp: unit quaternions (Hamilton) to and from rotation matrices,
-// stable in all four branches.
+// rtf/detail/quaternion.hpp: unit quaternions (Hamilton) to and from rotation matrices, stable
+// in all four branches.
 #pragma once
 
 #include <Eigen/Core>

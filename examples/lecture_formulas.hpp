@@ -1,4 +1,4 @@
-// rtf/parameterize/lecture_inverse.hpp: the lecture's closed-form inverse solutions for
+// examples/lecture_formulas.hpp: the lecture's closed-form inverse solutions for
 // Euler z-y-z and roll-pitch-yaw angles, formula by formula, for checking and teaching.
 #pragma once
 

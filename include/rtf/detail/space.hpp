@@ -1,0 +1,56 @@
+// rtf/detail/space.hpp: the declarations of rtf's value types and the map from a dimension (2,
+// the plane; 3, space) to its point, vector, rotation and transform templates.
+#pragma once
+
+namespace rtf {
+
+template <class F, class Scalar = double>
+class Vector;
+template <class F, class Scalar = double>
+class Point;
+template <class F, class Scalar = double>
+class Vector2;
+template <class F, class Scalar = double>
+class Point2;
+template <class To, class From, class Scalar = double>
+class Rotation;
+template <class To, class From, class Scalar = double>
+class Rotation2;
+template <class To, class From, class Scalar = double>
+class Transform;
+template <class To, class From, class Scalar = double>
+class Transform2;
+
+namespace detail {
+
+/// The value types of one dimension, so that code written once for SO(n) and SE(n) names
+/// the right class template (as Eigen's Transform<Scalar, Dim, Mode> is one template).
+template <int Dim>
+struct space;
+
+template <>
+struct space<2> {
+  template <class F, class S>
+  using point = Point2<F, S>;
+  template <class F, class S>
+  using vector = Vector2<F, S>;
+  template <class To, class From, class S>
+  using rotation = Rotation2<To, From, S>;
+  template <class To, class From, class S>
+  using transform = Transform2<To, From, S>;
+};
+
+template <>
+struct space<3> {
+  template <class F, class S>
+  using point = Point<F, S>;
+  template <class F, class S>
+  using vector = Vector<F, S>;
+  template <class To, class From, class S>
+  using rotation = Rotation<To, From, S>;
+  template <class To, class From, class S>
+  using transform = Transform<To, From, S>;
+};
+
+}  // namespace detail
+}  // namespace rtf
