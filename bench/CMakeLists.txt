@@ -36,15 +36,27 @@ else()
   message(STATUS "rtf: OpenMP not found; rtf_bench runs without the parallel projection benchmarks")
 endif()
 
-# `compile_time`: the cost of including rtf, against <Eigen/Geometry> alone (see the script).
+# `compile_time`: the cost of including rtf and of a realistic program, against Eigen
+# alone, with this build's compiler and the other of g++ / clang++ when it is installed, at
+# -O2 and at -O3 -march=native (see the script).
 get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET _eigen_includes 0 _eigen_include)
-string(TOUPPER "${CMAKE_BUILD_TYPE}" _config)
-separate_arguments(_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_config}}")
+set(_compile_time_compilers "${CMAKE_CXX_COMPILER}")
+foreach(_other IN ITEMS g++ clang++)
+  find_program(_rtf_other_${_other} NAMES ${_other})
+  if(_rtf_other_${_other})
+    get_filename_component(_resolved "${_rtf_other_${_other}}" REALPATH)
+    get_filename_component(_own "${CMAKE_CXX_COMPILER}" REALPATH)
+    if(NOT _resolved STREQUAL _own)
+      list(APPEND _compile_time_compilers "${_rtf_other_${_other}}")
+    endif()
+  endif()
+endforeach()
 add_custom_target(compile_time
   COMMAND ${CMAKE_COMMAND}
-    "-DCXX=${CMAKE_CXX_COMPILER}" "-DFLAGS=-std=c++17;${_flags}"
+    "-DCOMPILERS=${_compile_time_compilers}"
     "-DRTF_INCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN_INCLUDE=${_eigen_include}"
+    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/compile_time"
     "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compile_time"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_time.cmake"
   USES_TERMINAL VERBATIM)

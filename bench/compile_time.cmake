@@ -1,50 +1,98 @@
-# Compile-time cost of rtf: compiles a translation unit that includes <rtf/rtf.hpp> and one
-# that includes <Eigen/Geometry> alone, alternately, RUNS times each, and prints the
-# fastest of each and their ratio (target <= 1.2). Run by the `compile_time` target:
+# Compile-time cost of rtf, measured (never asserted) by the `compile_time` target:
 #   cmake --build build/bench --target compile_time
-# Inputs: CXX, FLAGS (a list), RTF_INCLUDE, EIGEN_INCLUDE, WORK_DIR, RUNS.
+# For each compiler in COMPILERS and each of the flag sets -O2 and -O3 -march=native, it
+# compiles two pairs of translation units, alternately, RUNS times each, and prints the
+# fastest of each and their ratio:
+#   include   a file that only includes <rtf/rtf.hpp>, against one that only includes
+#             <Eigen/Geometry> (target <= 1.2)
+#   program   bench/compile_time/compositions_rtf.cpp, 50 typed compositions and 50 point
+#             transforms along 51 frames, against its Isometry3d twin
+#             compositions_eigen.cpp (target <= 1.3)
+# Times are the compiler's user CPU time (getrusage of the child, via /usr/bin/time when it
+# exists, else wall time), which the other jobs of a shared machine disturb less.
+# Inputs: COMPILERS (a list), RTF_INCLUDE, EIGEN_INCLUDE, SOURCE_DIR, WORK_DIR, RUNS.
 file(MAKE_DIRECTORY "${WORK_DIR}")
-file(WRITE "${WORK_DIR}/with_rtf.cpp" "#include <rtf/rtf.hpp>\nint main() { return 0; }\n")
-file(WRITE "${WORK_DIR}/with_eigen.cpp" "#include <Eigen/Geometry>\nint main() { return 0; }\n")
+file(WRITE "${WORK_DIR}/include_rtf.cpp" "#include <rtf/rtf.hpp>\nint main() { return 0; }\n")
+file(WRITE "${WORK_DIR}/include_eigen.cpp" "#include <Eigen/Geometry>\nint main() { return 0; }\n")
 if(NOT RUNS)
-  set(RUNS 7)
+  set(RUNS 5)
 endif()
+find_program(_time_program NAMES time PATHS /usr/bin NO_DEFAULT_PATH)
 
-function(time_compile source out_ms)
-  string(TIMESTAMP _t0 "%s%f")
-  execute_process(
-    COMMAND "${CXX}" ${FLAGS} -I "${RTF_INCLUDE}" -isystem "${EIGEN_INCLUDE}" -c "${source}" -o "${source}.o"
-    RESULT_VARIABLE _rc)
-  string(TIMESTAMP _t1 "%s%f")
-  if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "compiling ${source} failed")
+# Milliseconds of one compilation of `source` with `cxx` and `flags` into out_ms.
+function(time_compile cxx flags source out_ms)
+  if(_time_program)
+    execute_process(
+      COMMAND "${_time_program}" -f "rtf-cpu-seconds %U" "${cxx}" -std=c++17 ${flags} -I "${RTF_INCLUDE}"
+              -isystem "${EIGEN_INCLUDE}" -c "${source}" -o "${source}.o"
+      RESULT_VARIABLE _rc ERROR_VARIABLE _err)
+    string(REGEX MATCH "rtf-cpu-seconds ([0-9]+)\\.([0-9]+)" _match "${_err}")
+    if(NOT _rc EQUAL 0 OR NOT _match)
+      message(FATAL_ERROR "compiling ${source} with ${cxx} ${flags} failed:\n${_err}")
+    endif()
+    math(EXPR _ms "${CMAKE_MATCH_1} * 1000 + ${CMAKE_MATCH_2} * 10")
+  else()
+    string(TIMESTAMP _t0 "%s%f")
+    execute_process(
+      COMMAND "${cxx}" -std=c++17 ${flags} -I "${RTF_INCLUDE}" -isystem "${EIGEN_INCLUDE}" -c "${source}"
+              -o "${source}.o"
+      RESULT_VARIABLE _rc ERROR_VARIABLE _err)
+    string(TIMESTAMP _t1 "%s%f")
+    if(NOT _rc EQUAL 0)
+      message(FATAL_ERROR "compiling ${source} with ${cxx} ${flags} failed:\n${_err}")
+    endif()
+    math(EXPR _ms "(${_t1} - ${_t0}) / 1000")
   endif()
-  math(EXPR _ms "(${_t1} - ${_t0}) / 1000")
   set(${out_ms} ${_ms} PARENT_SCOPE)
 endfunction()
 
-set(_best_rtf 999999999)
-set(_best_eigen 999999999)
-foreach(_run RANGE 1 ${RUNS})
-  time_compile("${WORK_DIR}/with_eigen.cpp" _eigen)
-  time_compile("${WORK_DIR}/with_rtf.cpp" _rtf)
-  if(_eigen LESS _best_eigen)
-    set(_best_eigen ${_eigen})
+# "a / b" with three decimals into out.
+function(ratio a b out)
+  math(EXPR _x1000 "${a} * 1000 / ${b}")
+  math(EXPR _whole "${_x1000} / 1000")
+  math(EXPR _frac "${_x1000} % 1000")
+  string(LENGTH "${_frac}" _len)
+  if(_len EQUAL 1)
+    set(_frac "00${_frac}")
+  elseif(_len EQUAL 2)
+    set(_frac "0${_frac}")
   endif()
-  if(_rtf LESS _best_rtf)
-    set(_best_rtf ${_rtf})
+  set(${out} "${_whole}.${_frac}" PARENT_SCOPE)
+endfunction()
+
+# Best of RUNS alternating compilations of rtf_source and eigen_source; prints one row.
+function(compare label cxx flags rtf_source eigen_source target_x1000)
+  set(_best_rtf 999999999)
+  set(_best_eigen 999999999)
+  foreach(_run RANGE 1 ${RUNS})
+    time_compile("${cxx}" "${flags}" "${eigen_source}" _eigen)
+    time_compile("${cxx}" "${flags}" "${rtf_source}" _rtf)
+    if(_eigen LESS _best_eigen)
+      set(_best_eigen ${_eigen})
+    endif()
+    if(_rtf LESS _best_rtf)
+      set(_best_rtf ${_rtf})
+    endif()
+  endforeach()
+  ratio(${_best_rtf} ${_best_eigen} _ratio)
+  ratio(${target_x1000} 1000 _target)
+  math(EXPR _ratio_x1000 "${_best_rtf} * 1000 / ${_best_eigen}")
+  if(_ratio_x1000 GREATER target_x1000)
+    set(_verdict "above the target ${_target}")
+  else()
+    set(_verdict "target <= ${_target} met")
   endif()
+  message(STATUS "  ${label}  rtf ${_best_rtf} ms, Eigen ${_best_eigen} ms, ratio ${_ratio} (${_verdict})")
+endfunction()
+
+foreach(_cxx IN LISTS COMPILERS)
+  get_filename_component(_cxx_name "${_cxx}" NAME)
+  foreach(_flags_text IN ITEMS "-O2" "-O3 -march=native")
+    separate_arguments(_flags UNIX_COMMAND "${_flags_text}")
+    message(STATUS "compile time, ${_cxx_name} ${_flags_text}, best of ${RUNS}:")
+    compare("include <rtf/rtf.hpp> / <Eigen/Geometry>:" "${_cxx}" "${_flags}"
+            "${WORK_DIR}/include_rtf.cpp" "${WORK_DIR}/include_eigen.cpp" 1200)
+    compare("50-composition program / Isometry3d twin:" "${_cxx}" "${_flags}"
+            "${SOURCE_DIR}/compositions_rtf.cpp" "${SOURCE_DIR}/compositions_eigen.cpp" 1300)
+  endforeach()
 endforeach()
-math(EXPR _ratio_x1000 "${_best_rtf} * 1000 / ${_best_eigen}")
-math(EXPR _whole "${_ratio_x1000} / 1000")
-math(EXPR _frac "${_ratio_x1000} % 1000")
-string(LENGTH "${_frac}" _len)
-if(_len EQUAL 1)
-  set(_frac "00${_frac}")
-elseif(_len EQUAL 2)
-  set(_frac "0${_frac}")
-endif()
-message(STATUS "compile time, best of ${RUNS} (${CXX} ${FLAGS}):")
-message(STATUS "  #include <Eigen/Geometry>: ${_best_eigen} ms")
-message(STATUS "  #include <rtf/rtf.hpp>:    ${_best_rtf} ms")
-message(STATUS "  ratio rtf / Eigen:         ${_whole}.${_frac} (target <= 1.2)")

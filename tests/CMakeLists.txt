@@ -45,6 +45,7 @@ endforeach()
 target_include_directories(rtf_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/examples")
 
 add_subdirectory(kernel)
+add_subdirectory(layering)
 add_subdirectory(compile_fail)
 # The consumer tests install rtf, so they need its install rules.
 if(RTF_INSTALL)

@@ -71,6 +71,7 @@ class Coordinates {
 
  protected:
   Coordinates() : c_(eigen_type::Zero()) {}
+  explicit Coordinates(const eigen_type& c) noexcept : c_(c) {}
   template <class Derived>
   explicit Coordinates(const Eigen::MatrixBase<Derived>& c) : c_(c) {
     static_assert(Derived::SizeAtCompileTime == Dim, "rtf: wrong number of coordinates for this dimension");
@@ -171,6 +172,7 @@ class Vector : public detail::VectorOps<Vector, F, Scalar, 3> {
   Vector() = default;
   Vector(Scalar x, Scalar y, Scalar z) : Base(eigen_type(x, y, z)) {}
   /// From Eigen coordinates, which the caller asserts are expressed in F.
+  explicit Vector(const eigen_type& v) noexcept : Base(v) {}
   template <class Derived>
   explicit Vector(const Eigen::MatrixBase<Derived>& v) : Base(v) {}
   template <class OtherF, class OtherScalar>
@@ -200,6 +202,7 @@ class Point : public detail::PointOps<Point, Vector, F, Scalar, 3> {
   Point() = default;
   Point(Scalar x, Scalar y, Scalar z) : Base(eigen_type(x, y, z)) {}
   /// From Eigen coordinates, which the caller asserts are expressed in F.
+  explicit Point(const eigen_type& p) noexcept : Base(p) {}
   template <class Derived>
   explicit Point(const Eigen::MatrixBase<Derived>& p) : Base(p) {}
   template <class OtherF, class OtherScalar>
@@ -219,6 +222,7 @@ class Vector2 : public detail::VectorOps<Vector2, F, Scalar, 2> {
 
   Vector2() = default;
   Vector2(Scalar x, Scalar y) : Base(eigen_type(x, y)) {}
+  explicit Vector2(const eigen_type& v) noexcept : Base(v) {}
   template <class Derived>
   explicit Vector2(const Eigen::MatrixBase<Derived>& v) : Base(v) {}
   template <class OtherF, class OtherScalar>
@@ -248,6 +252,7 @@ class Point2 : public detail::PointOps<Point2, Vector2, F, Scalar, 2> {
 
   Point2() = default;
   Point2(Scalar x, Scalar y) : Base(eigen_type(x, y)) {}
+  explicit Point2(const eigen_type& p) noexcept : Base(p) {}
   template <class Derived>
   explicit Point2(const Eigen::MatrixBase<Derived>& p) : Base(p) {}
   template <class OtherF, class OtherScalar>

@@ -35,6 +35,85 @@ struct AxisAngle {
   Scalar angle;
 };
 
+namespace detail {
+
+// The bodies of Rotation's checked factories, written once per scalar type rather than once
+// per pair of frames (a program with many frames then compiles each only once).
+
+template <class Scalar>
+Scalar checked_angle(Scalar angle) {
+  using std::isfinite;
+  if (!isfinite(angle)) throw InvalidArgument("rtf::Rotation: rotation angle is NaN or Inf");
+  return angle;
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 1> checked_unit_axis(const Eigen::Matrix<Scalar, 3, 1>& axis) {
+  const Scalar n = axis.norm();
+  if (!axis.allFinite() || !(n > Scalar(0))) {
+    throw InvalidArgument("rtf::Rotation: rotation axis is zero or not finite");
+  }
+  return axis / n;
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> checked_axis_angle_matrix(const Eigen::Matrix<Scalar, 3, 1>& axis, Scalar angle) {
+  const Eigen::Matrix<Scalar, 3, 1> k = checked_unit_axis(axis);
+  return rodrigues(k, checked_angle(angle));
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> checked_rotation_vector_matrix(const Eigen::Matrix<Scalar, 3, 1>& r) {
+  if (!r.allFinite()) throw InvalidArgument("rtf::Rotation::from_rotation_vector: vector has a NaN or Inf entry");
+  return so3_exp(r);
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> checked_quaternion_matrix(const Eigen::Quaternion<Scalar>& q) {
+  const Scalar n = q.norm();
+  if (!q.coeffs().allFinite() || !(n > Scalar(0))) {
+    throw InvalidArgument("rtf::Rotation: quaternion is zero or not finite; it has no rotation");
+  }
+  return matrix_from_unit_quaternion(Eigen::Quaternion<Scalar>(q.coeffs() / n));
+}
+
+template <class Seq, class Scalar>
+Eigen::Matrix<Scalar, 3, 3> checked_euler_matrix(Scalar a1, Scalar a2, Scalar a3) {
+  return euler_matrix<Seq>(checked_angle(a1), checked_angle(a2), checked_angle(a3));
+}
+
+/// U diag(1, 1, det(U V^T)) V^T from the SVD M = U S V^T; see Rotation::nearest.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> nearest_rotation_matrix(const Eigen::Matrix<Scalar, 3, 3>& m) {
+  using Matrix = Eigen::Matrix<Scalar, 3, 3>;
+  if (!m.allFinite()) throw InvalidArgument("rtf::Rotation::nearest: matrix has a NaN or Inf entry");
+  const Eigen::JacobiSVD<Matrix> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const auto& sigma = svd.singularValues();
+  if (!(sigma(1) > std::numeric_limits<Scalar>::epsilon() * sigma(0))) {
+    throw InvalidArgument("rtf::Rotation::nearest: matrix has rank < 2; its nearest rotation is not unique");
+  }
+  Matrix u = svd.matrixU();
+  const Matrix& v = svd.matrixV();
+  if ((u * v.transpose()).determinant() < Scalar(0)) u.col(2) = -u.col(2);
+  return u * v.transpose();
+}
+
+/// Newton's iteration X <- (X + X^-T) / 2 for the orthogonal polar factor; see
+/// Rotation::normalized.
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> polar_factor_near_so3(const Eigen::Matrix<Scalar, 3, 3>& r) {
+  Eigen::Matrix<Scalar, 3, 3> x = r;
+  for (int step = 0; step < 8; ++step) {
+    const Eigen::Matrix<Scalar, 3, 3> next = Scalar(0.5) * (x + x.inverse().transpose());
+    const Scalar change = (next - x).cwiseAbs().maxCoeff();
+    x = next;
+    if (!(change > std::numeric_limits<Scalar>::epsilon())) break;
+  }
+  return x;
+}
+
+}  // namespace detail
+
 /// A rotation, element of SO(3), that maps coordinates in `From` to coordinates in `To`:
 /// p_To = R p_From. Equally, the orientation of frame From relative to frame To: its
 /// columns are From's x, y, z axes written in To (R_From^To of Spong, Hutchinson &
@@ -64,8 +143,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// the caller to do it); a zero or non-finite axis or angle throws rtf::InvalidArgument.
   explicit Rotation(const Eigen::AngleAxis<Scalar>& aa) : Rotation(from_axis_angle(aa.axis(), aa.angle())) {}
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
-  template <class Derived>
-  Rotation(detail::trusted_t, const Eigen::MatrixBase<Derived>& m) : Base(detail::trusted, m) {}
+  Rotation(detail::trusted_t, const matrix_type& m) noexcept : Base(detail::trusted, m) {}
   /// Rotations of other frames or scalars never convert implicitly; this overload exists
   /// to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>
@@ -78,17 +156,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   template <class Derived>
   static Rotation nearest(const Eigen::MatrixBase<Derived>& m) {
     Base::template check_shape<Derived>();
-    if (!m.allFinite()) throw InvalidArgument("rtf::Rotation::nearest: matrix has a NaN or Inf entry");
-    const matrix_type a = m;
-    const Eigen::JacobiSVD<matrix_type> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const auto& sigma = svd.singularValues();
-    if (!(sigma(1) > std::numeric_limits<Scalar>::epsilon() * sigma(0))) {
-      throw InvalidArgument("rtf::Rotation::nearest: matrix has rank < 2; its nearest rotation is not unique");
-    }
-    matrix_type u = svd.matrixU();
-    const matrix_type& v = svd.matrixV();
-    if ((u * v.transpose()).determinant() < Scalar(0)) u.col(2) = -u.col(2);
-    return Rotation(detail::trusted, u * v.transpose());
+    return Rotation(detail::trusted, detail::nearest_rotation_matrix(matrix_type(m)));
   }
 
   /// Re-orthonormalizes a rotation that drifted from SO(3) through long chains of
@@ -98,16 +166,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// matrix is near SO(3) (any product of rtf rotations is); for arbitrary matrices use
   /// nearest(). Interval: in double, once every 1000 products keeps a chain in SO(3) to
   /// 1e-9 or better (tested over 1e5 products).
-  Rotation normalized() const {
-    matrix_type x = this->r_;
-    for (int step = 0; step < 8; ++step) {
-      const matrix_type next = Scalar(0.5) * (x + x.inverse().transpose());
-      const Scalar change = (next - x).cwiseAbs().maxCoeff();
-      x = next;
-      if (!(change > std::numeric_limits<Scalar>::epsilon())) break;
-    }
-    return Rotation(detail::trusted, x);
-  }
+  Rotation normalized() const { return Rotation(detail::trusted, detail::polar_factor_near_so3(this->r_)); }
 
   // -- Axis-angle and rotation vector (Spong et al., 2.5.3) -----------------------------
 
@@ -116,8 +175,8 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// zero or non-finite axis or a NaN or Inf angle.
   template <class Derived>
   static Rotation from_axis_angle(const Eigen::MatrixBase<Derived>& axis, Scalar angle) {
-    const vector_type k = checked_axis(axis);
-    return Rotation(detail::trusted, detail::rodrigues(k, checked_angle(angle)));
+    static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation axis is a 3-vector");
+    return Rotation(detail::trusted, detail::checked_axis_angle_matrix(vector_type(axis), angle));
   }
   static Rotation from_axis_angle(const AxisAngle<Scalar>& aa) { return from_axis_angle(aa.axis, aa.angle); }
 
@@ -136,8 +195,8 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// or Inf component; r = 0 is the identity.
   template <class Derived>
   static Rotation from_rotation_vector(const Eigen::MatrixBase<Derived>& r) {
-    if (!r.allFinite()) throw InvalidArgument("rtf::Rotation::from_rotation_vector: vector has a NaN or Inf entry");
-    return exp(r);
+    static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation vector is a 3-vector");
+    return Rotation(detail::trusted, detail::checked_rotation_vector_matrix(vector_type(r)));
   }
   /// The rotation vector angle * axis with angle in [0, pi]: the log of SO(3), the inverse
   /// of exp, exact near 0 and near pi.
@@ -157,7 +216,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// From a quaternion. A non-unit quaternion is normalized (its rotation is that of
   /// q / |q|); a zero or non-finite one throws rtf::InvalidArgument.
   static Rotation from_quaternion(const Eigen::Quaternion<Scalar>& q) {
-    return Rotation(detail::trusted, detail::matrix_from_unit_quaternion(checked_unit(q)));
+    return Rotation(detail::trusted, detail::checked_quaternion_matrix(q));
   }
   /// From the quaternion w + x i + y j + z k, scalar first (normalized, as from_quaternion).
   static Rotation from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
@@ -179,10 +238,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// rtf::InvalidArgument for a NaN or Inf angle.
   template <class Seq>
   static Rotation from_euler(Scalar a1, Scalar a2, Scalar a3) {
-    checked_angle(a1);
-    checked_angle(a2);
-    checked_angle(a3);
-    return Rotation(detail::trusted, detail::euler_matrix<Seq>(a1, a2, a3));
+    return Rotation(detail::trusted, detail::checked_euler_matrix<Seq>(a1, a2, a3));
   }
   template <class Seq>
   static Rotation from_euler(const std::array<Scalar, 3>& a) {
@@ -205,30 +261,6 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   explicit operator Eigen::AngleAxis<Scalar>() const {
     const AxisAngle<Scalar> aa = to_axis_angle();
     return Eigen::AngleAxis<Scalar>(aa.angle, aa.axis);
-  }
-
- private:
-  static Eigen::Quaternion<Scalar> checked_unit(const Eigen::Quaternion<Scalar>& q) {
-    const Scalar n = q.norm();
-    if (!q.coeffs().allFinite() || !(n > Scalar(0))) {
-      throw InvalidArgument("rtf::Rotation: quaternion is zero or not finite; it has no rotation");
-    }
-    return Eigen::Quaternion<Scalar>(q.coeffs() / n);
-  }
-  template <class Derived>
-  static vector_type checked_axis(const Eigen::MatrixBase<Derived>& axis_in) {
-    static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation axis is a 3-vector");
-    const vector_type axis = axis_in;
-    const Scalar n = axis.norm();
-    if (!axis.allFinite() || !(n > Scalar(0))) {
-      throw InvalidArgument("rtf::Rotation: rotation axis is zero or not finite");
-    }
-    return axis / n;
-  }
-  static Scalar checked_angle(Scalar angle) {
-    using std::isfinite;
-    if (!isfinite(angle)) throw InvalidArgument("rtf::Rotation: rotation angle is NaN or Inf");
-    return angle;
   }
 };
 

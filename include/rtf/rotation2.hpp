@@ -37,8 +37,7 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
   /// From Eigen's Rotation2D (its angle; checked like from_angle).
   explicit Rotation2(const Eigen::Rotation2D<Scalar>& r) : Rotation2(from_angle(r.angle())) {}
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
-  template <class Derived>
-  Rotation2(detail::trusted_t, const Eigen::MatrixBase<Derived>& m) : Base(detail::trusted, m) {}
+  Rotation2(detail::trusted_t, const matrix_type& m) noexcept : Base(detail::trusted, m) {}
   /// Rotations of other frames or scalars never convert implicitly; this overload exists
   /// to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>

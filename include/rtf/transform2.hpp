@@ -30,6 +30,12 @@ class Transform2 : public detail::TransformBase<To, From, Scalar, 2> {
   Transform2() = default;
   /// Rotation R followed by translation d (in To).
   Transform2(const rotation_type& rotation, const translation_type& translation) : Base(rotation, translation) {}
+  /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
+  Transform2(detail::trusted_t, const typename Base::rotation_matrix_type& r,
+      const typename Base::translation_vector_type& d) noexcept
+      : Base(detail::trusted, r, d) {}
+  Transform2(detail::trusted_t, const detail::RigidParts<Scalar, 2>& parts) noexcept
+      : Base(detail::trusted, parts) {}
   /// A pure rotation (d = 0).
   explicit Transform2(const rotation_type& rotation) : Base(rotation, translation_type()) {}
   /// From a 3x3 homogeneous matrix, checked like from_matrix (throws rtf::InvalidArgument).

@@ -35,6 +35,16 @@ struct compound_must_keep_frames {
   static constexpr bool value = chains && same_frame<RightFrom, From>;
 };
 
+/// M as a rotation, or rtf::InvalidArgument naming `kind` and the defect (see
+/// rotation_matrix_defect). Frame-free, so that each pair of frames adds no code of its own.
+template <class Scalar, int Dim>
+Eigen::Matrix<Scalar, Dim, Dim> checked_rotation_matrix(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance,
+                                                        const char* kind) {
+  const std::string defect = rotation_matrix_defect(m, tolerance);
+  if (!defect.empty()) throw InvalidArgument("rtf::" + std::string(kind) + "::from_matrix: " + defect);
+  return m;
+}
+
 /// An element of SO(Dim), Dim = 2 or 3, mapping coordinates in From to coordinates in To:
 /// p_To = R p_From (active convention, column vectors). The public classes Rotation2 and
 /// Rotation derive from it and add what only their dimension has (angles, quaternions, ...).
@@ -61,19 +71,16 @@ class RotationBase {
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& m, Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    const std::string defect = rotation_matrix_defect(m, tolerance);
-    if (!defect.empty()) {
-      throw InvalidArgument("rtf::" + std::string(self_type::kind_name) + "::from_matrix: " + defect);
-    }
-    return self_type(trusted, m);
+    return self_type(trusted, checked_rotation_matrix(matrix_type(m), tolerance, self_type::kind_name.data()));
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>
   static std::optional<self_type> try_from_matrix(const Eigen::MatrixBase<Derived>& m,
                                                   Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    if (!rotation_matrix_defect(m, tolerance).empty()) return std::nullopt;
-    return self_type(trusted, m);
+    const matrix_type r = m;
+    if (!rotation_matrix_defect(r, tolerance).empty()) return std::nullopt;
+    return self_type(trusted, r);
   }
   /// For callers who guarantee M is a rotation: checked by an assertion in debug builds
   /// only. Garbage in gives garbage out in release builds.
@@ -130,8 +137,7 @@ class RotationBase {
 
  protected:
   RotationBase() : r_(matrix_type::Identity()) {}
-  template <class Derived>
-  RotationBase(trusted_t, const Eigen::MatrixBase<Derived>& m) : r_(m) {}
+  RotationBase(trusted_t, const matrix_type& m) noexcept : r_(m) {}
   /// Rotations of other frames or scalars never convert implicitly; the public classes'
   /// converting constructors call this only to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>

@@ -21,6 +21,66 @@
 
 namespace rtf::detail {
 
+/// The rotation matrix and translation of a rigid motion, without frames: what the
+/// frame-free halves of the operations below return. Every frame-typed operation is a
+/// one-line forwarder to one of these, so that a program with many pairs of frames compiles
+/// each operation once per scalar type, not once per pair.
+template <class Scalar, int Dim>
+struct RigidParts {
+  Eigen::Matrix<Scalar, Dim, Dim> r;
+  Eigen::Matrix<Scalar, Dim, 1> d;
+};
+
+/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1].
+template <class Scalar, int Dim>
+RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1, const Eigen::Matrix<Scalar, Dim, 1>& d1,
+                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
+  return {r1 * r2, r1 * d2 + d1};
+}
+
+/// [R d]^-1 = [R^T, -R^T d].
+template <class Scalar, int Dim>
+RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
+                                     const Eigen::Matrix<Scalar, Dim, 1>& d) noexcept {
+  RigidParts<Scalar, Dim> inverse{r.transpose(), {}};
+  inverse.d = -(inverse.r * d);
+  return inverse;
+}
+
+/// R p + d.
+template <class Scalar, int Dim>
+Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r, const Eigen::Matrix<Scalar, Dim, 1>& d,
+                                          const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
+  return r * p + d;
+}
+
+/// Empty if H is a rigid transform of dimension Dim within `tolerance`, otherwise a sentence
+/// naming the first defect: a non-finite entry, the last row, or the rotation block's.
+template <int Dim, class Derived>
+std::string rigid_matrix_defect(const Eigen::MatrixBase<Derived>& h, typename Derived::Scalar tolerance) {
+using Scalar = typename Derived::Scalar;
+  static_assert(Derived::RowsAtCompileTime == Dim + 1 && Derived::ColsAtCompileTime == Dim + 1,
+                "rtf: a rigid transform of dimension n is built from its (n + 1) x (n + 1) homogeneous matrix");
+  std::ostringstream why;
+  if (!h.allFinite()) {
+    why << "matrix has a NaN or Inf entry:\n" << h;
+    return why.str();
+  }
+  Eigen::Matrix<Scalar, 1, Dim + 1> expected = Eigen::Matrix<Scalar, 1, Dim + 1>::Zero();
+  expected(Dim) = Scalar(1);
+  const Scalar last_row_error = (h.template bottomRows<1>() - expected).cwiseAbs().maxCoeff();
+  if (!(last_row_error <= tolerance)) {
+    why << "last row is (" << h.template bottomRows<1>() << "), a rigid transform has (" << expected
+        << "); max deviation " << last_row_error << " exceeds the tolerance " << tolerance
+        << " (a general homogeneous matrix is a Projective)";
+    return why.str();
+  }
+  const std::string rotation_defect = rotation_matrix_defect(h.template topLeftCorner<Dim, Dim>(), tolerance);
+  if (!rotation_defect.empty()) return "rotation block: " + rotation_defect;
+  return {};
+}
+
 /// An element of SE(Dim), Dim = 2 or 3: the rigid motion p_To = R p_From + d, homogeneous
 /// matrix [R d; 0 1] (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.7).
 /// Equally the pose of frame From in To: rotation() holds From's axes in To, translation()
@@ -36,6 +96,8 @@ class TransformBase {
   using rotation_type = typename space<Dim>::template rotation<To, From, Scalar>;
   using translation_type = typename space<Dim>::template vector<To, Scalar>;
   using matrix_type = Eigen::Matrix<Scalar, Dim + 1, Dim + 1>;
+  using rotation_matrix_type = Eigen::Matrix<Scalar, Dim, Dim>;
+  using translation_vector_type = Eigen::Matrix<Scalar, Dim, 1>;
   /// The transform class of this dimension between other frames or scalars.
   template <class NewTo, class NewFrom, class NewScalar = Scalar>
   using transform_t = typename space<Dim>::template transform<NewTo, NewFrom, NewScalar>;
@@ -52,24 +114,29 @@ class TransformBase {
   /// `tolerance`. Throws rtf::InvalidArgument naming the defect and its size.
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& h, Scalar tolerance = default_tolerance<Scalar>()) {
-    const std::string defect = rigid_defect(h, tolerance);
+    check_shape<Derived>();
+    const matrix_type m = h;
+    const std::string defect = rigid_matrix_defect<Dim>(m, tolerance);
     if (!defect.empty()) {
       throw InvalidArgument("rtf::" + std::string(self_type::kind_name) + "::from_matrix: " + defect);
     }
-    return unchecked(h);
+    return unchecked(m);
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>
   static std::optional<self_type> try_from_matrix(const Eigen::MatrixBase<Derived>& h,
                                                   Scalar tolerance = default_tolerance<Scalar>()) {
-    if (!rigid_defect(h, tolerance).empty()) return std::nullopt;
-    return unchecked(h);
+    check_shape<Derived>();
+    const matrix_type m = h;
+    if (!rigid_matrix_defect<Dim>(m, tolerance).empty()) return std::nullopt;
+    return unchecked(m);
   }
   /// For callers who guarantee H is a rigid transform: checked by an assertion in debug
   /// builds only.
   template <class Derived>
   static self_type from_matrix_unchecked(const Eigen::MatrixBase<Derived>& h) {
-    RTF_ASSERT(rigid_defect(h, default_tolerance<Scalar>()).empty() &&
+    check_shape<Derived>();
+    RTF_ASSERT(rigid_matrix_defect<Dim>(h, default_tolerance<Scalar>()).empty() &&
                "rtf: from_matrix_unchecked: the matrix is not a rigid transform");
     return unchecked(h);
   }
@@ -90,9 +157,7 @@ class TransformBase {
 
   /// H^-1 = [R^T, -R^T d], with the frames swapped.
   transform_t<From, To> inverse() const {
-    const auto rt = rotation_.inverse();
-    return transform_t<From, To>(
-        rt, vector_t<From, Scalar, Dim>(Eigen::Matrix<Scalar, Dim, 1>(-(rt.matrix() * translation_.eigen()))));
+    return transform_t<From, To>(trusted, invert_rigid(rotation_.matrix(), translation_.eigen()));
   }
 
   /// Re-orthonormalizes the rotation after long chains of products (see normalized() of
@@ -143,8 +208,12 @@ class TransformBase {
 
  protected:
   TransformBase() = default;
-  TransformBase(const rotation_type& rotation, const translation_type& translation)
+  TransformBase(const rotation_type& rotation, const translation_type& translation) noexcept
       : rotation_(rotation), translation_(translation) {}
+  TransformBase(trusted_t, const rotation_matrix_type& r, const translation_vector_type& d) noexcept
+      : rotation_(trusted, r), translation_(d) {}
+  TransformBase(trusted_t, const RigidParts<Scalar, Dim>& parts) noexcept
+      : rotation_(trusted, parts.r), translation_(parts.d) {}
   /// Transforms of other frames or scalars never convert implicitly; the public classes'
   /// converting constructors call this only to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>
@@ -154,6 +223,14 @@ class TransformBase {
   }
 
  private:
+  template <class Derived>
+  static constexpr void check_shape() {
+    static_assert(Derived::RowsAtCompileTime == Dim + 1 && Derived::ColsAtCompileTime == Dim + 1,
+                  "rtf: a rigid transform of dimension n is built from its (n + 1) x (n + 1) homogeneous matrix");
+    static_assert(std::is_same_v<typename Derived::Scalar, Scalar>,
+                  "rtf: scalar mismatch: the matrix's scalar type differs from the transform's; cast the matrix first");
+  }
+
   template <class Motion>
   self_type& compound(const Motion& motion) {
     auto& self = static_cast<self_type&>(*this);
@@ -167,33 +244,7 @@ class TransformBase {
 
   template <class Derived>
   static self_type unchecked(const Eigen::MatrixBase<Derived>& h) {
-    return self_type(rotation_type(trusted, h.template topLeftCorner<Dim, Dim>()),
-                     translation_type(Eigen::Matrix<Scalar, Dim, 1>(h.template topRightCorner<Dim, 1>())));
-  }
-
-  template <class Derived>
-  static std::string rigid_defect(const Eigen::MatrixBase<Derived>& h, Scalar tolerance) {
-    static_assert(Derived::RowsAtCompileTime == Dim + 1 && Derived::ColsAtCompileTime == Dim + 1,
-                  "rtf: a rigid transform of dimension n is built from its (n + 1) x (n + 1) homogeneous matrix");
-    static_assert(std::is_same_v<typename Derived::Scalar, Scalar>,
-                  "rtf: scalar mismatch: the matrix's scalar type differs from the transform's; cast the matrix first");
-    std::ostringstream why;
-    if (!h.allFinite()) {
-      why << "matrix has a NaN or Inf entry:\n" << h;
-      return why.str();
-    }
-    Eigen::Matrix<Scalar, 1, Dim + 1> expected = Eigen::Matrix<Scalar, 1, Dim + 1>::Zero();
-    expected(Dim) = Scalar(1);
-    const Scalar last_row_error = (h.template bottomRows<1>() - expected).cwiseAbs().maxCoeff();
-    if (!(last_row_error <= tolerance)) {
-      why << "last row is (" << h.template bottomRows<1>() << "), a rigid transform has (" << expected
-          << "); max deviation " << last_row_error << " exceeds the tolerance " << tolerance
-          << " (a general homogeneous matrix is a Projective)";
-      return why.str();
-    }
-    const std::string rotation_defect = rotation_matrix_defect(h.template topLeftCorner<Dim, Dim>(), tolerance);
-    if (!rotation_defect.empty()) return "rotation block: " + rotation_defect;
-    return {};
+    return self_type(trusted, h.template topLeftCorner<Dim, Dim>(), h.template topRightCorner<Dim, 1>());
   }
 
   rotation_type rotation_;
@@ -213,10 +264,8 @@ typename detail::space<D1>::template transform<A, D, S1> operator*(const detail:
   constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value &&
                       detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
-    using Translation = typename Result::translation_type;
-    return Result(left.rotation() * right.rotation(),
-                  Translation(Eigen::Matrix<S1, D1, 1>(left.rotation().matrix() * right.translation().eigen() +
-                                                       left.translation().eigen())));
+    return Result(detail::trusted, detail::compose_rigid(left.rotation().matrix(), left.translation().eigen(),
+                                                         right.rotation().matrix(), right.translation().eigen()));
   } else {
     return Result();
   }
@@ -230,7 +279,7 @@ typename detail::space<D1>::template transform<A, D, S1> operator*(const detail:
   constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value &&
                       detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
-    return Result(left.rotation() * right, left.translation());
+    return Result(detail::trusted, left.rotation().matrix() * right.matrix(), left.translation().eigen());
   } else {
     return Result();
   }
@@ -244,7 +293,7 @@ typename detail::space<D1>::template transform<A, D, S1> operator*(const detail:
   constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value &&
                       detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
-    return Result(left * right.rotation(), left * right.translation());
+    return Result(detail::trusted, left.matrix() * right.rotation().matrix(), left.matrix() * right.translation().eigen());
   } else {
     return Result();
   }
@@ -259,9 +308,9 @@ Kind<A, S1> operator*(const detail::TransformBase<A, B, S1, D1>& t, const detail
   if constexpr (!ok) {
     return Kind<A, S1>();
   } else if constexpr (Kind<F, S2>::is_position) {
-    return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(t.rotation().matrix() * x.eigen() + t.translation().eigen()));
+    return Kind<A, S1>(detail::apply_rigid(t.rotation().matrix(), t.translation().eigen(), x.eigen()));
   } else {
-    return t.rotation() * x;
+    return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(t.rotation().matrix() * x.eigen()));
   }
 }
 

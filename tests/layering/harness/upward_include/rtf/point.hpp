@@ -1,0 +1,2 @@
+#pragma once
+#include "rtf/camera/camera.hpp"
