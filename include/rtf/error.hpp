@@ -1,19 +1,56 @@
-// rtf/error.hpp: the exception rtf throws on bad input, and its debug-only assertion.
+// rtf/error.hpp: the exception rtf throws on bad input, the one place it is thrown from, and
+// the debug-only assertion.
 #pragma once
 
 #include <cassert>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace rtf {
 
 /// Thrown by every checked factory (`from_matrix`, `rot`, ...) when its input is not
 /// what the function documents: a non-orthonormal matrix, a reflection, NaN or Inf, a
-/// zero axis. The message names the function, the defect and its size.
+/// zero axis. The message names the function, the defect and its size. Every checked
+/// factory has a `try_` twin returning std::optional instead.
 class InvalidArgument : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
 
+namespace detail {
+
+/// Every failed check of rtf ends here: it throws rtf::InvalidArgument with `message`.
+[[noreturn]] inline void fail(const std::string& message) { throw InvalidArgument(message); }
+
+/// What a checked factory computes, written once for its throwing and its try_ spelling:
+/// the value when the input is valid, else the sentence saying why it is not.
+template <class T>
+struct Verdict {
+  std::optional<T> value;
+  std::string why;
+};
+
+/// A valid verdict.
+template <class T>
+Verdict<T> valid(T value) {
+  return {std::optional<T>(std::move(value)), {}};
+}
+/// An invalid verdict: `function`: `why`.
+template <class T>
+Verdict<T> invalid(const char* function, const std::string& why) {
+  return {std::nullopt, std::string(function) + ": " + why};
+}
+
+/// The value, or rtf::InvalidArgument with the reason (the throwing spelling).
+template <class T>
+T value_or_fail(Verdict<T>&& verdict) {
+  if (!verdict.value) fail(verdict.why);
+  return std::move(*verdict.value);
+}
+
+}  // namespace detail
 }  // namespace rtf
 
 /// RTF_ASSERT(cond): checked in debug builds only (it is `assert`), used by the

@@ -124,6 +124,17 @@ struct frames_must_chain {
   static constexpr bool value = diagnosis::chains;
 };
 
+/// The checks behind `x *= y`: x * y must chain (the rules and messages of operator*), and
+/// its result must have x's type, which holds exactly when y is a motion of x's From frame.
+template <class To, class From, class RightTo, class RightFrom>
+struct compound_must_keep_frames {
+  static constexpr bool chains = frames_must_chain<To, From, RightTo, RightFrom>::value;
+  static_assert(!chains || same_frame<RightFrom, From>,
+                "rtf: frame mismatch: x *= y keeps x's frames, so y must be a motion of x's From "
+                "frame (X<From, From>); x * y is a map to another frame: give it a new variable");
+  static constexpr bool value = chains && same_frame<RightFrom, From>;
+};
+
 /// `map * x` where map : X<To, From> is applied to a point, vector or batch in frame F.
 template <class From, class F>
 struct map_must_accept {
@@ -166,7 +177,26 @@ struct scalars_must_match {
   static constexpr bool value = std::is_same_v<Left, Right>;
 };
 
+/// The fallback of composable_v. Next to each of its operator* overloads, rtf declares an
+/// overload of composable_pair for the same operand types, whose result says whether the
+/// product compiles; the tag makes argument-dependent lookup find them all, wherever they
+/// are declared.
+struct composable_tag {};
+constexpr std::false_type composable_pair(composable_tag, const void*, const void*) noexcept { return {}; }
+
+template <class X, class Y>
+using composable_pair_t =
+    decltype(composable_pair(composable_tag{}, static_cast<const X*>(nullptr), static_cast<const Y*>(nullptr)));
+
 }  // namespace detail
+
+/// True exactly when `x * y` compiles for rtf maps (rotations, transforms, affine and
+/// projective maps) and what they act on (points, vectors, batches, homogeneous points,
+/// lines): the frames chain, the scalars and dimensions match, and rtf defines the product.
+/// For generic code that must choose without tripping rtf's static_asserts.
+template <class X, class Y>
+inline constexpr bool composable_v = detail::composable_pair_t<std::decay_t<X>, std::decay_t<Y>>::value;
+
 }  // namespace rtf
 
 /// RTF_FRAME(Name): declares the frame tag `struct Name` with a readable name for

@@ -16,7 +16,7 @@ namespace detail {
 template <class Scalar>
 void check_interpolation_parameter(Scalar t, const char* function) {
   using std::isfinite;
-  if (!isfinite(t)) throw InvalidArgument(std::string(function) + ": interpolation parameter is NaN or Inf");
+  if (!isfinite(t)) fail(std::string(function) + ": interpolation parameter is NaN or Inf");
 }
 }  // namespace detail
 

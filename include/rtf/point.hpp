@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross()
 
+#include <algorithm>
 #include <cstddef>
 #include <ostream>
 #include <string_view>
@@ -13,6 +14,7 @@
 
 #include "rtf/detail/space.hpp"
 #include "rtf/frame.hpp"
+#include "rtf/tolerance.hpp"
 
 namespace rtf {
 
@@ -64,9 +66,12 @@ class Coordinates {
   Self<F, NewScalar> cast() const {
     return Self<F, NewScalar>(Eigen::Matrix<NewScalar, Dim, 1>(c_.template cast<NewScalar>()));
   }
-  /// True if every coordinate differs by at most `tolerance`.
-  bool is_approx(const Self<F, Scalar>& other, Scalar tolerance) const {
-    return (c_ - other.eigen()).cwiseAbs().maxCoeff() <= tolerance;
+  /// True if every coordinate differs by at most `tolerance * max(1, |coordinates|)`
+  /// (coordinates carry the units of the scene, as Transform::is_approx's translations).
+  bool is_approx(const Self<F, Scalar>& other, Scalar tolerance = default_tolerance<Scalar>()) const {
+    using std::max;
+    const Scalar scale = max(Scalar(1), max(c_.cwiseAbs().maxCoeff(), other.eigen().cwiseAbs().maxCoeff()));
+    return (c_ - other.eigen()).cwiseAbs().maxCoeff() <= tolerance * scale;
   }
 
  protected:
@@ -297,6 +302,20 @@ class Points {
   Points<NewF, Scalar> relabel() const {
     return Points<NewF, Scalar>(p_);
   }
+  /// The same points in another scalar type.
+  template <class NewScalar>
+  Points<F, NewScalar> cast() const {
+    return Points<F, NewScalar>(typename Points<F, NewScalar>::eigen_type(p_.template cast<NewScalar>()));
+  }
+  /// True if both have the same size and every coordinate differs by at most
+  /// `tolerance * max(1, |coordinates|)`, as Point::is_approx.
+  bool is_approx(const Points& other, Scalar tolerance = default_tolerance<Scalar>()) const {
+    using std::max;
+    if (other.size() != size()) return false;
+    if (empty()) return true;
+    const Scalar scale = max(Scalar(1), max(p_.cwiseAbs().maxCoeff(), other.p_.cwiseAbs().maxCoeff()));
+    return (p_ - other.p_).cwiseAbs().maxCoeff() <= tolerance * scale;
+  }
 
  private:
   eigen_type p_;
@@ -409,6 +428,15 @@ std::ostream& operator<<(std::ostream& os, const detail::Coordinates<Self, F, S,
   os << Self<F, S>::kind_name << "<" << frame_name<F>() << ">(";
   for (int i = 0; i < D; ++i) os << (i > 0 ? ", " : "") << c.eigen()[i];
   return os << ")";
+}
+/// Exact equality of size and coordinates.
+template <class F, class S>
+bool operator==(const Points<F, S>& a, const Points<F, S>& b) {
+  return a.size() == b.size() && a.eigen() == b.eigen();
+}
+template <class F, class S>
+bool operator!=(const Points<F, S>& a, const Points<F, S>& b) {
+  return !(a == b);
 }
 template <class F, class S>
 std::ostream& operator<<(std::ostream& os, const Points<F, S>& p) {

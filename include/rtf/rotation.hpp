@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <string_view>
 
@@ -37,74 +38,74 @@ struct AxisAngle {
 
 namespace detail {
 
-// The bodies of Rotation's checked factories, written once per scalar type rather than once
-// per pair of frames (a program with many frames then compiles each only once).
+// The bodies of Rotation's checked factories, each returning a Verdict for both the
+// throwing and the try_ spelling, written once per scalar type rather than once per pair of
+// frames (a program with many frames then compiles each only once).
 
 template <class Scalar>
-Scalar checked_angle(Scalar angle) {
+using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+
+template <class Scalar>
+bool is_finite_angle(Scalar angle) {
   using std::isfinite;
-  if (!isfinite(angle)) throw InvalidArgument("rtf::Rotation: rotation angle is NaN or Inf");
-  return angle;
+  return isfinite(angle);
 }
 
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 1> checked_unit_axis(const Eigen::Matrix<Scalar, 3, 1>& axis) {
+Verdict<Matrix3<Scalar>> axis_angle_matrix(const Eigen::Matrix<Scalar, 3, 1>& axis, Scalar angle) {
+  constexpr const char* function = "rtf::Rotation::from_axis_angle";
   const Scalar n = axis.norm();
-  if (!axis.allFinite() || !(n > Scalar(0))) {
-    throw InvalidArgument("rtf::Rotation: rotation axis is zero or not finite");
-  }
-  return axis / n;
+  if (!axis.allFinite() || !(n > Scalar(0))) return invalid<Matrix3<Scalar>>(function, "rotation axis is zero or not finite");
+  if (!is_finite_angle(angle)) return invalid<Matrix3<Scalar>>(function, "rotation angle is NaN or Inf");
+  return valid(rodrigues(Eigen::Matrix<Scalar, 3, 1>(axis / n), angle));
 }
 
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> checked_axis_angle_matrix(const Eigen::Matrix<Scalar, 3, 1>& axis, Scalar angle) {
-  const Eigen::Matrix<Scalar, 3, 1> k = checked_unit_axis(axis);
-  return rodrigues(k, checked_angle(angle));
+Verdict<Matrix3<Scalar>> rotation_vector_matrix(const Eigen::Matrix<Scalar, 3, 1>& r) {
+  if (!r.allFinite()) return invalid<Matrix3<Scalar>>("rtf::Rotation::from_rotation_vector", "vector has a NaN or Inf entry");
+  return valid(so3_exp(r));
 }
 
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> checked_rotation_vector_matrix(const Eigen::Matrix<Scalar, 3, 1>& r) {
-  if (!r.allFinite()) throw InvalidArgument("rtf::Rotation::from_rotation_vector: vector has a NaN or Inf entry");
-  return so3_exp(r);
-}
-
-template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> checked_quaternion_matrix(const Eigen::Quaternion<Scalar>& q) {
+Verdict<Matrix3<Scalar>> quaternion_matrix(const Eigen::Quaternion<Scalar>& q) {
   const Scalar n = q.norm();
   if (!q.coeffs().allFinite() || !(n > Scalar(0))) {
-    throw InvalidArgument("rtf::Rotation: quaternion is zero or not finite; it has no rotation");
+    return invalid<Matrix3<Scalar>>("rtf::Rotation::from_quaternion", "quaternion is zero or not finite; it has no rotation");
   }
-  return matrix_from_unit_quaternion(Eigen::Quaternion<Scalar>(q.coeffs() / n));
+  return valid(matrix_from_unit_quaternion(Eigen::Quaternion<Scalar>(q.coeffs() / n)));
 }
 
 template <class Seq, class Scalar>
-Eigen::Matrix<Scalar, 3, 3> checked_euler_matrix(Scalar a1, Scalar a2, Scalar a3) {
-  return euler_matrix<Seq>(checked_angle(a1), checked_angle(a2), checked_angle(a3));
+Verdict<Matrix3<Scalar>> euler_angles_matrix(Scalar a1, Scalar a2, Scalar a3) {
+  if (!is_finite_angle(a1) || !is_finite_angle(a2) || !is_finite_angle(a3)) {
+    return invalid<Matrix3<Scalar>>("rtf::Rotation::from_euler", "rotation angle is NaN or Inf");
+  }
+  return valid(euler_matrix<Seq>(a1, a2, a3));
 }
 
 /// U diag(1, 1, det(U V^T)) V^T from the SVD M = U S V^T; see Rotation::nearest.
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> nearest_rotation_matrix(const Eigen::Matrix<Scalar, 3, 3>& m) {
-  using Matrix = Eigen::Matrix<Scalar, 3, 3>;
-  if (!m.allFinite()) throw InvalidArgument("rtf::Rotation::nearest: matrix has a NaN or Inf entry");
-  const Eigen::JacobiSVD<Matrix> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+Verdict<Matrix3<Scalar>> nearest_rotation_matrix(const Matrix3<Scalar>& m) {
+  constexpr const char* function = "rtf::Rotation::nearest";
+  if (!m.allFinite()) return invalid<Matrix3<Scalar>>(function, "matrix has a NaN or Inf entry");
+  const Eigen::JacobiSVD<Matrix3<Scalar>> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& sigma = svd.singularValues();
   if (!(sigma(1) > std::numeric_limits<Scalar>::epsilon() * sigma(0))) {
-    throw InvalidArgument("rtf::Rotation::nearest: matrix has rank < 2; its nearest rotation is not unique");
+    return invalid<Matrix3<Scalar>>(function, "matrix has rank < 2; its nearest rotation is not unique");
   }
-  Matrix u = svd.matrixU();
-  const Matrix& v = svd.matrixV();
+  Matrix3<Scalar> u = svd.matrixU();
+  const Matrix3<Scalar>& v = svd.matrixV();
   if ((u * v.transpose()).determinant() < Scalar(0)) u.col(2) = -u.col(2);
-  return u * v.transpose();
+  return valid(Matrix3<Scalar>(u * v.transpose()));
 }
 
 /// Newton's iteration X <- (X + X^-T) / 2 for the orthogonal polar factor; see
 /// Rotation::normalized.
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> polar_factor_near_so3(const Eigen::Matrix<Scalar, 3, 3>& r) {
-  Eigen::Matrix<Scalar, 3, 3> x = r;
+Matrix3<Scalar> polar_factor_near_so3(const Matrix3<Scalar>& r) {
+  Matrix3<Scalar> x = r;
   for (int step = 0; step < 8; ++step) {
-    const Eigen::Matrix<Scalar, 3, 3> next = Scalar(0.5) * (x + x.inverse().transpose());
+    const Matrix3<Scalar> next = Scalar(0.5) * (x + x.inverse().transpose());
     const Scalar change = (next - x).cwiseAbs().maxCoeff();
     x = next;
     if (!(change > std::numeric_limits<Scalar>::epsilon())) break;
@@ -131,6 +132,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   using typename Base::matrix_type;
   using vector_type = Eigen::Matrix<Scalar, 3, 1>;
   static constexpr std::string_view kind_name = "Rotation";
+  static constexpr const char* from_matrix_name = "rtf::Rotation::from_matrix";
 
   /// The identity.
   Rotation() = default;
@@ -156,7 +158,13 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   template <class Derived>
   static Rotation nearest(const Eigen::MatrixBase<Derived>& m) {
     Base::template check_shape<Derived>();
-    return Rotation(detail::trusted, detail::nearest_rotation_matrix(matrix_type(m)));
+    return Base::from_verdict(detail::nearest_rotation_matrix(matrix_type(m)));
+  }
+  /// As nearest, but std::nullopt where it throws.
+  template <class Derived>
+  static std::optional<Rotation> try_nearest(const Eigen::MatrixBase<Derived>& m) {
+    Base::template check_shape<Derived>();
+    return Base::try_from_verdict(detail::nearest_rotation_matrix(matrix_type(m)));
   }
 
   /// Re-orthonormalizes a rotation that drifted from SO(3) through long chains of
@@ -176,9 +184,18 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   template <class Derived>
   static Rotation from_axis_angle(const Eigen::MatrixBase<Derived>& axis, Scalar angle) {
     static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation axis is a 3-vector");
-    return Rotation(detail::trusted, detail::checked_axis_angle_matrix(vector_type(axis), angle));
+    return Base::from_verdict(detail::axis_angle_matrix(vector_type(axis), angle));
   }
   static Rotation from_axis_angle(const AxisAngle<Scalar>& aa) { return from_axis_angle(aa.axis, aa.angle); }
+  /// As from_axis_angle, but std::nullopt where it throws.
+  template <class Derived>
+  static std::optional<Rotation> try_from_axis_angle(const Eigen::MatrixBase<Derived>& axis, Scalar angle) {
+    static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation axis is a 3-vector");
+    return Base::try_from_verdict(detail::axis_angle_matrix(vector_type(axis), angle));
+  }
+  static std::optional<Rotation> try_from_axis_angle(const AxisAngle<Scalar>& aa) {
+    return try_from_axis_angle(aa.axis, aa.angle);
+  }
 
   /// Axis and angle with the angle in [0, pi] (see AxisAngle for the axis at 0 and pi).
   /// Exact at every angle: see detail::so3_log for the method near 0 and near pi.
@@ -196,7 +213,13 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   template <class Derived>
   static Rotation from_rotation_vector(const Eigen::MatrixBase<Derived>& r) {
     static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation vector is a 3-vector");
-    return Rotation(detail::trusted, detail::checked_rotation_vector_matrix(vector_type(r)));
+    return Base::from_verdict(detail::rotation_vector_matrix(vector_type(r)));
+  }
+  /// As from_rotation_vector, but std::nullopt where it throws.
+  template <class Derived>
+  static std::optional<Rotation> try_from_rotation_vector(const Eigen::MatrixBase<Derived>& r) {
+    static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation vector is a 3-vector");
+    return Base::try_from_verdict(detail::rotation_vector_matrix(vector_type(r)));
   }
   /// The rotation vector angle * axis with angle in [0, pi]: the log of SO(3), the inverse
   /// of exp, exact near 0 and near pi.
@@ -216,7 +239,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// From a quaternion. A non-unit quaternion is normalized (its rotation is that of
   /// q / |q|); a zero or non-finite one throws rtf::InvalidArgument.
   static Rotation from_quaternion(const Eigen::Quaternion<Scalar>& q) {
-    return Rotation(detail::trusted, detail::checked_quaternion_matrix(q));
+    return Base::from_verdict(detail::quaternion_matrix(q));
   }
   /// From the quaternion w + x i + y j + z k, scalar first (normalized, as from_quaternion).
   static Rotation from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
@@ -226,6 +249,16 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// coeffs() do (normalized, as from_quaternion).
   static Rotation from_xyzw(Scalar x, Scalar y, Scalar z, Scalar w) {
     return from_quaternion(Eigen::Quaternion<Scalar>(w, x, y, z));
+  }
+  /// As from_quaternion, from_wxyz and from_xyzw, but std::nullopt where they throw.
+  static std::optional<Rotation> try_from_quaternion(const Eigen::Quaternion<Scalar>& q) {
+    return Base::try_from_verdict(detail::quaternion_matrix(q));
+  }
+  static std::optional<Rotation> try_from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
+    return try_from_quaternion(Eigen::Quaternion<Scalar>(w, x, y, z));
+  }
+  static std::optional<Rotation> try_from_xyzw(Scalar x, Scalar y, Scalar z, Scalar w) {
+    return try_from_quaternion(Eigen::Quaternion<Scalar>(w, x, y, z));
   }
   /// The unit quaternion, canonical w >= 0, by Shepperd's method (stable in all four
   /// branches; see detail::quaternion_from_matrix).
@@ -238,11 +271,20 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// rtf::InvalidArgument for a NaN or Inf angle.
   template <class Seq>
   static Rotation from_euler(Scalar a1, Scalar a2, Scalar a3) {
-    return Rotation(detail::trusted, detail::checked_euler_matrix<Seq>(a1, a2, a3));
+    return Base::from_verdict(detail::euler_angles_matrix<Seq>(a1, a2, a3));
   }
   template <class Seq>
   static Rotation from_euler(const std::array<Scalar, 3>& a) {
     return from_euler<Seq>(a[0], a[1], a[2]);
+  }
+  /// As from_euler, but std::nullopt where it throws.
+  template <class Seq>
+  static std::optional<Rotation> try_from_euler(Scalar a1, Scalar a2, Scalar a3) {
+    return Base::try_from_verdict(detail::euler_angles_matrix<Seq>(a1, a2, a3));
+  }
+  template <class Seq>
+  static std::optional<Rotation> try_from_euler(const std::array<Scalar, 3>& a) {
+    return try_from_euler<Seq>(a[0], a[1], a[2]);
   }
   /// Both Euler-angle solutions for the sequence, and gimbal lock (see EulerAngles).
   template <class Seq>

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <string_view>
 
@@ -28,6 +29,7 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
  public:
   using typename Base::matrix_type;
   static constexpr std::string_view kind_name = "Rotation2";
+  static constexpr const char* from_matrix_name = "rtf::Rotation2::from_matrix";
 
   /// The identity.
   Rotation2() = default;
@@ -45,11 +47,9 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
 
   /// The rotation by `angle` (radians, counter-clockwise). Throws rtf::InvalidArgument
   /// for a NaN or Inf angle.
-  static Rotation2 from_angle(Scalar angle) {
-    using std::isfinite;
-    if (!isfinite(angle)) throw InvalidArgument("rtf::Rotation2::from_angle: angle is NaN or Inf");
-    return exp(angle);
-  }
+  static Rotation2 from_angle(Scalar angle) { return Base::from_verdict(angle_matrix(angle)); }
+  /// As from_angle, but std::nullopt for a NaN or Inf angle.
+  static std::optional<Rotation2> try_from_angle(Scalar angle) { return Base::try_from_verdict(angle_matrix(angle)); }
   /// exp of so(2): the rotation by `angle`, unchecked (NaN propagates), for optimizers.
   static Rotation2 exp(Scalar angle) { return Rotation2(detail::trusted, detail::so2_exp(angle)); }
 
@@ -63,18 +63,34 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
   template <class Derived>
   static Rotation2 nearest(const Eigen::MatrixBase<Derived>& m) {
     Base::template check_shape<Derived>();
-    if (!m.allFinite()) throw InvalidArgument("rtf::Rotation2::nearest: matrix has a NaN or Inf entry");
-    const Scalar s = m(1, 0) - m(0, 1), c = m(0, 0) + m(1, 1);
-    if (!(s != Scalar(0) || c != Scalar(0))) {
-      throw InvalidArgument("rtf::Rotation2::nearest: matrix has no rotation part; its nearest rotation is not unique");
-    }
-    return exp(detail::so2_log(m));
+    return Base::from_verdict(nearest_matrix(m));
+  }
+  /// As nearest, but std::nullopt where it throws.
+  template <class Derived>
+  static std::optional<Rotation2> try_nearest(const Eigen::MatrixBase<Derived>& m) {
+    Base::template check_shape<Derived>();
+    return Base::try_from_verdict(nearest_matrix(m));
   }
   /// Re-orthonormalizes after long chains of products (the nearest rotation).
   Rotation2 normalized() const { return exp(angle()); }
 
   /// Eigen's Rotation2D with the same angle.
   explicit operator Eigen::Rotation2D<Scalar>() const { return Eigen::Rotation2D<Scalar>(angle()); }
+
+ private:
+  static detail::Verdict<matrix_type> angle_matrix(Scalar angle) {
+    using std::isfinite;
+    if (!isfinite(angle)) return detail::invalid<matrix_type>("rtf::Rotation2::from_angle", "angle is NaN or Inf");
+    return detail::valid(detail::so2_exp(angle));
+  }
+  static detail::Verdict<matrix_type> nearest_matrix(const matrix_type& m) {
+    constexpr const char* function = "rtf::Rotation2::nearest";
+    if (!m.allFinite()) return detail::invalid<matrix_type>(function, "matrix has a NaN or Inf entry");
+    if (!(m(1, 0) - m(0, 1) != Scalar(0) || m(0, 0) + m(1, 1) != Scalar(0))) {
+      return detail::invalid<matrix_type>(function, "matrix has no rotation part; its nearest rotation is not unique");
+    }
+    return detail::valid(detail::so2_exp(detail::so2_log(m)));
+  }
 };
 
 /// Prints "Rotation2<To, From>(angle rad)".

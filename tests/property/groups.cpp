@@ -1,5 +1,5 @@
-// Property tests: the SO(3) and SE(3) group axioms and the point/vector rules, on 1000
-// random samples for each scalar type.
+// Property tests: the SO(3) invariant and the point/vector rules, on 1000 random samples for
+// each scalar type (the group axioms of every group type are in group_axioms.cpp).
 #include <rtf/rtf.hpp>
 
 #include <cmath>
@@ -45,50 +45,6 @@ TEMPLATE_TEST_CASE("property: rotations are orthonormal with det +1", "", float,
     const auto r2 = r * random_rotation<S, Body, Camera>(random);
     CHECK(max_abs_diff(r2.matrix() * r2.matrix().transpose(), Mat3<S>::Identity()) <= 2 * rotation_bound<S>());
     CHECK(std::abs(r2.matrix().determinant() - S(1)) <= 2 * rotation_bound<S>());
-  }
-}
-
-TEMPLATE_TEST_CASE("property: the inverse composed with the element is the identity", "", float, double) {
-  using S = TestType;
-  Random random;
-  for (int i = 0; i < samples; ++i) {
-    const auto r = random_rotation<S, World, Body>(random);
-    CHECK((r.inverse() * r).is_approx(rtf::Rotation<Body, Body, S>(), rotation_bound<S>()));
-    CHECK((r * r.inverse()).is_approx(rtf::Rotation<World, World, S>(), rotation_bound<S>()));
-    const auto t = random_transform<S, World, Body>(random);
-    CHECK((t.inverse() * t).is_approx(rtf::Transform<Body, Body, S>(), translation_bound<S>()));
-    CHECK((t * t.inverse()).is_approx(rtf::Transform<World, World, S>(), translation_bound<S>()));
-    CHECK(t.inverse().inverse().is_approx(t, translation_bound<S>()));
-  }
-}
-
-TEMPLATE_TEST_CASE("property: composition is associative", "", float, double) {
-  using S = TestType;
-  Random random;
-  for (int i = 0; i < samples; ++i) {
-    const auto a = random_transform<S, World, Base>(random);
-    const auto b = random_transform<S, Base, Link>(random);
-    const auto c = random_transform<S, Link, Camera>(random);
-    CHECK(((a * b) * c).is_approx(a * (b * c), translation_bound<S>()));
-    const auto ra = a.rotation();
-    const auto rb = b.rotation();
-    const auto rc = c.rotation();
-    CHECK(((ra * rb) * rc).is_approx(ra * (rb * rc), rotation_bound<S>()));
-    // Points: (a b) p = a (b p).
-    const rtf::Point<Link, S> p(random.vector<S>());
-    CHECK(((a * b) * p).is_approx(a * (b * p), translation_bound<S>() * 10));
-  }
-}
-
-TEMPLATE_TEST_CASE("property: the inverse of a product is the reversed product of inverses", "", float, double) {
-  using S = TestType;
-  Random random;
-  for (int i = 0; i < samples; ++i) {
-    const auto a = random_transform<S, World, Base>(random);
-    const auto b = random_transform<S, Base, Camera>(random);
-    CHECK((a * b).inverse().is_approx(b.inverse() * a.inverse(), translation_bound<S>()));
-    CHECK((a.rotation() * b.rotation()).inverse().is_approx(b.rotation().inverse() * a.rotation().inverse(),
-                                                             rotation_bound<S>()));
   }
 }
 

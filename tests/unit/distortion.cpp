@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "catch.hpp"
@@ -144,4 +146,30 @@ TEST_CASE("distortion: distorted cameras agree with cv2.projectPoints and its in
     }
   }
   CHECK(undistort_checked == 750);
+}
+
+TEST_CASE("distortion: models compare, print and cast") {
+  const rtf::RadialTangential<double> rt{-0.28, 0.07, 0.001, -0.002, 0.01};
+  CHECK(rt == rtf::RadialTangential<double>{-0.28, 0.07, 0.001, -0.002, 0.01});
+  CHECK(rt != rtf::RadialTangential<double>{-0.28, 0.07, 0.001, -0.002, 0.0});
+  CHECK(rt.cast<float>().k1 == -0.28f);
+  const rtf::Fisheye<double> fe{0.1, -0.01, 0.001, 0.0001};
+  CHECK(fe.cast<float>().cast<double>() != fe);  // 0.1 is not a float
+  CHECK(fe.cast<double>() == fe);
+  std::ostringstream os;
+  os << rt << "; " << fe << "; " << rtf::NoDistortion<double>();
+  CHECK(os.str() == "RadialTangential(k1 -0.28, k2 0.07, p1 0.001, p2 -0.002, k3 0.01); "
+                    "Fisheye(k1 0.1, k2 -0.01, k3 0.001, k4 0.0001); NoDistortion");
+}
+
+TEST_CASE("camera: cast to float keeps the model and projects alike; equality") {
+  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
+      rtf::Intrinsics<double>(500, 500, 320, 240), rtf::Transform<Camera, World>(),
+      rtf::RadialTangential<double>{-0.1, 0.01, 0, 0, 0});
+  const auto small = camera.cast<float>();
+  STATIC_REQUIRE(std::is_same_v<decltype(small), const rtf::Camera<Camera, World, float, rtf::RadialTangential<float>>>);
+  const rtf::Pixel<double> px = camera.project(rtf::Point<World>(0.1, 0.2, 2));
+  CHECK(small.project(rtf::Point<World, float>(0.1f, 0.2f, 2.f)).cast<double>().is_approx(px, 1e-6));
+  CHECK(camera == camera);
+  CHECK(small.cast<double>() != camera);  // the coefficients were rounded to float
 }

@@ -48,3 +48,12 @@ TEST_CASE("homogeneous: normalized() is a canonical representative") {
   CHECK(n.to_point().is_approx(rtf::Point2<World>(0.25, -1.0 / 3), 1e-15));
   CHECK(H2::at_infinity(rtf::Vector2<World>(-2, 0)).normalized().eigen() == Eigen::Vector3d(1, 0, 0));
 }
+
+TEST_CASE("homogeneous: cast and equality, exact while is_approx is up to scale") {
+  const H2 h(Eigen::Vector3d(1, 2, 1));
+  const H2 twice(Eigen::Vector3d(2, 4, 2));
+  CHECK(h != twice);
+  CHECK(h.is_approx(twice));
+  CHECK(h.cast<float>().cast<double>() == h);
+  CHECK(H3(Eigen::Vector4d(1, 2, 3, 0)).cast<float>().eigen() == Eigen::Vector4f(1, 2, 3, 0));
+}

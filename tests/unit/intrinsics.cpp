@@ -63,3 +63,12 @@ TEST_CASE("pixel: coordinates, validity and printing") {
   os << p;
   CHECK(os.str() == "Pixel(12.5, 7)");
 }
+
+TEST_CASE("intrinsics: cast to float and back, equality") {
+  const K k(500.5, 501.25, 320.125, 240.5, 0.75);
+  const rtf::Intrinsics<float> f = k.cast<float>();
+  CHECK(f.fx() == 500.5f);
+  CHECK(f.skew() == 0.75f);
+  CHECK(f.cast<double>() == k);
+  CHECK(k != K(500.5, 501.25, 320.125, 240.5));
+}

@@ -71,3 +71,12 @@ TEST_CASE("line2: join of identical points, meet of identical lines, NaN are err
   CHECK_THROWS_AS(L(0, 0, 0), rtf::InvalidArgument);
   CHECK_THROWS_AS(L(std::numeric_limits<double>::quiet_NaN(), 0, 1), rtf::InvalidArgument);
 }
+
+TEST_CASE("line2: cast and equality, exact while is_approx is up to scale") {
+  const L l(1, 2, 3);
+  CHECK(l == L(1, 2, 3));
+  CHECK(l != L(2, 4, 6));
+  CHECK(l.is_approx(L(2, 4, 6)));
+  CHECK(l.cast<float>().eigen() == Eigen::Vector3f(1, 2, 3));
+  CHECK(l.cast<float>().cast<double>() == l);
+}

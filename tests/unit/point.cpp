@@ -108,3 +108,30 @@ TEST_CASE("point: frame tags cost no storage") {
   STATIC_REQUIRE(sizeof(rtf::Vector<World, float>) == sizeof(Eigen::Vector3f));
   STATIC_REQUIRE(!std::is_convertible_v<Eigen::Vector3d, rtf::Point<World>>);
 }
+
+TEST_CASE("point: is_approx defaults to rtf's tolerance, relative to the coordinates beyond 1") {
+  const rtf::Point<World> p(1, 2, 3);
+  CHECK(p.is_approx(rtf::Point<World>(1, 2, 3 + 1e-14)));
+  CHECK_FALSE(p.is_approx(rtf::Point<World>(1, 2, 3 + 1e-9)));
+  // At a kilometre the same relative error passes; an absolute tolerance of 2e-13 would not.
+  const rtf::Point<World> far(1e3, 0, 0);
+  CHECK(far.is_approx(rtf::Point<World>(1e3 + 1e-11, 0, 0)));
+  CHECK_FALSE(far.is_approx(rtf::Point<World>(1e3 + 1e-8, 0, 0)));
+  CHECK(rtf::Vector2<World>(0.5, 0.25).is_approx(rtf::Vector2<World>(0.5, 0.25 + 1e-14)));
+}
+
+TEST_CASE("points: cast, equality and is_approx of a batch") {
+  Eigen::Matrix<double, 3, Eigen::Dynamic> m(3, 2);
+  m << 1, 4, 2, 5, 3, 6;
+  const rtf::Points<World> a(m);
+  const rtf::Points<World, float> f = a.cast<float>();
+  CHECK(f[1].eigen() == Eigen::Vector3f(4, 5, 6));
+  CHECK(f.cast<double>() == a);
+  CHECK_FALSE(a != a);
+  rtf::Points<World> b = a;
+  b.set(0, rtf::Point<World>(1, 2, 3 + 1e-14));
+  CHECK(b != a);
+  CHECK(b.is_approx(a));
+  CHECK_FALSE(rtf::Points<World>(1).is_approx(a));
+  CHECK(rtf::Points<World>().is_approx(rtf::Points<World>()));
+}

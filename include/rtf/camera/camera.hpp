@@ -21,6 +21,7 @@
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
+#include "rtf/detail/rotation_check.hpp"
 #include "rtf/detail/so3.hpp"
 #include "rtf/rotation.hpp"
 #include "rtf/transform.hpp"
@@ -36,6 +37,82 @@ template <class Scalar>
 struct batched_projection {
   static constexpr bool available = false;
 };
+
+/// The rotation R_World^Cam of Camera::look_at, or why there is none.
+template <class Scalar>
+Verdict<Eigen::Matrix<Scalar, 3, 3>> look_at_rotation(const Eigen::Matrix<Scalar, 3, 1>& eye,
+                                                      const Eigen::Matrix<Scalar, 3, 1>& target,
+                                                      const Eigen::Matrix<Scalar, 3, 1>& up) {
+  using Matrix = Eigen::Matrix<Scalar, 3, 3>;
+  constexpr const char* function = "rtf::Camera::look_at";
+  if (!eye.allFinite() || !target.allFinite() || !up.allFinite()) return invalid<Matrix>(function, "an input is NaN or Inf");
+  const Eigen::Matrix<Scalar, 3, 1> forward = target - eye;
+  const Scalar distance = forward.norm();
+  if (!(distance > Scalar(0))) return invalid<Matrix>(function, "eye and target are the same point");
+  const Eigen::Matrix<Scalar, 3, 1> z = forward / distance;
+  const Eigen::Matrix<Scalar, 3, 1> x_raw = z.cross(up);
+  const Scalar sine = x_raw.norm() / (up.norm() > Scalar(0) ? up.norm() : Scalar(1));
+  if (!(sine > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon())) {
+    return invalid<Matrix>(function, "up is zero or parallel to the viewing direction; the roll is undefined");
+  }
+  const Eigen::Matrix<Scalar, 3, 1> x = x_raw / x_raw.norm();
+  const Eigen::Matrix<Scalar, 3, 1> y = z.cross(x);
+  Matrix r;
+  r << x, y, z;
+  return valid(r);
+}
+
+/// K's five parameters, R and t of a decomposed projection matrix.
+template <class Scalar>
+struct CameraParts {
+  Scalar fx, fy, cx, cy, skew;
+  Eigen::Matrix<Scalar, 3, 3> r;
+  Eigen::Matrix<Scalar, 3, 1> t;
+};
+
+/// The RQ decomposition behind Camera::from_projection_matrix, or why there is none.
+template <class Scalar>
+Verdict<CameraParts<Scalar>> decompose_projection(Eigen::Matrix<Scalar, 3, 4> p) {
+  using std::abs;
+  using Parts = CameraParts<Scalar>;
+  constexpr const char* function = "rtf::Camera::from_projection_matrix";
+  if (!p.allFinite()) return invalid<Parts>(function, "P has a NaN or Inf entry");
+  Eigen::Matrix<Scalar, 3, 3> m = p.template leftCols<3>();
+  const Scalar scale = m.cwiseAbs().maxCoeff();
+  const Scalar det = m.determinant();
+  if (!(abs(det) > Scalar(64) * std::numeric_limits<Scalar>::epsilon() * scale * scale * scale)) {
+    return invalid<Parts>(function, "the left 3x3 block of P is singular (rank < 3)");
+  }
+  // det K > 0 and det R = +1 force det M > 0: flip the overall sign of P if needed.
+  if (det < Scalar(0)) {
+    p = -p;
+    m = -m;
+  }
+  // RQ from QR: with J the exchange matrix, (J M)^T = Q' R' gives M = (J R'^T J)(J Q'^T).
+  Eigen::Matrix<Scalar, 3, 3> j = Eigen::Matrix<Scalar, 3, 3>::Zero();
+  j(0, 2) = j(1, 1) = j(2, 0) = Scalar(1);
+  const Eigen::HouseholderQR<Eigen::Matrix<Scalar, 3, 3>> qr(Eigen::Matrix<Scalar, 3, 3>((j * m).transpose()));
+  const Eigen::Matrix<Scalar, 3, 3> q_prime = qr.householderQ();
+  const Eigen::Matrix<Scalar, 3, 3> r_prime = qr.matrixQR().template triangularView<Eigen::Upper>();
+  Eigen::Matrix<Scalar, 3, 3> k = j * r_prime.transpose() * j;
+  Eigen::Matrix<Scalar, 3, 3> r = j * q_prime.transpose();
+  // Make K's diagonal positive: K D and D R with D = diag(sign K_ii), D^2 = I.
+  for (int i = 0; i < 3; ++i) {
+    if (k(i, i) < Scalar(0)) {
+      k.col(i) = -k.col(i);
+      r.row(i) = -r.row(i);
+    }
+  }
+  const Eigen::Matrix<Scalar, 3, 1> t = k.template triangularView<Eigen::Upper>().solve(p.col(3));
+  const Scalar k22 = k(2, 2);
+  k /= k22;
+  k(2, 2) = Scalar(1);
+  // R is orthonormal to rounding by construction; the check only guards against NaN from
+  // a P at the edge of the range.
+  const std::string defect = rotation_matrix_defect(r, Scalar(1e4) * std::numeric_limits<Scalar>::epsilon());
+  if (!defect.empty()) return invalid<Parts>(function, "R is not a rotation: " + defect);
+  return valid(Parts{k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1), r, t});
+}
 
 template <bool Available>
 struct batched_projection_must_be_included {
@@ -111,71 +188,44 @@ class Camera {
   /// target coincide or up is parallel to the viewing direction (or any input is not finite).
   static Camera look_at(const Intrinsics<Scalar>& intrinsics, const Point<World, Scalar>& eye,
                         const Point<World, Scalar>& target, const Vector<World, Scalar>& up) {
-    using std::abs;
-    if (!eye.eigen().allFinite() || !target.eigen().allFinite() || !up.eigen().allFinite()) {
-      throw InvalidArgument("rtf::Camera::look_at: an input is NaN or Inf");
-    }
-    const Vector<World, Scalar> forward_raw = target - eye;
-    const Scalar distance = forward_raw.norm();
-    if (!(distance > Scalar(0))) throw InvalidArgument("rtf::Camera::look_at: eye and target are the same point");
-    const Vector<World, Scalar> z = forward_raw / distance;
-    const Vector<World, Scalar> x_raw = z.cross(up);
-    const Scalar sine = x_raw.norm() / (up.norm() > Scalar(0) ? up.norm() : Scalar(1));
-    if (!(sine > Scalar(1e3) * std::numeric_limits<Scalar>::epsilon())) {
-      throw InvalidArgument("rtf::Camera::look_at: up is zero or parallel to the viewing direction; the roll is undefined");
-    }
-    const Vector<World, Scalar> x = x_raw / x_raw.norm();
-    const Vector<World, Scalar> y = z.cross(x);
-    Eigen::Matrix<Scalar, 3, 3> r;
-    r << x.eigen(), y.eigen(), z.eigen();
+    const Eigen::Matrix<Scalar, 3, 3> r =
+        detail::value_or_fail(detail::look_at_rotation(eye.eigen(), target.eigen(), up.eigen()));
     return from_pose(intrinsics, pose_type(Rotation<World, Cam, Scalar>(detail::trusted, r), eye.vector()));
+  }
+  /// As look_at, but std::nullopt where it throws.
+  static std::optional<Camera> try_look_at(const Intrinsics<Scalar>& intrinsics, const Point<World, Scalar>& eye,
+                                           const Point<World, Scalar>& target, const Vector<World, Scalar>& up) {
+    const auto r = detail::look_at_rotation(eye.eigen(), target.eigen(), up.eigen());
+    if (!r.value) return std::nullopt;
+    return from_pose(intrinsics, pose_type(Rotation<World, Cam, Scalar>(detail::trusted, *r.value), eye.vector()));
   }
 
   /// Decomposes a 3x4 projection matrix P ~ K [R | t] (any non-zero scale, either sign)
-  /// by RQ decomposition of its left 3x3 block (Hartley & Zisserman, 6.2.4): K upper triangular with positive diagonal
-  /// and K(2, 2) = 1, R in SO(3), t = -R C. Skew is kept. Throws rtf::InvalidArgument for a
-  /// non-finite P or one whose left 3x3 block is singular (rank-deficient: no camera).
+  /// by RQ decomposition of its left 3x3 block (Hartley & Zisserman, 6.2.4): K upper
+  /// triangular with positive diagonal and K(2, 2) = 1, R in SO(3), t = -R C. Skew is kept.
+  /// Throws rtf::InvalidArgument for a non-finite P or one whose left 3x3 block is singular
+  /// (rank-deficient: no camera).
   template <class Derived>
-  static Camera from_projection_matrix(const Eigen::MatrixBase<Derived>& p_in) {
-    using std::abs;
-    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4,
-                  "rtf: a projection matrix is 3x4");
-    if (!p_in.allFinite()) throw InvalidArgument("rtf::Camera::from_projection_matrix: P has a NaN or Inf entry");
-    projection_matrix_type p = p_in;
-    Eigen::Matrix<Scalar, 3, 3> m = p.template leftCols<3>();
-    const Scalar scale = m.cwiseAbs().maxCoeff();
-    const Scalar det = m.determinant();
-    if (!(abs(det) > Scalar(64) * std::numeric_limits<Scalar>::epsilon() * scale * scale * scale)) {
-      throw InvalidArgument("rtf::Camera::from_projection_matrix: the left 3x3 block of P is singular (rank < 3)");
-    }
-    // det K > 0 and det R = +1 force det M > 0: flip the overall sign of P if needed.
-    if (det < Scalar(0)) {
-      p = -p;
-      m = -m;
-    }
-    // RQ from QR: with J the exchange matrix, (J M)^T = Q' R' gives M = (J R'^T J)(J Q'^T).
-    Eigen::Matrix<Scalar, 3, 3> j = Eigen::Matrix<Scalar, 3, 3>::Zero();
-    j(0, 2) = j(1, 1) = j(2, 0) = Scalar(1);
-    const Eigen::HouseholderQR<Eigen::Matrix<Scalar, 3, 3>> qr(Eigen::Matrix<Scalar, 3, 3>((j * m).transpose()));
-    const Eigen::Matrix<Scalar, 3, 3> q_prime = qr.householderQ();
-    const Eigen::Matrix<Scalar, 3, 3> r_prime = qr.matrixQR().template triangularView<Eigen::Upper>();
-    Eigen::Matrix<Scalar, 3, 3> k = j * r_prime.transpose() * j;
-    Eigen::Matrix<Scalar, 3, 3> r = j * q_prime.transpose();
-    // Make K's diagonal positive: K D and D R with D = diag(sign K_ii), D^2 = I.
-    for (int i = 0; i < 3; ++i) {
-      if (k(i, i) < Scalar(0)) {
-        k.col(i) = -k.col(i);
-        r.row(i) = -r.row(i);
-      }
-    }
-    const Eigen::Matrix<Scalar, 3, 1> t = k.template triangularView<Eigen::Upper>().solve(p.col(3));
-    const Scalar k22 = k(2, 2);
-    k /= k22;
-    k(2, 2) = Scalar(1);
-    return Camera(Intrinsics<Scalar>(k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1)),
-                  extrinsics_type(Rotation<Cam, World, Scalar>::from_matrix(
-                                      r, Scalar(1e4) * std::numeric_limits<Scalar>::epsilon()),
-                                  Vector<Cam, Scalar>(t)));
+  static Camera from_projection_matrix(const Eigen::MatrixBase<Derived>& p) {
+    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4, "rtf: a projection matrix is 3x4");
+    return from_parts(detail::value_or_fail(detail::decompose_projection(projection_matrix_type(p))));
+  }
+  /// As from_projection_matrix, but std::nullopt where it throws.
+  template <class Derived>
+  static std::optional<Camera> try_from_projection_matrix(const Eigen::MatrixBase<Derived>& p) {
+    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4, "rtf: a projection matrix is 3x4");
+    auto parts = detail::decompose_projection(projection_matrix_type(p));
+    if (!parts.value) return std::nullopt;
+    return from_parts(*parts.value);
+  }
+
+  /// The same camera in another scalar type (e.g. ceres::Jet, for autodiff of a residual).
+  template <class NewScalar>
+  auto cast() const {
+    using NewDistortion = decltype(distortion_.template cast<NewScalar>());
+    return Camera<Cam, World, NewScalar, NewDistortion>(k_.template cast<NewScalar>(),
+                                                        extrinsics_.template cast<NewScalar>(),
+                                                        distortion_.template cast<NewScalar>());
   }
 
   const Intrinsics<Scalar>& intrinsics() const noexcept { return k_; }
@@ -298,9 +348,9 @@ class Camera {
   /// non-finite pixel or a depth that is not finite and positive.
   Point<World, Scalar> backproject(const Pixel<Scalar>& pixel, Scalar depth) const {
     using std::isfinite;
-    if (!pixel.is_valid()) throw InvalidArgument("rtf::Camera::backproject: the pixel is NaN or Inf");
+    if (!pixel.is_valid()) detail::fail("rtf::Camera::backproject: the pixel is NaN or Inf");
     if (!isfinite(depth) || !(depth > Scalar(0))) {
-      throw InvalidArgument("rtf::Camera::backproject: depth must be finite and positive (in front of the camera)");
+      detail::fail("rtf::Camera::backproject: depth must be finite and positive (in front of the camera)");
     }
     const Eigen::Matrix<Scalar, 2, 1> n = undistorted(pixel, "rtf::Camera::backproject");
     return pose() * Point<Cam, Scalar>(n.x() * depth, n.y() * depth, depth);
@@ -309,7 +359,7 @@ class Camera {
   /// The ray of world points that project to `pixel`: from the centre C through the
   /// pixel, unit direction. Throws rtf::InvalidArgument for a non-finite pixel.
   Ray<World, Scalar> ray(const Pixel<Scalar>& pixel) const {
-    if (!pixel.is_valid()) throw InvalidArgument("rtf::Camera::ray: the pixel is NaN or Inf");
+    if (!pixel.is_valid()) detail::fail("rtf::Camera::ray: the pixel is NaN or Inf");
     const Eigen::Matrix<Scalar, 2, 1> n = undistorted(pixel, "rtf::Camera::ray");
     const Vector<Cam, Scalar> d_cam(n.x(), n.y(), Scalar(1));
     const pose_type world_from_cam = pose();
@@ -317,11 +367,16 @@ class Camera {
   }
 
  private:
+  static Camera from_parts(const detail::CameraParts<Scalar>& parts) {
+    return Camera(Intrinsics<Scalar>(parts.fx, parts.fy, parts.cx, parts.cy, parts.skew),
+                  extrinsics_type(Rotation<Cam, World, Scalar>(detail::trusted, parts.r), Vector<Cam, Scalar>(parts.t)));
+  }
+
   // The undistorted normalized coordinates of a pixel; throws if the iteration fails.
   Eigen::Matrix<Scalar, 2, 1> undistorted(const Pixel<Scalar>& pixel, const char* function) const {
     const Undistorted<Scalar> n = undistort(pixel);
     if (!n.converged) {
-      throw InvalidArgument(std::string(function) + ": undistortion of the pixel did not converge");
+      detail::fail(std::string(function) + ": undistortion of the pixel did not converge");
     }
     return n.point;
   }
@@ -338,6 +393,16 @@ class Camera {
   extrinsics_type extrinsics_;
   Distortion distortion_;
 };
+
+/// Exact equality of intrinsics, extrinsics and lens model.
+template <class Cam, class World, class S, class D>
+bool operator==(const Camera<Cam, World, S, D>& a, const Camera<Cam, World, S, D>& b) {
+  return a.intrinsics() == b.intrinsics() && a.extrinsics() == b.extrinsics() && a.distortion() == b.distortion();
+}
+template <class Cam, class World, class S, class D>
+bool operator!=(const Camera<Cam, World, S, D>& a, const Camera<Cam, World, S, D>& b) {
+  return !(a == b);
+}
 
 template <class Cam, class World, class S, class D>
 std::ostream& operator<<(std::ostream& os, const Camera<Cam, World, S, D>& c) {

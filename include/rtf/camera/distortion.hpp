@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <ostream>
 
 #include "rtf/error.hpp"
 
@@ -40,6 +41,10 @@ struct UndistortOptions {
 template <class Scalar = double>
 struct NoDistortion {
   using scalar_type = Scalar;
+  template <class NewScalar>
+  NoDistortion<NewScalar> cast() const {
+    return {};
+  }
   Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& x) const { return x; }
   /// d distort / d x: the identity.
   Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>&) const {
@@ -88,6 +93,12 @@ struct RadialTangential {
   using scalar_type = Scalar;
   Scalar k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
 
+  /// The same coefficients in another scalar type.
+  template <class NewScalar>
+  RadialTangential<NewScalar> cast() const {
+    return {NewScalar(k1), NewScalar(k2), NewScalar(p1), NewScalar(p2), NewScalar(k3)};
+  }
+
   Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const {
     const Scalar x = p.x(), y = p.y(), r2 = x * x + y * y;
     const Scalar radial = Scalar(1) + r2 * (k1 + r2 * (k2 + r2 * k3));
@@ -122,6 +133,12 @@ template <class Scalar = double>
 struct Fisheye {
   using scalar_type = Scalar;
   Scalar k1 = 0, k2 = 0, k3 = 0, k4 = 0;
+
+  /// The same coefficients in another scalar type.
+  template <class NewScalar>
+  Fisheye<NewScalar> cast() const {
+    return {NewScalar(k1), NewScalar(k2), NewScalar(k3), NewScalar(k4)};
+  }
 
   /// theta_d(theta) and its derivative.
   Scalar theta_d(Scalar theta) const {
@@ -180,5 +197,46 @@ struct Fisheye {
     return {x, residual <= options.tolerance && theta_d_derivative(theta) > Scalar(0), step, residual};
   }
 };
+
+/// Exact equality of the models' coefficients.
+template <class S>
+bool operator==(const NoDistortion<S>&, const NoDistortion<S>&) {
+  return true;
+}
+template <class S>
+bool operator==(const RadialTangential<S>& a, const RadialTangential<S>& b) {
+  return a.k1 == b.k1 && a.k2 == b.k2 && a.p1 == b.p1 && a.p2 == b.p2 && a.k3 == b.k3;
+}
+template <class S>
+bool operator==(const Fisheye<S>& a, const Fisheye<S>& b) {
+  return a.k1 == b.k1 && a.k2 == b.k2 && a.k3 == b.k3 && a.k4 == b.k4;
+}
+template <class S>
+bool operator!=(const NoDistortion<S>& a, const NoDistortion<S>& b) {
+  return !(a == b);
+}
+template <class S>
+bool operator!=(const RadialTangential<S>& a, const RadialTangential<S>& b) {
+  return !(a == b);
+}
+template <class S>
+bool operator!=(const Fisheye<S>& a, const Fisheye<S>& b) {
+  return !(a == b);
+}
+
+/// Prints the model and its coefficients, e.g. "RadialTangential(k1 -0.28, k2 0.07, ...)".
+template <class S>
+std::ostream& operator<<(std::ostream& os, const NoDistortion<S>&) {
+  return os << "NoDistortion";
+}
+template <class S>
+std::ostream& operator<<(std::ostream& os, const RadialTangential<S>& d) {
+  return os << "RadialTangential(k1 " << d.k1 << ", k2 " << d.k2 << ", p1 " << d.p1 << ", p2 " << d.p2 << ", k3 " << d.k3
+            << ")";
+}
+template <class S>
+std::ostream& operator<<(std::ostream& os, const Fisheye<S>& d) {
+  return os << "Fisheye(k1 " << d.k1 << ", k2 " << d.k2 << ", k3 " << d.k3 << ", k4 " << d.k4 << ")";
+}
 
 }  // namespace rtf

@@ -29,32 +29,37 @@ class Intrinsics {
   /// Throws rtf::InvalidArgument unless fx, fy > 0 and all five are finite.
   Intrinsics(Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew = Scalar(0))
       : fx_(fx), fy_(fy), cx_(cx), cy_(cy), skew_(skew) {
-    using std::isfinite;
-    if (!(isfinite(fx) && isfinite(fy) && isfinite(cx) && isfinite(cy) && isfinite(skew))) {
-      throw InvalidArgument("rtf::Intrinsics: a parameter is NaN or Inf");
-    }
-    if (!(fx > Scalar(0)) || !(fy > Scalar(0))) {
-      std::ostringstream why;
-      why << "rtf::Intrinsics: focal lengths must be positive, got fx = " << fx << ", fy = " << fy;
-      throw InvalidArgument(why.str());
-    }
+    const std::string defect = parameters_defect(fx, fy, cx, cy, skew);
+    if (!defect.empty()) detail::fail("rtf::Intrinsics: " + defect);
+  }
+  /// As the constructor, but std::nullopt where it throws.
+  static std::optional<Intrinsics> try_from_parameters(Scalar fx, Scalar fy, Scalar cx, Scalar cy,
+                                                       Scalar skew = Scalar(0)) {
+    if (!parameters_defect(fx, fy, cx, cy, skew).empty()) return std::nullopt;
+    return Intrinsics(fx, fy, cx, cy, skew);
   }
 
   /// Square pixels from the physical camera: focal length f (e.g. mm), pixel density
   /// k (pixels per mm) and principal point (x0, y0): K = [[f k, 0, x0], [0, f k, y0], [0, 0, 1]].
   static Intrinsics from_focal(Scalar f, Scalar k, Scalar x0, Scalar y0) { return Intrinsics(f * k, f * k, x0, y0); }
+  /// As from_focal, but std::nullopt where it throws.
+  static std::optional<Intrinsics> try_from_focal(Scalar f, Scalar k, Scalar x0, Scalar y0) {
+    return try_from_parameters(f * k, f * k, x0, y0);
+  }
 
   /// From a calibration matrix: upper triangular with K(2, 2) = 1 (within `tolerance`,
   /// relative to the focal lengths) and positive fx, fy. Throws rtf::InvalidArgument.
   template <class Derived>
   static Intrinsics from_matrix(const Eigen::MatrixBase<Derived>& k, Scalar tolerance = default_tolerance<Scalar>()) {
-    using std::abs;
-    if (!k.allFinite()) throw InvalidArgument("rtf::Intrinsics::from_matrix: the matrix has a NaN or Inf entry");
-    const Scalar scale = k.cwiseAbs().maxCoeff();
-    if (!(abs(k(1, 0)) <= tolerance * scale && abs(k(2, 0)) <= tolerance * scale && abs(k(2, 1)) <= tolerance * scale &&
-          abs(k(2, 2) - Scalar(1)) <= tolerance)) {
-      throw InvalidArgument("rtf::Intrinsics::from_matrix: K must be upper triangular with K(2, 2) = 1");
-    }
+    const std::string defect = matrix_defect(matrix_type(k), tolerance);
+    if (!defect.empty()) detail::fail("rtf::Intrinsics::from_matrix: " + defect);
+    return Intrinsics(k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1));
+  }
+  /// As from_matrix, but std::nullopt where it throws.
+  template <class Derived>
+  static std::optional<Intrinsics> try_from_matrix(const Eigen::MatrixBase<Derived>& k,
+                                                   Scalar tolerance = default_tolerance<Scalar>()) {
+    if (!matrix_defect(matrix_type(k), tolerance).empty()) return std::nullopt;
     return Intrinsics(k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1));
   }
 
@@ -87,13 +92,52 @@ class Intrinsics {
     return {(p.u() - cx_ - skew_ * y) / fx_, y};
   }
 
+  /// The same parameters in another scalar type (e.g. an autodiff type such as ceres::Jet).
+  template <class NewScalar>
+  Intrinsics<NewScalar> cast() const {
+    return Intrinsics<NewScalar>(NewScalar(fx_), NewScalar(fy_), NewScalar(cx_), NewScalar(cy_), NewScalar(skew_));
+  }
+
   bool is_approx(const Intrinsics& other, Scalar tolerance = default_tolerance<Scalar>()) const {
     return (matrix() - other.matrix()).cwiseAbs().maxCoeff() <= tolerance * matrix().cwiseAbs().maxCoeff();
   }
 
  private:
+  static std::string parameters_defect(Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew) {
+    using std::isfinite;
+    if (!(isfinite(fx) && isfinite(fy) && isfinite(cx) && isfinite(cy) && isfinite(skew))) {
+      return "a parameter is NaN or Inf";
+    }
+    if (!(fx > Scalar(0)) || !(fy > Scalar(0))) {
+      std::ostringstream why;
+      why << "focal lengths must be positive, got fx = " << fx << ", fy = " << fy;
+      return why.str();
+    }
+    return {};
+  }
+  static std::string matrix_defect(const matrix_type& k, Scalar tolerance) {
+    using std::abs;
+    if (!k.allFinite()) return "the matrix has a NaN or Inf entry";
+    const Scalar scale = k.cwiseAbs().maxCoeff();
+    if (!(abs(k(1, 0)) <= tolerance * scale && abs(k(2, 0)) <= tolerance * scale && abs(k(2, 1)) <= tolerance * scale &&
+          abs(k(2, 2) - Scalar(1)) <= tolerance)) {
+      return "K must be upper triangular with K(2, 2) = 1";
+    }
+    return parameters_defect(k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1));
+  }
+
   Scalar fx_, fy_, cx_, cy_, skew_;
 };
+
+/// Exact equality of the five parameters.
+template <class S>
+bool operator==(const Intrinsics<S>& a, const Intrinsics<S>& b) {
+  return a.fx() == b.fx() && a.fy() == b.fy() && a.cx() == b.cx() && a.cy() == b.cy() && a.skew() == b.skew();
+}
+template <class S>
+bool operator!=(const Intrinsics<S>& a, const Intrinsics<S>& b) {
+  return !(a == b);
+}
 
 template <class S>
 std::ostream& operator<<(std::ostream& os, const Intrinsics<S>& k) {

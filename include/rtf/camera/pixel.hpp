@@ -4,10 +4,13 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <ostream>
 #include <utility>
+
+#include "rtf/tolerance.hpp"
 
 namespace rtf {
 
@@ -35,8 +38,16 @@ class Pixel {
   const eigen_type& eigen() const noexcept { return p_; }
   /// False for the (NaN, NaN) of a point that could not be projected.
   bool is_valid() const { return p_.allFinite(); }
-  bool is_approx(const Pixel& other, Scalar tolerance) const {
-    return (p_ - other.p_).cwiseAbs().maxCoeff() <= tolerance;
+  /// True if u and v differ by at most `tolerance * max(1, |u|, |v|)`.
+  bool is_approx(const Pixel& other, Scalar tolerance = default_tolerance<Scalar>()) const {
+    using std::max;
+    const Scalar scale = max(Scalar(1), max(p_.cwiseAbs().maxCoeff(), other.p_.cwiseAbs().maxCoeff()));
+    return (p_ - other.p_).cwiseAbs().maxCoeff() <= tolerance * scale;
+  }
+  /// The same pixel in another scalar type.
+  template <class NewScalar>
+  Pixel<NewScalar> cast() const {
+    return Pixel<NewScalar>(Eigen::Matrix<NewScalar, 2, 1>(p_.template cast<NewScalar>()));
   }
 
  private:
@@ -63,6 +74,11 @@ class Pixels {
   Pixel<Scalar> operator[](std::size_t i) const {
     return Pixel<Scalar>(Eigen::Matrix<Scalar, 2, 1>(p_.col(static_cast<Eigen::Index>(i))));
   }
+  /// The same pixels in another scalar type.
+  template <class NewScalar>
+  Pixels<NewScalar> cast() const {
+    return Pixels<NewScalar>(typename Pixels<NewScalar>::eigen_type(p_.template cast<NewScalar>()));
+  }
 
  private:
   eigen_type p_;
@@ -79,6 +95,15 @@ bool operator!=(const Pixel<S>& a, const Pixel<S>& b) {
 template <class S>
 std::ostream& operator<<(std::ostream& os, const Pixel<S>& p) {
   return os << "Pixel(" << p.u() << ", " << p.v() << ")";
+}
+/// Exact equality of size and coordinates (NaN, the pixel of nothing, is unequal to itself).
+template <class S>
+bool operator==(const Pixels<S>& a, const Pixels<S>& b) {
+  return a.size() == b.size() && a.eigen() == b.eigen();
+}
+template <class S>
+bool operator!=(const Pixels<S>& a, const Pixels<S>& b) {
+  return !(a == b);
 }
 template <class S>
 std::ostream& operator<<(std::ostream& os, const Pixels<S>& p) {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "rtf/detail/rotation_check.hpp"
 #include "rtf/detail/space.hpp"
@@ -24,25 +25,14 @@ struct trusted_t {
 };
 inline constexpr trusted_t trusted{};
 
-/// The checks behind `x *= y`: x * y must chain (the rules and messages of operator*), and
-/// its result must have x's type, which holds exactly when y is a motion of x's From frame.
-template <class To, class From, class RightTo, class RightFrom>
-struct compound_must_keep_frames {
-  static constexpr bool chains = frames_must_chain<To, From, RightTo, RightFrom>::value;
-  static_assert(!chains || same_frame<RightFrom, From>,
-                "rtf: frame mismatch: x *= y keeps x's frames, so y must be a motion of x's From "
-                "frame (X<From, From>); x * y is a map to another frame: give it a new variable");
-  static constexpr bool value = chains && same_frame<RightFrom, From>;
-};
-
-/// M as a rotation, or rtf::InvalidArgument naming `kind` and the defect (see
+/// M as a rotation, or why not, naming `function` and the defect (see
 /// rotation_matrix_defect). Frame-free, so that each pair of frames adds no code of its own.
 template <class Scalar, int Dim>
-Eigen::Matrix<Scalar, Dim, Dim> checked_rotation_matrix(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance,
-                                                        const char* kind) {
+Verdict<Eigen::Matrix<Scalar, Dim, Dim>> checked_rotation_matrix(const Eigen::Matrix<Scalar, Dim, Dim>& m,
+                                                                 Scalar tolerance, const char* function) {
   const std::string defect = rotation_matrix_defect(m, tolerance);
-  if (!defect.empty()) throw InvalidArgument("rtf::" + std::string(kind) + "::from_matrix: " + defect);
-  return m;
+  if (!defect.empty()) return invalid<Eigen::Matrix<Scalar, Dim, Dim>>(function, defect);
+  return valid(m);
 }
 
 /// An element of SO(Dim), Dim = 2 or 3, mapping coordinates in From to coordinates in To:
@@ -71,16 +61,14 @@ class RotationBase {
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& m, Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    return self_type(trusted, checked_rotation_matrix(matrix_type(m), tolerance, self_type::kind_name.data()));
+    return from_verdict(checked_rotation_matrix(matrix_type(m), tolerance, self_type::from_matrix_name));
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>
   static std::optional<self_type> try_from_matrix(const Eigen::MatrixBase<Derived>& m,
                                                   Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    const matrix_type r = m;
-    if (!rotation_matrix_defect(r, tolerance).empty()) return std::nullopt;
-    return self_type(trusted, r);
+    return try_from_verdict(checked_rotation_matrix(matrix_type(m), tolerance, self_type::from_matrix_name));
   }
   /// For callers who guarantee M is a rotation: checked by an assertion in debug builds
   /// only. Garbage in gives garbage out in release builds.
@@ -136,6 +124,14 @@ class RotationBase {
   }
 
  protected:
+  static self_type from_verdict(Verdict<matrix_type>&& verdict) {
+    return self_type(trusted, value_or_fail(std::move(verdict)));
+  }
+  static std::optional<self_type> try_from_verdict(Verdict<matrix_type>&& verdict) {
+    if (!verdict.value) return std::nullopt;
+    return self_type(trusted, *verdict.value);
+  }
+
   RotationBase() : r_(matrix_type::Identity()) {}
   RotationBase(trusted_t, const matrix_type& m) noexcept : r_(m) {}
   /// Rotations of other frames or scalars never convert implicitly; the public classes'
@@ -161,6 +157,25 @@ class RotationBase {
 }  // namespace rtf::detail
 
 namespace rtf {
+
+namespace detail {
+// composable_v: the products defined below, and whether they compile.
+template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const RotationBase<A, B, S1, D1>*, const RotationBase<C, D, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const RotationBase<A, B, S1, D1>*, const Coordinates<Kind, F, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, class F, class S2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == 3> composable_pair(
+    composable_tag, const RotationBase<A, B, S1, D1>*, const Points<F, S2>*) noexcept {
+  return {};
+}
+}  // namespace detail
 
 /// Rotation<A, B> * Rotation<B, C> -> Rotation<A, C>, in the plane or in space: R_C^A =
 /// R_B^A R_C^B (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.4).

@@ -81,6 +81,15 @@ using Scalar = typename Derived::Scalar;
   return {};
 }
 
+/// H as a rigid transform, or why not, naming `function` and the defect.
+template <int Dim, class Scalar>
+Verdict<Eigen::Matrix<Scalar, Dim + 1, Dim + 1>> checked_rigid_matrix(const Eigen::Matrix<Scalar, Dim + 1, Dim + 1>& h,
+                                                                      Scalar tolerance, const char* function) {
+  const std::string defect = rigid_matrix_defect<Dim>(h, tolerance);
+  if (!defect.empty()) return invalid<Eigen::Matrix<Scalar, Dim + 1, Dim + 1>>(function, defect);
+  return valid(h);
+}
+
 /// An element of SE(Dim), Dim = 2 or 3: the rigid motion p_To = R p_From + d, homogeneous
 /// matrix [R d; 0 1] (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.7).
 /// Equally the pose of frame From in To: rotation() holds From's axes in To, translation()
@@ -115,21 +124,16 @@ class TransformBase {
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& h, Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    const matrix_type m = h;
-    const std::string defect = rigid_matrix_defect<Dim>(m, tolerance);
-    if (!defect.empty()) {
-      throw InvalidArgument("rtf::" + std::string(self_type::kind_name) + "::from_matrix: " + defect);
-    }
-    return unchecked(m);
+    return unchecked(value_or_fail(checked_rigid_matrix<Dim>(matrix_type(h), tolerance, self_type::from_matrix_name)));
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>
   static std::optional<self_type> try_from_matrix(const Eigen::MatrixBase<Derived>& h,
                                                   Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    const matrix_type m = h;
-    if (!rigid_matrix_defect<Dim>(m, tolerance).empty()) return std::nullopt;
-    return unchecked(m);
+    auto verdict = checked_rigid_matrix<Dim>(matrix_type(h), tolerance, self_type::from_matrix_name);
+    if (!verdict.value) return std::nullopt;
+    return unchecked(*verdict.value);
   }
   /// For callers who guarantee H is a rigid transform: checked by an assertion in debug
   /// builds only.
@@ -254,6 +258,35 @@ class TransformBase {
 }  // namespace rtf::detail
 
 namespace rtf {
+
+namespace detail {
+// composable_v: the products defined below, and whether they compile.
+template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const TransformBase<A, B, S1, D1>*, const TransformBase<C, D, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const TransformBase<A, B, S1, D1>*, const RotationBase<C, D, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const RotationBase<A, B, S1, D1>*, const TransformBase<C, D, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const TransformBase<A, B, S1, D1>*, const Coordinates<Kind, F, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, class F, class S2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == 3> composable_pair(
+    composable_tag, const TransformBase<A, B, S1, D1>*, const Points<F, S2>*) noexcept {
+  return {};
+}
+}  // namespace detail
 
 /// Transform<A, B> * Transform<B, C> -> Transform<A, C>, in the plane or in space:
 /// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong et al., 2.7).

@@ -64,7 +64,7 @@ class Affine {
       Eigen::Matrix<Scalar, 1, Dim + 1> last = Eigen::Matrix<Scalar, 1, Dim + 1>::Zero();
       last(Dim) = Scalar(1);
       if (!(m.template bottomRows<1>() == last)) {
-        throw InvalidArgument("rtf::Affine: the last row of a homogeneous affine matrix must be (0 ... 0 1); "
+        detail::fail("rtf::Affine: the last row of a homogeneous affine matrix must be (0 ... 0 1); "
                               "a general one is a Projective");
       }
       m_ = m.template topRows<Dim>();
@@ -105,7 +105,7 @@ class Affine {
   /// Y' = Y; in 3-D, e.g. shear(0, 2, k) is x' = x + k z.
   static Affine shear(int target, int source, Scalar factor) {
     if (target < 0 || target >= Dim || source < 0 || source >= Dim || target == source) {
-      throw InvalidArgument("rtf::Affine::shear: target and source must be different coordinate indices");
+      detail::fail("rtf::Affine::shear: target and source must be different coordinate indices");
     }
     linear_type a = linear_type::Identity();
     a(target, source) = factor;
@@ -114,7 +114,7 @@ class Affine {
   /// Reflection across the coordinate hyperplane perpendicular to axis `axis` (through
   /// the origin): that coordinate changes sign. In 2-D, axis 1 reflects about the x axis.
   static Affine reflection_across_axis_plane(int axis) {
-    if (axis < 0 || axis >= Dim) throw InvalidArgument("rtf::Affine::reflection_across_axis_plane: no such axis");
+    if (axis < 0 || axis >= Dim) detail::fail("rtf::Affine::reflection_across_axis_plane: no such axis");
     linear_type a = linear_type::Identity();
     a(axis, axis) = Scalar(-1);
     return Affine(a, translation_type::Zero());
@@ -123,13 +123,12 @@ class Affine {
   /// `normal`: x -> x - 2 n (n . (x - p)) with n = normal / |normal|. Throws for a zero or
   /// non-finite normal.
   static Affine reflection(const point_t<From, Scalar, Dim>& point, const vector_t<From, Scalar, Dim>& normal) {
-    const Scalar length = normal.norm();
-    if (!normal.eigen().allFinite() || !(length > Scalar(0))) {
-      throw InvalidArgument("rtf::Affine::reflection: the normal is zero or not finite");
-    }
-    const translation_type n = normal.eigen() / length;
-    const linear_type a = linear_type::Identity() - Scalar(2) * n * n.transpose();
-    return Affine(a, translation_type(Scalar(2) * n * n.dot(point.eigen())));
+    return detail::value_or_fail(reflection_verdict(point, normal));
+  }
+  /// As reflection, but std::nullopt for a zero or non-finite normal.
+  static std::optional<Affine> try_reflection(const point_t<From, Scalar, Dim>& point,
+                                              const vector_t<From, Scalar, Dim>& normal) {
+    return reflection_verdict(point, normal).value;
   }
   /// Translation by d.
   template <class Derived>
@@ -152,10 +151,13 @@ class Affine {
 
   /// The inverse map [A^-1, -A^-1 b]. Throws rtf::InvalidArgument if A is singular.
   Affine<From, To, Scalar, Dim> inverse() const {
-    const linear_type a = linear();
-    detail::check_invertible(a, "rtf::Affine::inverse");
-    const linear_type inv = a.inverse();
-    return Affine<From, To, Scalar, Dim>(inv, translation_type(-(inv * translation())));
+    return inverse_from(detail::value_or_fail(detail::checked_inverse(linear(), "rtf::Affine::inverse")));
+  }
+  /// As inverse, but std::nullopt for a singular A.
+  std::optional<Affine<From, To, Scalar, Dim>> try_inverse() const {
+    const auto inv = detail::checked_inverse(linear(), "rtf::Affine::inverse");
+    if (!inv.value) return std::nullopt;
+    return inverse_from(*inv.value);
   }
 
   /// The rigid transform this is, if A is a rotation (within `tolerance`); else
@@ -167,6 +169,21 @@ class Affine {
   std::optional<transform_type> try_to_transform(
       Scalar tolerance = default_tolerance<Scalar>()) const {
     return transform_type::try_from_matrix(matrix(), tolerance);
+  }
+
+  /// The same map in another scalar type.
+  template <class NewScalar>
+  Affine<To, From, NewScalar, Dim> cast() const {
+    return Affine<To, From, NewScalar, Dim>(Eigen::Matrix<NewScalar, Dim, Dim + 1>(m_.template cast<NewScalar>()));
+  }
+  /// x = x * map, for a map of the From frame.
+  template <class RightTo, class RightFrom, class RightScalar>
+  Affine& operator*=(const Affine<RightTo, RightFrom, RightScalar, Dim>& map) {
+    if constexpr (detail::compound_must_keep_frames<To, From, RightTo, RightFrom>::value &&
+                  detail::scalars_must_match<Scalar, RightScalar>::value) {
+      *this = *this * map;
+    }
+    return *this;
   }
 
   template <class NewTo, class NewFrom>
@@ -181,8 +198,21 @@ class Affine {
   }
 
  private:
+  static detail::Verdict<Affine> reflection_verdict(const point_t<From, Scalar, Dim>& point,
+                                                    const vector_t<From, Scalar, Dim>& normal) {
+    const Scalar length = normal.norm();
+    if (!normal.eigen().allFinite() || !(length > Scalar(0))) {
+      return detail::invalid<Affine>("rtf::Affine::reflection", "the normal is zero or not finite");
+    }
+    const translation_type n = normal.eigen() / length;
+    const linear_type a = linear_type::Identity() - Scalar(2) * n * n.transpose();
+    return detail::valid(Affine(a, translation_type(Scalar(2) * n * n.dot(point.eigen()))));
+  }
+  Affine<From, To, Scalar, Dim> inverse_from(const linear_type& inv) const {
+    return Affine<From, To, Scalar, Dim>(inv, translation_type(-(inv * translation())));
+  }
   void check_finite() const {
-    if (!m_.allFinite()) throw InvalidArgument("rtf::Affine: the matrix has a NaN or Inf entry");
+    if (!m_.allFinite()) detail::fail("rtf::Affine: the matrix has a NaN or Inf entry");
   }
   affine_matrix_type m_;
 };
@@ -191,6 +221,25 @@ template <class To, class From, class Scalar = double>
 using Affine2 = Affine<To, From, Scalar, 2>;
 template <class To, class From, class Scalar = double>
 using Affine3 = Affine<To, From, Scalar, 3>;
+
+namespace detail {
+// composable_v: the products defined below, and whether they compile.
+template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const Affine<A, B, S1, D1>*, const Affine<C, D, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const Affine<A, B, S1, D1>*, const Coordinates<Kind, F, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, class F, class S2, int D2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const Affine<A, B, S1, D1>*, const Homogeneous<F, S2, D2>*) noexcept {
+  return {};
+}
+}  // namespace detail
 
 /// Affine<A, B> * Affine<B, C> -> Affine<A, C>: [A1 A2, A1 b2 + b1].
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
@@ -233,6 +282,16 @@ Homogeneous<A, S1, D1> operator*(const Affine<A, B, S1, D1>& map, const Homogene
   } else {
     return {};
   }
+}
+
+/// Exact equality of [A b] (use is_approx for computed maps).
+template <class To, class From, class S, int Dim>
+bool operator==(const Affine<To, From, S, Dim>& a, const Affine<To, From, S, Dim>& b) {
+  return a.affine_matrix() == b.affine_matrix();
+}
+template <class To, class From, class S, int Dim>
+bool operator!=(const Affine<To, From, S, Dim>& a, const Affine<To, From, S, Dim>& b) {
+  return !(a == b);
 }
 
 /// Prints "Affine<To, From>" and the homogeneous matrix.

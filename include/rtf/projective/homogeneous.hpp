@@ -40,9 +40,9 @@ class Homogeneous {
   /// not finite.
   template <class Derived>
   explicit Homogeneous(const Eigen::MatrixBase<Derived>& h) : h_(h) {
-    if (!h_.allFinite()) throw InvalidArgument("rtf::Homogeneous: coordinates have a NaN or Inf entry");
+    if (!h_.allFinite()) detail::fail("rtf::Homogeneous: coordinates have a NaN or Inf entry");
     if (!(h_.cwiseAbs().maxCoeff() > Scalar(0))) {
-      throw InvalidArgument("rtf::Homogeneous: (0, ..., 0) is not a point");
+      detail::fail("rtf::Homogeneous: (0, ..., 0) is not a point");
     }
   }
   /// A finite point: (p, 1).
@@ -57,10 +57,11 @@ class Homogeneous {
   }
 
   /// The point at infinity in direction d: (d, 0). Throws for a zero or non-finite d.
-  static Homogeneous at_infinity(const vector_type& direction) {
-    eigen_type h;
-    h.template head<Dim>() = direction.eigen();
-    h(Dim) = Scalar(0);
+  static Homogeneous at_infinity(const vector_type& direction) { return Homogeneous(direction_coordinates(direction)); }
+  /// As at_infinity, but std::nullopt for a zero or non-finite d.
+  static std::optional<Homogeneous> try_at_infinity(const vector_type& direction) {
+    const eigen_type h = direction_coordinates(direction);
+    if (!h.allFinite() || !(h.cwiseAbs().maxCoeff() > Scalar(0))) return std::nullopt;
     return Homogeneous(h);
   }
 
@@ -77,7 +78,7 @@ class Homogeneous {
   /// The Cartesian point (x/w, ...). Throws rtf::InvalidArgument for a point at infinity.
   point_type to_point() const {
     if (!(h_(Dim) != Scalar(0))) {
-      throw InvalidArgument("rtf::Homogeneous::to_point: the point is at infinity (w = 0); it has no Cartesian coordinates");
+      detail::fail("rtf::Homogeneous::to_point: the point is at infinity (w = 0); it has no Cartesian coordinates");
     }
     return point_type(Eigen::Matrix<Scalar, Dim, 1>(h_.template head<Dim>() / h_(Dim)));
   }
@@ -108,12 +109,24 @@ class Homogeneous {
     return (normalized().h_ - other.normalized().h_).cwiseAbs().maxCoeff() <= tolerance;
   }
 
+  /// The same coordinates in another scalar type.
+  template <class NewScalar>
+  Homogeneous<F, NewScalar, Dim> cast() const {
+    return Homogeneous<F, NewScalar, Dim>(Eigen::Matrix<NewScalar, Dim + 1, 1>(h_.template cast<NewScalar>()));
+  }
+
   template <class NewF>
   Homogeneous<NewF, Scalar, Dim> relabel() const {
     return Homogeneous<NewF, Scalar, Dim>(h_);
   }
 
  private:
+  static eigen_type direction_coordinates(const vector_type& direction) {
+    eigen_type h;
+    h.template head<Dim>() = direction.eigen();
+    h(Dim) = Scalar(0);
+    return h;
+  }
   eigen_type h_;
 };
 
@@ -121,6 +134,17 @@ template <class F, class Scalar = double>
 using Homogeneous2 = Homogeneous<F, Scalar, 2>;
 template <class F, class Scalar = double>
 using Homogeneous3 = Homogeneous<F, Scalar, 3>;
+
+/// Exact equality of the coordinates; (2, 4, 2) and (1, 2, 1) are the same point but not
+/// equal (is_approx compares up to scale).
+template <class F, class S, int Dim>
+bool operator==(const Homogeneous<F, S, Dim>& a, const Homogeneous<F, S, Dim>& b) {
+  return a.eigen() == b.eigen();
+}
+template <class F, class S, int Dim>
+bool operator!=(const Homogeneous<F, S, Dim>& a, const Homogeneous<F, S, Dim>& b) {
+  return !(a == b);
+}
 
 /// Prints "Homogeneous<F>(x, y, w)".
 template <class F, class S, int Dim>

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <ostream>
 
 #include "rtf/error.hpp"
@@ -32,8 +33,8 @@ class Line2 {
   /// From (a, b, c). Throws rtf::InvalidArgument if all are zero or one is not finite.
   template <class Derived>
   explicit Line2(const Eigen::MatrixBase<Derived>& l) : l_(l) {
-    if (!l_.allFinite()) throw InvalidArgument("rtf::Line2: coefficients have a NaN or Inf entry");
-    if (!(l_.cwiseAbs().maxCoeff() > Scalar(0))) throw InvalidArgument("rtf::Line2: (0, 0, 0) is not a line");
+    if (!l_.allFinite()) detail::fail("rtf::Line2: coefficients have a NaN or Inf entry");
+    if (!(l_.cwiseAbs().maxCoeff() > Scalar(0))) detail::fail("rtf::Line2: (0, 0, 0) is not a line");
   }
   Line2(Scalar a, Scalar b, Scalar c) : Line2(eigen_type(a, b, c)) {}
   template <class OtherF, class OtherScalar>
@@ -65,7 +66,7 @@ class Line2 {
   /// signed distance of (x, y) from the line. Throws for the line at infinity.
   Line2 normalized() const {
     const Scalar n = l_.template head<2>().norm();
-    if (!(n > Scalar(0))) throw InvalidArgument("rtf::Line2::normalized: the line at infinity has no normal");
+    if (!(n > Scalar(0))) detail::fail("rtf::Line2::normalized: the line at infinity has no normal");
     return Line2(eigen_type(l_ / n));
   }
   /// A unit normal (a, b) / |(a, b)|.
@@ -86,6 +87,12 @@ class Line2 {
     return Homogeneous<F, Scalar, 2>(l_).is_approx(Homogeneous<F, Scalar, 2>(other.l_), tolerance);
   }
 
+  /// The same coefficients in another scalar type.
+  template <class NewScalar>
+  Line2<F, NewScalar> cast() const {
+    return Line2<F, NewScalar>(Eigen::Matrix<NewScalar, 3, 1>(l_.template cast<NewScalar>()));
+  }
+
   template <class NewF>
   Line2<NewF, Scalar> relabel() const {
     return Line2<NewF, Scalar>(l_);
@@ -96,39 +103,81 @@ class Line2 {
 };
 
 namespace detail {
-// The cross product of two homogeneous triples, rejected when it vanishes (relative to
-// the operands), which means they are the same point or the same line.
+// The cross product of two homogeneous triples, or why there is none: it vanishes (relative
+// to the operands) exactly when they are the same point or the same line.
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 1> checked_cross(const Eigen::Matrix<Scalar, 3, 1>& a, const Eigen::Matrix<Scalar, 3, 1>& b,
-                                          const char* what) {
+Verdict<Eigen::Matrix<Scalar, 3, 1>> checked_cross(const Eigen::Matrix<Scalar, 3, 1>& a,
+                                                   const Eigen::Matrix<Scalar, 3, 1>& b, const char* function,
+                                                   const char* why) {
   const Eigen::Matrix<Scalar, 3, 1> c = a.cross(b);
   if (!(c.norm() > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * a.norm() * b.norm())) {
-    throw InvalidArgument(what);
+    return invalid<Eigen::Matrix<Scalar, 3, 1>>(function, why);
   }
-  return c;
+  return valid(c);
+}
+template <class Scalar>
+Verdict<Eigen::Matrix<Scalar, 3, 1>> join_coordinates(const Eigen::Matrix<Scalar, 3, 1>& p,
+                                                      const Eigen::Matrix<Scalar, 3, 1>& q) {
+  return checked_cross(p, q, "rtf::join", "the two points are the same; no unique line");
+}
+template <class Scalar>
+Verdict<Eigen::Matrix<Scalar, 3, 1>> meet_coordinates(const Eigen::Matrix<Scalar, 3, 1>& l,
+                                                      const Eigen::Matrix<Scalar, 3, 1>& m) {
+  return checked_cross(l, m, "rtf::meet", "the two lines are the same; no unique point");
 }
 }  // namespace detail
 
-/// The line through p and q, p x q. Throws rtf::InvalidArgument if p and q are the same
-/// point (to within 16 epsilon relative), where the line is undetermined.
+/// The line through p and q, p x q (Hartley & Zisserman, Multiple View Geometry, 2.2.1).
+/// Throws rtf::InvalidArgument if p and q are the same point (to within 16 epsilon
+/// relative), where the line is undetermined.
 template <class F1, class F2, class S>
 Line2<F1, S> join(const Homogeneous<F1, S, 2>& p, const Homogeneous<F2, S, 2>& q) {
   static_assert(detail::frames_must_match<F1, F2>::value);
-  return Line2<F1, S>(detail::checked_cross(p.eigen(), q.eigen(), "rtf::join: the two points are the same; no unique line"));
+  return Line2<F1, S>(detail::value_or_fail(detail::join_coordinates(p.eigen(), q.eigen())));
 }
 template <class F1, class F2, class S>
 Line2<F1, S> join(const Point2<F1, S>& p, const Point2<F2, S>& q) {
-  static_assert(detail::frames_must_match<F1, F2>::value);
   return join(Homogeneous<F1, S, 2>(p), Homogeneous<F2, S, 2>(q));
+}
+/// As join, but std::nullopt for the same point twice.
+template <class F1, class F2, class S>
+std::optional<Line2<F1, S>> try_join(const Homogeneous<F1, S, 2>& p, const Homogeneous<F2, S, 2>& q) {
+  static_assert(detail::frames_must_match<F1, F2>::value);
+  const auto l = detail::join_coordinates(p.eigen(), q.eigen());
+  if (!l.value) return std::nullopt;
+  return Line2<F1, S>(*l.value);
+}
+template <class F1, class F2, class S>
+std::optional<Line2<F1, S>> try_join(const Point2<F1, S>& p, const Point2<F2, S>& q) {
+  return try_join(Homogeneous<F1, S, 2>(p), Homogeneous<F2, S, 2>(q));
 }
 
 /// The point where l and m meet, l x m: a point at infinity (w = 0) when they are
-/// parallel, in their common direction. Throws rtf::InvalidArgument if l and m are the
-/// same line.
+/// parallel, in their common direction (Hartley & Zisserman, 2.2.2). Throws
+/// rtf::InvalidArgument if l and m are the same line.
 template <class F1, class F2, class S>
 Homogeneous<F1, S, 2> meet(const Line2<F1, S>& l, const Line2<F2, S>& m) {
   static_assert(detail::frames_must_match<F1, F2>::value);
-  return Homogeneous<F1, S, 2>(detail::checked_cross(l.eigen(), m.eigen(), "rtf::meet: the two lines are the same; no unique point"));
+  return Homogeneous<F1, S, 2>(detail::value_or_fail(detail::meet_coordinates(l.eigen(), m.eigen())));
+}
+/// As meet, but std::nullopt for the same line twice.
+template <class F1, class F2, class S>
+std::optional<Homogeneous<F1, S, 2>> try_meet(const Line2<F1, S>& l, const Line2<F2, S>& m) {
+  static_assert(detail::frames_must_match<F1, F2>::value);
+  const auto p = detail::meet_coordinates(l.eigen(), m.eigen());
+  if (!p.value) return std::nullopt;
+  return Homogeneous<F1, S, 2>(*p.value);
+}
+
+/// Exact equality of the coefficients; (2, 4, 2) and (1, 2, 1) are the same line but not
+/// equal (is_approx compares up to scale).
+template <class F, class S>
+bool operator==(const Line2<F, S>& a, const Line2<F, S>& b) {
+  return a.eigen() == b.eigen();
+}
+template <class F, class S>
+bool operator!=(const Line2<F, S>& a, const Line2<F, S>& b) {
+  return !(a == b);
 }
 
 /// Prints "Line2<F>(a, b, c)".

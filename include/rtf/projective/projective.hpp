@@ -53,8 +53,8 @@ class Projective {
   /// Inf entry or is all zero.
   template <class Derived>
   explicit Projective(const Eigen::MatrixBase<Derived>& h) : h_(h) {
-    if (!h_.allFinite()) throw InvalidArgument("rtf::Projective: the matrix has a NaN or Inf entry");
-    if (!(h_.cwiseAbs().maxCoeff() > Scalar(0))) throw InvalidArgument("rtf::Projective: the zero matrix is no map");
+    if (!h_.allFinite()) detail::fail("rtf::Projective: the matrix has a NaN or Inf entry");
+    if (!(h_.cwiseAbs().maxCoeff() > Scalar(0))) detail::fail("rtf::Projective: the zero matrix is no map");
   }
   /// Every affine map, rotation and rigid transform is a projective map (freely).
   explicit Projective(const Affine<To, From, Scalar, Dim>& a) : h_(a.matrix()) {}
@@ -80,8 +80,13 @@ class Projective {
 
   /// The inverse map. Throws rtf::InvalidArgument if the matrix is singular.
   Projective<From, To, Scalar, Dim> inverse() const {
-    detail::check_invertible(h_, "rtf::Projective::inverse");
-    return Projective<From, To, Scalar, Dim>(matrix_type(h_.inverse()));
+    return Projective<From, To, Scalar, Dim>(detail::value_or_fail(detail::checked_inverse(h_, "rtf::Projective::inverse")));
+  }
+  /// As inverse, but std::nullopt for a singular matrix.
+  std::optional<Projective<From, To, Scalar, Dim>> try_inverse() const {
+    const auto inv = detail::checked_inverse(h_, "rtf::Projective::inverse");
+    if (!inv.value) return std::nullopt;
+    return Projective<From, To, Scalar, Dim>(*inv.value);
   }
 
   /// The affine map this is, if its last row is (0 ... 0 s) with s != 0 (within
@@ -89,7 +94,7 @@ class Projective {
   Affine<To, From, Scalar, Dim> to_affine(Scalar tolerance = default_tolerance<Scalar>()) const {
     auto a = try_to_affine(tolerance);
     if (!a) {
-      throw InvalidArgument("rtf::Projective::to_affine: the perspective row is not zero (or the overall scale is), "
+      detail::fail("rtf::Projective::to_affine: the perspective row is not zero (or the overall scale is), "
                             "so the map is not affine");
     }
     return *a;
@@ -111,6 +116,21 @@ class Projective {
     const auto a = try_to_affine(tolerance);
     if (!a) return std::nullopt;
     return a->try_to_transform(tolerance);
+  }
+
+  /// The same map in another scalar type.
+  template <class NewScalar>
+  Projective<To, From, NewScalar, Dim> cast() const {
+    return Projective<To, From, NewScalar, Dim>(Eigen::Matrix<NewScalar, Dim + 1, Dim + 1>(h_.template cast<NewScalar>()));
+  }
+  /// x = x * map, for a map of the From frame.
+  template <class RightTo, class RightFrom, class RightScalar>
+  Projective& operator*=(const Projective<RightTo, RightFrom, RightScalar, Dim>& map) {
+    if constexpr (detail::compound_must_keep_frames<To, From, RightTo, RightFrom>::value &&
+                  detail::scalars_must_match<Scalar, RightScalar>::value) {
+      *this = *this * map;
+    }
+    return *this;
   }
 
   template <class NewTo, class NewFrom>
@@ -137,6 +157,25 @@ template <class To, class From, class Scalar = double>
 using Projective2 = Projective<To, From, Scalar, 2>;
 template <class To, class From, class Scalar = double>
 using Projective3 = Projective<To, From, Scalar, 3>;
+
+namespace detail {
+// composable_v: the products defined below, and whether they compile.
+template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const Projective<A, B, S1, D1>*, const Projective<C, D, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, class F, class S2, int D2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
+    composable_tag, const Projective<A, B, S1, D1>*, const Homogeneous<F, S2, D2>*) noexcept {
+  return {};
+}
+template <class A, class B, class S1, int D1, class F, class S2>
+constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == 2> composable_pair(
+    composable_tag, const Projective<A, B, S1, D1>*, const Line2<F, S2>*) noexcept {
+  return {};
+}
+}  // namespace detail
 
 /// Projective<A, B> * Projective<B, C> -> Projective<A, C>.
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
@@ -169,11 +208,23 @@ template <class A, class B, class S1, class F, class S2>
 Line2<A, S1> operator*(const Projective<A, B, S1, 2>& map, const Line2<F, S2>& l) {
   constexpr bool ok = detail::map_must_accept<B, F>::value && detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
-    detail::check_invertible(map.matrix(), "rtf: mapping a line by a Projective");
-    return Line2<A, S1>(Eigen::Matrix<S1, 3, 1>(map.matrix().inverse().transpose() * l.eigen()));
+    const Eigen::Matrix<S1, 3, 3> inverse =
+        detail::value_or_fail(detail::checked_inverse(map.matrix(), "rtf: mapping a line by a Projective"));
+    return Line2<A, S1>(Eigen::Matrix<S1, 3, 1>(inverse.transpose() * l.eigen()));
   } else {
     return Line2<A, S1>::at_infinity();
   }
+}
+
+/// Exact equality of the matrices; two matrices that differ by a scale are the same map
+/// but not equal (is_approx compares up to scale).
+template <class To, class From, class S, int Dim>
+bool operator==(const Projective<To, From, S, Dim>& a, const Projective<To, From, S, Dim>& b) {
+  return a.matrix() == b.matrix();
+}
+template <class To, class From, class S, int Dim>
+bool operator!=(const Projective<To, From, S, Dim>& a, const Projective<To, From, S, Dim>& b) {
+  return !(a == b);
 }
 
 /// Prints "Projective<To, From>" and the matrix.
