@@ -67,7 +67,9 @@ void run(benchmark::State& state, const std::vector<Input>& inputs, F f) {
 
 using Seq = rtf::intrinsic<rtf::Axis::z, rtf::Axis::y, rtf::Axis::x>;
 
-void to_quaternion_rtf(benchmark::State& s) { run(s, samples().rotations, [](const R& r) { return r.to_quaternion(); }); }
+void to_quaternion_rtf(benchmark::State& s) {
+  run(s, samples().rotations, [](const R& r) { return r.to_quaternion(); });
+}
 void to_quaternion_eigen(benchmark::State& s) {
   run(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::Quaterniond(m); });
 }
@@ -77,7 +79,9 @@ void from_quaternion_rtf(benchmark::State& s) {
 void from_quaternion_eigen(benchmark::State& s) {
   run(s, samples().quaternions, [](const Eigen::Quaterniond& q) { return q.normalized().toRotationMatrix(); });
 }
-void to_axis_angle_rtf(benchmark::State& s) { run(s, samples().rotations, [](const R& r) { return r.to_axis_angle(); }); }
+void to_axis_angle_rtf(benchmark::State& s) {
+  run(s, samples().rotations, [](const R& r) { return r.to_axis_angle(); });
+}
 void to_axis_angle_eigen(benchmark::State& s) {
   run(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::AngleAxisd(m); });
 }
@@ -88,7 +92,9 @@ void from_axis_angle_eigen(benchmark::State& s) {
   run(s, samples().rotation_vectors,
       [](const Eigen::Vector3d& w) { return Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix(); });
 }
-void to_euler_rtf(benchmark::State& s) { run(s, samples().rotations, [](const R& r) { return r.to_euler<Seq>(); }); }
+void to_euler_rtf(benchmark::State& s) {
+  run(s, samples().rotations, [](const R& r) { return r.to_euler<Seq>(); });
+}
 void to_euler_eigen(benchmark::State& s) {
   run(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::Vector3d(m.eulerAngles(2, 1, 0)); });
 }
@@ -102,12 +108,16 @@ void from_euler_eigen(benchmark::State& s) {
                            Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitX()));
   });
 }
-void so3_exp_rtf(benchmark::State& s) { run(s, samples().rotation_vectors, [](const Eigen::Vector3d& w) { return R::exp(w); }); }
+void so3_exp_rtf(benchmark::State& s) {
+  run(s, samples().rotation_vectors, [](const Eigen::Vector3d& w) { return R::exp(w); });
+}
 void so3_exp_eigen(benchmark::State& s) {
   run(s, samples().rotation_vectors,
       [](const Eigen::Vector3d& w) { return Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix(); });
 }
-void so3_log_rtf(benchmark::State& s) { run(s, samples().rotations, [](const R& r) { return r.to_rotation_vector(); }); }
+void so3_log_rtf(benchmark::State& s) {
+  run(s, samples().rotations, [](const R& r) { return r.to_rotation_vector(); });
+}
 void so3_log_eigen(benchmark::State& s) {
   run(s, samples().matrices, [](const Eigen::Matrix3d& m) {
     const Eigen::AngleAxisd aa(m);
@@ -125,7 +135,9 @@ void se3_exp_eigen(benchmark::State& s) {
     return Eigen::Matrix4d(m.exp());
   });
 }
-void se3_log_rtf(benchmark::State& s) { run(s, samples().transforms, [](const T& t) { return t.log(); }); }
+void se3_log_rtf(benchmark::State& s) {
+  run(s, samples().transforms, [](const T& t) { return t.log(); });
+}
 void se3_log_eigen(benchmark::State& s) {
   run(s, samples().transforms, [](const T& t) { return Eigen::Matrix4d(t.matrix().log()); });
 }

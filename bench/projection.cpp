@@ -44,7 +44,13 @@ struct Scene {
                rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.1, -0.2, 0.3),
                                           rtf::Vector<Cam>(0.1, -0.2, 4.0))
                    .template cast<S>()),
-        xyz(3 * n), x(n), y(n), z(n), uv(2 * n), u(n), v(n) {
+        xyz(3 * n),
+        x(n),
+        y(n),
+        z(n),
+        uv(2 * n),
+        u(n),
+        v(n) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> d(-2.0, 2.0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -174,7 +180,8 @@ void opencv_project_points(benchmark::State& state) {
   Scene<S> s(n);
   constexpr int type = sizeof(S) == 8 ? CV_64FC3 : CV_32FC3;
   const cv::Mat points(static_cast<int>(n), 1, type, s.xyz.data());
-  const Eigen::Matrix<double, 3, 1> rvec_e = s.camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
+  const Eigen::Matrix<double, 3, 1> rvec_e =
+      s.camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
   const Eigen::Matrix<double, 3, 1> tvec_e = s.camera.extrinsics().translation().eigen().template cast<double>();
   const cv::Mat rvec = (cv::Mat_<double>(3, 1) << rvec_e.x(), rvec_e.y(), rvec_e.z());
   const cv::Mat tvec = (cv::Mat_<double>(3, 1) << tvec_e.x(), tvec_e.y(), tvec_e.z());
@@ -225,15 +232,19 @@ template <class S>
 void streaming_copy(const S* in, std::size_t n, S* out) {
   switch (rtf::detail::simd::best_isa()) {
 #if defined(RTF_SIMD_HAVE_AVX512)
-    case rtf::detail::simd::Isa::avx512: return avx512_copy::streaming_copy(in, n, out);
+    case rtf::detail::simd::Isa::avx512:
+      return avx512_copy::streaming_copy(in, n, out);
 #endif
 #if defined(RTF_SIMD_HAVE_AVX)
-    case rtf::detail::simd::Isa::avx: return avx_copy::streaming_copy(in, n, out);
+    case rtf::detail::simd::Isa::avx:
+      return avx_copy::streaming_copy(in, n, out);
 #endif
 #if defined(RTF_SIMD_X86)
-    case rtf::detail::simd::Isa::sse2: return sse2_copy::streaming_copy(in, n, out);
+    case rtf::detail::simd::Isa::sse2:
+      return sse2_copy::streaming_copy(in, n, out);
 #endif
-    default: return scalar_copy::streaming_copy(in, n, out);
+    default:
+      return scalar_copy::streaming_copy(in, n, out);
   }
 }
 

@@ -16,8 +16,8 @@ namespace {
 // What a bundle adjuster minimises: the pixel a camera predicts for a point, minus the
 // pixel observed. Scalar-generic, so a cost function can hand it Jets.
 template <class T>
-Eigen::Matrix<T, 2, 1> reprojection_residual(const rtf::Camera<Cam, World, T>& camera, const rtf::Point<World, T>& point,
-                                             const rtf::Pixel<double>& observed) {
+Eigen::Matrix<T, 2, 1> reprojection_residual(const rtf::Camera<Cam, World, T>& camera,
+                                             const rtf::Point<World, T>& point, const rtf::Pixel<double>& observed) {
   const rtf::Pixel<T> predicted = camera.project(point);
   return {predicted.u() - T(observed.u()), predicted.v() - T(observed.v())};
 }
@@ -66,8 +66,8 @@ int main() {
     for (int c = 0; c < 6; ++c) std::printf(" %10.4f", autodiff_pose(row, c));
     std::printf("\n");
   }
-  std::printf("largest difference to project_with_jacobians: pose %.2e, point %.2e (entries up to %.1f)\n",
-              pose_error, point_error, scale);
+  std::printf("largest difference to project_with_jacobians: pose %.2e, point %.2e (entries up to %.1f)\n", pose_error,
+              point_error, scale);
 
   const bool ok = value_error < 1e-12 && pose_error < 1e-9 * scale && point_error < 1e-9 * scale;
   std::printf("%s\n", ok ? "autodiff and analytic Jacobians agree" : "Jacobians FAILED to agree");

@@ -9,8 +9,8 @@
 #include <cstdio>
 
 RTF_FRAME(World);
-RTF_FRAME(Vehicle);      // x forward, y left, z up (ROS base_link)
-RTF_FRAME(LeftCamera);   // optical frames: x right, y down, z forward
+RTF_FRAME(Vehicle);     // x forward, y left, z up (ROS base_link)
+RTF_FRAME(LeftCamera);  // optical frames: x right, y down, z forward
 RTF_FRAME(RightCamera);
 
 namespace {

@@ -18,8 +18,8 @@ int main() {
 
   // ROS names a transform T_target_source (tf2's lookupTransform(target, source)): it maps
   // coordinates in `source` to `target`, which is rtf's Transform<Target, Source>.
-  const rtf::Transform<World, Robot> T_world_robot(
-      rtf::Rotation<World, Robot>::from_euler<rtf::rpy>(0.0, 0.0, 0.7), rtf::Vector<World>(2.0, 1.0, 0.0));
+  const rtf::Transform<World, Robot> T_world_robot(rtf::Rotation<World, Robot>::from_euler<rtf::rpy>(0.0, 0.0, 0.7),
+                                                   rtf::Vector<World>(2.0, 1.0, 0.0));
 
   // Eigen: explicit conversions both ways; Isometry3d input is checked (Eigen does not
   // guarantee its linear part is a rotation).
@@ -35,7 +35,8 @@ int main() {
   check(from_msg.is_approx(T_world_robot.rotation()), "geometry_msgs/Quaternion (x, y, z, w) -> Rotation");
 
   const auto aa = static_cast<Eigen::AngleAxisd>(T_world_robot.rotation());
-  check(rtf::Rotation<World, Robot>(aa).is_approx(T_world_robot.rotation()), "Rotation -> Eigen::AngleAxisd -> Rotation");
+  check(rtf::Rotation<World, Robot>(aa).is_approx(T_world_robot.rotation()),
+        "Rotation -> Eigen::AngleAxisd -> Rotation");
 
   // OpenCV describes a camera by rvec, tvec: x_cam = R(rvec) x_world + tvec, i.e. the
   // extrinsics Transform<Camera, World>, with rvec its rotation vector (cv::Rodrigues).

@@ -21,7 +21,7 @@ RTF_FRAME(Link3);
 int main() {
   // Joint 1 turns the arm about the base's vertical z axis (spatial); joints 2 and 3 bend
   // it in its own vertical plane (planar), about the links' y axes.
-  const double q1 = 0.6, q2 = -0.4, q3 = 0.9;  // joint angles, rad
+  const double q1 = 0.6, q2 = -0.4, q3 = 0.9;          // joint angles, rad
   const double h = 0.3, l1 = 0.5, l2 = 0.4, l3 = 0.1;  // column height and link lengths, m
 
   // Each link's pose in its parent: rotate about the joint, then move along the link. Both

@@ -8,7 +8,8 @@
 Eigen::Isometry3d edge(const double* q) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = (Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(q[1], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitX())).toRotationMatrix();
+                Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
   t.translation() = Eigen::Vector3d(q[3], q[4], q[5]);
   return t;
 }

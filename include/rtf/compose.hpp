@@ -35,7 +35,9 @@ struct motion_traits<Rotation<F, F, S>> {
   using frame = F;
   using scalar_type = S;
   template <class NewF>
-  static Rotation<NewF, NewF, S> retag(const Rotation<F, F, S>& m) { return m.template relabel<NewF, NewF>(); }
+  static Rotation<NewF, NewF, S> retag(const Rotation<F, F, S>& m) {
+    return m.template relabel<NewF, NewF>();
+  }
 };
 template <class F, class S>
 struct motion_traits<Transform<F, F, S>> {
@@ -44,7 +46,9 @@ struct motion_traits<Transform<F, F, S>> {
   using frame = F;
   using scalar_type = S;
   template <class NewF>
-  static Transform<NewF, NewF, S> retag(const Transform<F, F, S>& m) { return m.template relabel<NewF, NewF>(); }
+  static Transform<NewF, NewF, S> retag(const Transform<F, F, S>& m) {
+    return m.template relabel<NewF, NewF>();
+  }
 };
 
 template <class Motion>
@@ -147,7 +151,10 @@ auto compose(const Steps&... steps) {
   (detail::check_is_motion<detail::step_motion_t<Steps>>(), ...);
   using first_motion = detail::step_motion_t<std::tuple_element_t<0, std::tuple<Steps...>>>;
   using Scalar = typename detail::motion_traits<first_motion>::scalar_type;
-  static_assert((detail::scalars_must_match<Scalar, typename detail::motion_traits<detail::step_motion_t<Steps>>::scalar_type>::value && ...));
+  static_assert(
+      (detail::scalars_must_match<Scalar,
+                                  typename detail::motion_traits<detail::step_motion_t<Steps>>::scalar_type>::value &&
+       ...));
   constexpr bool any_transform = (detail::motion_traits<detail::step_motion_t<Steps>>::is_transform || ...);
   using Result = std::conditional_t<any_transform, Transform<World, Body, Scalar>, Rotation<World, Body, Scalar>>;
   Result pose = Result::identity();

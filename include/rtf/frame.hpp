@@ -1,6 +1,7 @@
 // rtf/frame.hpp: frame tags, RTF_FRAME, frame_name, and the frame-mismatch diagnostics.
 #pragma once
 
+#include <cstddef>
 #include <string_view>
 #include <type_traits>
 
@@ -77,8 +78,7 @@ struct chain_diagnosis {
   static constexpr bool fixed_motion_on_right =
       !chains && same_frame<RightTo, RightFrom> && same_frame<RightTo, LeftTo>;
   static constexpr bool current_motion_on_left =
-      !chains && !fixed_motion_on_right && same_frame<LeftTo, LeftFrom> &&
-      same_frame<LeftFrom, RightFrom>;
+      !chains && !fixed_motion_on_right && same_frame<LeftTo, LeftFrom> && same_frame<LeftFrom, RightFrom>;
   static constexpr bool shape_known = fixed_motion_on_right || current_motion_on_left;
   // b * a would chain: b's From frame is a's To frame.
   static constexpr bool reversed = !chains && !shape_known && same_frame<RightFrom, LeftTo>;
@@ -89,8 +89,7 @@ struct chain_diagnosis {
       !chains && !shape_known && !reversed && !same_frames && same_frame<LeftFrom, RightFrom>;
   static constexpr bool share_to =
       !chains && !shape_known && !reversed && !same_frames && !share_from && same_frame<LeftTo, RightTo>;
-  static constexpr bool unrelated =
-      !chains && !shape_known && !reversed && !same_frames && !share_from && !share_to;
+  static constexpr bool unrelated = !chains && !shape_known && !reversed && !same_frames && !share_from && !share_to;
 };
 
 /// The check behind every `left * right` of frame-tagged maps.
@@ -201,7 +200,7 @@ inline constexpr bool composable_v = detail::composable_pair_t<std::decay_t<X>, 
 
 /// RTF_FRAME(Name): declares the frame tag `struct Name` with a readable name for
 /// messages and printing. Use at namespace scope: `RTF_FRAME(Lidar);`
-#define RTF_FRAME(Name)                                                              \
-  struct Name {                                                                      \
-    static constexpr ::std::string_view rtf_frame_name() noexcept { return #Name; }  \
+#define RTF_FRAME(Name)                                                             \
+  struct Name {                                                                     \
+    static constexpr ::std::string_view rtf_frame_name() noexcept { return #Name; } \
   }

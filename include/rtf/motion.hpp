@@ -4,7 +4,6 @@
 
 #include <Eigen/Core>
 
-#include <cmath>
 #include <type_traits>
 
 #include "rtf/detail/so3.hpp"
@@ -67,8 +66,7 @@ Rotation<F, F, Scalar> rot(const Vector<F, Scalar>& axis, typename Vector<F, Sca
 }
 /// As above, with the axis given as Eigen coordinates in F.
 template <class F = DefaultFrame, class Derived>
-Rotation<F, F, typename Derived::Scalar> rot(const Eigen::MatrixBase<Derived>& axis,
-                                             typename Derived::Scalar angle) {
+Rotation<F, F, typename Derived::Scalar> rot(const Eigen::MatrixBase<Derived>& axis, typename Derived::Scalar angle) {
   using Scalar = typename Derived::Scalar;
   return rot(Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(axis)), angle);
 }
@@ -131,8 +129,7 @@ Transform<F, F, Scalar> rot_about_line(const Point<F, Scalar>& point, const Vect
 /// As above, with point and direction given as Eigen coordinates in F.
 template <class F = DefaultFrame, class D1, class D2>
 Transform<F, F, typename D1::Scalar> rot_about_line(const Eigen::MatrixBase<D1>& point,
-                                                    const Eigen::MatrixBase<D2>& direction,
-                                                    typename D1::Scalar angle) {
+                                                    const Eigen::MatrixBase<D2>& direction, typename D1::Scalar angle) {
   using Scalar = typename D1::Scalar;
   return rot_about_line(Point<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(point)),
                         Vector<F, Scalar>(Eigen::Matrix<Scalar, 3, 1>(direction)), angle);

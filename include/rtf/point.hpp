@@ -126,8 +126,7 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
 };
 
 /// What positions of any dimension have in common: moved by vectors, never added.
-template <template <class, class> class Self, template <class, class> class VectorKind, class F, class Scalar,
-          int Dim>
+template <template <class, class> class Self, template <class, class> class VectorKind, class F, class Scalar, int Dim>
 class PointOps : public Coordinates<Self, F, Scalar, Dim> {
   using Base = Coordinates<Self, F, Scalar, Dim>;
 
@@ -327,13 +326,12 @@ class Points {
 namespace detail {
 template <class F1, class F2, class S1, class S2, int D1, int D2>
 constexpr bool operands_match() {
-  return dimensions_must_match<D1, D2>::value && frames_must_match<F1, F2>::value &&
-         scalars_must_match<S1, S2>::value;
+  return dimensions_must_match<D1, D2>::value && frames_must_match<F1, F2>::value && scalars_must_match<S1, S2>::value;
 }
 }  // namespace detail
 
-template <template <class, class> class V1, template <class, class> class V2, class F1, class F2, class S1,
-          class S2, int D1, int D2>
+template <template <class, class> class V1, template <class, class> class V2, class F1, class F2, class S1, class S2,
+          int D1, int D2>
 V1<F1, S1> operator+(const detail::VectorOps<V1, F1, S1, D1>& a, const detail::VectorOps<V2, F2, S2, D2>& b) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
     return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() + b.eigen()));
@@ -341,8 +339,8 @@ V1<F1, S1> operator+(const detail::VectorOps<V1, F1, S1, D1>& a, const detail::V
     return {};
   }
 }
-template <template <class, class> class V1, template <class, class> class V2, class F1, class F2, class S1,
-          class S2, int D1, int D2>
+template <template <class, class> class V1, template <class, class> class V2, class F1, class F2, class S1, class S2,
+          int D1, int D2>
 V1<F1, S1> operator-(const detail::VectorOps<V1, F1, S1, D1>& a, const detail::VectorOps<V2, F2, S2, D2>& b) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
     return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() - b.eigen()));
@@ -375,8 +373,8 @@ V1<F1, S1> operator-(const detail::PointOps<P1, V1, F1, S1, D1>& a, const detail
   }
 }
 /// Point + Vector -> Point.
-template <template <class, class> class P, template <class, class> class PV, template <class, class> class V,
-          class F1, class F2, class S1, class S2, int D1, int D2>
+template <template <class, class> class P, template <class, class> class PV, template <class, class> class V, class F1,
+          class F2, class S1, class S2, int D1, int D2>
 P<F1, S1> operator+(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
     return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() + v.eigen()));
@@ -385,14 +383,14 @@ P<F1, S1> operator+(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::
   }
 }
 /// Vector + Point -> Point.
-template <template <class, class> class P, template <class, class> class PV, template <class, class> class V,
-          class F1, class F2, class S1, class S2, int D1, int D2>
+template <template <class, class> class P, template <class, class> class PV, template <class, class> class V, class F1,
+          class F2, class S1, class S2, int D1, int D2>
 P<F1, S1> operator+(const detail::VectorOps<V, F2, S2, D2>& v, const detail::PointOps<P, PV, F1, S1, D1>& p) {
   return p + v;
 }
 /// Point - Vector -> Point.
-template <template <class, class> class P, template <class, class> class PV, template <class, class> class V,
-          class F1, class F2, class S1, class S2, int D1, int D2>
+template <template <class, class> class P, template <class, class> class PV, template <class, class> class V, class F1,
+          class F2, class S1, class S2, int D1, int D2>
 P<F1, S1> operator-(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
     return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() - v.eigen()));

@@ -55,14 +55,16 @@ template <class Scalar>
 Verdict<Matrix3<Scalar>> axis_angle_matrix(const Eigen::Matrix<Scalar, 3, 1>& axis, Scalar angle) {
   constexpr const char* function = "rtf::Rotation::from_axis_angle";
   const Scalar n = axis.norm();
-  if (!axis.allFinite() || !(n > Scalar(0))) return invalid<Matrix3<Scalar>>(function, "rotation axis is zero or not finite");
+  if (!axis.allFinite() || !(n > Scalar(0)))
+    return invalid<Matrix3<Scalar>>(function, "rotation axis is zero or not finite");
   if (!is_finite_angle(angle)) return invalid<Matrix3<Scalar>>(function, "rotation angle is NaN or Inf");
   return valid(rodrigues(Eigen::Matrix<Scalar, 3, 1>(axis / n), angle));
 }
 
 template <class Scalar>
 Verdict<Matrix3<Scalar>> rotation_vector_matrix(const Eigen::Matrix<Scalar, 3, 1>& r) {
-  if (!r.allFinite()) return invalid<Matrix3<Scalar>>("rtf::Rotation::from_rotation_vector", "vector has a NaN or Inf entry");
+  if (!r.allFinite())
+    return invalid<Matrix3<Scalar>>("rtf::Rotation::from_rotation_vector", "vector has a NaN or Inf entry");
   return valid(so3_exp(r));
 }
 
@@ -70,7 +72,8 @@ template <class Scalar>
 Verdict<Matrix3<Scalar>> quaternion_matrix(const Eigen::Quaternion<Scalar>& q) {
   const Scalar n = q.norm();
   if (!q.coeffs().allFinite() || !(n > Scalar(0))) {
-    return invalid<Matrix3<Scalar>>("rtf::Rotation::from_quaternion", "quaternion is zero or not finite; it has no rotation");
+    return invalid<Matrix3<Scalar>>("rtf::Rotation::from_quaternion",
+                                    "quaternion is zero or not finite; it has no rotation");
   }
   return valid(matrix_from_unit_quaternion(Eigen::Quaternion<Scalar>(q.coeffs() / n)));
 }

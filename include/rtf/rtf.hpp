@@ -3,24 +3,33 @@
 // project() is called: it is the one header that costs compile time).
 #pragma once
 
-#include "rtf/version.hpp"
+// Foundation: version, errors, tolerances, frame tags, Euler-angle sequences.
 #include "rtf/error.hpp"
-#include "rtf/tolerance.hpp"
-#include "rtf/frame.hpp"
 #include "rtf/euler.hpp"
+#include "rtf/frame.hpp"
+#include "rtf/tolerance.hpp"
+#include "rtf/version.hpp"
+
+// Values: points and vectors, rotations and rigid transforms of space and of the plane.
 #include "rtf/point.hpp"
 #include "rtf/rotation.hpp"
 #include "rtf/rotation2.hpp"
 #include "rtf/transform.hpp"
 #include "rtf/transform2.hpp"
-#include "rtf/motion.hpp"
+
+// Operations: basic motions, textbook sequences, interpolation.
 #include "rtf/compose.hpp"
 #include "rtf/interpolation.hpp"
+#include "rtf/motion.hpp"
+
+// Projective geometry: homogeneous points, lines, affine and projective maps.
+#include "rtf/projective/affine.hpp"
 #include "rtf/projective/homogeneous.hpp"
 #include "rtf/projective/line2.hpp"
-#include "rtf/projective/affine.hpp"
 #include "rtf/projective/projective.hpp"
-#include "rtf/camera/pixel.hpp"
-#include "rtf/camera/intrinsics.hpp"
-#include "rtf/camera/distortion.hpp"
+
+// Cameras: pixels, intrinsics, lens models, the pinhole camera.
 #include "rtf/camera/camera.hpp"
+#include "rtf/camera/distortion.hpp"
+#include "rtf/camera/intrinsics.hpp"
+#include "rtf/camera/pixel.hpp"

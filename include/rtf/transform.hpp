@@ -46,10 +46,9 @@ class Transform : public detail::TransformBase<To, From, Scalar, 3> {
   Transform(const rotation_type& rotation, const translation_type& translation) : Base(rotation, translation) {}
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
   Transform(detail::trusted_t, const typename Base::rotation_matrix_type& r,
-      const typename Base::translation_vector_type& d) noexcept
+            const typename Base::translation_vector_type& d) noexcept
       : Base(detail::trusted, r, d) {}
-  Transform(detail::trusted_t, const detail::RigidParts<Scalar, 3>& parts) noexcept
-      : Base(detail::trusted, parts) {}
+  Transform(detail::trusted_t, const detail::RigidParts<Scalar, 3>& parts) noexcept : Base(detail::trusted, parts) {}
   /// A pure rotation (d = 0).
   explicit Transform(const rotation_type& rotation) : Base(rotation, translation_type()) {}
   /// From a 4x4 homogeneous matrix, checked like `from_matrix` (throws rtf::InvalidArgument).

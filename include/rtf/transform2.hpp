@@ -33,10 +33,9 @@ class Transform2 : public detail::TransformBase<To, From, Scalar, 2> {
   Transform2(const rotation_type& rotation, const translation_type& translation) : Base(rotation, translation) {}
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
   Transform2(detail::trusted_t, const typename Base::rotation_matrix_type& r,
-      const typename Base::translation_vector_type& d) noexcept
+             const typename Base::translation_vector_type& d) noexcept
       : Base(detail::trusted, r, d) {}
-  Transform2(detail::trusted_t, const detail::RigidParts<Scalar, 2>& parts) noexcept
-      : Base(detail::trusted, parts) {}
+  Transform2(detail::trusted_t, const detail::RigidParts<Scalar, 2>& parts) noexcept : Base(detail::trusted, parts) {}
   /// A pure rotation (d = 0).
   explicit Transform2(const rotation_type& rotation) : Base(rotation, translation_type()) {}
   /// From a 3x3 homogeneous matrix, checked like from_matrix (throws rtf::InvalidArgument).
@@ -46,7 +45,6 @@ class Transform2 : public detail::TransformBase<To, From, Scalar, 2> {
   /// to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>
   Transform2(const Transform2<OtherTo, OtherFrom, OtherScalar>& other) : Base(other) {}
-
 };
 
 /// Frame-free aliases, on rtf::DefaultFrame.

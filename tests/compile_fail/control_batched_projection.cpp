@@ -12,7 +12,8 @@ int main() {
   const double x = 0, y = 0, z = 1;
   double u, v;
   const rtf::Pixels<double> pixels = camera.project(rtf::Points<World>(1));
-  const rtf::Camera<Cam, World, float> small(rtf::Intrinsics<float>(500, 500, 320, 240), rtf::Transform<Cam, World, float>());
+  const rtf::Camera<Cam, World, float> small(rtf::Intrinsics<float>(500, 500, 320, 240),
+                                             rtf::Transform<Cam, World, float>());
   const float xyz_f[3] = {0, 0, 1};
   float uv_f[2];
   return static_cast<int>(camera.project(xyz, 1, uv) + camera.project(&x, &y, &z, 1, &u, &v) + pixels.size() +

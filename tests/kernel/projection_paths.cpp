@@ -53,11 +53,11 @@ Scene<S> random_scene(std::size_t n, Random& random) {
              {}};
   const rtf::Transform<World, Camera> pose = s.camera.pose().template cast<double>();
   for (std::size_t i = 0; i < n; ++i) {
-    const Awkward kind = i % 13 == 3   ? Awkward::nan
-                         : i % 13 == 5 ? Awkward::inf
-                         : i % 13 == 7 ? Awkward::behind
-                         : i % 13 == 8 ? Awkward::on_plane
-                         : i % 13 == 9 ? Awkward::denormal
+    const Awkward kind = i % 13 == 3    ? Awkward::nan
+                         : i % 13 == 5  ? Awkward::inf
+                         : i % 13 == 7  ? Awkward::behind
+                         : i % 13 == 8  ? Awkward::on_plane
+                         : i % 13 == 9  ? Awkward::denormal
                          : i % 13 == 11 ? Awkward::huge
                                         : Awkward::none;
     double depth = random.uniform(0.2, 20);
@@ -284,7 +284,7 @@ TEMPLATE_TEST_CASE("points behind the camera, on its plane, NaN or Inf give NaN 
   std::vector<S> u(19), v(19);
   const std::size_t valid = camera.project(x.data(), y.data(), z.data(), 19, u.data(), v.data());
   // (0, 0, +inf): a = 320 inf = inf and w = inf, so u = inf (1 / inf) = NaN: not a pixel.
-  const bool expected[19] = {true, true, false, false, false, false, false, false, false, true,
+  const bool expected[19] = {true, true,  false, false, false, false, false, false, false, true,
                              true, false, false, false, true,  false, true,  true,  true};
   std::size_t count = 0;
   for (std::size_t i = 0; i < 19; ++i) {
@@ -335,16 +335,16 @@ TEMPLATE_TEST_CASE("a pixel with one coordinate that overflows is not a pixel, o
     S x, y, z;
   };
   const Case cases[] = {
-      {1, 2, 4},              // a pixel
-      {big, 1, S(1e-3)},      // u overflows to +inf, v = 1000
-      {1, big, S(1e-3)},      // v overflows
-      {-big, 1, S(1e-3)},     // u overflows to -inf
-      {1, -big, S(1e-3)},     // v overflows to -inf
-      {1, 1, tiny},           // 1 / w overflows: both
-      {big, 0, 1},            // large but finite: a pixel
-      {1, 1, 0},              // on the camera plane
-      {1, 1, S(-0.0)},        // on the camera plane, negative zero
-      {1, 1, -1},             // behind
+      {1, 2, 4},           // a pixel
+      {big, 1, S(1e-3)},   // u overflows to +inf, v = 1000
+      {1, big, S(1e-3)},   // v overflows
+      {-big, 1, S(1e-3)},  // u overflows to -inf
+      {1, -big, S(1e-3)},  // v overflows to -inf
+      {1, 1, tiny},        // 1 / w overflows: both
+      {big, 0, 1},         // large but finite: a pixel
+      {1, 1, 0},           // on the camera plane
+      {1, 1, S(-0.0)},     // on the camera plane, negative zero
+      {1, 1, -1},          // behind
       {std::numeric_limits<S>::quiet_NaN(), 1, 1},
   };
   constexpr std::size_t kinds = sizeof(cases) / sizeof(cases[0]);

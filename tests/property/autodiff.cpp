@@ -23,10 +23,8 @@ namespace {
 template <class S>
 rtf::Point<World, S> composed_output(const S& a, const S& b, const S& c, const S& d) {
   const auto h = rtf::compose<World, Body>(
-      rtf::current(rtf::rot(Eigen::Matrix<S, 3, 1>(S(1), S(2), S(-2)), c)),
-      rtf::fixed(rtf::rot_z(a)),
-      rtf::current(rtf::trans(Eigen::Matrix<S, 3, 1>(d * S(1), d * S(-2), d * S(0.5)))),
-      rtf::fixed(rtf::trans_x(b)));
+      rtf::current(rtf::rot(Eigen::Matrix<S, 3, 1>(S(1), S(2), S(-2)), c)), rtf::fixed(rtf::rot_z(a)),
+      rtf::current(rtf::trans(Eigen::Matrix<S, 3, 1>(d * S(1), d * S(-2), d * S(0.5)))), rtf::fixed(rtf::trans_x(b)));
   const auto tool = rtf::rot_about_line<Body>(Eigen::Matrix<S, 3, 1>(S(0.5), S(0), S(1)),
                                               Eigen::Matrix<S, 3, 1>(S(0), S(1), S(1)), c * S(0.5));
   const auto t = (h * tool).inverse().inverse();  // also differentiates inverse()

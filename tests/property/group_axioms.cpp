@@ -18,32 +18,32 @@
 using namespace rtf_test;
 
 // -- Explicit instantiation of every class template, both scalars -----------------------
-#define RTF_TEST_INSTANTIATE(S)                                            \
-  template class rtf::detail::RotationBase<World, Body, S, 3>;             \
-  template class rtf::detail::RotationBase<World, Body, S, 2>;             \
-  template class rtf::Rotation<World, Body, S>;                            \
-  template class rtf::Rotation2<World, Body, S>;                           \
-  template class rtf::detail::TransformBase<World, Body, S, 3>;            \
-  template class rtf::detail::TransformBase<World, Body, S, 2>;            \
-  template class rtf::Transform<World, Body, S>;                           \
-  template class rtf::Transform2<World, Body, S>;                          \
-  template class rtf::Vector<World, S>;                                    \
-  template class rtf::Point<World, S>;                                     \
-  template class rtf::Vector2<World, S>;                                   \
-  template class rtf::Point2<World, S>;                                    \
-  template class rtf::Points<World, S>;                                    \
-  template class rtf::Affine<World, Body, S, 2>;                           \
-  template class rtf::Affine<World, Body, S, 3>;                           \
-  template class rtf::Projective<World, Body, S, 2>;                       \
-  template class rtf::Projective<World, Body, S, 3>;                       \
-  template class rtf::Homogeneous<World, S, 2>;                            \
-  template class rtf::Homogeneous<World, S, 3>;                            \
-  template class rtf::Line2<World, S>;                                     \
-  template class rtf::Pixel<S>;                                            \
-  template class rtf::Pixels<S>;                                           \
-  template class rtf::Intrinsics<S>;                                       \
-  template class rtf::Camera<Camera, World, S>;                            \
-  template class rtf::Camera<Camera, World, S, rtf::RadialTangential<S>>;  \
+#define RTF_TEST_INSTANTIATE(S)                                           \
+  template class rtf::detail::RotationBase<World, Body, S, 3>;            \
+  template class rtf::detail::RotationBase<World, Body, S, 2>;            \
+  template class rtf::Rotation<World, Body, S>;                           \
+  template class rtf::Rotation2<World, Body, S>;                          \
+  template class rtf::detail::TransformBase<World, Body, S, 3>;           \
+  template class rtf::detail::TransformBase<World, Body, S, 2>;           \
+  template class rtf::Transform<World, Body, S>;                          \
+  template class rtf::Transform2<World, Body, S>;                         \
+  template class rtf::Vector<World, S>;                                   \
+  template class rtf::Point<World, S>;                                    \
+  template class rtf::Vector2<World, S>;                                  \
+  template class rtf::Point2<World, S>;                                   \
+  template class rtf::Points<World, S>;                                   \
+  template class rtf::Affine<World, Body, S, 2>;                          \
+  template class rtf::Affine<World, Body, S, 3>;                          \
+  template class rtf::Projective<World, Body, S, 2>;                      \
+  template class rtf::Projective<World, Body, S, 3>;                      \
+  template class rtf::Homogeneous<World, S, 2>;                           \
+  template class rtf::Homogeneous<World, S, 3>;                           \
+  template class rtf::Line2<World, S>;                                    \
+  template class rtf::Pixel<S>;                                           \
+  template class rtf::Pixels<S>;                                          \
+  template class rtf::Intrinsics<S>;                                      \
+  template class rtf::Camera<Camera, World, S>;                           \
+  template class rtf::Camera<Camera, World, S, rtf::RadialTangential<S>>; \
   template class rtf::Camera<Camera, World, S, rtf::Fisheye<S>>;
 RTF_TEST_INSTANTIATE(float)
 RTF_TEST_INSTANTIATE(double)
@@ -252,10 +252,10 @@ bool close(const X& a, const X& b, typename X::scalar_type tolerance) {
 
 }  // namespace
 
-#define RTF_GROUPS                                                                                           \
-  (Group<rtf::Rotation, float>), (Group<rtf::Rotation, double>), (Group<rtf::Rotation2, float>),            \
-      (Group<rtf::Rotation2, double>), (Group<rtf::Transform, float>), (Group<rtf::Transform, double>),     \
-      (Group<rtf::Transform2, float>), (Group<rtf::Transform2, double>), (Group<Affine2, float>),            \
+#define RTF_GROUPS                                                                                              \
+  (Group<rtf::Rotation, float>), (Group<rtf::Rotation, double>), (Group<rtf::Rotation2, float>),                \
+      (Group<rtf::Rotation2, double>), (Group<rtf::Transform, float>), (Group<rtf::Transform, double>),         \
+      (Group<rtf::Transform2, float>), (Group<rtf::Transform2, double>), (Group<Affine2, float>),               \
       (Group<Affine2, double>), (Group<Affine3, float>), (Group<Affine3, double>), (Group<Projective2, float>), \
       (Group<Projective2, double>), (Group<Projective3, float>), (Group<Projective3, double>)
 
@@ -292,8 +292,7 @@ TEMPLATE_TEST_CASE("group action: (a b) x = a (b x) and a^-1 (a x) = x", "", RTF
   }
 }
 
-TEMPLATE_TEST_CASE("group exp and log: exp(log(g)) = g and log(exp(v)) = v where the group has them", "",
-                   RTF_GROUPS) {
+TEMPLATE_TEST_CASE("group exp and log: exp(log(g)) = g and log(exp(v)) = v where the group has them", "", RTF_GROUPS) {
   using G = TestType;
   if constexpr (G::has_exp) {
     Random random;
@@ -335,8 +334,7 @@ TEMPLATE_TEST_CASE("group printing names the type and both frames", "", RTF_GROU
   CHECK(os.str().rfind(std::string(G::name) + "<World, Body>", 0) == 0);
 }
 
-TEMPLATE_TEST_CASE("group cast: to the other scalar and back is close, to the same scalar is exact", "",
-                   RTF_GROUPS) {
+TEMPLATE_TEST_CASE("group cast: to the other scalar and back is close, to the same scalar is exact", "", RTF_GROUPS) {
   using G = TestType;
   using X = typename G::template type<World, Body>;
   using S = typename X::scalar_type;
@@ -362,8 +360,7 @@ TEMPLATE_TEST_CASE("group equality: == holds for a copy and not after a non-triv
   }
 }
 
-TEMPLATE_TEST_CASE("group compound assignment: x *= m is x = x * m for a motion m of x's From frame", "",
-                   RTF_GROUPS) {
+TEMPLATE_TEST_CASE("group compound assignment: x *= m is x = x * m for a motion m of x's From frame", "", RTF_GROUPS) {
   using G = TestType;
   Random random;
   for (int i = 0; i < samples; ++i) {

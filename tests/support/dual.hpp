@@ -18,10 +18,26 @@ struct Dual {
   Dual(double value) : a(value) {}  // NOLINT: implicit, as a scalar literal must convert
   Dual(double value, double derivative) : a(value), b(derivative) {}
 
-  Dual& operator+=(const Dual& o) { a += o.a; b += o.b; return *this; }
-  Dual& operator-=(const Dual& o) { a -= o.a; b -= o.b; return *this; }
-  Dual& operator*=(const Dual& o) { b = b * o.a + a * o.b; a *= o.a; return *this; }
-  Dual& operator/=(const Dual& o) { b = (b * o.a - a * o.b) / (o.a * o.a); a /= o.a; return *this; }
+  Dual& operator+=(const Dual& o) {
+    a += o.a;
+    b += o.b;
+    return *this;
+  }
+  Dual& operator-=(const Dual& o) {
+    a -= o.a;
+    b -= o.b;
+    return *this;
+  }
+  Dual& operator*=(const Dual& o) {
+    b = b * o.a + a * o.b;
+    a *= o.a;
+    return *this;
+  }
+  Dual& operator/=(const Dual& o) {
+    b = (b * o.a - a * o.b) / (o.a * o.a);
+    a /= o.a;
+    return *this;
+  }
 };
 
 inline Dual operator+(Dual x, const Dual& y) { return x += y; }
@@ -73,7 +89,15 @@ struct NumTraits<rtf_test::Dual> : NumTraits<double> {
   using NonInteger = rtf_test::Dual;
   using Nested = rtf_test::Dual;
   using Literal = rtf_test::Dual;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 2, MulCost = 4 };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 2,
+    AddCost = 2,
+    MulCost = 4
+  };
   static rtf_test::Dual epsilon() { return NumTraits<double>::epsilon(); }
   static rtf_test::Dual dummy_precision() { return NumTraits<double>::dummy_precision(); }
   static rtf_test::Dual highest() { return NumTraits<double>::highest(); }

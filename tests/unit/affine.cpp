@@ -30,7 +30,7 @@ TEST_CASE("affine: the lecture's shear X' = X + sh_x Y, Y' = Y") {
 }
 
 TEST_CASE("affine: 3-D shears add a multiple of one coordinate to another") {
-  const A3 xz = A3::shear(0, 2, 0.5);  // x' = x + 0.5 z
+  const A3 xz = A3::shear(0, 2, 0.5);   // x' = x + 0.5 z
   const A3 yx = A3::shear(1, 0, -2.0);  // y' = y - 2 x
   const rtf::Point<World> p(1, 2, 3);
   CHECK(xz * p == rtf::Point<World>(2.5, 2, 3));
@@ -61,11 +61,11 @@ TEST_CASE("affine: reflection about an arbitrary plane or line through a point")
     const rtf::Point<World> p(random.vector());
     const rtf::Vector<World> n(random.vector());
     const A3 m = A3::reflection(p, n);
-    CHECK((m * m).is_approx(A3(), 1e-13));                         // an involution
-    CHECK(m.linear().determinant() == Approx(-1));                 // orientation-reversing
+    CHECK((m * m).is_approx(A3(), 1e-13));          // an involution
+    CHECK(m.linear().determinant() == Approx(-1));  // orientation-reversing
     const rtf::Vector<World> along = n.cross(rtf::Vector<World>(random.vector()));
-    CHECK((m * (p + along)).is_approx(p + along, 1e-12));          // the plane is fixed
-    CHECK((m * n).is_approx(-n, 1e-13));                           // the normal flips
+    CHECK((m * (p + along)).is_approx(p + along, 1e-12));  // the plane is fixed
+    CHECK((m * n).is_approx(-n, 1e-13));                   // the normal flips
     const rtf::Point<World> q(random.vector());
     CHECK(((m * q) - p).norm() == Approx((q - p).norm()).epsilon(1e-13));
   }
@@ -106,12 +106,13 @@ TEST_CASE("affine: vectors ignore the translation and points at infinity stay at
 
 TEST_CASE("affine: rigid maps convert freely and back only through the SE(n) check") {
   Random random;
-  const rtf::Transform<World, Body> t(rtf::Rotation<World, Body>(random.rotation()), rtf::Vector<World>(random.vector()));
+  const rtf::Transform<World, Body> t(rtf::Rotation<World, Body>(random.rotation()),
+                                      rtf::Vector<World>(random.vector()));
   const rtf::Affine3<World, Body> a(t);
   CHECK(a.matrix() == t.matrix());
   CHECK(a.to_transform() == t);
-  const rtf::Affine2<World, Body> a2(rtf::Transform2<World, Body>(rtf::Rotation2<World, Body>::from_angle(0.3),
-                                                                  rtf::Vector2<World>(1, 2)));
+  const rtf::Affine2<World, Body> a2(
+      rtf::Transform2<World, Body>(rtf::Rotation2<World, Body>::from_angle(0.3), rtf::Vector2<World>(1, 2)));
   CHECK(a2.to_transform().rotation().angle() == Approx(0.3));
   const A3 scaled = A3::scaling(1.5);
   CHECK_THROWS_WITH(scaled.to_transform(), ContainsSubstring("not orthonormal"));

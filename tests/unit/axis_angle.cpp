@@ -19,16 +19,17 @@ using R = rtf::Rotation<World, Body>;
 
 namespace {
 const std::vector<Eigen::Vector3d>& special_axes() {
-  static const std::vector<Eigen::Vector3d> axes{
-      Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
-      Eigen::Vector3d(1, 1, 1).normalized(), Eigen::Vector3d(1, -2, 3).normalized(),
-      -Eigen::Vector3d(1, -2, 3).normalized()};
+  static const std::vector<Eigen::Vector3d> axes{Eigen::Vector3d::UnitX(),
+                                                 Eigen::Vector3d::UnitY(),
+                                                 Eigen::Vector3d::UnitZ(),
+                                                 Eigen::Vector3d(1, 1, 1).normalized(),
+                                                 Eigen::Vector3d(1, -2, 3).normalized(),
+                                                 -Eigen::Vector3d(1, -2, 3).normalized()};
   return axes;
 }
 const std::vector<double>& special_angles() {
-  static const std::vector<double> angles{0.0,       1e-12,          1e-9,          1e-6, 1e-3, 0.5,
-                                          pi / 2,    2.0,            pi - 1e-3,     pi - 1e-6,
-                                          pi - 1e-9, pi - 1e-12,     pi};
+  static const std::vector<double> angles{0.0, 1e-12,     1e-9,      1e-6,      1e-3,       0.5, pi / 2,
+                                          2.0, pi - 1e-3, pi - 1e-6, pi - 1e-9, pi - 1e-12, pi};
   return angles;
 }
 
@@ -54,8 +55,8 @@ TEST_CASE("axis_angle: from_axis_angle is Rodrigues' formula R_k,theta") {
 
 TEST_CASE("axis_angle: the lecture's worked example R = Rx(60) Ry(30) Rz(90)") {
   const double deg = pi / 180;
-  const R r = (rtf::rot_x<World>(60 * deg) * rtf::rot_y<World>(30 * deg) * rtf::rot_z<World>(90 * deg))
-                  .relabel<World, Body>();
+  const R r =
+      (rtf::rot_x<World>(60 * deg) * rtf::rot_y<World>(30 * deg) * rtf::rot_z<World>(90 * deg)).relabel<World, Body>();
   Eigen::Matrix3d printed;
   const double s3 = std::sqrt(3.0);
   printed << 0, -s3 / 2, 0.5, 0.5, -s3 / 4, -0.75, s3 / 2, 0.25, s3 / 4;
@@ -173,7 +174,9 @@ TEST_CASE("axis_angle: the left Jacobian is the derivative of exp, and its inver
       const Eigen::Vector3d d = Eigen::Vector3d::Unit(axis) * h;
       const Eigen::Matrix3d forward = R::exp(w + d).matrix() * R::exp(w).matrix().transpose();
       const Eigen::Matrix3d backward = R::exp(w - d).matrix() * R::exp(w).matrix().transpose();
-      const Eigen::Vector3d numeric = (R::from_matrix(forward, 1e-9).to_rotation_vector() - R::from_matrix(backward, 1e-9).to_rotation_vector()) / (2 * h);
+      const Eigen::Vector3d numeric =
+          (R::from_matrix(forward, 1e-9).to_rotation_vector() - R::from_matrix(backward, 1e-9).to_rotation_vector()) /
+          (2 * h);
       CHECK(max_abs_diff(numeric, j.col(axis)) < 1e-8);
     }
   }

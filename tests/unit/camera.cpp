@@ -58,8 +58,8 @@ TEST_CASE("camera: the lecture's mappings 1, 2, 3, 2+3 and 1+2+3, numerically") 
   CHECK(px.u() == Approx(x).epsilon(1e-14));
   CHECK(px.v() == Approx(y).epsilon(1e-14));
   CHECK(camera.center().is_approx(center, 1e-15));
-  CHECK(max_abs_diff(camera.projection_matrix(), (camera.intrinsics().matrix() *
-                                                  camera.extrinsics().matrix3x4())) == 0.0);
+  CHECK(max_abs_diff(camera.projection_matrix(), (camera.intrinsics().matrix() * camera.extrinsics().matrix3x4())) ==
+        0.0);
 }
 
 TEST_CASE("camera: points behind the camera get NaN pixels and are counted invalid") {
@@ -133,8 +133,9 @@ TEST_CASE("camera: look_at puts the target on the principal point, up up in the 
   // x right, y down, z forward form a right-handed rotation.
   CHECK(camera.pose().rotation().matrix().determinant() == Approx(1));
   CHECK_THROWS_WITH(Cam::look_at(k, eye, eye, rtf::Vector<World>(0, 0, 1)), ContainsSubstring("same point"));
-  CHECK_THROWS_WITH(Cam::look_at(k, rtf::Point<World>(0, 0, 0), rtf::Point<World>(0, 0, 5), rtf::Vector<World>(0, 0, 2)),
-                    ContainsSubstring("parallel"));
+  CHECK_THROWS_WITH(
+      Cam::look_at(k, rtf::Point<World>(0, 0, 0), rtf::Point<World>(0, 0, 5), rtf::Vector<World>(0, 0, 2)),
+      ContainsSubstring("parallel"));
 }
 
 TEST_CASE("camera: from_projection_matrix recovers K, R and C for any scale of either sign") {
@@ -228,8 +229,8 @@ void check_jacobians(const Camera_& camera, const rtf::Point<World>& p) {
   for (int i = 0; i < 6; ++i) {
     const Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Unit(i) * h;
     const auto moved = [&](double sign) {
-      const auto extrinsics = rtf::Transform<Camera, Camera>::exp(Eigen::Matrix<double, 6, 1>(sign * d)) *
-                              camera.extrinsics();
+      const auto extrinsics =
+          rtf::Transform<Camera, Camera>::exp(Eigen::Matrix<double, 6, 1>(sign * d)) * camera.extrinsics();
       return Camera_(camera.intrinsics(), extrinsics, camera.distortion()).project(p).eigen();
     };
     const Eigen::Vector2d numeric = (moved(1) - moved(-1)) / (2 * h);
@@ -262,7 +263,7 @@ TEST_CASE("camera: Jacobians of projection match first-order perturbations") {
                         plain.intrinsics(), plain.extrinsics(), {-0.2, 0.05, 1e-3, -1e-3, 0.002}),
                     p);
     check_jacobians(rtf::Camera<Camera, World, double, rtf::Fisheye<double>>(plain.intrinsics(), plain.extrinsics(),
-                                                                              {0.02, -0.01, 0.003, -0.001}),
+                                                                             {0.02, -0.01, 0.003, -0.001}),
                     p);
   }
   const Cam camera = random_camera(random);
@@ -278,9 +279,9 @@ TEST_CASE("camera: skew is honoured, where cv2.projectPoints ignores it") {
     std::vector<double> v;
     for (std::size_t i = 1; i < row.size(); ++i) v.push_back(std::stod(row[i]));
     const Cam camera(K(v[0], v[1], v[2], v[3], v[4]),
-                     rtf::Transform<Camera, World>(rtf::Rotation<Camera, World>::from_rotation_vector(
-                                                       Eigen::Vector3d(v[5], v[6], v[7])),
-                                                   rtf::Vector<Camera>(v[8], v[9], v[10])));
+                     rtf::Transform<Camera, World>(
+                         rtf::Rotation<Camera, World>::from_rotation_vector(Eigen::Vector3d(v[5], v[6], v[7])),
+                         rtf::Vector<Camera>(v[8], v[9], v[10])));
     const rtf::Pixel<double> px = camera.project(rtf::Point<World>(v[11], v[12], v[13]));
     const rtf::Pixel<double> opencv(v[14], v[15]), exact(v[16], v[17]);
     CHECK(px.is_approx(exact, 1e-9));

@@ -36,9 +36,15 @@ TEST_CASE("checked factories: Rotation's parameterizations have try_ twins") {
   check_twins([&] { return R::from_axis_angle(axis, 0.4); }, [&] { return R::try_from_axis_angle(axis, 0.4); },
               [&] { return R::from_axis_angle(Eigen::Vector3d::Zero(), 0.4); },
               [&] { return R::try_from_axis_angle(Eigen::Vector3d::Zero(), 0.4); });
-  check_twins([&] { return R::from_axis_angle(rtf::AxisAngle<double>{axis, 0.4}); },
-              [&] { return R::try_from_axis_angle(rtf::AxisAngle<double>{axis, 0.4}); },
-              [&] { return R::from_axis_angle(axis, not_a_number); }, [&] { return R::try_from_axis_angle(axis, not_a_number); });
+  check_twins(
+      [&] {
+        return R::from_axis_angle(rtf::AxisAngle<double>{axis, 0.4});
+      },
+      [&] {
+        return R::try_from_axis_angle(rtf::AxisAngle<double>{axis, 0.4});
+      },
+      [&] { return R::from_axis_angle(axis, not_a_number); },
+      [&] { return R::try_from_axis_angle(axis, not_a_number); });
   check_twins([&] { return R::from_rotation_vector(Eigen::Vector3d(0.1, 0.2, 0.3)); },
               [&] { return R::try_from_rotation_vector(Eigen::Vector3d(0.1, 0.2, 0.3)); },
               [&] { return R::from_rotation_vector(Eigen::Vector3d(0, not_a_number, 0)); },
@@ -48,7 +54,8 @@ TEST_CASE("checked factories: Rotation's parameterizations have try_ twins") {
               [&] { return R::from_quaternion(Eigen::Quaterniond(0, 0, 0, 0)); },
               [&] { return R::try_from_quaternion(Eigen::Quaterniond(0, 0, 0, 0)); });
   check_twins([&] { return R::from_wxyz(1, 2, 3, 4); }, [&] { return R::try_from_wxyz(1, 2, 3, 4); },
-              [&] { return R::from_wxyz(not_a_number, 0, 0, 1); }, [&] { return R::try_from_wxyz(not_a_number, 0, 0, 1); });
+              [&] { return R::from_wxyz(not_a_number, 0, 0, 1); },
+              [&] { return R::try_from_wxyz(not_a_number, 0, 0, 1); });
   check_twins([&] { return R::from_xyzw(1, 2, 3, 4); }, [&] { return R::try_from_xyzw(1, 2, 3, 4); },
               [&] { return R::from_xyzw(0, 0, 0, 0); }, [&] { return R::try_from_xyzw(0, 0, 0, 0); });
   check_twins([&] { return R::template from_euler<rtf::rpy>(0.1, 0.2, 0.3); },
@@ -71,10 +78,11 @@ TEST_CASE("checked factories: Rotation2, Transform and Transform2 have try_ twin
               [] { return R2::from_angle(not_a_number); }, [] { return R2::try_from_angle(not_a_number); });
   const Eigen::Matrix2d scaled = 2.0 * R2::from_angle(0.3).matrix();
   check_twins([&] { return R2::nearest(scaled); }, [&] { return R2::try_nearest(scaled); },
-              [] { return R2::nearest(Eigen::Matrix2d::Zero()); }, [] { return R2::try_nearest(Eigen::Matrix2d::Zero()); });
+              [] { return R2::nearest(Eigen::Matrix2d::Zero()); },
+              [] { return R2::try_nearest(Eigen::Matrix2d::Zero()); });
   check_twins([&] { return R2::from_matrix(R2::from_angle(0.3).matrix()); },
-              [&] { return R2::try_from_matrix(R2::from_angle(0.3).matrix()); }, [&] { return R2::from_matrix(scaled); },
-              [&] { return R2::try_from_matrix(scaled); });
+              [&] { return R2::try_from_matrix(R2::from_angle(0.3).matrix()); },
+              [&] { return R2::from_matrix(scaled); }, [&] { return R2::try_from_matrix(scaled); });
   using T = rtf::Transform<World, Body>;
   Eigen::Matrix4d not_rigid = Eigen::Matrix4d::Identity();
   not_rigid(3, 0) = 0.5;
@@ -84,7 +92,8 @@ TEST_CASE("checked factories: Rotation2, Transform and Transform2 have try_ twin
   using T2 = rtf::Transform2<World, Body>;
   check_twins([] { return T2::from_matrix(Eigen::Matrix3d::Identity()); },
               [] { return T2::try_from_matrix(Eigen::Matrix3d::Identity()); },
-              [] { return T2::from_matrix(Eigen::Matrix3d::Zero()); }, [] { return T2::try_from_matrix(Eigen::Matrix3d::Zero()); });
+              [] { return T2::from_matrix(Eigen::Matrix3d::Zero()); },
+              [] { return T2::try_from_matrix(Eigen::Matrix3d::Zero()); });
 }
 
 TEST_CASE("checked factories: the projective types have try_ twins") {
@@ -96,7 +105,8 @@ TEST_CASE("checked factories: the projective types have try_ twins") {
   const rtf::Point<World> p(1, 2, 3);
   check_twins([&] { return A::reflection(p, rtf::Vector<World>(0, 0, 1)); },
               [&] { return A::try_reflection(p, rtf::Vector<World>(0, 0, 1)); },
-              [&] { return A::reflection(p, rtf::Vector<World>()); }, [&] { return A::try_reflection(p, rtf::Vector<World>()); });
+              [&] { return A::reflection(p, rtf::Vector<World>()); },
+              [&] { return A::try_reflection(p, rtf::Vector<World>()); });
   using P = rtf::Projective<World, World, double, 2>;
   Eigen::Matrix3d singular = Eigen::Matrix3d::Ones();
   const P h(Eigen::Matrix3d(Eigen::Matrix3d::Identity() + 0.2 * Eigen::Matrix3d::Ones()));
@@ -104,7 +114,8 @@ TEST_CASE("checked factories: the projective types have try_ twins") {
               [&] { return P(singular).try_inverse(); });
   using H = rtf::Homogeneous<World, double, 2>;
   check_twins([] { return H::at_infinity(rtf::Vector2<World>(1, 2)); },
-              [] { return H::try_at_infinity(rtf::Vector2<World>(1, 2)); }, [] { return H::at_infinity(rtf::Vector2<World>()); },
+              [] { return H::try_at_infinity(rtf::Vector2<World>(1, 2)); },
+              [] { return H::at_infinity(rtf::Vector2<World>()); },
               [] { return H::try_at_infinity(rtf::Vector2<World>()); });
   const rtf::Point2<World> a(0, 0), b(1, 1);
   check_twins([&] { return rtf::join(a, b); }, [&] { return rtf::try_join(a, b); }, [&] { return rtf::join(a, a); },

@@ -105,9 +105,9 @@ TEST_CASE("compose: a sequence with a translation gives a Transform (lecture's H
   CHECK(max_abs_diff(h.matrix(), expected) < 1e-15);
   // Fixed-frame translations pre-multiply: H_2^0 = H H_1^0.
   const auto fixed_shift = rtf::compose<World, Body>(rtf::current(rtf::rot_z(theta)), rtf::fixed(rtf::trans_x(b)));
-  CHECK(max_abs_diff(fixed_shift.matrix(),
-                     rtf::trans_x<World>(b).matrix() * rtf::Transform<World, World>(rtf::rot_z<World>(theta)).matrix()) <
-        1e-15);
+  CHECK(max_abs_diff(
+            fixed_shift.matrix(),
+            rtf::trans_x<World>(b).matrix() * rtf::Transform<World, World>(rtf::rot_z<World>(theta)).matrix()) < 1e-15);
 }
 
 TEST_CASE("compose: float sequences stay in float") {

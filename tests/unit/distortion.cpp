@@ -65,8 +65,8 @@ TEST_CASE("distortion: analytic Jacobians match central differences") {
 
 TEST_CASE("distortion: undistortion inverts distortion within 1e-10 px over the whole image") {
   const rtf::Intrinsics<double> k(900, 880, 640, 360, 1.5);
-  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> radtan(
-      k, rtf::Transform<Camera, World>(), sample_radtan());
+  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> radtan(k, rtf::Transform<Camera, World>(),
+                                                                                 sample_radtan());
   const rtf::Camera<Camera, World, double, rtf::Fisheye<double>> fisheye(k, rtf::Transform<Camera, World>(),
                                                                          sample_fisheye());
   double worst_radtan = 0, worst_fisheye = 0;
@@ -131,8 +131,8 @@ TEST_CASE("distortion: distorted cameras agree with cv2.projectPoints and its in
       px = camera.project(point);
       n = camera.undistort(expected);
     } else {
-      const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
-          k, extrinsics, {v[6], v[7], v[8], v[9], v[10]});
+      const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(k, extrinsics,
+                                                                                     {v[6], v[7], v[8], v[9], v[10]});
       px = camera.project(point);
       n = camera.undistort(expected);
     }
@@ -158,8 +158,9 @@ TEST_CASE("distortion: models compare, print and cast") {
   CHECK(fe.cast<double>() == fe);
   std::ostringstream os;
   os << rt << "; " << fe << "; " << rtf::NoDistortion<double>();
-  CHECK(os.str() == "RadialTangential(k1 -0.28, k2 0.07, p1 0.001, p2 -0.002, k3 0.01); "
-                    "Fisheye(k1 0.1, k2 -0.01, k3 0.001, k4 0.0001); NoDistortion");
+  CHECK(os.str() ==
+        "RadialTangential(k1 -0.28, k2 0.07, p1 0.001, p2 -0.002, k3 0.01); "
+        "Fisheye(k1 0.1, k2 -0.01, k3 0.001, k4 0.0001); NoDistortion");
 }
 
 TEST_CASE("camera: cast to float keeps the model and projects alike; equality") {
@@ -167,7 +168,8 @@ TEST_CASE("camera: cast to float keeps the model and projects alike; equality") 
       rtf::Intrinsics<double>(500, 500, 320, 240), rtf::Transform<Camera, World>(),
       rtf::RadialTangential<double>{-0.1, 0.01, 0, 0, 0});
   const auto small = camera.cast<float>();
-  STATIC_REQUIRE(std::is_same_v<decltype(small), const rtf::Camera<Camera, World, float, rtf::RadialTangential<float>>>);
+  STATIC_REQUIRE(
+      std::is_same_v<decltype(small), const rtf::Camera<Camera, World, float, rtf::RadialTangential<float>>>);
   const rtf::Pixel<double> px = camera.project(rtf::Point<World>(0.1, 0.2, 2));
   CHECK(small.project(rtf::Point<World, float>(0.1f, 0.2f, 2.f)).cast<double>().is_approx(px, 1e-6));
   CHECK(camera == camera);

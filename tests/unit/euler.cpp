@@ -108,19 +108,21 @@ TEST_CASE("euler: the aliases are the lecture's Euler angles and roll-pitch-yaw"
   const R zyz = R::from_euler<rtf::euler_zyz>(phi, theta, psi);
   CHECK(max_abs_diff(zyz.matrix(), lecture_rz(phi) * lecture_ry(theta) * lecture_rz(psi)) < 1e-15);
   // The lecture's printed closed form of that product.
-  const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta),
-               cp = std::cos(psi), sp = std::sin(psi);
+  const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta), cp = std::cos(psi),
+               sp = std::sin(psi);
   Eigen::Matrix3d closed;
-  closed << cf * ct * cp - sf * sp, -cf * ct * sp - sf * cp, cf * st,
-      sf * ct * cp + cf * sp, -sf * ct * sp + cf * cp, sf * st,
-      -st * cp, st * sp, ct;
+  // clang-format off: one matrix row per line
+  closed << cf * ct * cp - sf * sp, -cf * ct * sp - sf * cp, cf * st, sf * ct * cp + cf * sp, -sf * ct * sp + cf * cp,
+      sf * st, -st * cp, st * sp, ct;
+  // clang-format on
   CHECK(max_abs_diff(zyz.matrix(), closed) < 1e-15);
   // rpy (x angle psi, y angle theta, z angle phi): R = Rz(phi) Ry(theta) Rx(psi).
   const R xyz = R::from_euler<rtf::rpy>(psi, theta, phi);
   Eigen::Matrix3d closed_rpy;
-  closed_rpy << cf * ct, -sf * cp + cf * st * sp, sf * sp + cf * st * cp,
-      sf * ct, cf * cp + sf * st * sp, -cf * sp + sf * st * cp,
-      -st, ct * sp, ct * cp;
+  // clang-format off: one matrix row per line
+  closed_rpy << cf * ct, -sf * cp + cf * st * sp, sf * sp + cf * st * cp, sf * ct, cf * cp + sf * st * sp,
+      -cf * sp + sf * st * cp, -st, ct * sp, ct * cp;
+  // clang-format on
   CHECK(max_abs_diff(xyz.matrix(), closed_rpy) < 1e-15);
   // Yaw-pitch-roll about fixed axes equals roll-pitch-yaw about current axes, reversed.
   CHECK(max_abs_diff(xyz.matrix(), R::from_euler<rtf::intrinsic<Axis::z, Axis::y, Axis::x>>(phi, theta, psi).matrix()) <
@@ -189,7 +191,8 @@ TEST_CASE("euler: at and near gimbal lock, exact solutions and the determined co
   Random random;
   const std::vector<double> offsets{0.0, 1e-12, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5};
   for (const Sequence& s : all_sequences()) {
-    const std::vector<double> singular = s.proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
+    const std::vector<double> singular =
+        s.proper() ? std::vector<double>{0.0, pi} : std::vector<double>{-pi / 2, pi / 2};
     for (double lock_value : singular) {
       for (double offset : offsets) {
         for (double side : {1.0, -1.0}) {

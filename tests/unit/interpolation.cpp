@@ -1,6 +1,6 @@
 // Tests for rtf/interpolation.hpp: slerp and screw interpolation.
-#include <rtf/motion.hpp>
 #include <rtf/interpolation.hpp>
+#include <rtf/motion.hpp>
 
 #include <Eigen/Geometry>
 

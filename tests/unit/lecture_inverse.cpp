@@ -1,7 +1,7 @@
 // Tests for examples/lecture_formulas.hpp: the lecture's closed-form inverse
 // solutions, and to_euler compared with them.
-#include "lecture_formulas.hpp"
 #include <rtf/rotation.hpp>
+#include "lecture_formulas.hpp"
 
 #include <cmath>
 

@@ -28,8 +28,8 @@ TEST_CASE("line2: join(p, q) = p x q passes through both points") {
 }
 
 TEST_CASE("line2: meet(l, m) = l x m lies on both lines") {
-  const L l(1, -1, 0);   // y = x
-  const L m(1, 1, -2);   // x + y = 2
+  const L l(1, -1, 0);  // y = x
+  const L m(1, 1, -2);  // x + y = 2
   const H x = rtf::meet(l, m);
   CHECK(x.to_point().is_approx(P(1, 1), 1e-15));
   CHECK(l.contains(x));

@@ -62,7 +62,8 @@ TEST_CASE("motion: the homogeneous basic transformations Rot and Trans") {
 
 TEST_CASE("motion: basic motions are endomorphisms of the frame they are written in") {
   STATIC_REQUIRE(std::is_same_v<decltype(rtf::rot_x<Body>(0.1)), rtf::Rotation<Body, Body>>);
-  STATIC_REQUIRE(std::is_same_v<decltype(rtf::rot_y(0.1f)), rtf::Rotation<rtf::DefaultFrame, rtf::DefaultFrame, float>>);
+  STATIC_REQUIRE(
+      std::is_same_v<decltype(rtf::rot_y(0.1f)), rtf::Rotation<rtf::DefaultFrame, rtf::DefaultFrame, float>>);
   STATIC_REQUIRE(std::is_same_v<decltype(rtf::trans_z<World>(1.0)), rtf::Transform<World, World>>);
   STATIC_REQUIRE(std::is_same_v<decltype(rtf::rot(rtf::Vector<Link>(1, 0, 0), 0.2)), rtf::Rotation<Link, Link>>);
 }
@@ -74,9 +75,11 @@ TEST_CASE("motion: rot(axis, angle) is the lecture's R_k,theta") {
     const double t = random.angle();
     const double c = std::cos(t), s = std::sin(t), v = 1 - c;
     Eigen::Matrix3d expected;
+    // clang-format off: one matrix row per line
     expected << k.x() * k.x() * v + c, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,
         k.x() * k.y() * v + k.z() * s, k.y() * k.y() * v + c, k.y() * k.z() * v - k.x() * s,
         k.x() * k.z() * v - k.y() * s, k.y() * k.z() * v + k.x() * s, k.z() * k.z() * v + c;
+    // clang-format on
     const auto r = rtf::rot<World>(k * 3.0, t);  // any length: the axis is normalized
     CHECK(max_abs_diff(r.matrix(), expected) < 1e-15);
     CHECK(max_abs_diff(r.matrix(), Eigen::AngleAxisd(t, k).toRotationMatrix()) < 1e-15);
@@ -135,10 +138,9 @@ TEST_CASE("motion: rotation about a point in the plane, done in 3-D about a para
   const double x = 2.0, y = -1.0, t = 0.7, c = std::cos(t), s = std::sin(t);
   const auto about_point = rtf::rot_about_line<World>(rtf::Point<World>(x, y, 0), rtf::Vector<World>(0, 0, 1), t);
   Eigen::Matrix4d expected;
-  expected << c, -s, 0, x - c * x + s * y,
-      s, c, 0, y - s * x - c * y,
-      0, 0, 1, 0,
-      0, 0, 0, 1;
+  // clang-format off: one matrix row per line
+  expected << c, -s, 0, x - c * x + s * y, s, c, 0, y - s * x - c * y, 0, 0, 1, 0, 0, 0, 0, 1;
+  // clang-format on
   CHECK(max_abs_diff(about_point.matrix(), expected) < 1e-15);
   // The explicit product of the three steps.
   const auto steps = rtf::trans<World>(Eigen::Vector3d(x, y, 0)) * rtf::rot_z<World>(t) *
@@ -160,9 +162,7 @@ TEST_CASE("motion: rotation about an arbitrary line is translate, rotate, transl
     const rtf::Point<World> on_line(Eigen::Vector3d(p + 0.37 * k));
     CHECK((h * on_line).is_approx(on_line, 1e-12));
     const rtf::Point<World> q(random.vector());
-    const auto distance = [&](const rtf::Point<World>& x) {
-      return (x.eigen() - p).cross(k.normalized()).norm();
-    };
+    const auto distance = [&](const rtf::Point<World>& x) { return (x.eigen() - p).cross(k.normalized()).norm(); };
     CHECK(distance(h * q) == Approx(distance(q)).epsilon(1e-12));
   }
 }

@@ -58,7 +58,8 @@ TEST_CASE("projective: composition, inverse up to scale, singular matrices") {
   Random random;
   for (int i = 0; i < 100; ++i) {
     const rtf::Projective3<World, Body> a(Eigen::Matrix4d(Eigen::Matrix4d::Random() + 3 * Eigen::Matrix4d::Identity()));
-    const rtf::Projective3<Body, Camera> b(Eigen::Matrix4d(Eigen::Matrix4d::Random() + 3 * Eigen::Matrix4d::Identity()));
+    const rtf::Projective3<Body, Camera> b(
+        Eigen::Matrix4d(Eigen::Matrix4d::Random() + 3 * Eigen::Matrix4d::Identity()));
     CHECK(max_abs_diff((a * b).matrix(), a.matrix() * b.matrix()) < 1e-12);
     CHECK((a.inverse() * a).is_approx(rtf::Projective3<Body, Body>(), 1e-12));
     const rtf::Homogeneous<Camera> x{Eigen::Vector4d(Eigen::Vector4d::Random())};
@@ -75,7 +76,8 @@ TEST_CASE("projective: composition, inverse up to scale, singular matrices") {
 
 TEST_CASE("projective: conversions are free one way and checked the other") {
   Random random;
-  const rtf::Transform<World, Body> t(rtf::Rotation<World, Body>(random.rotation()), rtf::Vector<World>(random.vector()));
+  const rtf::Transform<World, Body> t(rtf::Rotation<World, Body>(random.rotation()),
+                                      rtf::Vector<World>(random.vector()));
   const rtf::Projective3<World, Body> p(t);
   CHECK(p.matrix() == t.matrix());
   // A scaled rigid matrix (s = 2) is still the same rigid map.
@@ -94,7 +96,8 @@ TEST_CASE("projective: conversions are free one way and checked the other") {
 TEST_CASE("projective: lines map by H^-T, so incidence is preserved") {
   Random random;
   for (int i = 0; i < 200; ++i) {
-    const rtf::Projective2<Camera, World> h(Eigen::Matrix3d(Eigen::Matrix3d::Random() + 2 * Eigen::Matrix3d::Identity()));
+    const rtf::Projective2<Camera, World> h(
+        Eigen::Matrix3d(Eigen::Matrix3d::Random() + 2 * Eigen::Matrix3d::Identity()));
     const rtf::Point2<World> p(random.uniform(-5, 5), random.uniform(-5, 5));
     const rtf::Point2<World> q(random.uniform(-5, 5), random.uniform(-5, 5));
     const rtf::Line2<World> l = rtf::join(p, q);

@@ -141,8 +141,8 @@ TEMPLATE_TEST_CASE("quaternion: round trips on 10^4 random rotations", "", float
 
 TEST_CASE("quaternion: non-unit quaternions are normalized, zero and NaN ones rejected") {
   const Eigen::Quaterniond unit = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
-  CHECK(max_abs_diff(R::from_quaternion(Eigen::Quaterniond(unit.coeffs() * 1e-3)).matrix(),
-                     unit.toRotationMatrix()) < 1e-15);
+  CHECK(max_abs_diff(R::from_quaternion(Eigen::Quaterniond(unit.coeffs() * 1e-3)).matrix(), unit.toRotationMatrix()) <
+        1e-15);
   CHECK(max_abs_diff(R::from_wxyz(2 * unit.w(), 2 * unit.x(), 2 * unit.y(), 2 * unit.z()).matrix(),
                      unit.toRotationMatrix()) < 1e-15);
   CHECK_THROWS_WITH(R::from_wxyz(0, 0, 0, 0), ContainsSubstring("quaternion is zero or not finite"));

@@ -18,9 +18,9 @@ TEST_CASE("README tour: the code compiles and gives the values the text implies"
   rtf::Transform<Base, Tool> T_base_tool(rtf::Rotation<Base, Tool>::identity(), rtf::Vector<Base>(0, 0, 0.5));
 
   rtf::Transform<World, Tool> T_world_tool = T_world_base * T_base_tool;  // frames cancel: World <- Base <- Tool
-  rtf::Point<World> tip = T_world_tool * rtf::Point<Tool>(0, 0, 0.1);    // a Point<Tool> in, a Point<World> out
+  rtf::Point<World> tip = T_world_tool * rtf::Point<Tool>(0, 0, 0.1);     // a Point<Tool> in, a Point<World> out
 
-  auto turned  = rtf::rot_z<World>(0.5) * T_world_tool;   // about the fixed World z axis: pre-multiplied
+  auto turned = rtf::rot_z<World>(0.5) * T_world_tool;    // about the fixed World z axis: pre-multiplied
   auto stepped = T_world_tool * rtf::trans_x<Tool>(0.2);  // along the tool's own x axis: post-multiplied
 
   rtf::Camera<Tool, World> camera(rtf::Intrinsics<double>(600, 600, 320, 240), T_world_tool.inverse());

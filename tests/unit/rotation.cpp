@@ -18,7 +18,6 @@ using namespace rtf_test;
 using Catch::Matchers::ContainsSubstring;
 using R_wb = rtf::Rotation<World, Body>;
 
-
 TEST_CASE("rotation: default construction is the identity") {
   CHECK(R_wb().matrix() == Eigen::Matrix3d::Identity());
   CHECK(R_wb::identity().matrix() == Eigen::Matrix3d::Identity());

@@ -135,10 +135,9 @@ TEST_CASE("transform: the lecture's H = Rot_x,alpha Trans_x,b Trans_z,d Rot_z,th
           rtf::rot_x<World>(alpha) * rtf::trans_x<World>(b) * rtf::trans_z<World>(d) * rtf::rot_z<World>(theta);
       const double ca = std::cos(alpha), sa = std::sin(alpha), ct = std::cos(theta), st = std::sin(theta);
       Eigen::Matrix4d expected;
-      expected << ct, -st, 0, b,
-          ca * st, ca * ct, -sa, -d * sa,
-          sa * st, sa * ct, ca, d * ca,
-          0, 0, 0, 1;
+      // clang-format off: one matrix row per line
+      expected << ct, -st, 0, b, ca * st, ca * ct, -sa, -d * sa, sa * st, sa * ct, ca, d * ca, 0, 0, 0, 1;
+      // clang-format on
       CHECK(max_abs_diff(h.matrix(), expected) < 1e-15);
     }
   }

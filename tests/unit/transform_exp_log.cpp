@@ -42,13 +42,16 @@ TEST_CASE("transform exp/log: the twist order is (rho, omega)") {
   const Eigen::Vector3d rho(1, 2, 3);
   CHECK(T::exp(twist(rho, Eigen::Vector3d::Zero())).is_approx(rtf::trans<World>(rho).relabel<World, Body>(), 0.0));
   const Eigen::Vector3d omega(0, 0, 0.5);
-  CHECK(T::exp(twist(Eigen::Vector3d::Zero(), omega)).rotation().is_approx(rtf::rot_z<World>(0.5).relabel<World, Body>(), 1e-15));
+  CHECK(T::exp(twist(Eigen::Vector3d::Zero(), omega))
+            .rotation()
+            .is_approx(rtf::rot_z<World>(0.5).relabel<World, Body>(), 1e-15));
   CHECK(T::identity().log() == Twist::Zero());
 }
 
 TEST_CASE("transform exp/log: log inverts exp near 0, in between and near pi") {
   const std::vector<Eigen::Vector3d> axes{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
-                                          Eigen::Vector3d(1, 1, 1).normalized(), Eigen::Vector3d(1, -2, 3).normalized()};
+                                          Eigen::Vector3d(1, 1, 1).normalized(),
+                                          Eigen::Vector3d(1, -2, 3).normalized()};
   for (const Eigen::Vector3d& k : axes) {
     for (double angle : {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 1.0, pi / 2, 3.0, pi - 1e-6, pi - 1e-9}) {
       CAPTURE(k.transpose(), angle);
@@ -77,8 +80,8 @@ TEST_CASE("transform exp/log: exp(log(T)) = T on random transforms and at exactl
 TEST_CASE("transform exp/log: derivatives through exp stay finite at the zero twist") {
   // d/ds exp(s xi) at s = 0 is the twist itself: the translation's derivative is rho.
   using D = Dual;
-  const Eigen::Matrix<D, 6, 1> xi = (Eigen::Matrix<D, 6, 1>() << D(0, 1), D(0, 2), D(0, 3), D(0, 0.1), D(0, 0.2),
-                                     D(0, 0.3)).finished();
+  const Eigen::Matrix<D, 6, 1> xi =
+      (Eigen::Matrix<D, 6, 1>() << D(0, 1), D(0, 2), D(0, 3), D(0, 0.1), D(0, 0.2), D(0, 0.3)).finished();
   const auto t = rtf::Transform<World, Body, D>::exp(xi);
   CHECK(t.translation().x().b == Approx(1));
   CHECK(t.translation().z().b == Approx(3));

@@ -10,7 +10,6 @@
 #include <limits>
 #include <optional>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <type_traits>
 
@@ -18,11 +17,11 @@
 #include "rtf/camera/distortion.hpp"
 #include "rtf/camera/intrinsics.hpp"
 #include "rtf/camera/pixel.hpp"
+#include "rtf/detail/rotation_check.hpp"
+#include "rtf/detail/so3.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
-#include "rtf/detail/rotation_check.hpp"
-#include "rtf/detail/so3.hpp"
 #include "rtf/rotation.hpp"
 #include "rtf/transform.hpp"
 
@@ -45,7 +44,8 @@ Verdict<Eigen::Matrix<Scalar, 3, 3>> look_at_rotation(const Eigen::Matrix<Scalar
                                                       const Eigen::Matrix<Scalar, 3, 1>& up) {
   using Matrix = Eigen::Matrix<Scalar, 3, 3>;
   constexpr const char* function = "rtf::Camera::look_at";
-  if (!eye.allFinite() || !target.allFinite() || !up.allFinite()) return invalid<Matrix>(function, "an input is NaN or Inf");
+  if (!eye.allFinite() || !target.allFinite() || !up.allFinite())
+    return invalid<Matrix>(function, "an input is NaN or Inf");
   const Eigen::Matrix<Scalar, 3, 1> forward = target - eye;
   const Scalar distance = forward.norm();
   if (!(distance > Scalar(0))) return invalid<Matrix>(function, "eye and target are the same point");
@@ -207,13 +207,15 @@ class Camera {
   /// (rank-deficient: no camera).
   template <class Derived>
   static Camera from_projection_matrix(const Eigen::MatrixBase<Derived>& p) {
-    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4, "rtf: a projection matrix is 3x4");
+    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4,
+                  "rtf: a projection matrix is 3x4");
     return from_parts(detail::value_or_fail(detail::decompose_projection(projection_matrix_type(p))));
   }
   /// As from_projection_matrix, but std::nullopt where it throws.
   template <class Derived>
   static std::optional<Camera> try_from_projection_matrix(const Eigen::MatrixBase<Derived>& p) {
-    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4, "rtf: a projection matrix is 3x4");
+    static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4,
+                  "rtf: a projection matrix is 3x4");
     auto parts = detail::decompose_projection(projection_matrix_type(p));
     if (!parts.value) return std::nullopt;
     return from_parts(*parts.value);
@@ -223,9 +225,8 @@ class Camera {
   template <class NewScalar>
   auto cast() const {
     using NewDistortion = decltype(distortion_.template cast<NewScalar>());
-    return Camera<Cam, World, NewScalar, NewDistortion>(k_.template cast<NewScalar>(),
-                                                        extrinsics_.template cast<NewScalar>(),
-                                                        distortion_.template cast<NewScalar>());
+    return Camera<Cam, World, NewScalar, NewDistortion>(
+        k_.template cast<NewScalar>(), extrinsics_.template cast<NewScalar>(), distortion_.template cast<NewScalar>());
   }
 
   const Intrinsics<Scalar>& intrinsics() const noexcept { return k_; }
@@ -247,7 +248,8 @@ class Camera {
     const Point<Cam, Scalar> pc = extrinsics_ * p;
     if (!(pc.z() > Scalar(0))) return Pixel<Scalar>::invalid();
     const Scalar inv_z = Scalar(1) / pc.z();
-    const Eigen::Matrix<Scalar, 2, 1> d = distortion_.distort(Eigen::Matrix<Scalar, 2, 1>(pc.x() * inv_z, pc.y() * inv_z));
+    const Eigen::Matrix<Scalar, 2, 1> d =
+        distortion_.distort(Eigen::Matrix<Scalar, 2, 1>(pc.x() * inv_z, pc.y() * inv_z));
     return k_.to_pixel(d.x(), d.y());
   }
   /// As project, but std::nullopt for a point that has no image.
@@ -282,8 +284,8 @@ class Camera {
     if constexpr (has_distortion) {
       std::size_t valid = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        valid += store(project(Point<World, Scalar>(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2])), uv[2 * i],
-                       uv[2 * i + 1]);
+        valid +=
+            store(project(Point<World, Scalar>(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2])), uv[2 * i], uv[2 * i + 1]);
       }
       return valid;
     } else {
@@ -368,8 +370,9 @@ class Camera {
 
  private:
   static Camera from_parts(const detail::CameraParts<Scalar>& parts) {
-    return Camera(Intrinsics<Scalar>(parts.fx, parts.fy, parts.cx, parts.cy, parts.skew),
-                  extrinsics_type(Rotation<Cam, World, Scalar>(detail::trusted, parts.r), Vector<Cam, Scalar>(parts.t)));
+    return Camera(
+        Intrinsics<Scalar>(parts.fx, parts.fy, parts.cx, parts.cy, parts.skew),
+        extrinsics_type(Rotation<Cam, World, Scalar>(detail::trusted, parts.r), Vector<Cam, Scalar>(parts.t)));
   }
 
   // The undistorted normalized coordinates of a pixel; throws if the iteration fails.

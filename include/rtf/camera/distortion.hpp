@@ -60,7 +60,7 @@ namespace detail {
 /// analytic Jacobian; keeps the iterate with the smallest residual.
 template <class Model, class Scalar>
 Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Scalar, 2, 1>& target,
-                                   const UndistortOptions<Scalar>& options) {
+                                     const UndistortOptions<Scalar>& options) {
   Eigen::Matrix<Scalar, 2, 1> x = target;
   Eigen::Matrix<Scalar, 2, 1> best = x;
   Scalar best_residual = (model.distort(x) - target).norm();
@@ -119,10 +119,10 @@ struct RadialTangential {
   }
   /// The normalized point whose distortion is `target`: Newton's method on
   /// distort(x) - target = 0 from x = target, with the analytic Jacobian; see Undistorted.
-  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target, const UndistortOptions<Scalar>& options = {}) const {
+  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target,
+                                const UndistortOptions<Scalar>& options = {}) const {
     return detail::newton_undistort(*this, target, options);
   }
-
 };
 
 /// OpenCV's equidistant fisheye model (cv::fisheye) with coefficients (k1, k2, k3, k4):
@@ -173,7 +173,8 @@ struct Fisheye {
   /// theta_d(theta) = |target| from theta = |target|, then r = tan(theta); see Undistorted.
   /// Angles beyond pi/2 (behind the lens) are not representable: such input does not
   /// converge.
-  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target, const UndistortOptions<Scalar>& options = {}) const {
+  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target,
+                                const UndistortOptions<Scalar>& options = {}) const {
     using std::abs;
     using std::tan;
     const Scalar rd = target.norm();
@@ -231,8 +232,8 @@ std::ostream& operator<<(std::ostream& os, const NoDistortion<S>&) {
 }
 template <class S>
 std::ostream& operator<<(std::ostream& os, const RadialTangential<S>& d) {
-  return os << "RadialTangential(k1 " << d.k1 << ", k2 " << d.k2 << ", p1 " << d.p1 << ", p2 " << d.p2 << ", k3 " << d.k3
-            << ")";
+  return os << "RadialTangential(k1 " << d.k1 << ", k2 " << d.k2 << ", p1 " << d.p1 << ", p2 " << d.p2 << ", k3 "
+            << d.k3 << ")";
 }
 template <class S>
 std::ostream& operator<<(std::ostream& os, const Fisheye<S>& d) {

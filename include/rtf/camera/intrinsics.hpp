@@ -72,15 +72,19 @@ class Intrinsics {
   /// K.
   matrix_type matrix() const {
     matrix_type k;
+    // clang-format off: one matrix row per line
     k << fx_, skew_, cx_, Scalar(0), fy_, cy_, Scalar(0), Scalar(0), Scalar(1);
+    // clang-format on
     return k;
   }
   /// K^-1 in closed form: [[1/fx, -s/(fx fy), (s cy - cx fy)/(fx fy)], [0, 1/fy, -cy/fy], [0, 0, 1]].
   matrix_type inverse_matrix() const {
     matrix_type k;
     const Scalar fxfy = fx_ * fy_;
+    // clang-format off: one matrix row per line
     k << Scalar(1) / fx_, -skew_ / fxfy, (skew_ * cy_ - cx_ * fy_) / fxfy, Scalar(0), Scalar(1) / fy_, -cy_ / fy_,
         Scalar(0), Scalar(0), Scalar(1);
+    // clang-format on
     return k;
   }
 

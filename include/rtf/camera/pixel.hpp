@@ -3,7 +3,6 @@
 
 #include <Eigen/Core>
 
-#include <cmath>
 #include <algorithm>
 #include <cstddef>
 #include <limits>

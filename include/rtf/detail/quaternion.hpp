@@ -16,9 +16,11 @@ Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<
   const Scalar w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const Scalar one(1), two(2);
   Eigen::Matrix<Scalar, 3, 3> m;
-  m << one - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y),
-      two * (x * y + w * z), one - two * (x * x + z * z), two * (y * z - w * x),
-      two * (x * z - w * y), two * (y * z + w * x), one - two * (x * x + y * y);
+  // clang-format off: one matrix row per line
+  m << one - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y), two * (x * y + w * z),
+      one - two * (x * x + z * z), two * (y * z - w * x), two * (x * z - w * y), two * (y * z + w * x),
+      one - two * (x * x + y * y);
+  // clang-format on
   return m;
 }
 

@@ -181,10 +181,10 @@ constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 ==
 /// R_B^A R_C^B (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.4).
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 typename detail::space<D1>::template rotation<A, D, S1> operator*(const detail::RotationBase<A, B, S1, D1>& left,
-                                                                   const detail::RotationBase<C, D, S2, D2>& right) {
+                                                                  const detail::RotationBase<C, D, S2, D2>& right) {
   using Result = typename detail::space<D1>::template rotation<A, D, S1>;
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value &&
-                      detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value && detail::frames_must_chain<A, B, C, D>::value &&
+                      detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
     return Result(detail::trusted, left.matrix() * right.matrix());
   } else {

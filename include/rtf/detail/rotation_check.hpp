@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -32,13 +33,13 @@ std::string rotation_matrix_defect(const Eigen::MatrixBase<Derived>& m, typename
     return why.str();
   }
   if (!(orthonormality <= tolerance)) {
-    why << "matrix is not orthonormal: max |M^T M - I| = " << orthonormality
-        << " exceeds the tolerance " << tolerance << " (Rotation::nearest projects onto SO(3))";
+    why << "matrix is not orthonormal: max |M^T M - I| = " << orthonormality << " exceeds the tolerance " << tolerance
+        << " (Rotation::nearest projects onto SO(3))";
     return why.str();
   }
   if (!(abs(det - Scalar(1)) <= tolerance)) {
-    why << "matrix determinant is " << det << ", |det - 1| = " << abs(det - Scalar(1))
-        << " exceeds the tolerance " << tolerance;
+    why << "matrix determinant is " << det << ", |det - 1| = " << abs(det - Scalar(1)) << " exceeds the tolerance "
+        << tolerance;
     return why.str();
   }
   return {};

@@ -71,9 +71,11 @@ Eigen::Matrix<Scalar, 3, 3> rodrigues(const Eigen::Matrix<Scalar, 3, 1>& k, Scal
   const Scalar s = Scalar(2) * sh * ch;
   const Scalar c = Scalar(1) - v;
   Eigen::Matrix<Scalar, 3, 3> r;
+  // clang-format off: one matrix row per line
   r << k.x() * k.x() * v + c, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,
       k.x() * k.y() * v + k.z() * s, k.y() * k.y() * v + c, k.y() * k.z() * v - k.x() * s,
       k.x() * k.z() * v - k.y() * s, k.y() * k.z() * v + k.x() * s, k.z() * k.z() * v + c;
+  // clang-format on
   return r;
 }
 
@@ -125,8 +127,7 @@ So3Parts<Scalar> so3_parts(const Eigen::Matrix<Scalar, 3, 3>& r) {
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 1> axis_near_pi(const Eigen::Matrix<Scalar, 3, 3>& r, const So3Parts<Scalar>& p) {
   using std::abs;
-  const Eigen::Matrix<Scalar, 3, 3> b =
-      (r + r.transpose()) / Scalar(2) - p.c * Eigen::Matrix<Scalar, 3, 3>::Identity();
+  const Eigen::Matrix<Scalar, 3, 3> b = (r + r.transpose()) / Scalar(2) - p.c * Eigen::Matrix<Scalar, 3, 3>::Identity();
   Eigen::Index i = 0;
   if (b(1, 1) > b(i, i)) i = 1;
   if (b(2, 2) > b(i, i)) i = 2;
@@ -168,8 +169,8 @@ Eigen::Matrix<Scalar, 3, 1> so3_log(const Eigen::Matrix<Scalar, 3, 3>& r) {
   if (p.c > near_pi_cosine<Scalar>()) {
     if (s2 < series_threshold<Scalar>() && p.c > Scalar(0)) {
       // angle / sin(angle) = asin(s) / s = 1 + s^2/6 + 3 s^4/40 + 5 s^6/112 + ...
-      const Scalar factor = Scalar(1) + s2 / Scalar(6) + Scalar(3) * s2 * s2 / Scalar(40) +
-                            Scalar(5) * s2 * s2 * s2 / Scalar(112);
+      const Scalar factor =
+          Scalar(1) + s2 / Scalar(6) + Scalar(3) * s2 * s2 / Scalar(40) + Scalar(5) * s2 * s2 * s2 / Scalar(112);
       return factor * p.half_v;
     }
     const Scalar s = sqrt(s2);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -33,7 +34,8 @@ struct RigidParts {
 
 /// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1].
 template <class Scalar, int Dim>
-RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1, const Eigen::Matrix<Scalar, Dim, 1>& d1,
+RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
                                       const Eigen::Matrix<Scalar, Dim, Dim>& r2,
                                       const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
   return {r1 * r2, r1 * d2 + d1};
@@ -50,7 +52,8 @@ RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
 
 /// R p + d.
 template <class Scalar, int Dim>
-Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r, const Eigen::Matrix<Scalar, Dim, 1>& d,
+Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
+                                          const Eigen::Matrix<Scalar, Dim, 1>& d,
                                           const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
   return r * p + d;
 }
@@ -59,7 +62,7 @@ Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>&
 /// naming the first defect: a non-finite entry, the last row, or the rotation block's.
 template <int Dim, class Derived>
 std::string rigid_matrix_defect(const Eigen::MatrixBase<Derived>& h, typename Derived::Scalar tolerance) {
-using Scalar = typename Derived::Scalar;
+  using Scalar = typename Derived::Scalar;
   static_assert(Derived::RowsAtCompileTime == Dim + 1 && Derived::ColsAtCompileTime == Dim + 1,
                 "rtf: a rigid transform of dimension n is built from its (n + 1) x (n + 1) homogeneous matrix");
   std::ostringstream why;
@@ -184,8 +187,8 @@ class TransformBase {
   /// `tolerance * max(1, |d|)` (translations carry the units of the scene).
   bool is_approx(const self_type& other, Scalar tolerance = default_tolerance<Scalar>()) const {
     using std::max;
-    const Scalar scale = max(Scalar(1), max(translation_.eigen().cwiseAbs().maxCoeff(),
-                                            other.translation().eigen().cwiseAbs().maxCoeff()));
+    const Scalar scale = max(
+        Scalar(1), max(translation_.eigen().cwiseAbs().maxCoeff(), other.translation().eigen().cwiseAbs().maxCoeff()));
     return rotation_.is_approx(other.rotation(), tolerance) &&
            (translation_.eigen() - other.translation().eigen()).cwiseAbs().maxCoeff() <= tolerance * scale;
   }
@@ -292,10 +295,10 @@ constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 ==
 /// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong et al., 2.7).
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 typename detail::space<D1>::template transform<A, D, S1> operator*(const detail::TransformBase<A, B, S1, D1>& left,
-                                                                    const detail::TransformBase<C, D, S2, D2>& right) {
+                                                                   const detail::TransformBase<C, D, S2, D2>& right) {
   using Result = typename detail::space<D1>::template transform<A, D, S1>;
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value &&
-                      detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value && detail::frames_must_chain<A, B, C, D>::value &&
+                      detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
     return Result(detail::trusted, detail::compose_rigid(left.rotation().matrix(), left.translation().eigen(),
                                                          right.rotation().matrix(), right.translation().eigen()));
@@ -307,10 +310,10 @@ typename detail::space<D1>::template transform<A, D, S1> operator*(const detail:
 /// Transform<A, B> * Rotation<B, C> -> Transform<A, C> (a rotation is a rigid motion with d = 0).
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 typename detail::space<D1>::template transform<A, D, S1> operator*(const detail::TransformBase<A, B, S1, D1>& left,
-                                                                    const detail::RotationBase<C, D, S2, D2>& right) {
+                                                                   const detail::RotationBase<C, D, S2, D2>& right) {
   using Result = typename detail::space<D1>::template transform<A, D, S1>;
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value &&
-                      detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value && detail::frames_must_chain<A, B, C, D>::value &&
+                      detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
     return Result(detail::trusted, left.rotation().matrix() * right.matrix(), left.translation().eigen());
   } else {
@@ -321,12 +324,13 @@ typename detail::space<D1>::template transform<A, D, S1> operator*(const detail:
 /// Rotation<A, B> * Transform<B, C> -> Transform<A, C>.
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 typename detail::space<D1>::template transform<A, D, S1> operator*(const detail::RotationBase<A, B, S1, D1>& left,
-                                                                    const detail::TransformBase<C, D, S2, D2>& right) {
+                                                                   const detail::TransformBase<C, D, S2, D2>& right) {
   using Result = typename detail::space<D1>::template transform<A, D, S1>;
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value &&
-                      detail::frames_must_chain<A, B, C, D>::value && detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value && detail::frames_must_chain<A, B, C, D>::value &&
+                      detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
-    return Result(detail::trusted, left.matrix() * right.rotation().matrix(), left.matrix() * right.translation().eigen());
+    return Result(detail::trusted, left.matrix() * right.rotation().matrix(),
+                  left.matrix() * right.translation().eigen());
   } else {
     return Result();
   }

@@ -5,10 +5,9 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include <cmath>
+#include <algorithm>
 #include <optional>
 #include <ostream>
-#include <string>
 #include <type_traits>
 
 #include "rtf/detail/invertible.hpp"
@@ -64,8 +63,9 @@ class Affine {
       Eigen::Matrix<Scalar, 1, Dim + 1> last = Eigen::Matrix<Scalar, 1, Dim + 1>::Zero();
       last(Dim) = Scalar(1);
       if (!(m.template bottomRows<1>() == last)) {
-        detail::fail("rtf::Affine: the last row of a homogeneous affine matrix must be (0 ... 0 1); "
-                              "a general one is a Projective");
+        detail::fail(
+            "rtf::Affine: the last row of a homogeneous affine matrix must be (0 ... 0 1); "
+            "a general one is a Projective");
       }
       m_ = m.template topRows<Dim>();
     } else {
@@ -76,12 +76,8 @@ class Affine {
     check_finite();
   }
   /// Every rotation and rigid transform is an affine map (freely, no check needed).
-  explicit Affine(const rotation_type& r) {
-    m_ << r.matrix(), translation_type::Zero();
-  }
-  explicit Affine(const transform_type& t) {
-    m_ << t.rotation().matrix(), t.translation().eigen();
-  }
+  explicit Affine(const rotation_type& r) { m_ << r.matrix(), translation_type::Zero(); }
+  explicit Affine(const transform_type& t) { m_ << t.rotation().matrix(), t.translation().eigen(); }
   template <class OtherTo, class OtherFrom, class OtherScalar, int OtherDim>
   Affine(const Affine<OtherTo, OtherFrom, OtherScalar, OtherDim>&) {
     static_assert(detail::dimensions_must_match<Dim, OtherDim, OtherTo>::value);
@@ -162,12 +158,10 @@ class Affine {
 
   /// The rigid transform this is, if A is a rotation (within `tolerance`); else
   /// rtf::InvalidArgument naming the defect (scaling, shear or reflection).
-  transform_type to_transform(
-      Scalar tolerance = default_tolerance<Scalar>()) const {
+  transform_type to_transform(Scalar tolerance = default_tolerance<Scalar>()) const {
     return transform_type::from_matrix(matrix(), tolerance);
   }
-  std::optional<transform_type> try_to_transform(
-      Scalar tolerance = default_tolerance<Scalar>()) const {
+  std::optional<transform_type> try_to_transform(Scalar tolerance = default_tolerance<Scalar>()) const {
     return transform_type::try_from_matrix(matrix(), tolerance);
   }
 

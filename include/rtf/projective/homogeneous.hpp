@@ -7,7 +7,6 @@
 #include <cmath>
 #include <optional>
 #include <ostream>
-#include <type_traits>
 
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"

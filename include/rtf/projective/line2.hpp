@@ -70,7 +70,9 @@ class Line2 {
     return Line2(eigen_type(l_ / n));
   }
   /// A unit normal (a, b) / |(a, b)|.
-  Vector2<F, Scalar> normal() const { return Vector2<F, Scalar>(Eigen::Matrix<Scalar, 2, 1>(normalized().l_.template head<2>())); }
+  Vector2<F, Scalar> normal() const {
+    return Vector2<F, Scalar>(Eigen::Matrix<Scalar, 2, 1>(normalized().l_.template head<2>()));
+  }
   /// A unit direction along the line, (b, -a) / |(a, b)|.
   Vector2<F, Scalar> direction() const {
     const eigen_type n = normalized().l_;

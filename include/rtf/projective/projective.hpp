@@ -8,7 +8,6 @@
 #include <cmath>
 #include <optional>
 #include <ostream>
-#include <string>
 #include <type_traits>
 
 #include "rtf/detail/invertible.hpp"
@@ -58,10 +57,8 @@ class Projective {
   }
   /// Every affine map, rotation and rigid transform is a projective map (freely).
   explicit Projective(const Affine<To, From, Scalar, Dim>& a) : h_(a.matrix()) {}
-  explicit Projective(const rotation_type& r)
-      : h_(Affine<To, From, Scalar, Dim>(r).matrix()) {}
-  explicit Projective(const transform_type& t)
-      : h_(Affine<To, From, Scalar, Dim>(t).matrix()) {}
+  explicit Projective(const rotation_type& r) : h_(Affine<To, From, Scalar, Dim>(r).matrix()) {}
+  explicit Projective(const transform_type& t) : h_(Affine<To, From, Scalar, Dim>(t).matrix()) {}
   template <class OtherTo, class OtherFrom, class OtherScalar, int OtherDim>
   Projective(const Projective<OtherTo, OtherFrom, OtherScalar, OtherDim>&) {
     static_assert(detail::dimensions_must_match<Dim, OtherDim, OtherTo>::value);
@@ -80,7 +77,8 @@ class Projective {
 
   /// The inverse map. Throws rtf::InvalidArgument if the matrix is singular.
   Projective<From, To, Scalar, Dim> inverse() const {
-    return Projective<From, To, Scalar, Dim>(detail::value_or_fail(detail::checked_inverse(h_, "rtf::Projective::inverse")));
+    return Projective<From, To, Scalar, Dim>(
+        detail::value_or_fail(detail::checked_inverse(h_, "rtf::Projective::inverse")));
   }
   /// As inverse, but std::nullopt for a singular matrix.
   std::optional<Projective<From, To, Scalar, Dim>> try_inverse() const {
@@ -94,8 +92,9 @@ class Projective {
   Affine<To, From, Scalar, Dim> to_affine(Scalar tolerance = default_tolerance<Scalar>()) const {
     auto a = try_to_affine(tolerance);
     if (!a) {
-      detail::fail("rtf::Projective::to_affine: the perspective row is not zero (or the overall scale is), "
-                            "so the map is not affine");
+      detail::fail(
+          "rtf::Projective::to_affine: the perspective row is not zero (or the overall scale is), "
+          "so the map is not affine");
     }
     return *a;
   }
@@ -107,12 +106,10 @@ class Projective {
     return Affine<To, From, Scalar, Dim>(top);
   }
   /// The rigid transform this is, if it passes the affine and then the SO(n)/SE(n) check.
-  transform_type to_transform(
-      Scalar tolerance = default_tolerance<Scalar>()) const {
+  transform_type to_transform(Scalar tolerance = default_tolerance<Scalar>()) const {
     return to_affine(tolerance).to_transform(tolerance);
   }
-  std::optional<transform_type> try_to_transform(
-      Scalar tolerance = default_tolerance<Scalar>()) const {
+  std::optional<transform_type> try_to_transform(Scalar tolerance = default_tolerance<Scalar>()) const {
     const auto a = try_to_affine(tolerance);
     if (!a) return std::nullopt;
     return a->try_to_transform(tolerance);
@@ -121,7 +118,8 @@ class Projective {
   /// The same map in another scalar type.
   template <class NewScalar>
   Projective<To, From, NewScalar, Dim> cast() const {
-    return Projective<To, From, NewScalar, Dim>(Eigen::Matrix<NewScalar, Dim + 1, Dim + 1>(h_.template cast<NewScalar>()));
+    return Projective<To, From, NewScalar, Dim>(
+        Eigen::Matrix<NewScalar, Dim + 1, Dim + 1>(h_.template cast<NewScalar>()));
   }
   /// x = x * map, for a map of the From frame.
   template <class RightTo, class RightFrom, class RightScalar>

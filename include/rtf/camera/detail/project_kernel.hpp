@@ -13,12 +13,11 @@
 #include <cstdint>
 #include <limits>
 
-#include <Eigen/Core>
-
 #include "rtf/camera/detail/simd.hpp"
 
 #if defined(RTF_ENABLE_OPENMP) && !defined(_OPENMP)
-#error "rtf: RTF_ENABLE_OPENMP is defined but the compiler's OpenMP support is off (-fopenmp, or link OpenMP::OpenMP_CXX)"
+#error \
+    "rtf: RTF_ENABLE_OPENMP is defined but the compiler's OpenMP support is off (-fopenmp, or link OpenMP::OpenMP_CXX)"
 #endif
 #if defined(_OPENMP)
 #include <omp.h>
@@ -93,7 +92,6 @@ std::size_t points_until_aligned(const Scalar* out, std::size_t step, std::size_
 /// How far ahead of its use each streamed tile's input is prefetched, in points.
 inline constexpr std::size_t prefetch_ahead = 8 * projection_tile;
 
-
 // The tiles, once per instruction set (see project_kernel_tiles.hpp).
 #define RTF_DETAIL_PROJECTION_TILES 1
 namespace scalar_kernel {
@@ -130,33 +128,41 @@ std::size_t project_soa_serial(simd::Isa isa, const ProjectionRows<Scalar>& m, c
                                const Scalar* z, std::size_t n, Scalar* u, Scalar* v, bool stream) noexcept {
   switch (isa) {
 #if defined(RTF_SIMD_HAVE_AVX512)
-    case simd::Isa::avx512: return avx512_kernel::soa_serial(m, x, y, z, n, u, v, stream);
+    case simd::Isa::avx512:
+      return avx512_kernel::soa_serial(m, x, y, z, n, u, v, stream);
 #endif
 #if defined(RTF_SIMD_HAVE_AVX)
-    case simd::Isa::avx: return avx_kernel::soa_serial(m, x, y, z, n, u, v, stream);
+    case simd::Isa::avx:
+      return avx_kernel::soa_serial(m, x, y, z, n, u, v, stream);
 #endif
 #if defined(RTF_SIMD_X86)
-    case simd::Isa::sse2: return sse2_kernel::soa_serial(m, x, y, z, n, u, v, stream);
+    case simd::Isa::sse2:
+      return sse2_kernel::soa_serial(m, x, y, z, n, u, v, stream);
 #endif
-    default: return scalar_kernel::soa_serial(m, x, y, z, n, u, v, stream);
+    default:
+      return scalar_kernel::soa_serial(m, x, y, z, n, u, v, stream);
   }
 }
 
 /// Interleaved, one thread, on the kernel for `isa`.
 template <class Scalar>
-std::size_t project_interleaved_serial(simd::Isa isa, const ProjectionRows<Scalar>& m, const Scalar* xyz,
-                                       std::size_t n, Scalar* uv, bool stream) noexcept {
+std::size_t project_interleaved_serial(simd::Isa isa, const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n,
+                                       Scalar* uv, bool stream) noexcept {
   switch (isa) {
 #if defined(RTF_SIMD_HAVE_AVX512)
-    case simd::Isa::avx512: return avx512_kernel::interleaved_serial(m, xyz, n, uv, stream);
+    case simd::Isa::avx512:
+      return avx512_kernel::interleaved_serial(m, xyz, n, uv, stream);
 #endif
 #if defined(RTF_SIMD_HAVE_AVX)
-    case simd::Isa::avx: return avx_kernel::interleaved_serial(m, xyz, n, uv, stream);
+    case simd::Isa::avx:
+      return avx_kernel::interleaved_serial(m, xyz, n, uv, stream);
 #endif
 #if defined(RTF_SIMD_X86)
-    case simd::Isa::sse2: return sse2_kernel::interleaved_serial(m, xyz, n, uv, stream);
+    case simd::Isa::sse2:
+      return sse2_kernel::interleaved_serial(m, xyz, n, uv, stream);
 #endif
-    default: return scalar_kernel::interleaved_serial(m, xyz, n, uv, stream);
+    default:
+      return scalar_kernel::interleaved_serial(m, xyz, n, uv, stream);
   }
 }
 

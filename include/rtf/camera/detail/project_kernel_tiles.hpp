@@ -124,7 +124,7 @@ struct ShiftedStream {
   }
 
   std::size_t shift = 0;
-  Scalar* previous = nullptr;  // the output of the region's previous tile
+  Scalar* previous = nullptr;          // the output of the region's previous tile
   alignas(64) Scalar stage[2 * tile];  // the previous tile's values, then this tile's
 };
 
@@ -167,12 +167,12 @@ std::size_t partial_interleaved(const ProjectionRows<Scalar>& m, const Scalar* x
 /// points after the one at `at`, when it lies before `n`. A macro, not a function: g++ 12
 /// deems a function whose only effect is a conditional prefetch free of side effects
 /// (-fipa-pure-const) and deletes every call to it.
-#define RTF_DETAIL_PREFETCH_AHEAD(p, scalars, at, n)                                    \
-  do {                                                                                \
-    if ((at) + prefetch_ahead + projection_tile <= (n)) {                             \
-      const std::size_t bytes = (scalars) * projection_tile * sizeof(*(p));           \
-      simd::prefetch((p) + (scalars) * ((at) + prefetch_ahead), bytes);               \
-    }                                                                                 \
+#define RTF_DETAIL_PREFETCH_AHEAD(p, scalars, at, n)                        \
+  do {                                                                      \
+    if ((at) + prefetch_ahead + projection_tile <= (n)) {                   \
+      const std::size_t bytes = projection_tile * (scalars) * sizeof(*(p)); \
+      simd::prefetch((p) + (scalars) * ((at) + prefetch_ahead), bytes);     \
+    }                                                                       \
   } while (false)
 
 /// Sums f(at, region) over the start `at` of every whole tile in [begin, n) and sets
@@ -291,8 +291,8 @@ std::size_t soa_serial(const ProjectionRows<Scalar>& m, const Scalar* RTF_RESTRI
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
-  const std::size_t shift = prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment)
-                                                              : never;
+  const std::size_t shift =
+      prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment) : never;
   if (shift != never && prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
   if (shift == 0) {
     valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {

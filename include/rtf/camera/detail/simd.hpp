@@ -15,8 +15,7 @@
 
 #include "rtf/camera/detail/project_point.hpp"
 
-#if !defined(RTF_DISABLE_SIMD) && \
-    (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
+#if !defined(RTF_DISABLE_SIMD) && (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
 #include <immintrin.h>
 #define RTF_SIMD_X86 1
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(RTF_DISABLE_SIMD_DISPATCH)
@@ -29,7 +28,6 @@
 #define RTF_SIMD_HAVE_AVX512 1
 #endif
 #endif
-
 
 // Regions of code compiled for an instruction set the baseline may lack.
 #if defined(RTF_SIMD_DISPATCH) && defined(__clang__)
@@ -426,7 +424,6 @@ struct vec<float> {
 }  // namespace sse2
 #endif
 
-
 namespace scalar {
 /// One point at a time, with the vector interface: the kernel for CPUs without a known
 /// vector unit, written so that compilers may still vectorize its fixed-size loops.
@@ -470,19 +467,25 @@ inline const char* isa_name(Isa isa) {
   constexpr bool fma = false;
 #endif
   switch (isa) {
-    case Isa::avx512: return fma ? "AVX-512F + FMA" : "AVX-512F";
-    case Isa::avx: return fma ? "AVX + FMA" : "AVX";
-    case Isa::sse2: return fma ? "SSE2 + FMA" : "SSE2";
-    default: return "portable C++";
+    case Isa::avx512:
+      return fma ? "AVX-512F + FMA" : "AVX-512F";
+    case Isa::avx:
+      return fma ? "AVX + FMA" : "AVX";
+    case Isa::sse2:
+      return fma ? "SSE2 + FMA" : "SSE2";
+    default:
+      return "portable C++";
   }
 }
 
 /// Whether this build has the kernel for `isa` and this CPU can run it.
 inline bool runnable(Isa isa) {
   switch (isa) {
-    case Isa::scalar: return true;
+    case Isa::scalar:
+      return true;
 #if defined(RTF_SIMD_X86)
-    case Isa::sse2: return true;
+    case Isa::sse2:
+      return true;
 #endif
 #if defined(RTF_SIMD_HAVE_AVX)
     case Isa::avx:
@@ -500,7 +503,8 @@ inline bool runnable(Isa isa) {
       return __builtin_cpu_supports("avx512f");
 #endif
 #endif
-    default: return false;
+    default:
+      return false;
   }
 }
 
