@@ -176,16 +176,31 @@ struct scalars_must_match {
   static constexpr bool value = std::is_same_v<Left, Right>;
 };
 
-/// The fallback of composable_v. Next to each of its operator* overloads, rtf declares an
-/// overload of composable_pair for the same operand types, whose result says whether the
-/// product compiles; the tag makes argument-dependent lookup find them all, wherever they
-/// are declared.
-struct composable_tag {};
-constexpr std::false_type composable_pair(composable_tag, const void*, const void*) noexcept { return {}; }
+// composable_v, from what each type declares: a map (rotation, transform, affine or projective
+// map) its product family, whose members multiply each other, and an operand (point, vector,
+// batch, homogeneous point, line) the families that act on it.
+enum class product_family : unsigned { rigid = 1, affine = 2, projective = 4 };
+constexpr unsigned families(product_family f) noexcept { return static_cast<unsigned>(f); }
+template <class... F>
+constexpr unsigned families(product_family f, F... rest) noexcept {
+  return static_cast<unsigned>(f) | families(rest...);
+}
 
+template <class X, class Y, class = void>
+struct composable_maps : std::false_type {};
 template <class X, class Y>
-using composable_pair_t =
-    decltype(composable_pair(composable_tag{}, static_cast<const X*>(nullptr), static_cast<const Y*>(nullptr)));
+struct composable_maps<X, Y, std::void_t<decltype(X::family), decltype(Y::family)>>
+    : std::bool_constant<X::family == Y::family && same_frame<typename X::from_frame, typename Y::to_frame> &&
+                         std::is_same_v<typename X::scalar_type, typename Y::scalar_type> &&
+                         X::dimension == Y::dimension> {};
+
+template <class X, class Y, class = void>
+struct composable_action : std::false_type {};
+template <class X, class Y>
+struct composable_action<X, Y, std::void_t<decltype(X::family), decltype(Y::acted_on_by)>>
+    : std::bool_constant<
+          (Y::acted_on_by & families(X::family)) != 0 && same_frame<typename X::from_frame, typename Y::frame> &&
+          std::is_same_v<typename X::scalar_type, typename Y::scalar_type> && X::dimension == Y::dimension> {};
 
 }  // namespace detail
 
@@ -194,7 +209,8 @@ using composable_pair_t =
 /// lines): the frames chain, the scalars and dimensions match, and rtf defines the product.
 /// For generic code that must choose without tripping rtf's static_asserts.
 template <class X, class Y>
-inline constexpr bool composable_v = detail::composable_pair_t<std::decay_t<X>, std::decay_t<Y>>::value;
+inline constexpr bool composable_v = detail::composable_maps<std::decay_t<X>, std::decay_t<Y>>::value ||
+                                     detail::composable_action<std::decay_t<X>, std::decay_t<Y>>::value;
 
 }  // namespace rtf
 

@@ -46,6 +46,8 @@ class Coordinates {
   using frame = F;
   using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
   static constexpr int dimension = Dim;
+  /// Rigid and affine maps act on points and vectors.
+  static constexpr unsigned acted_on_by = families(product_family::rigid, product_family::affine);
 
   const eigen_type& eigen() const noexcept { return c_; }
   Scalar x() const { return c_.x(); }
@@ -273,6 +275,9 @@ class Points {
   using scalar_type = Scalar;
   using frame = F;
   using eigen_type = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>;
+  static constexpr int dimension = 3;
+  /// Rotations and rigid transforms act on a batch at once.
+  static constexpr unsigned acted_on_by = detail::families(detail::product_family::rigid);
 
   Points() = default;
   /// n points, all at the origin of F.

@@ -48,6 +48,7 @@ class RotationBase {
   using to_frame = To;
   using from_frame = From;
   static constexpr int dimension = Dim;
+  static constexpr product_family family = product_family::rigid;
   using matrix_type = Eigen::Matrix<Scalar, Dim, Dim>;
   /// The rotation class of this dimension between other frames or scalars.
   template <class NewTo, class NewFrom, class NewScalar = Scalar>
@@ -157,25 +158,6 @@ class RotationBase {
 }  // namespace rtf::detail
 
 namespace rtf {
-
-namespace detail {
-// composable_v: the products defined below, and whether they compile.
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const RotationBase<A, B, S1, D1>*, const RotationBase<C, D, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const RotationBase<A, B, S1, D1>*, const Coordinates<Kind, F, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, class F, class S2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == 3> composable_pair(
-    composable_tag, const RotationBase<A, B, S1, D1>*, const Points<F, S2>*) noexcept {
-  return {};
-}
-}  // namespace detail
 
 /// Rotation<A, B> * Rotation<B, C> -> Rotation<A, C>, in the plane or in space: R_C^A =
 /// R_B^A R_C^B (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.4).

@@ -105,6 +105,7 @@ class TransformBase {
   using to_frame = To;
   using from_frame = From;
   static constexpr int dimension = Dim;
+  static constexpr product_family family = product_family::rigid;
   using rotation_type = typename space<Dim>::template rotation<To, From, Scalar>;
   using translation_type = typename space<Dim>::template vector<To, Scalar>;
   using matrix_type = Eigen::Matrix<Scalar, Dim + 1, Dim + 1>;
@@ -261,35 +262,6 @@ class TransformBase {
 }  // namespace rtf::detail
 
 namespace rtf {
-
-namespace detail {
-// composable_v: the products defined below, and whether they compile.
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const TransformBase<A, B, S1, D1>*, const TransformBase<C, D, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const TransformBase<A, B, S1, D1>*, const RotationBase<C, D, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const RotationBase<A, B, S1, D1>*, const TransformBase<C, D, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const TransformBase<A, B, S1, D1>*, const Coordinates<Kind, F, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, class F, class S2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == 3> composable_pair(
-    composable_tag, const TransformBase<A, B, S1, D1>*, const Points<F, S2>*) noexcept {
-  return {};
-}
-}  // namespace detail
 
 /// Transform<A, B> * Transform<B, C> -> Transform<A, C>, in the plane or in space:
 /// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong et al., 2.7).

@@ -38,6 +38,7 @@ class Affine {
   using to_frame = To;
   using from_frame = From;
   static constexpr int dimension = Dim;
+  static constexpr detail::product_family family = detail::product_family::affine;
   using linear_type = Eigen::Matrix<Scalar, Dim, Dim>;
   using translation_type = Eigen::Matrix<Scalar, Dim, 1>;
   using affine_matrix_type = Eigen::Matrix<Scalar, Dim, Dim + 1>;
@@ -215,25 +216,6 @@ template <class To, class From, class Scalar = double>
 using Affine2 = Affine<To, From, Scalar, 2>;
 template <class To, class From, class Scalar = double>
 using Affine3 = Affine<To, From, Scalar, 3>;
-
-namespace detail {
-// composable_v: the products defined below, and whether they compile.
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const Affine<A, B, S1, D1>*, const Affine<C, D, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const Affine<A, B, S1, D1>*, const Coordinates<Kind, F, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, class F, class S2, int D2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const Affine<A, B, S1, D1>*, const Homogeneous<F, S2, D2>*) noexcept {
-  return {};
-}
-}  // namespace detail
 
 /// Affine<A, B> * Affine<B, C> -> Affine<A, C>: [A1 A2, A1 b2 + b1].
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>

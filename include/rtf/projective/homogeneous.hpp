@@ -29,6 +29,9 @@ class Homogeneous {
   using scalar_type = Scalar;
   using frame = F;
   static constexpr int dimension = Dim;
+  /// Affine and projective maps act on homogeneous points.
+  static constexpr unsigned acted_on_by =
+      detail::families(detail::product_family::affine, detail::product_family::projective);
   using eigen_type = Eigen::Matrix<Scalar, Dim + 1, 1>;
   using point_type = point_t<F, Scalar, Dim>;
   using vector_type = vector_t<F, Scalar, Dim>;

@@ -29,6 +29,9 @@ class Line2 {
   using scalar_type = Scalar;
   using frame = F;
   using eigen_type = Eigen::Matrix<Scalar, 3, 1>;
+  static constexpr int dimension = 2;
+  /// Projective maps of the plane act on lines (by the inverse transpose).
+  static constexpr unsigned acted_on_by = detail::families(detail::product_family::projective);
 
   /// From (a, b, c). Throws rtf::InvalidArgument if all are zero or one is not finite.
   template <class Derived>

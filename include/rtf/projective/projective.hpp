@@ -42,6 +42,7 @@ class Projective {
   using to_frame = To;
   using from_frame = From;
   static constexpr int dimension = Dim;
+  static constexpr detail::product_family family = detail::product_family::projective;
   using matrix_type = Eigen::Matrix<Scalar, Dim + 1, Dim + 1>;
   using rotation_type = typename detail::space<Dim>::template rotation<To, From, Scalar>;
   using transform_type = typename detail::space<Dim>::template transform<To, From, Scalar>;
@@ -155,25 +156,6 @@ template <class To, class From, class Scalar = double>
 using Projective2 = Projective<To, From, Scalar, 2>;
 template <class To, class From, class Scalar = double>
 using Projective3 = Projective<To, From, Scalar, 3>;
-
-namespace detail {
-// composable_v: the products defined below, and whether they compile.
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-constexpr std::bool_constant<same_frame<B, C> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const Projective<A, B, S1, D1>*, const Projective<C, D, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, class F, class S2, int D2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == D2> composable_pair(
-    composable_tag, const Projective<A, B, S1, D1>*, const Homogeneous<F, S2, D2>*) noexcept {
-  return {};
-}
-template <class A, class B, class S1, int D1, class F, class S2>
-constexpr std::bool_constant<same_frame<B, F> && std::is_same_v<S1, S2> && D1 == 2> composable_pair(
-    composable_tag, const Projective<A, B, S1, D1>*, const Line2<F, S2>*) noexcept {
-  return {};
-}
-}  // namespace detail
 
 /// Projective<A, B> * Projective<B, C> -> Projective<A, C>.
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
