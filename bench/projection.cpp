@@ -82,6 +82,22 @@ void rtf_soa(benchmark::State& state) {
   set_counters<S>(state, n);
 }
 
+// u and v in one buffer, v right after u: for most n their cache lines start at different
+// points (v = u + n), the case the kernel's shifted streaming exists for.
+template <class S>
+void rtf_soa_one_output_buffer(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S> s(n);
+  std::vector<S> out(2 * n + 1);
+  S* u = out.data();
+  S* v = out.data() + n + 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.camera.project(s.x.data(), s.y.data(), s.z.data(), n, u, v));
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
 template <class S>
 void rtf_interleaved(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
@@ -303,12 +319,14 @@ void sizes(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK_TEMPLATE(rtf_soa, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_one_output_buffer, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(naive_isometry_loop, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(eigen_one_liner, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(floor_memory_copy, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(floor_divide, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_soa, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_one_output_buffer, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(naive_isometry_loop, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(eigen_one_liner, float)->Apply(sizes);
