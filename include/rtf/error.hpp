@@ -19,34 +19,52 @@ class InvalidArgument : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// RTF_COLD: for the functions that build and throw error messages. Kept out of line, so that
+/// the many frame-typed factories that may fail do not each carry a copy of that code.
+#if defined(__GNUC__) || defined(__clang__)
+#define RTF_COLD __attribute__((noinline, cold))
+#elif defined(_MSC_VER)
+#define RTF_COLD __declspec(noinline)
+#else
+#define RTF_COLD
+#endif
+
 namespace detail {
 
 /// Every failed check of rtf ends here: it throws rtf::InvalidArgument with `message`.
-[[noreturn]] inline void fail(const std::string& message) { throw InvalidArgument(message); }
+[[noreturn]] RTF_COLD inline void fail(const std::string& message) { throw InvalidArgument(message); }
+
+/// `function`: `why`, thrown.
+[[noreturn]] RTF_COLD inline void fail(const char* function, const char* why) {
+  fail(std::string(function) + ": " + why);
+}
 
 /// What a checked factory computes, written once for its throwing and its try_ spelling:
-/// the value when the input is valid, else the sentence saying why it is not.
+/// the value when the input is valid, else the function and the sentence saying why not.
+/// Plain pointers to static text, so that a verdict costs its callers nothing to destroy
+/// (the checks whose message carries numbers, from_matrix's, build it only when they throw).
 template <class T>
 struct Verdict {
   std::optional<T> value;
-  std::string why;
+  const char* function = nullptr;
+  const char* why = nullptr;
 };
 
 /// A valid verdict.
 template <class T>
 Verdict<T> valid(T value) {
-  return {std::optional<T>(std::move(value)), {}};
+  return {std::optional<T>(std::move(value)), nullptr, nullptr};
 }
 /// An invalid verdict: `function`: `why`.
 template <class T>
-Verdict<T> invalid(const char* function, const std::string& why) {
-  return {std::nullopt, std::string(function) + ": " + why};
+Verdict<T> invalid(const char* function, const char* why) {
+  return {std::nullopt, function, why};
 }
 
 /// The value, or rtf::InvalidArgument with the reason (the throwing spelling).
 template <class T>
 T value_or_fail(Verdict<T>&& verdict) {
-  if (!verdict.value) fail(verdict.why);
+  if (!verdict.value) fail(verdict.function, verdict.why);
   return std::move(*verdict.value);
 }
 

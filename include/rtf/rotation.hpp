@@ -161,7 +161,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   template <class Derived>
   static Rotation nearest(const Eigen::MatrixBase<Derived>& m) {
     Base::template check_shape<Derived>();
-    return Base::from_verdict(detail::nearest_rotation_matrix(matrix_type(m)));
+    return Rotation(detail::trusted, detail::value_or_fail(detail::nearest_rotation_matrix(matrix_type(m))));
   }
   /// As nearest, but std::nullopt where it throws.
   template <class Derived>
@@ -187,7 +187,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   template <class Derived>
   static Rotation from_axis_angle(const Eigen::MatrixBase<Derived>& axis, Scalar angle) {
     static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation axis is a 3-vector");
-    return Base::from_verdict(detail::axis_angle_matrix(vector_type(axis), angle));
+    return Rotation(detail::trusted, detail::value_or_fail(detail::axis_angle_matrix(vector_type(axis), angle)));
   }
   static Rotation from_axis_angle(const AxisAngle<Scalar>& aa) { return from_axis_angle(aa.axis, aa.angle); }
   /// As from_axis_angle, but std::nullopt where it throws.
@@ -216,7 +216,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   template <class Derived>
   static Rotation from_rotation_vector(const Eigen::MatrixBase<Derived>& r) {
     static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation vector is a 3-vector");
-    return Base::from_verdict(detail::rotation_vector_matrix(vector_type(r)));
+    return Rotation(detail::trusted, detail::value_or_fail(detail::rotation_vector_matrix(vector_type(r))));
   }
   /// As from_rotation_vector, but std::nullopt where it throws.
   template <class Derived>
@@ -242,7 +242,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// From a quaternion. A non-unit quaternion is normalized (its rotation is that of
   /// q / |q|); a zero or non-finite one throws rtf::InvalidArgument.
   static Rotation from_quaternion(const Eigen::Quaternion<Scalar>& q) {
-    return Base::from_verdict(detail::quaternion_matrix(q));
+    return Rotation(detail::trusted, detail::value_or_fail(detail::quaternion_matrix(q)));
   }
   /// From the quaternion w + x i + y j + z k, scalar first (normalized, as from_quaternion).
   static Rotation from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
@@ -274,7 +274,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   /// rtf::InvalidArgument for a NaN or Inf angle.
   template <class Seq>
   static Rotation from_euler(Scalar a1, Scalar a2, Scalar a3) {
-    return Base::from_verdict(detail::euler_angles_matrix<Seq>(a1, a2, a3));
+    return Rotation(detail::trusted, detail::value_or_fail(detail::euler_angles_matrix<Seq>(a1, a2, a3)));
   }
   template <class Seq>
   static Rotation from_euler(const std::array<Scalar, 3>& a) {

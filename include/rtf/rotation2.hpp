@@ -47,7 +47,9 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
 
   /// The rotation by `angle` (radians, counter-clockwise). Throws rtf::InvalidArgument
   /// for a NaN or Inf angle.
-  static Rotation2 from_angle(Scalar angle) { return Base::from_verdict(angle_matrix(angle)); }
+  static Rotation2 from_angle(Scalar angle) {
+    return Rotation2(detail::trusted, detail::value_or_fail(angle_matrix(angle)));
+  }
   /// As from_angle, but std::nullopt for a NaN or Inf angle.
   static std::optional<Rotation2> try_from_angle(Scalar angle) { return Base::try_from_verdict(angle_matrix(angle)); }
   /// exp of so(2): the rotation by `angle`, unchecked (NaN propagates), for optimizers.
@@ -63,7 +65,7 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
   template <class Derived>
   static Rotation2 nearest(const Eigen::MatrixBase<Derived>& m) {
     Base::template check_shape<Derived>();
-    return Base::from_verdict(nearest_matrix(m));
+    return Rotation2(detail::trusted, detail::value_or_fail(nearest_matrix(m)));
   }
   /// As nearest, but std::nullopt where it throws.
   template <class Derived>

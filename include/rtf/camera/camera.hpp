@@ -109,8 +109,10 @@ Verdict<CameraParts<Scalar>> decompose_projection(Eigen::Matrix<Scalar, 3, 4> p)
   k(2, 2) = Scalar(1);
   // R is orthonormal to rounding by construction; the check only guards against NaN from
   // a P at the edge of the range.
-  const std::string defect = rotation_matrix_defect(r, Scalar(1e4) * std::numeric_limits<Scalar>::epsilon());
-  if (!defect.empty()) return invalid<Parts>(function, "R is not a rotation: " + defect);
+  if (!rotation_matrix_defect(r, Scalar(1e4) * std::numeric_limits<Scalar>::epsilon()).empty()) {
+    return invalid<Parts>(function,
+                          "the rotation of the decomposition is not orthonormal (P is at the edge of the range)");
+  }
   return valid(Parts{k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1), r, t});
 }
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -31,12 +32,18 @@ std::string invertibility_defect(const Eigen::MatrixBase<Derived>& m) {
   return why.str();
 }
 
-/// m^-1, or why there is none, naming `function`.
+/// m^-1, or rtf::InvalidArgument naming `function` and the determinant.
 template <class Scalar, int N>
-Verdict<Eigen::Matrix<Scalar, N, N>> checked_inverse(const Eigen::Matrix<Scalar, N, N>& m, const char* function) {
+Eigen::Matrix<Scalar, N, N> inverse_or_fail(const Eigen::Matrix<Scalar, N, N>& m, const char* function) {
   const std::string defect = invertibility_defect(m);
-  if (!defect.empty()) return invalid<Eigen::Matrix<Scalar, N, N>>(function, defect);
-  return valid(Eigen::Matrix<Scalar, N, N>(m.inverse()));
+  if (!defect.empty()) fail(std::string(function) + ": " + defect);
+  return m.inverse();
+}
+/// m^-1, or std::nullopt for a singular m.
+template <class Scalar, int N>
+std::optional<Eigen::Matrix<Scalar, N, N>> inverse_if_regular(const Eigen::Matrix<Scalar, N, N>& m) {
+  if (!invertibility_defect(m).empty()) return std::nullopt;
+  return Eigen::Matrix<Scalar, N, N>(m.inverse());
 }
 
 }  // namespace rtf::detail

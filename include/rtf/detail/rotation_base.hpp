@@ -25,14 +25,19 @@ struct trusted_t {
 };
 inline constexpr trusted_t trusted{};
 
-/// M as a rotation, or why not, naming `function` and the defect (see
-/// rotation_matrix_defect). Frame-free, so that each pair of frames adds no code of its own.
+/// M, if it is a rotation within `tolerance`; else rtf::InvalidArgument naming `function`,
+/// the defect and its size (rotation_matrix_defect). Frame-free, so that each pair of frames
+/// adds no code of its own.
 template <class Scalar, int Dim>
-Verdict<Eigen::Matrix<Scalar, Dim, Dim>> checked_rotation_matrix(const Eigen::Matrix<Scalar, Dim, Dim>& m,
-                                                                 Scalar tolerance, const char* function) {
+Eigen::Matrix<Scalar, Dim, Dim> rotation_or_fail(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance,
+                                                 const char* function) {
   const std::string defect = rotation_matrix_defect(m, tolerance);
-  if (!defect.empty()) return invalid<Eigen::Matrix<Scalar, Dim, Dim>>(function, defect);
-  return valid(m);
+  if (!defect.empty()) fail(std::string(function) + ": " + defect);
+  return m;
+}
+template <class Scalar, int Dim>
+bool is_rotation(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance) {
+  return rotation_matrix_defect(m, tolerance).empty();
 }
 
 /// An element of SO(Dim), Dim = 2 or 3, mapping coordinates in From to coordinates in To:
@@ -62,14 +67,16 @@ class RotationBase {
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& m, Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    return from_verdict(checked_rotation_matrix(matrix_type(m), tolerance, self_type::from_matrix_name));
+    return self_type(trusted, rotation_or_fail(matrix_type(m), tolerance, self_type::from_matrix_name));
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>
   static std::optional<self_type> try_from_matrix(const Eigen::MatrixBase<Derived>& m,
                                                   Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    return try_from_verdict(checked_rotation_matrix(matrix_type(m), tolerance, self_type::from_matrix_name));
+    const matrix_type r = m;
+    if (!is_rotation(r, tolerance)) return std::nullopt;
+    return self_type(trusted, r);
   }
   /// For callers who guarantee M is a rotation: checked by an assertion in debug builds
   /// only. Garbage in gives garbage out in release builds.
@@ -125,9 +132,6 @@ class RotationBase {
   }
 
  protected:
-  static self_type from_verdict(Verdict<matrix_type>&& verdict) {
-    return self_type(trusted, value_or_fail(std::move(verdict)));
-  }
   static std::optional<self_type> try_from_verdict(Verdict<matrix_type>&& verdict) {
     if (!verdict.value) return std::nullopt;
     return self_type(trusted, *verdict.value);

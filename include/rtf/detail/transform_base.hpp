@@ -84,13 +84,14 @@ std::string rigid_matrix_defect(const Eigen::MatrixBase<Derived>& h, typename De
   return {};
 }
 
-/// H as a rigid transform, or why not, naming `function` and the defect.
+/// H, if it is a rigid transform within `tolerance`; else rtf::InvalidArgument naming
+/// `function` and the defect (rigid_matrix_defect).
 template <int Dim, class Scalar>
-Verdict<Eigen::Matrix<Scalar, Dim + 1, Dim + 1>> checked_rigid_matrix(const Eigen::Matrix<Scalar, Dim + 1, Dim + 1>& h,
-                                                                      Scalar tolerance, const char* function) {
+Eigen::Matrix<Scalar, Dim + 1, Dim + 1> rigid_or_fail(const Eigen::Matrix<Scalar, Dim + 1, Dim + 1>& h,
+                                                      Scalar tolerance, const char* function) {
   const std::string defect = rigid_matrix_defect<Dim>(h, tolerance);
-  if (!defect.empty()) return invalid<Eigen::Matrix<Scalar, Dim + 1, Dim + 1>>(function, defect);
-  return valid(h);
+  if (!defect.empty()) fail(std::string(function) + ": " + defect);
+  return h;
 }
 
 /// An element of SE(Dim), Dim = 2 or 3: the rigid motion p_To = R p_From + d, homogeneous
@@ -128,16 +129,16 @@ class TransformBase {
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& h, Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    return unchecked(value_or_fail(checked_rigid_matrix<Dim>(matrix_type(h), tolerance, self_type::from_matrix_name)));
+    return unchecked(rigid_or_fail<Dim>(matrix_type(h), tolerance, self_type::from_matrix_name));
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>
   static std::optional<self_type> try_from_matrix(const Eigen::MatrixBase<Derived>& h,
                                                   Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    auto verdict = checked_rigid_matrix<Dim>(matrix_type(h), tolerance, self_type::from_matrix_name);
-    if (!verdict.value) return std::nullopt;
-    return unchecked(*verdict.value);
+    const matrix_type m = h;
+    if (!rigid_matrix_defect<Dim>(m, tolerance).empty()) return std::nullopt;
+    return unchecked(m);
   }
   /// For callers who guarantee H is a rigid transform: checked by an assertion in debug
   /// builds only.

@@ -148,13 +148,13 @@ class Affine {
 
   /// The inverse map [A^-1, -A^-1 b]. Throws rtf::InvalidArgument if A is singular.
   Affine<From, To, Scalar, Dim> inverse() const {
-    return inverse_from(detail::value_or_fail(detail::checked_inverse(linear(), "rtf::Affine::inverse")));
+    return inverse_from(detail::inverse_or_fail(linear(), "rtf::Affine::inverse"));
   }
   /// As inverse, but std::nullopt for a singular A.
   std::optional<Affine<From, To, Scalar, Dim>> try_inverse() const {
-    const auto inv = detail::checked_inverse(linear(), "rtf::Affine::inverse");
-    if (!inv.value) return std::nullopt;
-    return inverse_from(*inv.value);
+    const auto inv = detail::inverse_if_regular(linear());
+    if (!inv) return std::nullopt;
+    return inverse_from(*inv);
   }
 
   /// The rigid transform this is, if A is a rotation (within `tolerance`); else

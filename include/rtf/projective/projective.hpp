@@ -78,14 +78,13 @@ class Projective {
 
   /// The inverse map. Throws rtf::InvalidArgument if the matrix is singular.
   Projective<From, To, Scalar, Dim> inverse() const {
-    return Projective<From, To, Scalar, Dim>(
-        detail::value_or_fail(detail::checked_inverse(h_, "rtf::Projective::inverse")));
+    return Projective<From, To, Scalar, Dim>(detail::inverse_or_fail(h_, "rtf::Projective::inverse"));
   }
   /// As inverse, but std::nullopt for a singular matrix.
   std::optional<Projective<From, To, Scalar, Dim>> try_inverse() const {
-    const auto inv = detail::checked_inverse(h_, "rtf::Projective::inverse");
-    if (!inv.value) return std::nullopt;
-    return Projective<From, To, Scalar, Dim>(*inv.value);
+    const auto inv = detail::inverse_if_regular(h_);
+    if (!inv) return std::nullopt;
+    return Projective<From, To, Scalar, Dim>(*inv);
   }
 
   /// The affine map this is, if its last row is (0 ... 0 s) with s != 0 (within
@@ -189,7 +188,7 @@ Line2<A, S1> operator*(const Projective<A, B, S1, 2>& map, const Line2<F, S2>& l
   constexpr bool ok = detail::map_must_accept<B, F>::value && detail::scalars_must_match<S1, S2>::value;
   if constexpr (ok) {
     const Eigen::Matrix<S1, 3, 3> inverse =
-        detail::value_or_fail(detail::checked_inverse(map.matrix(), "rtf: mapping a line by a Projective"));
+        detail::inverse_or_fail(map.matrix(), "rtf: mapping a line by a Projective");
     return Line2<A, S1>(Eigen::Matrix<S1, 3, 1>(inverse.transpose() * l.eigen()));
   } else {
     return Line2<A, S1>::at_infinity();

@@ -33,10 +33,9 @@
 /// (non-temporal) stores, which do not read the destination lines into the cache first:
 /// a result larger than the core's L2 cache will not be read again before it is evicted,
 /// and skipping the read removes a third of the memory traffic. Below it, normal stores
-/// keep the result in cache for the caller. 1 MiB is where streaming began to win on the
-/// reference machine (BENCH.md: 2 MiB L2; at 1.5 MiB of doubles, 1.1 against 1.7 ns per
-/// point; at 160 KiB, 0.87 against 0.65 interleaved). Override by defining it before
-/// including rtf.
+/// keep the result in cache for the caller. 1 MiB is half the L2 of the machine BENCH.md
+/// describes, where streaming starts to win (BENCH.md, "Kernel design"). Override by
+/// defining it before including rtf.
 #if !defined(RTF_PROJECTION_STREAM_BYTES)
 #define RTF_PROJECTION_STREAM_BYTES (std::size_t{1} << 20)
 #endif
@@ -73,9 +72,8 @@ inline ProjectionPolicy default_projection_policy() {
 
 /// Streaming stores start on a cache line: a write-combining buffer is written to memory
 /// as one burst only when its whole 64-byte line has been filled, and the four regions of
-/// sum_over_streamed_tiles keep several lines open at once. With 16-byte (SSE2) stores
-/// aligned to 16 only, lines straddled tiles and were flushed half-filled: at -O2 without
-/// -march the 1e7-point structure-of-arrays kernel ran at 3x the memory floor.
+/// sum_over_streamed_tiles keep several lines open at once; lines that straddle tiles are
+/// flushed half-filled (BENCH.md, "Kernel design").
 inline constexpr std::size_t stream_alignment = 64;
 
 /// Points to process before `out` (advancing `step` scalars per point) is aligned to
@@ -91,6 +89,29 @@ std::size_t points_until_aligned(const Scalar* out, std::size_t step, std::size_
 
 /// How far ahead of its use each streamed tile's input is prefetched, in points.
 inline constexpr std::size_t prefetch_ahead = 8 * projection_tile;
+
+/// Calls f(begin, end) for contiguous chunks of [0, n), one per OpenMP thread, each a
+/// whole number of tiles but the last, and sums the results. Every point is computed the
+/// same way whichever chunk holds it, so the output does not depend on the thread count.
+template <class F>
+std::size_t split_across_threads(std::size_t n, F f) noexcept {
+#if defined(_OPENMP)
+  std::size_t valid = 0;
+#pragma omp parallel reduction(+ : valid)
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t tiles = (n + projection_tile - 1) / projection_tile;
+    const std::size_t per_thread = (tiles + threads - 1) / threads * projection_tile;
+    const std::size_t begin = thread * per_thread < n ? thread * per_thread : n;
+    const std::size_t end = begin + per_thread < n ? begin + per_thread : n;
+    if (begin < end) valid += f(begin, end);
+  }
+  return valid;
+#else
+  return f(std::size_t{0}, n);
+#endif
+}
 
 // The tiles, once per instruction set (see project_kernel_tiles.hpp).
 #define RTF_DETAIL_PROJECTION_TILES 1
@@ -122,101 +143,56 @@ RTF_SIMD_END
 #endif
 #undef RTF_DETAIL_PROJECTION_TILES
 
-/// Structure of arrays, one thread, on the kernel for `isa`.
-template <class Scalar>
-std::size_t project_soa_serial(simd::Isa isa, const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y,
-                               const Scalar* z, std::size_t n, Scalar* u, Scalar* v, bool stream) noexcept {
-  switch (isa) {
-#if defined(RTF_SIMD_HAVE_AVX512)
-    case simd::Isa::avx512:
-      return avx512_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-#endif
-#if defined(RTF_SIMD_HAVE_AVX)
-    case simd::Isa::avx:
-      return avx_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-#endif
-#if defined(RTF_SIMD_X86)
-    case simd::Isa::sse2:
-      return sse2_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-#endif
-    default:
-      return scalar_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-  }
-}
-
-/// Interleaved, one thread, on the kernel for `isa`.
-template <class Scalar>
-std::size_t project_interleaved_serial(simd::Isa isa, const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n,
-                                       Scalar* uv, bool stream) noexcept {
-  switch (isa) {
-#if defined(RTF_SIMD_HAVE_AVX512)
-    case simd::Isa::avx512:
-      return avx512_kernel::interleaved_serial(m, xyz, n, uv, stream);
-#endif
-#if defined(RTF_SIMD_HAVE_AVX)
-    case simd::Isa::avx:
-      return avx_kernel::interleaved_serial(m, xyz, n, uv, stream);
-#endif
-#if defined(RTF_SIMD_X86)
-    case simd::Isa::sse2:
-      return sse2_kernel::interleaved_serial(m, xyz, n, uv, stream);
-#endif
-    default:
-      return scalar_kernel::interleaved_serial(m, xyz, n, uv, stream);
-  }
-}
-
-/// Calls f(begin, end) for contiguous chunks of [0, n), one per OpenMP thread, each a
-/// whole number of tiles but the last, and sums the results. Every point is computed the
-/// same way whichever chunk holds it, so the output does not depend on the thread count.
-template <class F>
-std::size_t split_across_threads(std::size_t n, F f) noexcept {
-#if defined(_OPENMP)
-  std::size_t valid = 0;
-#pragma omp parallel reduction(+ : valid)
-  {
-    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t tiles = (n + projection_tile - 1) / projection_tile;
-    const std::size_t per_thread = (tiles + threads - 1) / threads * projection_tile;
-    const std::size_t begin = thread * per_thread < n ? thread * per_thread : n;
-    const std::size_t end = begin + per_thread < n ? begin + per_thread : n;
-    if (begin < end) valid += f(begin, end);
-  }
-  return valid;
-#else
-  return f(std::size_t{0}, n);
-#endif
-}
-
-/// Structure of arrays: x, y, z in, u, v out, following `policy`. Returns the number of
-/// valid pixels. Inputs and outputs must not overlap.
+/// Structure of arrays: x, y, z in, u, v out, following `policy`: the kernel for its
+/// instruction set, split across threads, streamed or not (project_kernel_tiles.hpp). Returns
+/// the number of valid pixels. Inputs and outputs must not overlap.
 template <class Scalar>
 std::size_t project_soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
                         std::size_t n, Scalar* u, Scalar* v,
                         const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
-  if (n >= policy.parallel_above_points) {
-    return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
-      return project_soa_serial(policy.isa, m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin,
-                                stream);
-    });
+  const bool parallel = n >= policy.parallel_above_points;
+  switch (policy.isa) {
+#if defined(RTF_SIMD_HAVE_AVX512)
+    case simd::Isa::avx512:
+      return avx512_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+    case simd::Isa::avx:
+      return avx_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
+#endif
+#if defined(RTF_SIMD_X86)
+    case simd::Isa::sse2:
+      return sse2_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
+#endif
+    default:
+      return scalar_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
   }
-  return project_soa_serial(policy.isa, m, x, y, z, n, u, v, stream);
 }
 
-/// Interleaved: x0 y0 z0 x1 ... in, u0 v0 u1 ... out, following `policy`. Returns the
-/// number of valid pixels. Input and output must not overlap.
+/// Interleaved: x0 y0 z0 x1 ... in, u0 v0 u1 ... out, following `policy`, as project_soa.
+/// Returns the number of valid pixels. Input and output must not overlap.
 template <class Scalar>
 std::size_t project_interleaved(const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
                                 const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
-  if (n >= policy.parallel_above_points) {
-    return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
-      return project_interleaved_serial(policy.isa, m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
-    });
+  const bool parallel = n >= policy.parallel_above_points;
+  switch (policy.isa) {
+#if defined(RTF_SIMD_HAVE_AVX512)
+    case simd::Isa::avx512:
+      return avx512_kernel::interleaved(m, xyz, n, uv, stream, parallel);
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+    case simd::Isa::avx:
+      return avx_kernel::interleaved(m, xyz, n, uv, stream, parallel);
+#endif
+#if defined(RTF_SIMD_X86)
+    case simd::Isa::sse2:
+      return sse2_kernel::interleaved(m, xyz, n, uv, stream, parallel);
+#endif
+    default:
+      return scalar_kernel::interleaved(m, xyz, n, uv, stream, parallel);
   }
-  return project_interleaved_serial(policy.isa, m, xyz, n, uv, stream);
 }
 
 }  // namespace rtf::detail

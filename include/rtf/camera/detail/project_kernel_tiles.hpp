@@ -1,8 +1,9 @@
-// rtf/camera/detail/project_kernel_tiles.hpp: the tiles of the batched projection kernel,
-// written once against a vector interface `vec<Scalar>` (rtf/camera/detail/simd.hpp) and
-// compiled once per instruction set: project_kernel.hpp includes this file inside one
-// namespace per set, within that set's target region, with RTF_DETAIL_PROJECTION_TILES
-// defined. Included any other way it is empty.
+// rtf/camera/detail/project_kernel_tiles.hpp: the batched projection kernel of one
+// instruction set, read top down from its entry points at the end (soa, interleaved: split
+// across threads, walk the regions, run a tile), written once against a vector interface
+// `vec<Scalar>` (rtf/camera/detail/simd.hpp) and compiled once per instruction set:
+// project_kernel.hpp includes this file inside one namespace per set, within that set's
+// target region, with RTF_DETAIL_PROJECTION_TILES defined. Included any other way it is empty.
 //
 // No include guard: it is meant to be included several times.
 #if defined(RTF_DETAIL_PROJECTION_TILES)
@@ -130,9 +131,9 @@ struct ShiftedStream {
 
 /// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
 /// (which has no pixel and is not counted), projected by the same code, copied back.
-/// (Their own Tiles: the callers' stays private to their loops, which then keep P's
-/// coefficients in registers; stores to u or v could otherwise overwrite an object whose
-/// address has escaped, as far as the compiler knows, and it reloaded all twelve per tile.)
+/// They build their own Tiles: the callers' stays private to their loops, so that the
+/// compiler keeps P's coefficients in registers there (a store to u or v could otherwise
+/// overwrite an object whose address has escaped, as far as it knows).
 template <class Scalar>
 std::size_t partial_soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
                         std::size_t count, Scalar* u, Scalar* v) noexcept {
@@ -179,10 +180,9 @@ std::size_t partial_interleaved(const ProjectionRows<Scalar>& m, const Scalar* x
 /// `end` to the first point after them. For streamed (large) batches: the tiles are taken
 /// from four equal regions in turn (`region` 0 to 3; the tiles left after the four follow
 /// the last region's, and belong to it), because one sequential read stream is held back
-/// by the per-stream hardware prefetch: on the reference machine (BENCH.md) a streaming
-/// copy of one interleaved array ran at 2/3 of the speed of the same copy walking four
-/// regions. With the regions and a software prefetch of each tile `prefetch_ahead` points
-/// early, both layouts come within a few tenths of the memory floor there (BENCH.md).
+/// by the per-stream hardware prefetch; with the regions and a software prefetch of each
+/// tile `prefetch_ahead` points early, both layouts come within a few tenths of the memory
+/// floor (BENCH.md, "Kernel design": one region instead of four costs up to 1.6x).
 inline constexpr std::size_t streamed_regions = 4;
 template <class F>
 std::size_t sum_over_streamed_tiles(std::size_t begin, std::size_t n, std::size_t& end, F f) noexcept {
@@ -245,16 +245,14 @@ struct InterleavedVectors {
 
 /// Projects the n points (whole vectors) of `vectors` in cache, calling each vector's
 /// front one vector ahead of its back; returns the points with a pixel. In cache the
-/// kernel is bound by the division (the divide floor of BENCH.md), and program order is
-/// the order in which the out-of-order core fills its scheduler: with the next vector's
-/// multiply-adds and division placed before this vector's products, test and stores, the
-/// division's inputs are ready sooner and the divider idles less. Two vectors per
-/// iteration, so that `even` and `odd` keep their registers (handing the next vector's
-/// values to the current one cost a register copy each). Two vectors in flight and P's
-/// twelve coefficients take about 24 registers: for AVX-512's 32 (on the reference machine,
-/// 1000 points, the ratio to the divide floor went from 1.39 to 1.27 in float, 1.87 to
-/// 1.78 interleaved, and 1.10 to 1.08, 1.23 to 1.14 in double); AVX's and SSE2's 16 spilled
-/// and ran 5-20% slower, and they keep the tile loop.
+/// kernel is bound by the division, and program order is the order in which the
+/// out-of-order core fills its scheduler: with the next vector's multiply-adds and division
+/// placed before this vector's products, test and stores, the division's inputs are ready
+/// sooner and the divider idles less. Two vectors per iteration, so that `even` and `odd`
+/// keep their registers (handing the next vector's values to the current one would cost a
+/// register copy each). Two vectors in flight and P's twelve coefficients take about 24
+/// registers: it runs where there are 32 (AVX-512); with 16 (AVX, SSE2) it would spill, and
+/// those keep the tile loop (BENCH.md, "Kernel design").
 template <class Vectors>
 std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
   constexpr std::size_t step = Vectors::V::width;
@@ -355,6 +353,27 @@ std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
   }
   if (i < n) valid += partial_interleaved(m, xyz + 3 * i, n - i, uv + 2 * i);
   return valid;
+}
+
+/// Structure of arrays on this instruction set: split across the threads when `parallel`,
+/// each part walked by soa_serial.
+template <class Scalar>
+std::size_t soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
+                Scalar* u, Scalar* v, bool stream, bool parallel) noexcept {
+  if (!parallel) return soa_serial(m, x, y, z, n, u, v, stream);
+  return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
+    return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
+  });
+}
+
+/// Interleaved on this instruction set, as soa.
+template <class Scalar>
+std::size_t interleaved(const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv, bool stream,
+                        bool parallel) noexcept {
+  if (!parallel) return interleaved_serial(m, xyz, n, uv, stream);
+  return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
+    return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
+  });
 }
 
 #undef RTF_DETAIL_PREFETCH_AHEAD

@@ -72,9 +72,9 @@ namespace rtf::detail::simd {
 //   madd (a * b + c), div, mul, invalid (the lanes without a pixel, !(v * 0 + u * 0 < w):
 //   see project_point), nan_where (all bits set, a NaN, in the masked lanes), bits (one
 //   bit per lane), load_xyz (width interleaved points into x, y, z), store/stream,
-//   store_nan_where (a store of nan_where; only the in-cache loop of the kernels with 32
-//   registers calls it, the others have it so that any vec runs every loop), store_uv/
-//   stream_uv (u, v interleaved; stream bypasses the cache).
+//   store_uv/stream_uv (u, v interleaved; stream bypasses the cache). The AVX-512 vectors
+//   also have store_nan_where (a store, then a masked store of the NaN), for the in-cache
+//   loop that only the instruction sets with 32 registers run (one_vector_ahead).
 
 #if defined(RTF_SIMD_HAVE_AVX512)
 namespace avx512_indices {
@@ -248,7 +248,6 @@ struct vec<double> {
     return _mm256_cmp_pd(madd(v, _mm256_setzero_pd(), mul(u, _mm256_setzero_pd())), w, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm256_or_pd(a, m); }
-  static void store_nan_where(double* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_pd(m)); }
   // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: regroup the 128-bit halves into
   // (x0 y0 | x2 y2), (z0 x1 | z2 x3), (y1 z1 | y3 z3), then pick one double from each pair.
@@ -297,7 +296,6 @@ struct vec<float> {
     return _mm256_cmp_ps(madd(v, _mm256_setzero_ps(), mul(u, _mm256_setzero_ps())), w, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm256_or_ps(a, m); }
-  static void store_nan_where(float* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
   // Points 0-3 in the low 128-bit lanes, 4-7 in the high ones; then the SSE scheme per lane.
   static type halves(const float* low, const float* high) {
@@ -356,7 +354,6 @@ struct vec<double> {
     return _mm_cmpnlt_pd(madd(v, _mm_setzero_pd(), mul(u, _mm_setzero_pd())), w);
   }
   static type nan_where(mask m, type a) { return _mm_or_pd(a, m); }
-  static void store_nan_where(double* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_pd(m)); }
   // r0 = x0 y0, r1 = z0 x1, r2 = y1 z1.
   static void load_xyz(const double* p, type& x, type& y, type& z) {
@@ -399,7 +396,6 @@ struct vec<float> {
     return _mm_cmpnlt_ps(madd(v, _mm_setzero_ps(), mul(u, _mm_setzero_ps())), w);
   }
   static type nan_where(mask m, type a) { return _mm_or_ps(a, m); }
-  static void store_nan_where(float* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
   // r0 = x0 y0 z0 x1, r1 = y1 z1 x2 y2, r2 = z2 x3 y3 z3: each coordinate is first
   // gathered in pairs (x0 x0 x1 x1, x2 x2 x3 x3), then the pairs are joined.
@@ -442,7 +438,6 @@ struct vec {
   static type div(type a, type b) { return a / b; }
   static mask invalid(type w, type u, type v) { return !(madd(v, Scalar(0), u * Scalar(0)) < w); }
   static type nan_where(mask m, type a) { return m ? all_bits_set<Scalar>() : a; }
-  static void store_nan_where(Scalar* p, mask m, type a) { store(p, nan_where(m, a)); }
   static unsigned bits(mask m) { return m ? 1u : 0u; }
   static void load_xyz(const Scalar* p, type& x, type& y, type& z) {
     x = p[0];
