@@ -358,8 +358,8 @@ std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
 /// Structure of arrays on this instruction set: split across the threads when `parallel`,
 /// each part walked by soa_serial.
 template <class Scalar>
-std::size_t soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
-                Scalar* u, Scalar* v, bool stream, bool parallel) noexcept {
+RTF_SIMD_INLINE std::size_t soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+                                std::size_t n, Scalar* u, Scalar* v, bool stream, bool parallel) noexcept {
   if (!parallel) return soa_serial(m, x, y, z, n, u, v, stream);
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
@@ -368,8 +368,8 @@ std::size_t soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* 
 
 /// Interleaved on this instruction set, as soa.
 template <class Scalar>
-std::size_t interleaved(const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv, bool stream,
-                        bool parallel) noexcept {
+RTF_SIMD_INLINE std::size_t interleaved(const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
+                                        bool stream, bool parallel) noexcept {
   if (!parallel) return interleaved_serial(m, xyz, n, uv, stream);
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
