@@ -143,8 +143,8 @@ RTF_SIMD_END
 #endif
 #undef RTF_DETAIL_PROJECTION_TILES
 
-/// Structure of arrays: x, y, z in, u, v out, following `policy`: the kernel for its
-/// instruction set, split across threads, streamed or not (project_kernel_tiles.hpp). Returns
+/// Structure of arrays: x, y, z in, u, v out, following `policy`: the kernel of its
+/// instruction set, split across threads or serial, streamed or not (project_kernel_tiles.hpp). Returns
 /// the number of valid pixels. Inputs and outputs must not overlap.
 template <class Scalar>
 std::size_t project_soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
@@ -155,18 +155,22 @@ std::size_t project_soa(const ProjectionRows<Scalar>& m, const Scalar* x, const 
   switch (policy.isa) {
 #if defined(RTF_SIMD_HAVE_AVX512)
     case simd::Isa::avx512:
-      return avx512_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
+      return parallel ? avx512_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
+                      : avx512_kernel::soa_serial(m, x, y, z, n, u, v, stream);
 #endif
 #if defined(RTF_SIMD_HAVE_AVX)
     case simd::Isa::avx:
-      return avx_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
+      return parallel ? avx_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
+                      : avx_kernel::soa_serial(m, x, y, z, n, u, v, stream);
 #endif
 #if defined(RTF_SIMD_X86)
     case simd::Isa::sse2:
-      return sse2_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
+      return parallel ? sse2_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
+                      : sse2_kernel::soa_serial(m, x, y, z, n, u, v, stream);
 #endif
     default:
-      return scalar_kernel::soa(m, x, y, z, n, u, v, stream, parallel);
+      return parallel ? scalar_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
+                      : scalar_kernel::soa_serial(m, x, y, z, n, u, v, stream);
   }
 }
 
@@ -180,18 +184,22 @@ std::size_t project_interleaved(const ProjectionRows<Scalar>& m, const Scalar* x
   switch (policy.isa) {
 #if defined(RTF_SIMD_HAVE_AVX512)
     case simd::Isa::avx512:
-      return avx512_kernel::interleaved(m, xyz, n, uv, stream, parallel);
+      return parallel ? avx512_kernel::interleaved_parallel(m, xyz, n, uv, stream)
+                      : avx512_kernel::interleaved_serial(m, xyz, n, uv, stream);
 #endif
 #if defined(RTF_SIMD_HAVE_AVX)
     case simd::Isa::avx:
-      return avx_kernel::interleaved(m, xyz, n, uv, stream, parallel);
+      return parallel ? avx_kernel::interleaved_parallel(m, xyz, n, uv, stream)
+                      : avx_kernel::interleaved_serial(m, xyz, n, uv, stream);
 #endif
 #if defined(RTF_SIMD_X86)
     case simd::Isa::sse2:
-      return sse2_kernel::interleaved(m, xyz, n, uv, stream, parallel);
+      return parallel ? sse2_kernel::interleaved_parallel(m, xyz, n, uv, stream)
+                      : sse2_kernel::interleaved_serial(m, xyz, n, uv, stream);
 #endif
     default:
-      return scalar_kernel::interleaved(m, xyz, n, uv, stream, parallel);
+      return parallel ? scalar_kernel::interleaved_parallel(m, xyz, n, uv, stream)
+                      : scalar_kernel::interleaved_serial(m, xyz, n, uv, stream);
   }
 }
 

@@ -1,6 +1,6 @@
 // rtf/camera/detail/project_kernel_tiles.hpp: the batched projection kernel of one
-// instruction set, read top down from its entry points at the end (soa, interleaved: split
-// across threads, walk the regions, run a tile), written once against a vector interface
+// instruction set, read from its entry points at the end (soa_parallel splits across
+// threads; soa_serial walks the regions and runs the tiles), written once against a vector interface
 // `vec<Scalar>` (rtf/camera/detail/simd.hpp) and compiled once per instruction set:
 // project_kernel.hpp includes this file inside one namespace per set, within that set's
 // target region, with RTF_DETAIL_PROJECTION_TILES defined. Included any other way it is empty.
@@ -355,22 +355,20 @@ std::size_t interleaved_serial(const ProjectionRows<Scalar>& m, const Scalar* RT
   return valid;
 }
 
-/// Structure of arrays on this instruction set: split across the threads when `parallel`,
-/// each part walked by soa_serial.
+/// Structure of arrays on this instruction set, split across the OpenMP threads, each part
+/// walked by soa_serial (the dispatch calls soa_serial itself for a serial call).
 template <class Scalar>
-RTF_SIMD_INLINE std::size_t soa(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
-                                std::size_t n, Scalar* u, Scalar* v, bool stream, bool parallel) noexcept {
-  if (!parallel) return soa_serial(m, x, y, z, n, u, v, stream);
+std::size_t soa_parallel(const ProjectionRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+                         std::size_t n, Scalar* u, Scalar* v, bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
   });
 }
 
-/// Interleaved on this instruction set, as soa.
+/// Interleaved on this instruction set, split across the threads, as soa_parallel.
 template <class Scalar>
-RTF_SIMD_INLINE std::size_t interleaved(const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
-                                        bool stream, bool parallel) noexcept {
-  if (!parallel) return interleaved_serial(m, xyz, n, uv, stream);
+std::size_t interleaved_parallel(const ProjectionRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
+                                 bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
   });
