@@ -92,6 +92,16 @@ struct chain_diagnosis {
   static constexpr bool unrelated = !chains && !shape_known && !reversed && !same_frames && !share_from && !share_to;
 };
 
+/// Two operands of different dimension (2-D with 3-D) never mix. `Dependent` only defers
+/// the check to instantiation where the dimensions are fixed numbers.
+template <int LeftDim, int RightDim, class Dependent = void>
+struct dimensions_must_match {
+  static_assert(LeftDim == RightDim,
+                "rtf: dimension mismatch: 2-D and 3-D points, vectors and maps never mix; "
+                "embed or project explicitly");
+  static constexpr bool value = LeftDim == RightDim;
+};
+
 /// The check behind every `left * right` of frame-tagged maps.
 template <class LeftTo, class LeftFrom, class RightTo, class RightFrom>
 struct frames_must_chain {
@@ -174,6 +184,23 @@ struct scalars_must_match {
                 "rtf: scalar mismatch: both operands must have the same scalar type; "
                 "convert one explicitly with .cast<Scalar>()");
   static constexpr bool value = std::is_same_v<Left, Right>;
+};
+
+/// Every product of two maps, left : X<A, B> of dimension D1 and scalar S1 and right :
+/// Y<C, D> of D2 and S2: the dimensions match, the frames chain, the scalars match, each
+/// with its own message.
+template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+struct maps_must_compose {
+  static constexpr bool value = dimensions_must_match<D1, D2, A>::value && frames_must_chain<A, B, C, D>::value &&
+                                scalars_must_match<S1, S2>::value;
+};
+
+/// Every action of a map X<A, B> (dimension D1, scalar S1) on an operand in frame F
+/// (dimension D2, scalar S2): the dimensions match, F is B, the scalars match.
+template <class B, class F, class S1, class S2, int D1, int D2>
+struct map_must_act {
+  static constexpr bool value =
+      dimensions_must_match<D1, D2, F>::value && map_must_accept<B, F>::value && scalars_must_match<S1, S2>::value;
 };
 
 // composable_v, from what each type declares: a map (rotation, transform, affine or projective

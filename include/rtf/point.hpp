@@ -27,16 +27,6 @@ using vector_t = typename detail::space<Dim>::template vector<F, Scalar>;
 
 namespace detail {
 
-/// Two operands of different dimension (2-D with 3-D) never mix. `Dependent` only defers
-/// the check to instantiation where the dimensions are fixed numbers.
-template <int LeftDim, int RightDim, class Dependent = void>
-struct dimensions_must_match {
-  static_assert(LeftDim == RightDim,
-                "rtf: dimension mismatch: 2-D and 3-D points, vectors and maps never mix; "
-                "embed or project explicitly");
-  static constexpr bool value = LeftDim == RightDim;
-};
-
 /// Storage and accessors shared by vectors and points of any dimension. `Self` is the
 /// public class template (Vector, Point, Vector2, Point2), so results keep their type.
 template <template <class, class> class Self, class F, class Scalar, int Dim>

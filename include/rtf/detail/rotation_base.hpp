@@ -169,8 +169,7 @@ template <class A, class B, class C, class D, class S1, class S2, int D1, int D2
 typename detail::space<D1>::template rotation<A, D, S1> operator*(const detail::RotationBase<A, B, S1, D1>& left,
                                                                   const detail::RotationBase<C, D, S2, D2>& right) {
   using Result = typename detail::space<D1>::template rotation<A, D, S1>;
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value && detail::frames_must_chain<A, B, C, D>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value;
   if constexpr (ok) {
     return Result(detail::trusted, left.matrix() * right.matrix());
   } else {
@@ -182,8 +181,7 @@ typename detail::space<D1>::template rotation<A, D, S1> operator*(const detail::
 /// position or direction with coordinates in A (a point rotates about the common origin).
 template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
 Kind<A, S1> operator*(const detail::RotationBase<A, B, S1, D1>& r, const detail::Coordinates<Kind, F, S2, D2>& x) {
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, F>::value && detail::map_must_accept<B, F>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::map_must_act<B, F, S1, S2, D1, D2>::value;
   if constexpr (ok) {
     return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(r.matrix() * x.eigen()));
   } else {

@@ -220,8 +220,7 @@ using Affine3 = Affine<To, From, Scalar, 3>;
 /// Affine<A, B> * Affine<B, C> -> Affine<A, C>: [A1 A2, A1 b2 + b1].
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 Affine<A, D, S1, D1> operator*(const Affine<A, B, S1, D1>& left, const Affine<C, D, S2, D2>& right) {
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value && detail::frames_must_chain<A, B, C, D>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value;
   if constexpr (ok) {
     using Out = Affine<A, D, S1, D1>;
     return Out(typename Out::linear_type(left.linear() * right.linear()),
@@ -234,8 +233,7 @@ Affine<A, D, S1, D1> operator*(const Affine<A, B, S1, D1>& left, const Affine<C,
 /// Affine<A, B> applied to a point of B (A p + b) or a free vector of B (A v).
 template <class A, class B, class S1, int D1, template <class, class> class Self, class F, class S2, int D2>
 Self<A, S1> operator*(const Affine<A, B, S1, D1>& map, const detail::Coordinates<Self, F, S2, D2>& x) {
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, F>::value && detail::map_must_accept<B, F>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::map_must_act<B, F, S1, S2, D1, D2>::value;
   if constexpr (ok) {
     using E = Eigen::Matrix<S1, D1, 1>;
     if constexpr (Self<F, S2>::is_position) {
@@ -251,8 +249,7 @@ Self<A, S1> operator*(const Affine<A, B, S1, D1>& map, const detail::Coordinates
 /// Affine<A, B> applied to a homogeneous point of B: (x, w) -> (A x + b w, w).
 template <class A, class B, class S1, int D1, class F, class S2, int D2>
 Homogeneous<A, S1, D1> operator*(const Affine<A, B, S1, D1>& map, const Homogeneous<F, S2, D2>& h) {
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, F>::value && detail::map_must_accept<B, F>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::map_must_act<B, F, S1, S2, D1, D2>::value;
   if constexpr (ok) {
     return Homogeneous<A, S1, D1>(typename Homogeneous<A, S1, D1>::eigen_type(map.matrix() * h.eigen()));
   } else {

@@ -159,8 +159,7 @@ using Projective3 = Projective<To, From, Scalar, 3>;
 /// Projective<A, B> * Projective<B, C> -> Projective<A, C>.
 template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 Projective<A, D, S1, D1> operator*(const Projective<A, B, S1, D1>& left, const Projective<C, D, S2, D2>& right) {
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, A>::value && detail::frames_must_chain<A, B, C, D>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value;
   if constexpr (ok) {
     return Projective<A, D, S1, D1>(typename Projective<A, D, S1, D1>::matrix_type(left.matrix() * right.matrix()));
   } else {
@@ -172,8 +171,7 @@ Projective<A, D, S1, D1> operator*(const Projective<A, B, S1, D1>& left, const P
 /// if the point is in the map's kernel (H x = 0, possible only for a singular H).
 template <class A, class B, class S1, int D1, class F, class S2, int D2>
 Homogeneous<A, S1, D1> operator*(const Projective<A, B, S1, D1>& map, const Homogeneous<F, S2, D2>& x) {
-  constexpr bool ok = detail::dimensions_must_match<D1, D2, F>::value && detail::map_must_accept<B, F>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
+  constexpr bool ok = detail::map_must_act<B, F, S1, S2, D1, D2>::value;
   if constexpr (ok) {
     return Homogeneous<A, S1, D1>(typename Homogeneous<A, S1, D1>::eigen_type(map.matrix() * x.eigen()));
   } else {
