@@ -135,7 +135,6 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   using typename Base::matrix_type;
   using vector_type = Eigen::Matrix<Scalar, 3, 1>;
   static constexpr std::string_view kind_name = "Rotation";
-  static constexpr const char* from_matrix_name = "rtf::Rotation::from_matrix";
 
   /// The identity.
   Rotation() = default;

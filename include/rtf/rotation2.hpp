@@ -29,7 +29,6 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
  public:
   using typename Base::matrix_type;
   static constexpr std::string_view kind_name = "Rotation2";
-  static constexpr const char* from_matrix_name = "rtf::Rotation2::from_matrix";
 
   /// The identity.
   Rotation2() = default;

@@ -38,7 +38,6 @@ class Transform : public detail::TransformBase<To, From, Scalar, 3> {
   /// Twists are ordered (rho, omega): translational part first, then rotational.
   using twist_type = Eigen::Matrix<Scalar, 6, 1>;
   static constexpr std::string_view kind_name = "Transform";
-  static constexpr const char* from_matrix_name = "rtf::Transform::from_matrix";
 
   /// The identity.
   Transform() = default;

@@ -25,7 +25,6 @@ class Transform2 : public detail::TransformBase<To, From, Scalar, 2> {
   using typename Base::rotation_type;
   using typename Base::translation_type;
   static constexpr std::string_view kind_name = "Transform2";
-  static constexpr const char* from_matrix_name = "rtf::Transform2::from_matrix";
 
   /// The identity.
   Transform2() = default;

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -25,14 +26,14 @@ struct trusted_t {
 };
 inline constexpr trusted_t trusted{};
 
-/// M, if it is a rotation within `tolerance`; else rtf::InvalidArgument naming `function`,
-/// the defect and its size (rotation_matrix_defect). Frame-free, so that each pair of frames
+/// M, if it is a rotation within `tolerance`; else rtf::InvalidArgument naming
+/// rtf::<kind>::from_matrix, the defect and its size (rotation_matrix_defect). Frame-free, so that each pair of frames
 /// adds no code of its own.
 template <class Scalar, int Dim>
 Eigen::Matrix<Scalar, Dim, Dim> rotation_or_fail(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance,
-                                                 const char* function) {
+                                                 std::string_view kind) {
   const std::string defect = rotation_matrix_defect(m, tolerance);
-  if (!defect.empty()) fail(std::string(function) + ": " + defect);
+  if (!defect.empty()) fail("rtf::" + std::string(kind) + "::from_matrix: " + defect);
   return m;
 }
 template <class Scalar, int Dim>
@@ -67,7 +68,7 @@ class RotationBase {
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& m, Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    return self_type(trusted, rotation_or_fail(matrix_type(m), tolerance, self_type::from_matrix_name));
+    return self_type(trusted, rotation_or_fail(matrix_type(m), tolerance, self_type::kind_name));
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -85,12 +86,12 @@ std::string rigid_matrix_defect(const Eigen::MatrixBase<Derived>& h, typename De
 }
 
 /// H, if it is a rigid transform within `tolerance`; else rtf::InvalidArgument naming
-/// `function` and the defect (rigid_matrix_defect).
+/// rtf::<kind>::from_matrix and the defect (rigid_matrix_defect).
 template <int Dim, class Scalar>
 Eigen::Matrix<Scalar, Dim + 1, Dim + 1> rigid_or_fail(const Eigen::Matrix<Scalar, Dim + 1, Dim + 1>& h,
-                                                      Scalar tolerance, const char* function) {
+                                                      Scalar tolerance, std::string_view kind) {
   const std::string defect = rigid_matrix_defect<Dim>(h, tolerance);
-  if (!defect.empty()) fail(std::string(function) + ": " + defect);
+  if (!defect.empty()) fail("rtf::" + std::string(kind) + "::from_matrix: " + defect);
   return h;
 }
 
@@ -129,7 +130,7 @@ class TransformBase {
   template <class Derived>
   static self_type from_matrix(const Eigen::MatrixBase<Derived>& h, Scalar tolerance = default_tolerance<Scalar>()) {
     check_shape<Derived>();
-    return unchecked(rigid_or_fail<Dim>(matrix_type(h), tolerance, self_type::from_matrix_name));
+    return unchecked(rigid_or_fail<Dim>(matrix_type(h), tolerance, self_type::kind_name));
   }
   /// As from_matrix, but std::nullopt instead of an exception.
   template <class Derived>
