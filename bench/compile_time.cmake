@@ -21,10 +21,13 @@ find_program(_time_program NAMES time PATHS /usr/bin NO_DEFAULT_PATH)
 
 # Milliseconds of one compilation of `source` with `cxx` and `flags` into out_ms.
 function(time_compile cxx flags source out_ms)
+  # The object goes to the build tree, never beside a source under bench/.
+  get_filename_component(_name "${source}" NAME)
+  set(_object "${WORK_DIR}/${_name}.o")
   if(_time_program)
     execute_process(
       COMMAND "${_time_program}" -f "rtf-cpu-seconds %U" "${cxx}" -std=c++17 ${flags} -I "${RTF_INCLUDE}"
-              -isystem "${EIGEN_INCLUDE}" -c "${source}" -o "${source}.o"
+              -isystem "${EIGEN_INCLUDE}" -c "${source}" -o "${_object}"
       RESULT_VARIABLE _rc ERROR_VARIABLE _err)
     string(REGEX MATCH "rtf-cpu-seconds ([0-9]+)\\.([0-9]+)" _match "${_err}")
     if(NOT _rc EQUAL 0 OR NOT _match)
@@ -35,7 +38,7 @@ function(time_compile cxx flags source out_ms)
     string(TIMESTAMP _t0 "%s%f")
     execute_process(
       COMMAND "${cxx}" -std=c++17 ${flags} -I "${RTF_INCLUDE}" -isystem "${EIGEN_INCLUDE}" -c "${source}"
-              -o "${source}.o"
+              -o "${_object}"
       RESULT_VARIABLE _rc ERROR_VARIABLE _err)
     string(TIMESTAMP _t1 "%s%f")
     if(NOT _rc EQUAL 0)
