@@ -15,7 +15,7 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 file(WRITE "${WORK_DIR}/include_rtf.cpp" "#include <rtf/rtf.hpp>\nint main() { return 0; }\n")
 file(WRITE "${WORK_DIR}/include_eigen.cpp" "#include <Eigen/Geometry>\nint main() { return 0; }\n")
 if(NOT RUNS)
-  set(RUNS 5)
+  set(RUNS 7)
 endif()
 find_program(_time_program NAMES time PATHS /usr/bin NO_DEFAULT_PATH)
 

@@ -27,6 +27,14 @@ using vector_t = typename detail::space<Dim>::template vector<F, Scalar>;
 
 namespace detail {
 
+/// Conversions between different frames or scalars never happen implicitly; the
+/// converting constructors that call this exist only to say why.
+template <class F, class OtherF, class Scalar, class OtherScalar>
+constexpr void reject_conversion() {
+  static_assert(frames_must_match<F, OtherF>::value);
+  static_assert(scalars_must_match<Scalar, OtherScalar>::value);
+}
+
 /// Storage and accessors shared by vectors and points of any dimension. `Self` is the
 /// public class template (Vector, Point, Vector2, Point2), so results keep their type.
 template <template <class, class> class Self, class F, class Scalar, int Dim>
@@ -66,13 +74,27 @@ class Coordinates {
     return (c_ - other.eigen()).cwiseAbs().maxCoeff() <= tolerance * scale;
   }
 
- protected:
+  // The constructors of all four public classes, which inherit them: zero by default, from
+  // the coordinates one by one, or from Eigen coordinates that the caller asserts are
+  // expressed in F.
   Coordinates() : c_(eigen_type::Zero()) {}
+  template <int D = Dim, std::enable_if_t<D == 2, int> = 0>
+  Coordinates(Scalar x, Scalar y) : c_(x, y) {}
+  template <int D = Dim, std::enable_if_t<D == 3, int> = 0>
+  Coordinates(Scalar x, Scalar y, Scalar z) : c_(x, y, z) {}
   explicit Coordinates(const eigen_type& c) noexcept : c_(c) {}
   template <class Derived>
   explicit Coordinates(const Eigen::MatrixBase<Derived>& c) : c_(c) {
     static_assert(Derived::SizeAtCompileTime == Dim, "rtf: wrong number of coordinates for this dimension");
   }
+  /// Coordinates of other frames or scalars never convert implicitly; this overload exists
+  /// only to say why (use relabel<>() or cast<>()).
+  template <class OtherF, class OtherScalar>
+  Coordinates(const Self<OtherF, OtherScalar>&) : c_(eigen_type::Zero()) {
+    reject_conversion<F, OtherF, Scalar, OtherScalar>();
+  }
+
+ protected:
   eigen_type c_;
 };
 
@@ -83,6 +105,7 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
 
  public:
   using typename Base::eigen_type;
+  using Base::Base;
   /// A direction: rigid and affine maps rotate (and scale) it, but do not translate it.
   static constexpr bool is_position = false;
 
@@ -105,9 +128,6 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
     return self();
   }
 
- protected:
-  using Base::Base;
-
  private:
   Self<F, Scalar>& self() { return static_cast<Self<F, Scalar>&>(*this); }
   template <class Derived>
@@ -123,6 +143,7 @@ class PointOps : public Coordinates<Self, F, Scalar, Dim> {
   using Base = Coordinates<Self, F, Scalar, Dim>;
 
  public:
+  using Base::Base;
   /// A position: rigid and affine maps translate it.
   static constexpr bool is_position = true;
   /// The origin of F.
@@ -137,18 +158,7 @@ class PointOps : public Coordinates<Self, F, Scalar, Dim> {
     this->c_ -= v.eigen();
     return static_cast<Self<F, Scalar>&>(*this);
   }
-
- protected:
-  using Base::Base;
 };
-
-/// Conversions between different frames or scalars never happen implicitly; the
-/// converting constructors that call this exist only to say why.
-template <class F, class OtherF, class Scalar, class OtherScalar>
-constexpr void reject_conversion() {
-  static_assert(frames_must_match<F, OtherF>::value);
-  static_assert(scalars_must_match<Scalar, OtherScalar>::value);
-}
 
 template <class T>
 inline constexpr bool always_false = false;
@@ -165,16 +175,7 @@ class Vector : public detail::VectorOps<Vector, F, Scalar, 3> {
   using typename Base::eigen_type;
   static constexpr std::string_view kind_name = "Vector";
 
-  Vector() = default;
-  Vector(Scalar x, Scalar y, Scalar z) : Base(eigen_type(x, y, z)) {}
-  /// From Eigen coordinates, which the caller asserts are expressed in F.
-  explicit Vector(const eigen_type& v) noexcept : Base(v) {}
-  template <class Derived>
-  explicit Vector(const Eigen::MatrixBase<Derived>& v) : Base(v) {}
-  template <class OtherF, class OtherScalar>
-  Vector(const Vector<OtherF, OtherScalar>&) {
-    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
-  }
+  using Base::Base;
 
   static Vector zero() { return Vector(); }
   static Vector unit_x() { return Vector(eigen_type::UnitX()); }
@@ -195,16 +196,7 @@ class Point : public detail::PointOps<Point, Vector, F, Scalar, 3> {
   using typename Base::eigen_type;
   static constexpr std::string_view kind_name = "Point";
 
-  Point() = default;
-  Point(Scalar x, Scalar y, Scalar z) : Base(eigen_type(x, y, z)) {}
-  /// From Eigen coordinates, which the caller asserts are expressed in F.
-  explicit Point(const eigen_type& p) noexcept : Base(p) {}
-  template <class Derived>
-  explicit Point(const Eigen::MatrixBase<Derived>& p) : Base(p) {}
-  template <class OtherF, class OtherScalar>
-  Point(const Point<OtherF, OtherScalar>&) {
-    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
-  }
+  using Base::Base;
 };
 
 /// A free vector in the plane of frame F (the 2-D counterpart of Vector).
@@ -216,15 +208,7 @@ class Vector2 : public detail::VectorOps<Vector2, F, Scalar, 2> {
   using typename Base::eigen_type;
   static constexpr std::string_view kind_name = "Vector2";
 
-  Vector2() = default;
-  Vector2(Scalar x, Scalar y) : Base(eigen_type(x, y)) {}
-  explicit Vector2(const eigen_type& v) noexcept : Base(v) {}
-  template <class Derived>
-  explicit Vector2(const Eigen::MatrixBase<Derived>& v) : Base(v) {}
-  template <class OtherF, class OtherScalar>
-  Vector2(const Vector2<OtherF, OtherScalar>&) {
-    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
-  }
+  using Base::Base;
 
   static Vector2 zero() { return Vector2(); }
   static Vector2 unit_x() { return Vector2(eigen_type::UnitX()); }
@@ -246,15 +230,7 @@ class Point2 : public detail::PointOps<Point2, Vector2, F, Scalar, 2> {
   using typename Base::eigen_type;
   static constexpr std::string_view kind_name = "Point2";
 
-  Point2() = default;
-  Point2(Scalar x, Scalar y) : Base(eigen_type(x, y)) {}
-  explicit Point2(const eigen_type& p) noexcept : Base(p) {}
-  template <class Derived>
-  explicit Point2(const Eigen::MatrixBase<Derived>& p) : Base(p) {}
-  template <class OtherF, class OtherScalar>
-  Point2(const Point2<OtherF, OtherScalar>&) {
-    detail::reject_conversion<F, OtherF, Scalar, OtherScalar>();
-  }
+  using Base::Base;
 };
 
 /// A batch of N points in frame F, stored as the columns of a 3xN Eigen matrix (x, y, z
