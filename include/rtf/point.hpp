@@ -104,8 +104,8 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
   using Base = Coordinates<Self, F, Scalar, Dim>;
 
  public:
-  using typename Base::eigen_type;
   using Base::Base;
+  using typename Base::eigen_type;
   /// A direction: rigid and affine maps rotate (and scale) it, but do not translate it.
   static constexpr bool is_position = false;
 
