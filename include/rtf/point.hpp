@@ -109,6 +109,15 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
   /// A direction: rigid and affine maps rotate (and scale) it, but do not translate it.
   static constexpr bool is_position = false;
 
+  static Self<F, Scalar> zero() { return Self<F, Scalar>(); }
+  /// The unit vectors along F's axes.
+  static Self<F, Scalar> unit_x() { return Self<F, Scalar>(eigen_type::UnitX()); }
+  static Self<F, Scalar> unit_y() { return Self<F, Scalar>(eigen_type::UnitY()); }
+  template <int D = Dim, std::enable_if_t<D == 3, int> = 0>
+  static Self<F, Scalar> unit_z() {
+    return Self<F, Scalar>(eigen_type::UnitZ());
+  }
+
   Scalar norm() const { return this->c_.norm(); }
   Scalar squared_norm() const { return this->c_.squaredNorm(); }
   /// The unit vector along this one; a zero vector gives NaN coordinates (Eigen's rule
@@ -177,11 +186,6 @@ class Vector : public detail::VectorOps<Vector, F, Scalar, 3> {
 
   using Base::Base;
 
-  static Vector zero() { return Vector(); }
-  static Vector unit_x() { return Vector(eigen_type::UnitX()); }
-  static Vector unit_y() { return Vector(eigen_type::UnitY()); }
-  static Vector unit_z() { return Vector(eigen_type::UnitZ()); }
-
   Vector cross(const Vector& other) const { return Vector(eigen_type(this->c_.cross(other.eigen()))); }
 };
 
@@ -193,7 +197,6 @@ class Point : public detail::PointOps<Point, Vector, F, Scalar, 3> {
   using Base = detail::PointOps<Point, Vector, F, Scalar, 3>;
 
  public:
-  using typename Base::eigen_type;
   static constexpr std::string_view kind_name = "Point";
 
   using Base::Base;
@@ -210,10 +213,6 @@ class Vector2 : public detail::VectorOps<Vector2, F, Scalar, 2> {
 
   using Base::Base;
 
-  static Vector2 zero() { return Vector2(); }
-  static Vector2 unit_x() { return Vector2(eigen_type::UnitX()); }
-  static Vector2 unit_y() { return Vector2(eigen_type::UnitY()); }
-
   /// The z component of the 3-D cross product, x1 y2 - y1 x2: positive when `other` is
   /// counter-clockwise from this vector.
   Scalar cross(const Vector2& other) const { return this->c_.x() * other.y() - this->c_.y() * other.x(); }
@@ -227,7 +226,6 @@ class Point2 : public detail::PointOps<Point2, Vector2, F, Scalar, 2> {
   using Base = detail::PointOps<Point2, Vector2, F, Scalar, 2>;
 
  public:
-  using typename Base::eigen_type;
   static constexpr std::string_view kind_name = "Point2";
 
   using Base::Base;
