@@ -35,17 +35,15 @@ constexpr void reject_conversion() {
   static_assert(scalars_must_match<Scalar, OtherScalar>::value);
 }
 
-/// Storage and accessors shared by vectors and points of any dimension. `Self` is the
-/// public class template (Vector, Point, Vector2, Point2), so results keep their type.
-template <template <class, class> class Self, class F, class Scalar, int Dim>
-class Coordinates {
+/// The coordinates themselves, without a frame: one class per scalar type and dimension,
+/// shared by the points and vectors of every frame, so that each frame adds only what
+/// names it (a program with many frames compiles these accessors once).
+template <class Scalar, int Dim>
+class CoordinateStorage {
  public:
   using scalar_type = Scalar;
-  using frame = F;
   using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
   static constexpr int dimension = Dim;
-  /// Rigid and affine maps act on points and vectors.
-  static constexpr unsigned acted_on_by = families(product_family::rigid, product_family::affine);
 
   const eigen_type& eigen() const noexcept { return c_; }
   Scalar x() const { return c_.x(); }
@@ -56,56 +54,31 @@ class Coordinates {
   }
   Scalar operator[](Eigen::Index i) const { return c_[i]; }
 
-  /// The same coordinates tagged with another frame: the explicit, greppable way to say so.
-  template <class NewF>
-  Self<NewF, Scalar> relabel() const {
-    return Self<NewF, Scalar>(c_);
-  }
-  /// The same coordinates in another scalar type.
-  template <class NewScalar>
-  Self<F, NewScalar> cast() const {
-    return Self<F, NewScalar>(Eigen::Matrix<NewScalar, Dim, 1>(c_.template cast<NewScalar>()));
-  }
-  /// True if every coordinate differs by at most `tolerance * max(1, |coordinates|)`
-  /// (coordinates carry the units of the scene, as Transform::is_approx's translations).
-  bool is_approx(const Self<F, Scalar>& other, Scalar tolerance = default_tolerance<Scalar>()) const {
-    using std::max;
-    const Scalar scale = max(Scalar(1), max(c_.cwiseAbs().maxCoeff(), other.eigen().cwiseAbs().maxCoeff()));
-    return (c_ - other.eigen()).cwiseAbs().maxCoeff() <= tolerance * scale;
-  }
-
-  // The constructors of all four public classes, which inherit them: zero by default, from
-  // the coordinates one by one, or from Eigen coordinates that the caller asserts are
-  // expressed in F.
-  Coordinates() : c_(eigen_type::Zero()) {}
-  template <int D = Dim, std::enable_if_t<D == 2, int> = 0>
-  Coordinates(Scalar x, Scalar y) : c_(x, y) {}
-  template <int D = Dim, std::enable_if_t<D == 3, int> = 0>
-  Coordinates(Scalar x, Scalar y, Scalar z) : c_(x, y, z) {}
-  explicit Coordinates(const eigen_type& c) noexcept : c_(c) {}
-  template <class Derived>
-  explicit Coordinates(const Eigen::MatrixBase<Derived>& c) : c_(c) {
-    static_assert(Derived::SizeAtCompileTime == Dim, "rtf: wrong number of coordinates for this dimension");
-  }
-  /// Coordinates of other frames or scalars never convert implicitly; this overload exists
-  /// only to say why (use relabel<>() or cast<>()).
-  template <class OtherF, class OtherScalar>
-  Coordinates(const Self<OtherF, OtherScalar>&) : c_(eigen_type::Zero()) {
-    reject_conversion<F, OtherF, Scalar, OtherScalar>();
-  }
-
  protected:
+  explicit CoordinateStorage(const eigen_type& c) noexcept : c_(c) {}
+  /// The coordinates from Dim scalars; another count stops with the static_assert.
+  template <class... Values>
+  static eigen_type from_values(Values... values) {
+    static_assert(sizeof...(Values) == Dim,
+                  "rtf: a point or vector in the plane has two coordinates (x, y), in space three (x, y, z)");
+    if constexpr (sizeof...(Values) == Dim) {
+      return eigen_type(values...);
+    } else {
+      return eigen_type::Zero();
+    }
+  }
+
   eigen_type c_;
 };
 
 /// What vectors of any dimension have in common: a vector space with a dot product.
+/// `Self` is the public class template (Vector or Vector2), so results keep their type.
 template <template <class, class> class Self, class F, class Scalar, int Dim>
-class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
-  using Base = Coordinates<Self, F, Scalar, Dim>;
+class VectorOps : public CoordinateStorage<Scalar, Dim> {
+  using Storage = CoordinateStorage<Scalar, Dim>;
 
  public:
-  using Base::Base;
-  using typename Base::eigen_type;
+  using typename Storage::eigen_type;
   /// A direction: rigid and affine maps rotate (and scale) it, but do not translate it.
   static constexpr bool is_position = false;
 
@@ -137,6 +110,9 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
     return self();
   }
 
+ protected:
+  using Storage::Storage;
+
  private:
   Self<F, Scalar>& self() { return static_cast<Self<F, Scalar>&>(*this); }
   template <class Derived>
@@ -147,25 +123,94 @@ class VectorOps : public Coordinates<Self, F, Scalar, Dim> {
 };
 
 /// What positions of any dimension have in common: moved by vectors, never added.
-template <template <class, class> class Self, template <class, class> class VectorKind, class F, class Scalar, int Dim>
-class PointOps : public Coordinates<Self, F, Scalar, Dim> {
-  using Base = Coordinates<Self, F, Scalar, Dim>;
+/// `Self` is the public class template (Point or Point2).
+template <template <class, class> class Self, class F, class Scalar, int Dim>
+class PointOps : public CoordinateStorage<Scalar, Dim> {
+  using Storage = CoordinateStorage<Scalar, Dim>;
+  using vector_type = typename space<Dim>::template vector<F, Scalar>;
 
  public:
-  using Base::Base;
   /// A position: rigid and affine maps translate it.
   static constexpr bool is_position = true;
   /// The origin of F.
   static Self<F, Scalar> origin() { return Self<F, Scalar>(); }
   /// The displacement from the origin of F to this point.
-  VectorKind<F, Scalar> vector() const { return VectorKind<F, Scalar>(this->c_); }
-  Self<F, Scalar>& operator+=(const VectorKind<F, Scalar>& v) {
+  vector_type vector() const { return vector_type(this->c_); }
+  Self<F, Scalar>& operator+=(const vector_type& v) {
     this->c_ += v.eigen();
     return static_cast<Self<F, Scalar>&>(*this);
   }
-  Self<F, Scalar>& operator-=(const VectorKind<F, Scalar>& v) {
+  Self<F, Scalar>& operator-=(const vector_type& v) {
     this->c_ -= v.eigen();
     return static_cast<Self<F, Scalar>&>(*this);
+  }
+
+ protected:
+  using Storage::Storage;
+};
+
+/// Points (Point, Point2) are positions; the other coordinate classes are free vectors.
+template <template <class, class> class Self>
+inline constexpr bool is_position_kind = false;
+template <>
+inline constexpr bool is_position_kind<Point> = true;
+template <>
+inline constexpr bool is_position_kind<Point2> = true;
+
+/// The operations of the kind of Self: PointOps for positions, VectorOps for free vectors.
+template <template <class, class> class Self, class F, class Scalar, int Dim>
+using operations_of =
+    std::conditional_t<is_position_kind<Self>, PointOps<Self, F, Scalar, Dim>, VectorOps<Self, F, Scalar, Dim>>;
+
+/// A point or vector of frame F: the operations of its kind, the frame, and the
+/// constructors, which the four public classes inherit. `Self` is the public class template
+/// (Vector, Point, Vector2, Point2), so results keep their type.
+template <template <class, class> class Self, class F, class Scalar, int Dim>
+class Coordinates : public operations_of<Self, F, Scalar, Dim> {
+  using Base = operations_of<Self, F, Scalar, Dim>;
+
+ public:
+  using frame = F;
+  using typename Base::eigen_type;
+  /// Rigid and affine maps act on points and vectors.
+  static constexpr unsigned acted_on_by = families(product_family::rigid, product_family::affine);
+
+  /// Zero: the origin of F, or the zero vector.
+  Coordinates() : Base(eigen_type::Zero()) {}
+  /// From the coordinates one by one: (x, y) in the plane, (x, y, z) in space. (Both are
+  /// declared in both dimensions, which is cheaper to compile than choosing; the wrong one
+  /// stops with from_values' static_assert.)
+  Coordinates(Scalar x, Scalar y) : Base(Base::from_values(x, y)) {}
+  Coordinates(Scalar x, Scalar y, Scalar z) : Base(Base::from_values(x, y, z)) {}
+  /// From Eigen coordinates, which the caller asserts are expressed in F.
+  explicit Coordinates(const eigen_type& c) noexcept : Base(c) {}
+  template <class Derived>
+  explicit Coordinates(const Eigen::MatrixBase<Derived>& c) : Base(eigen_type(c)) {
+    static_assert(Derived::SizeAtCompileTime == Dim, "rtf: wrong number of coordinates for this dimension");
+  }
+  /// Coordinates of other frames or scalars never convert implicitly; this overload exists
+  /// only to say why (use relabel<>() or cast<>()).
+  template <class OtherF, class OtherScalar>
+  Coordinates(const Self<OtherF, OtherScalar>&) : Base(eigen_type::Zero()) {
+    reject_conversion<F, OtherF, Scalar, OtherScalar>();
+  }
+
+  /// The same coordinates tagged with another frame: the explicit, greppable way to say so.
+  template <class NewF>
+  Self<NewF, Scalar> relabel() const {
+    return Self<NewF, Scalar>(this->c_);
+  }
+  /// The same coordinates in another scalar type.
+  template <class NewScalar>
+  Self<F, NewScalar> cast() const {
+    return Self<F, NewScalar>(Eigen::Matrix<NewScalar, Dim, 1>(this->c_.template cast<NewScalar>()));
+  }
+  /// True if every coordinate differs by at most `tolerance * max(1, |coordinates|)`
+  /// (coordinates carry the units of the scene, as Transform::is_approx's translations).
+  bool is_approx(const Self<F, Scalar>& other, Scalar tolerance = default_tolerance<Scalar>()) const {
+    using std::max;
+    const Scalar scale = max(Scalar(1), max(this->c_.cwiseAbs().maxCoeff(), other.eigen().cwiseAbs().maxCoeff()));
+    return (this->c_ - other.eigen()).cwiseAbs().maxCoeff() <= tolerance * scale;
   }
 };
 
@@ -177,8 +222,8 @@ inline constexpr bool always_false = false;
 /// A free vector (a direction or displacement) with coordinates in frame F. Translation
 /// does not act on it: `Transform<A, F> * Vector<F>` only rotates it. Default: zero.
 template <class F, class Scalar>
-class Vector : public detail::VectorOps<Vector, F, Scalar, 3> {
-  using Base = detail::VectorOps<Vector, F, Scalar, 3>;
+class Vector : public detail::Coordinates<Vector, F, Scalar, 3> {
+  using Base = detail::Coordinates<Vector, F, Scalar, 3>;
 
  public:
   using typename Base::eigen_type;
@@ -193,8 +238,8 @@ class Vector : public detail::VectorOps<Vector, F, Scalar, 3> {
 /// Point - Point is a Vector, Point + Vector is a Point, Point + Point does not compile.
 /// Default: the origin of F.
 template <class F, class Scalar>
-class Point : public detail::PointOps<Point, Vector, F, Scalar, 3> {
-  using Base = detail::PointOps<Point, Vector, F, Scalar, 3>;
+class Point : public detail::Coordinates<Point, F, Scalar, 3> {
+  using Base = detail::Coordinates<Point, F, Scalar, 3>;
 
  public:
   static constexpr std::string_view kind_name = "Point";
@@ -204,8 +249,8 @@ class Point : public detail::PointOps<Point, Vector, F, Scalar, 3> {
 
 /// A free vector in the plane of frame F (the 2-D counterpart of Vector).
 template <class F, class Scalar>
-class Vector2 : public detail::VectorOps<Vector2, F, Scalar, 2> {
-  using Base = detail::VectorOps<Vector2, F, Scalar, 2>;
+class Vector2 : public detail::Coordinates<Vector2, F, Scalar, 2> {
+  using Base = detail::Coordinates<Vector2, F, Scalar, 2>;
 
  public:
   using typename Base::eigen_type;
@@ -222,8 +267,8 @@ class Vector2 : public detail::VectorOps<Vector2, F, Scalar, 2> {
 
 /// A position in the plane of frame F (the 2-D counterpart of Point).
 template <class F, class Scalar>
-class Point2 : public detail::PointOps<Point2, Vector2, F, Scalar, 2> {
-  using Base = detail::PointOps<Point2, Vector2, F, Scalar, 2>;
+class Point2 : public detail::Coordinates<Point2, F, Scalar, 2> {
+  using Base = detail::Coordinates<Point2, F, Scalar, 2>;
 
  public:
   static constexpr std::string_view kind_name = "Point2";
@@ -332,19 +377,19 @@ V<F, S> operator/(const detail::VectorOps<V, F, S, D>& v, typename detail::Vecto
 }
 
 /// Point - Point -> Vector (same dimension, frame and scalar).
-template <template <class, class> class P1, template <class, class> class P2, template <class, class> class V1,
-          template <class, class> class V2, class F1, class F2, class S1, class S2, int D1, int D2>
-V1<F1, S1> operator-(const detail::PointOps<P1, V1, F1, S1, D1>& a, const detail::PointOps<P2, V2, F2, S2, D2>& b) {
+template <template <class, class> class P1, template <class, class> class P2, class F1, class F2, class S1, class S2,
+          int D1, int D2>
+vector_t<F1, S1, D1> operator-(const detail::PointOps<P1, F1, S1, D1>& a, const detail::PointOps<P2, F2, S2, D2>& b) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
-    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() - b.eigen()));
+    return vector_t<F1, S1, D1>(Eigen::Matrix<S1, D1, 1>(a.eigen() - b.eigen()));
   } else {
     return {};
   }
 }
 /// Point + Vector -> Point.
-template <template <class, class> class P, template <class, class> class PV, template <class, class> class V, class F1,
-          class F2, class S1, class S2, int D1, int D2>
-P<F1, S1> operator+(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
+template <template <class, class> class P, template <class, class> class V, class F1, class F2, class S1, class S2,
+          int D1, int D2>
+P<F1, S1> operator+(const detail::PointOps<P, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
     return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() + v.eigen()));
   } else {
@@ -352,15 +397,15 @@ P<F1, S1> operator+(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::
   }
 }
 /// Vector + Point -> Point.
-template <template <class, class> class P, template <class, class> class PV, template <class, class> class V, class F1,
-          class F2, class S1, class S2, int D1, int D2>
-P<F1, S1> operator+(const detail::VectorOps<V, F2, S2, D2>& v, const detail::PointOps<P, PV, F1, S1, D1>& p) {
+template <template <class, class> class P, template <class, class> class V, class F1, class F2, class S1, class S2,
+          int D1, int D2>
+P<F1, S1> operator+(const detail::VectorOps<V, F2, S2, D2>& v, const detail::PointOps<P, F1, S1, D1>& p) {
   return p + v;
 }
 /// Point - Vector -> Point.
-template <template <class, class> class P, template <class, class> class PV, template <class, class> class V, class F1,
-          class F2, class S1, class S2, int D1, int D2>
-P<F1, S1> operator-(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
+template <template <class, class> class P, template <class, class> class V, class F1, class F2, class S1, class S2,
+          int D1, int D2>
+P<F1, S1> operator-(const detail::PointOps<P, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
     return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() - v.eigen()));
   } else {
@@ -370,9 +415,9 @@ P<F1, S1> operator-(const detail::PointOps<P, PV, F1, S1, D1>& p, const detail::
 
 /// Adding two positions has no meaning (it depends on the origin); this overload exists
 /// only to say so.
-template <template <class, class> class P1, template <class, class> class P2, template <class, class> class V1,
-          template <class, class> class V2, class F1, class F2, class S1, class S2, int D1, int D2>
-P1<F1, S1> operator+(const detail::PointOps<P1, V1, F1, S1, D1>&, const detail::PointOps<P2, V2, F2, S2, D2>&) {
+template <template <class, class> class P1, template <class, class> class P2, class F1, class F2, class S1, class S2,
+          int D1, int D2>
+P1<F1, S1> operator+(const detail::PointOps<P1, F1, S1, D1>&, const detail::PointOps<P2, F2, S2, D2>&) {
   static_assert(detail::always_false<F1>,
                 "rtf: point + point is undefined: positions do not add. Use point + vector "
                 "-> point, point - point -> vector, or add p.vector() explicitly");
