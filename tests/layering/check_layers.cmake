@@ -20,7 +20,7 @@ function(layer_of header out)
      OR header MATCHES "^rtf/detail/(space|so2|so3|quaternion|euler|rotation_check|invertible)\\.hpp$")
     set(_layer 0)
   elseif(header MATCHES "^rtf/(point|rotation|rotation2|transform|transform2)\\.hpp$"
-         OR header MATCHES "^rtf/detail/(rotation_base|transform_base)\\.hpp$")
+         OR header MATCHES "^rtf/detail/(rigid_map|rotation_base|transform_base)\\.hpp$")
     set(_layer 1)
   elseif(header MATCHES "^rtf/(motion|compose|interpolation)\\.hpp$")
     set(_layer 2)

@@ -1,5 +1,6 @@
 // rtf/detail/rotation_base.hpp: RotationBase, what SO(2) and SO(3) share: the matrix and its
-// checked construction, inverse, relabel, cast, comparison, composition and action on points.
+// checked construction, inverse, relabel, cast and comparison (composition and action on
+// points, shared with the transforms, are in rigid_map.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -10,6 +11,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "rtf/detail/rigid_map.hpp"
 #include "rtf/detail/rotation_check.hpp"
 #include "rtf/detail/space.hpp"
 #include "rtf/error.hpp"
@@ -18,13 +20,6 @@
 #include "rtf/tolerance.hpp"
 
 namespace rtf::detail {
-
-/// Tag of the constructors that skip validation: products and inverses of rotations are
-/// rotations by construction, and checking them again would cost on the hot path.
-struct trusted_t {
-  explicit trusted_t() = default;
-};
-inline constexpr trusted_t trusted{};
 
 /// M, if it is a rotation within `tolerance`; else rtf::InvalidArgument naming
 /// rtf::<kind>::from_matrix, the defect and its size (rotation_matrix_defect). Frame-free, so that each pair of frames
@@ -48,18 +43,13 @@ bool is_rotation(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance) {
 /// Invariant: matrix() is orthonormal with det +1, to the tolerance it was checked with
 /// (or by construction, for rtf's own products, inverses and parameterizations).
 template <class To, class From, class Scalar, int Dim>
-class RotationBase {
+class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim> {
  public:
-  using scalar_type = Scalar;
-  using to_frame = To;
-  using from_frame = From;
-  static constexpr int dimension = Dim;
-  static constexpr product_family family = product_family::rigid;
+  using typename RigidMap<rotation_kind, To, From, Scalar, Dim>::self_type;
   using matrix_type = Eigen::Matrix<Scalar, Dim, Dim>;
   /// The rotation class of this dimension between other frames or scalars.
   template <class NewTo, class NewFrom, class NewScalar = Scalar>
   using rotation_t = typename space<Dim>::template rotation<NewTo, NewFrom, NewScalar>;
-  using self_type = rotation_t<To, From>;
 
   static self_type identity() { return self_type(); }
 
@@ -163,44 +153,6 @@ class RotationBase {
 }  // namespace rtf::detail
 
 namespace rtf {
-
-/// Rotation<A, B> * Rotation<B, C> -> Rotation<A, C>, in the plane or in space: R_C^A =
-/// R_B^A R_C^B (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.4).
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-typename detail::space<D1>::template rotation<A, D, S1> operator*(const detail::RotationBase<A, B, S1, D1>& left,
-                                                                  const detail::RotationBase<C, D, S2, D2>& right) {
-  using Result = typename detail::space<D1>::template rotation<A, D, S1>;
-  constexpr bool ok = detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value;
-  if constexpr (ok) {
-    return Result(detail::trusted, left.matrix() * right.matrix());
-  } else {
-    return Result();
-  }
-}
-
-/// Rotation<A, B> applied to a point or a free vector of B, of the same dimension: the same
-/// position or direction with coordinates in A (a point rotates about the common origin).
-template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
-Kind<A, S1> operator*(const detail::RotationBase<A, B, S1, D1>& r, const detail::Coordinates<Kind, F, S2, D2>& x) {
-  constexpr bool ok = detail::map_must_act<B, F, S1, S2, D1, D2>::value;
-  if constexpr (ok) {
-    return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(r.matrix() * x.eigen()));
-  } else {
-    return Kind<A, S1>();
-  }
-}
-
-/// Rotation<A, B> applied to a batch of points of B, as one matrix product.
-template <class A, class B, class S1, int D1, class F, class S2>
-Points<A, S1> operator*(const detail::RotationBase<A, B, S1, D1>& r, const Points<F, S2>& p) {
-  constexpr bool ok = detail::dimensions_must_match<D1, 3, F>::value && detail::map_must_accept<B, F>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
-  if constexpr (ok) {
-    return Points<A, S1>(r.matrix() * p.eigen());
-  } else {
-    return Points<A, S1>();
-  }
-}
 
 /// Exact equality of the matrices (use is_approx to compare computed rotations).
 template <class To, class From, class S, int Dim>

@@ -1,5 +1,6 @@
 // rtf/detail/transform_base.hpp: TransformBase, what SE(2) and SE(3) share: a rotation and a
-// translation, checked construction from the homogeneous matrix, inverse, composition, action.
+// translation, checked construction from the homogeneous matrix, inverse (composition and
+// action, shared with the rotations, are in rigid_map.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "rtf/detail/rigid_map.hpp"
 #include "rtf/detail/rotation_base.hpp"
 #include "rtf/detail/rotation_check.hpp"
 #include "rtf/detail/space.hpp"
@@ -22,42 +24,6 @@
 #include "rtf/tolerance.hpp"
 
 namespace rtf::detail {
-
-/// The rotation matrix and translation of a rigid motion, without frames: what the
-/// frame-free halves of the operations below return. Every frame-typed operation is a
-/// one-line forwarder to one of these, so that a program with many pairs of frames compiles
-/// each operation once per scalar type, not once per pair.
-template <class Scalar, int Dim>
-struct RigidParts {
-  Eigen::Matrix<Scalar, Dim, Dim> r;
-  Eigen::Matrix<Scalar, Dim, 1> d;
-};
-
-/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1].
-template <class Scalar, int Dim>
-RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
-                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
-  return {r1 * r2, r1 * d2 + d1};
-}
-
-/// [R d]^-1 = [R^T, -R^T d].
-template <class Scalar, int Dim>
-RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
-                                     const Eigen::Matrix<Scalar, Dim, 1>& d) noexcept {
-  RigidParts<Scalar, Dim> inverse{r.transpose(), {}};
-  inverse.d = -(inverse.r * d);
-  return inverse;
-}
-
-/// R p + d.
-template <class Scalar, int Dim>
-Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
-                                          const Eigen::Matrix<Scalar, Dim, 1>& d,
-                                          const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
-  return r * p + d;
-}
 
 /// Empty if H is a rigid transform of dimension Dim within `tolerance`, otherwise a sentence
 /// naming the first defect: a non-finite entry, the last row, or the rotation block's.
@@ -101,13 +67,9 @@ Eigen::Matrix<Scalar, Dim + 1, Dim + 1> rigid_or_fail(const Eigen::Matrix<Scalar
 /// the position of From's origin in To. The public classes Transform2 and Transform derive
 /// from it. Stored as the rotation and the translation, nothing else.
 template <class To, class From, class Scalar, int Dim>
-class TransformBase {
+class TransformBase : public RigidMap<transform_kind, To, From, Scalar, Dim> {
  public:
-  using scalar_type = Scalar;
-  using to_frame = To;
-  using from_frame = From;
-  static constexpr int dimension = Dim;
-  static constexpr product_family family = product_family::rigid;
+  using typename RigidMap<transform_kind, To, From, Scalar, Dim>::self_type;
   using rotation_type = typename space<Dim>::template rotation<To, From, Scalar>;
   using translation_type = typename space<Dim>::template vector<To, Scalar>;
   using matrix_type = Eigen::Matrix<Scalar, Dim + 1, Dim + 1>;
@@ -116,7 +78,6 @@ class TransformBase {
   /// The transform class of this dimension between other frames or scalars.
   template <class NewTo, class NewFrom, class NewScalar = Scalar>
   using transform_t = typename space<Dim>::template transform<NewTo, NewFrom, NewScalar>;
-  using self_type = transform_t<To, From>;
 
   static self_type identity() { return self_type(); }
   /// A pure translation by d (in To).
@@ -264,78 +225,6 @@ class TransformBase {
 }  // namespace rtf::detail
 
 namespace rtf {
-
-/// Transform<A, B> * Transform<B, C> -> Transform<A, C>, in the plane or in space:
-/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong et al., 2.7).
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-typename detail::space<D1>::template transform<A, D, S1> operator*(const detail::TransformBase<A, B, S1, D1>& left,
-                                                                   const detail::TransformBase<C, D, S2, D2>& right) {
-  using Result = typename detail::space<D1>::template transform<A, D, S1>;
-  constexpr bool ok = detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value;
-  if constexpr (ok) {
-    return Result(detail::trusted, detail::compose_rigid(left.rotation().matrix(), left.translation().eigen(),
-                                                         right.rotation().matrix(), right.translation().eigen()));
-  } else {
-    return Result();
-  }
-}
-
-/// Transform<A, B> * Rotation<B, C> -> Transform<A, C> (a rotation is a rigid motion with d = 0).
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-typename detail::space<D1>::template transform<A, D, S1> operator*(const detail::TransformBase<A, B, S1, D1>& left,
-                                                                   const detail::RotationBase<C, D, S2, D2>& right) {
-  using Result = typename detail::space<D1>::template transform<A, D, S1>;
-  constexpr bool ok = detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value;
-  if constexpr (ok) {
-    return Result(detail::trusted, left.rotation().matrix() * right.matrix(), left.translation().eigen());
-  } else {
-    return Result();
-  }
-}
-
-/// Rotation<A, B> * Transform<B, C> -> Transform<A, C>.
-template <class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-typename detail::space<D1>::template transform<A, D, S1> operator*(const detail::RotationBase<A, B, S1, D1>& left,
-                                                                   const detail::TransformBase<C, D, S2, D2>& right) {
-  using Result = typename detail::space<D1>::template transform<A, D, S1>;
-  constexpr bool ok = detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value;
-  if constexpr (ok) {
-    return Result(detail::trusted, left.matrix() * right.rotation().matrix(),
-                  left.matrix() * right.translation().eigen());
-  } else {
-    return Result();
-  }
-}
-
-/// Transform<A, B> applied to a point of B, p_A = R p_B + d, or to a free vector of B,
-/// which only rotates: v_A = R v_B.
-template <class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
-Kind<A, S1> operator*(const detail::TransformBase<A, B, S1, D1>& t, const detail::Coordinates<Kind, F, S2, D2>& x) {
-  constexpr bool ok = detail::map_must_act<B, F, S1, S2, D1, D2>::value;
-  if constexpr (!ok) {
-    return Kind<A, S1>();
-  } else if constexpr (Kind<F, S2>::is_position) {
-    return Kind<A, S1>(detail::apply_rigid(t.rotation().matrix(), t.translation().eigen(), x.eigen()));
-  } else {
-    return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(t.rotation().matrix() * x.eigen()));
-  }
-}
-
-/// Transform<A, B> applied to a batch of points of B: one matrix product and one broadcast
-/// add over all columns, vectorized by Eigen.
-template <class A, class B, class S1, int D1, class F, class S2>
-Points<A, S1> operator*(const detail::TransformBase<A, B, S1, D1>& t, const Points<F, S2>& p) {
-  constexpr bool ok = detail::dimensions_must_match<D1, 3, F>::value && detail::map_must_accept<B, F>::value &&
-                      detail::scalars_must_match<S1, S2>::value;
-  if constexpr (ok) {
-    typename Points<A, S1>::eigen_type out(3, p.eigen().cols());
-    out.noalias() = t.rotation().matrix() * p.eigen();
-    out.colwise() += t.translation().eigen();
-    return Points<A, S1>(std::move(out));
-  } else {
-    return Points<A, S1>();
-  }
-}
 
 /// Exact equality of rotation and translation (use is_approx for computed transforms).
 template <class To, class From, class S, int Dim>

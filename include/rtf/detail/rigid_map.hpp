@@ -1,0 +1,167 @@
+// rtf/detail/rigid_map.hpp: RigidMap, the empty base of every rotation and rigid transform of
+// the plane and of space, and what they share through it: composition, and the action on
+// points, vectors and batches, each written once.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <type_traits>
+#include <utility>
+
+#include "rtf/detail/space.hpp"
+#include "rtf/frame.hpp"
+#include "rtf/point.hpp"
+
+namespace rtf::detail {
+
+/// Tag of the constructors that skip validation: products and inverses of rotations are
+/// rotations by construction, and checking them again would cost on the hot path.
+struct trusted_t {
+  explicit trusted_t() = default;
+};
+inline constexpr trusted_t trusted{};
+
+/// The two kinds of rigid map, each naming its class template of dimension Dim.
+struct rotation_kind {
+  template <class To, class From, class Scalar, int Dim>
+  using type = typename space<Dim>::template rotation<To, From, Scalar>;
+};
+struct transform_kind {
+  template <class To, class From, class Scalar, int Dim>
+  using type = typename space<Dim>::template transform<To, From, Scalar>;
+};
+template <class Kind>
+inline constexpr bool is_rotation_kind = std::is_same_v<Kind, rotation_kind>;
+
+/// What every rigid map X<To, From> declares: its frames, scalar, dimension, product family
+/// and public class (self_type). It holds nothing: the kind keeps a transform's own base
+/// apart from its rotation's, so that both sit at the same address and sizeof stays the
+/// storage alone.
+template <class Kind, class To, class From, class Scalar, int Dim>
+class RigidMap {
+ public:
+  using scalar_type = Scalar;
+  using to_frame = To;
+  using from_frame = From;
+  static constexpr int dimension = Dim;
+  static constexpr product_family family = product_family::rigid;
+  using self_type = typename Kind::template type<To, From, Scalar, Dim>;
+
+ protected:
+  RigidMap() = default;
+};
+
+/// The rotation matrix and translation of a rigid motion, without frames: what the
+/// frame-free halves of the operations return. Every frame-typed operation is a one-line
+/// forwarder to one of these, so that a program with many pairs of frames compiles each
+/// operation once per scalar type, not once per pair.
+template <class Scalar, int Dim>
+struct RigidParts {
+  Eigen::Matrix<Scalar, Dim, Dim> r;
+  Eigen::Matrix<Scalar, Dim, 1> d;
+};
+
+/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1].
+template <class Scalar, int Dim>
+RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
+                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
+  return {r1 * r2, r1 * d2 + d1};
+}
+
+/// [R d]^-1 = [R^T, -R^T d].
+template <class Scalar, int Dim>
+RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
+                                     const Eigen::Matrix<Scalar, Dim, 1>& d) noexcept {
+  RigidParts<Scalar, Dim> inverse{r.transpose(), {}};
+  inverse.d = -(inverse.r * d);
+  return inverse;
+}
+
+/// R p + d.
+template <class Scalar, int Dim>
+Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
+                                          const Eigen::Matrix<Scalar, Dim, 1>& d,
+                                          const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
+  return r * p + d;
+}
+
+/// The class of X * Y for rigid maps of kinds K1 and K2: a rotation for two rotations, else
+/// a transform.
+template <class K1, class K2, class To, class From, class Scalar, int Dim>
+using rigid_product_t = typename std::conditional_t<is_rotation_kind<K1> && is_rotation_kind<K2>, rotation_kind,
+                                                    transform_kind>::template type<To, From, Scalar, Dim>;
+
+}  // namespace rtf::detail
+
+namespace rtf {
+
+/// The product of two rigid maps of one dimension, X<A, B> * Y<B, C> -> Z<A, C>: two
+/// rotations give a rotation, R_C^A = R_B^A R_C^B (Spong, Hutchinson & Vidyasagar, Robot
+/// Modeling and Control, 2.4); a transform on either side gives a transform,
+/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (2.7), a rotation being [R 0]. Any other pairing
+/// stops at maps_must_compose, which names the rule that failed.
+template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::RigidMap<K1, A, B, S1, D1>& left,
+                                                        const detail::RigidMap<K2, C, D, S2, D2>& right) {
+  using Result = detail::rigid_product_t<K1, K2, A, D, S1, D1>;
+  if constexpr (detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value) {
+    const auto& l = static_cast<const typename detail::RigidMap<K1, A, B, S1, D1>::self_type&>(left);
+    const auto& r = static_cast<const typename detail::RigidMap<K2, C, D, S2, D2>::self_type&>(right);
+    if constexpr (detail::is_rotation_kind<K1> && detail::is_rotation_kind<K2>) {
+      return Result(detail::trusted, l.matrix() * r.matrix());
+    } else if constexpr (detail::is_rotation_kind<K2>) {
+      return Result(detail::trusted, l.rotation().matrix() * r.matrix(), l.translation().eigen());
+    } else if constexpr (detail::is_rotation_kind<K1>) {
+      return Result(detail::trusted, l.matrix() * r.rotation().matrix(), l.matrix() * r.translation().eigen());
+    } else {
+      return Result(detail::trusted, detail::compose_rigid(l.rotation().matrix(), l.translation().eigen(),
+                                                           r.rotation().matrix(), r.translation().eigen()));
+    }
+  } else {
+    return Result();
+  }
+}
+
+/// A rigid map X<A, B> applied to a point or a free vector of B, of the same dimension: the
+/// same position or direction with coordinates in A. A rotation turns both about the common
+/// origin; a transform moves a point, p_A = R p_B + d, and only turns a vector, v_A = R v_B.
+template <class K, class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
+Kind<A, S1> operator*(const detail::RigidMap<K, A, B, S1, D1>& map, const detail::Coordinates<Kind, F, S2, D2>& x) {
+  if constexpr (detail::map_must_act<B, F, S1, S2, D1, D2>::value) {
+    const auto& m = static_cast<const typename detail::RigidMap<K, A, B, S1, D1>::self_type&>(map);
+    if constexpr (detail::is_rotation_kind<K>) {
+      return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(m.matrix() * x.eigen()));
+    } else if constexpr (Kind<F, S2>::is_position) {
+      return Kind<A, S1>(detail::apply_rigid(m.rotation().matrix(), m.translation().eigen(), x.eigen()));
+    } else {
+      return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(m.rotation().matrix() * x.eigen()));
+    }
+  } else {
+    return Kind<A, S1>();
+  }
+}
+
+/// A rigid map X<A, B> of space applied to a batch of points of B: one matrix product (and,
+/// for a transform, one broadcast add) over all columns, vectorized by Eigen.
+template <class K, class A, class B, class S1, int D1, class F, class S2>
+Points<A, S1> operator*(const detail::RigidMap<K, A, B, S1, D1>& map, const Points<F, S2>& p) {
+  constexpr bool ok = detail::dimensions_must_match<D1, 3, F>::value && detail::map_must_accept<B, F>::value &&
+                      detail::scalars_must_match<S1, S2>::value;
+  if constexpr (ok) {
+    const auto& m = static_cast<const typename detail::RigidMap<K, A, B, S1, D1>::self_type&>(map);
+    if constexpr (detail::is_rotation_kind<K>) {
+      return Points<A, S1>(m.matrix() * p.eigen());
+    } else {
+      typename Points<A, S1>::eigen_type out(3, p.eigen().cols());
+      out.noalias() = m.rotation().matrix() * p.eigen();
+      out.colwise() += m.translation().eigen();
+      return Points<A, S1>(std::move(out));
+    }
+  } else {
+    return Points<A, S1>();
+  }
+}
+
+}  // namespace rtf
