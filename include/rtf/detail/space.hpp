@@ -2,6 +2,8 @@
 // the plane; 3, space) to its point, vector, rotation and transform templates.
 #pragma once
 
+#include <type_traits>
+
 namespace rtf {
 
 template <class F, class Scalar = double>
@@ -26,30 +28,16 @@ namespace detail {
 /// The value types of one dimension, so that code written once for SO(n) and SE(n) names
 /// the right class template (as Eigen's Transform<Scalar, Dim, Mode> is one template).
 template <int Dim>
-struct space;
-
-template <>
-struct space<2> {
+struct space {
+  static_assert(Dim == 2 || Dim == 3, "rtf: the value types are of the plane (2) or of space (3)");
   template <class F, class S>
-  using point = Point2<F, S>;
+  using point = std::conditional_t<Dim == 2, Point2<F, S>, Point<F, S>>;
   template <class F, class S>
-  using vector = Vector2<F, S>;
+  using vector = std::conditional_t<Dim == 2, Vector2<F, S>, Vector<F, S>>;
   template <class To, class From, class S>
-  using rotation = Rotation2<To, From, S>;
+  using rotation = std::conditional_t<Dim == 2, Rotation2<To, From, S>, Rotation<To, From, S>>;
   template <class To, class From, class S>
-  using transform = Transform2<To, From, S>;
-};
-
-template <>
-struct space<3> {
-  template <class F, class S>
-  using point = Point<F, S>;
-  template <class F, class S>
-  using vector = Vector<F, S>;
-  template <class To, class From, class S>
-  using rotation = Rotation<To, From, S>;
-  template <class To, class From, class S>
-  using transform = Transform<To, From, S>;
+  using transform = std::conditional_t<Dim == 2, Transform2<To, From, S>, Transform<To, From, S>>;
 };
 
 }  // namespace detail
