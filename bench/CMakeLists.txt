@@ -52,11 +52,21 @@ foreach(_other IN ITEMS g++ clang++)
     endif()
   endif()
 endforeach()
-add_custom_target(compile_time
-  COMMAND ${CMAKE_COMMAND}
-    "-DCOMPILERS=${_compile_time_compilers}"
-    "-DRTF_INCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN_INCLUDE=${_eigen_include}"
-    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/compile_time"
-    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compile_time"
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_time.cmake"
-  USES_TERMINAL VERBATIM)
+# One comparison target; further arguments are -D definitions for the script.
+function(rtf_add_compile_time_target name)
+  add_custom_target(${name}
+    COMMAND ${CMAKE_COMMAND}
+      "-DCOMPILERS=${_compile_time_compilers}" ${ARGN}
+      "-DRTF_INCLUDE=${PROJECT_SOURCE_DIR}/include" "-DEIGEN_INCLUDE=${_eigen_include}"
+      "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/compile_time"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compile_time"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_time.cmake"
+    USES_TERMINAL VERBATIM)
+endfunction()
+rtf_add_compile_time_target(compile_time)
+# `compile_time_instructions`: the same comparison counted in instructions under valgrind's
+# callgrind, repeatable on a noisy machine (about half an hour).
+find_program(RTF_VALGRIND NAMES valgrind)
+if(RTF_VALGRIND)
+  rtf_add_compile_time_target(compile_time_instructions "-DVALGRIND=${RTF_VALGRIND}")
+endif()
