@@ -9,14 +9,12 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
-#include <utility>
 
 #include "rtf/detail/rigid_map.hpp"
 #include "rtf/detail/rotation_check.hpp"
 #include "rtf/detail/space.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
-#include "rtf/point.hpp"
 #include "rtf/tolerance.hpp"
 
 namespace rtf::detail {
