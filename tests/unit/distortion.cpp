@@ -13,6 +13,7 @@
 #include "reference_data.hpp"
 #include "rtf_test.hpp"
 
+using Catch::Matchers::ContainsSubstring;
 using namespace rtf_test;
 using V2 = Eigen::Vector2d;
 
@@ -106,6 +107,47 @@ TEST_CASE("distortion: when the iteration fails it says so and returns the best 
       rtf::Intrinsics<double>(100, 100, 0, 0), rtf::Transform<Camera, World>(), folded);
   CHECK_THROWS_AS(camera.backproject(rtf::Pixel<double>(300, 0), 1.0), rtf::InvalidArgument);
   CHECK_THROWS_AS(camera.ray(rtf::Pixel<double>(300, 0)), rtf::InvalidArgument);
+}
+
+TEST_CASE("distortion: NaN and Inf never undistort successfully, and meaningless options are rejected") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const rtf::NoDistortion<double> none;
+  const auto radtan = sample_radtan();
+  const auto fisheye = sample_fisheye();
+  for (const V2& bad : {V2(nan, 0), V2(0, nan), V2(inf, 0), V2(-inf, 1), V2(nan, nan)}) {
+    INFO("target " << bad.transpose());
+    for (const auto& result : {none.undistort(bad), radtan.undistort(bad), fisheye.undistort(bad)}) {
+      CHECK_FALSE(result.converged);
+      CHECK(std::isnan(result.residual));
+    }
+  }
+  // The centre is a fixed point of every model with finite coefficients, not of one with NaN.
+  CHECK(fisheye.undistort(V2(0, 0)).converged);
+  CHECK(fisheye.undistort(V2(0, 0)).residual == 0);
+  const rtf::Fisheye<double> broken{nan, 0, 0, 0};
+  CHECK_FALSE(broken.undistort(V2(0, 0)).converged);
+  CHECK_FALSE(broken.undistort(V2(0.1, 0)).converged);
+  const rtf::RadialTangential<double> broken_radtan{0, nan, 0, 0, 0};
+  CHECK_FALSE(broken_radtan.undistort(V2(0.1, 0.2)).converged);
+
+  // No residual meets a negative or NaN tolerance, and an infinite one says nothing.
+  for (const double tolerance : {-1e-12, -inf, nan, inf}) {
+    INFO("tolerance " << tolerance);
+    const rtf::UndistortOptions<double> options{tolerance, 20};
+    CHECK_THROWS_WITH(none.undistort(V2(0.1, 0.2), options),
+                      ContainsSubstring("rtf::NoDistortion::undistort: tolerance is"));
+    CHECK_THROWS_WITH(radtan.undistort(V2(0.1, 0.2), options),
+                      ContainsSubstring("rtf::RadialTangential::undistort: tolerance is"));
+    CHECK_THROWS_WITH(fisheye.undistort(V2(0, 0), options), ContainsSubstring("must be finite and >= 0"));
+  }
+  CHECK_THROWS_WITH(fisheye.undistort(V2(0.1, 0.2), rtf::UndistortOptions<double>{1e-14, -1}),
+                    ContainsSubstring("rtf::Fisheye::undistort: max_iterations is -1; it must be >= 0"));
+  // Zero is strict but meaningful: met exactly at the centre, and no iterations is allowed.
+  CHECK(radtan.undistort(V2(0, 0), rtf::UndistortOptions<double>{0, 20}).converged);
+  const auto none_run = radtan.undistort(V2(0.3, 0.2), rtf::UndistortOptions<double>{1e-14, 0});
+  CHECK(none_run.iterations == 0);
+  CHECK_FALSE(none_run.converged);
 }
 
 TEST_CASE("distortion: distorted cameras agree with cv2.projectPoints and its inverses") {

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <ostream>
+#include <sstream>
+#include <string>
 
 #include "rtf/error.hpp"
 
@@ -30,12 +32,46 @@ struct Undistorted {
 
 /// Settings of the undistortion iteration: stop when the residual is below `tolerance`
 /// (normalized image units; 1e-14 is about 1e-11 px at f = 1000 px), or after
-/// `max_iterations` Newton steps.
+/// `max_iterations` Newton steps. A tolerance that is negative, NaN or infinite, or a
+/// negative count, is rejected by every undistort (rtf::InvalidArgument): no residual could
+/// honestly be said to meet it.
 template <class Scalar>
 struct UndistortOptions {
   Scalar tolerance = Scalar(1e-14);
   int max_iterations = 20;
 };
+
+namespace detail {
+/// rtf::InvalidArgument naming `function` and the option that no iteration can meet.
+template <class Scalar>
+[[noreturn]] RTF_COLD void fail_undistort_options(const UndistortOptions<Scalar>& options, const char* function) {
+  std::ostringstream why;
+  why << function << ": ";
+  if (options.max_iterations < 0) {
+    why << "max_iterations is " << options.max_iterations << "; it must be >= 0";
+  } else {
+    why << "tolerance is " << options.tolerance << "; it must be finite and >= 0";
+  }
+  fail(why.str());
+}
+
+/// Stops with fail_undistort_options unless the tolerance is finite and >= 0 and the
+/// iteration count >= 0.
+template <class Scalar>
+void check_undistort_options(const UndistortOptions<Scalar>& options, const char* function) {
+  using std::isfinite;
+  if (!(isfinite(options.tolerance) && options.tolerance >= Scalar(0)) || options.max_iterations < 0) {
+    fail_undistort_options(options, function);
+  }
+}
+
+/// The answer for a target with a NaN or Inf coordinate: the target itself, not converged,
+/// residual NaN (there is no point whose distortion it is).
+template <class Scalar>
+Undistorted<Scalar> undistort_non_finite(const Eigen::Matrix<Scalar, 2, 1>& target) {
+  return {target, false, 0, std::numeric_limits<Scalar>::quiet_NaN()};
+}
+}  // namespace detail
 
 /// No distortion: the ideal pinhole.
 template <class Scalar = double>
@@ -50,7 +86,12 @@ struct NoDistortion {
   Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>&) const {
     return Eigen::Matrix<Scalar, 2, 2>::Identity();
   }
-  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& x, const UndistortOptions<Scalar>& = {}) const {
+  /// x itself, converged, unless x has a NaN or Inf coordinate (then not converged,
+  /// residual NaN).
+  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& x,
+                                const UndistortOptions<Scalar>& options = {}) const {
+    detail::check_undistort_options(options, "rtf::NoDistortion::undistort");
+    if (!x.allFinite()) return detail::undistort_non_finite(x);
     return {x, true, 0, Scalar(0)};
   }
 };
@@ -60,7 +101,9 @@ namespace detail {
 /// analytic Jacobian; keeps the iterate with the smallest residual.
 template <class Model, class Scalar>
 Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Scalar, 2, 1>& target,
-                                     const UndistortOptions<Scalar>& options) {
+                                     const UndistortOptions<Scalar>& options, const char* function) {
+  check_undistort_options(options, function);
+  if (!target.allFinite()) return undistort_non_finite(target);
   Eigen::Matrix<Scalar, 2, 1> x = target;
   Eigen::Matrix<Scalar, 2, 1> best = x;
   Scalar best_residual = (model.distort(x) - target).norm();
@@ -79,7 +122,8 @@ Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Sca
   }
   const Eigen::Matrix<Scalar, 2, 2> j_best = model.jacobian(best);
   const bool unfolded = j_best.determinant() > Scalar(0) && j_best.trace() > Scalar(0);
-  return {best, best_residual <= options.tolerance && unfolded, step, best_residual};
+  const bool finite = best.allFinite() && j_best.allFinite();
+  return {best, best_residual <= options.tolerance && unfolded && finite, step, best_residual};
 }
 }  // namespace detail
 
@@ -121,7 +165,7 @@ struct RadialTangential {
   /// distort(x) - target = 0 from x = target, with the analytic Jacobian; see Undistorted.
   Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target,
                                 const UndistortOptions<Scalar>& options = {}) const {
-    return detail::newton_undistort(*this, target, options);
+    return detail::newton_undistort(*this, target, options, "rtf::RadialTangential::undistort");
   }
 };
 
@@ -177,8 +221,14 @@ struct Fisheye {
                                 const UndistortOptions<Scalar>& options = {}) const {
     using std::abs;
     using std::tan;
+    detail::check_undistort_options(options, "rtf::Fisheye::undistort");
+    if (!target.allFinite()) return detail::undistort_non_finite(target);
     const Scalar rd = target.norm();
-    if (!(rd > Scalar(0))) return {target, true, 0, Scalar(0)};
+    if (!(rd > Scalar(0))) {
+      // The centre maps to itself (when the coefficients are finite: check, not assume).
+      const Scalar residual = (distort(target) - target).norm();
+      return {target, residual <= options.tolerance, 0, residual};
+    }
     Scalar theta = rd;
     int step = 0;
     for (; step < options.max_iterations; ++step) {
