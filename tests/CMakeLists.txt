@@ -47,6 +47,7 @@ target_include_directories(rtf_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/example
 add_subdirectory(kernel)
 add_subdirectory(layering)
 add_subdirectory(compile_fail)
+add_subdirectory(no_exceptions)
 # The consumer tests install rtf, so they need its install rules.
 if(RTF_INSTALL)
   add_subdirectory(package)

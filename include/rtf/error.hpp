@@ -1,12 +1,25 @@
-// rtf/error.hpp: the exception rtf throws on bad input, the one place it is thrown from, and
-// the debug-only assertion.
+// rtf/error.hpp: the exception rtf throws on bad input, the one place it is thrown from, the
+// handler that replaces the throw when exceptions are disabled, and the debug-only assertion.
 #pragma once
 
+#include <atomic>
 #include <cassert>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+/// RTF_EXCEPTIONS: 1 when the translation unit is compiled with exceptions (the default), 0
+/// under -fno-exceptions (g++, clang++) or /EHs- (MSVC). Define it yourself to override.
+#ifndef RTF_EXCEPTIONS
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS) || defined(_CPPUNWIND)
+#define RTF_EXCEPTIONS 1
+#else
+#define RTF_EXCEPTIONS 0
+#endif
+#endif
 
 namespace rtf {
 
@@ -18,6 +31,37 @@ class InvalidArgument : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+/// What a failed check calls when exceptions are disabled: it receives the message the
+/// exception would have carried. It must not return (abort, exit, longjmp out of rtf's code);
+/// if it does, rtf aborts. With exceptions enabled rtf throws InvalidArgument instead and
+/// never calls it.
+using ErrorHandler = void (*)(const char* message);
+
+/// The handler installed until set_error_handler replaces it: prints "rtf: <message>" on
+/// stderr and aborts.
+inline void print_and_abort(const char* message) noexcept {
+  std::fputs("rtf: ", stderr);
+  std::fputs(message, stderr);
+  std::fputc('\n', stderr);
+  std::abort();
+}
+
+namespace detail {
+inline std::atomic<ErrorHandler>& error_handler_slot() noexcept {
+  static std::atomic<ErrorHandler> slot{&print_and_abort};
+  return slot;
+}
+}  // namespace detail
+
+/// Installs `handler` (nullptr restores print_and_abort) for every thread and returns the
+/// one it replaces. Only consulted when exceptions are disabled (RTF_EXCEPTIONS == 0).
+inline ErrorHandler set_error_handler(ErrorHandler handler) noexcept {
+  return detail::error_handler_slot().exchange(handler != nullptr ? handler : &print_and_abort);
+}
+
+/// The handler in force.
+inline ErrorHandler error_handler() noexcept { return detail::error_handler_slot().load(); }
 
 /// RTF_COLD: for the functions that build and throw error messages. Kept out of line, so that
 /// the many frame-typed factories that may fail do not each carry a copy of that code.
@@ -31,8 +75,16 @@ class InvalidArgument : public std::invalid_argument {
 
 namespace detail {
 
-/// Every failed check of rtf ends here: it throws rtf::InvalidArgument with `message`.
-[[noreturn]] RTF_COLD inline void fail(const std::string& message) { throw InvalidArgument(message); }
+/// Every failed check of rtf ends here: it throws rtf::InvalidArgument with `message`, or,
+/// with exceptions disabled, calls the error handler (and aborts if the handler returns).
+[[noreturn]] RTF_COLD inline void fail(const std::string& message) {
+#if RTF_EXCEPTIONS
+  throw InvalidArgument(message);
+#else
+  error_handler()(message.c_str());
+  std::abort();
+#endif
+}
 
 /// `function`: `why`, thrown.
 [[noreturn]] RTF_COLD inline void fail(const char* function, const char* why) {
