@@ -40,6 +40,11 @@ if(Eigen3_VERSION VERSION_LESS 3.4)
     "Homebrew: eigen; vcpkg: eigen3) and point CMAKE_PREFIX_PATH at it.")
 endif()
 
+# The target all_verify_interface_header_sets compiles every public header on its own (the
+# test presets build it); set before add_library, which reads it. -D...=OFF skips it.
+if(PROJECT_IS_TOP_LEVEL AND NOT DEFINED CMAKE_VERIFY_INTERFACE_HEADER_SETS)
+  set(CMAKE_VERIFY_INTERFACE_HEADER_SETS ON)
+endif()
 add_library(rtf INTERFACE)
 add_library(rtf::rtf ALIAS rtf)
 target_compile_features(rtf INTERFACE cxx_std_17)
@@ -58,11 +63,6 @@ target_sources(rtf INTERFACE
   FILE_SET HEADERS
   BASE_DIRS include
   FILES ${_rtf_headers})
-
-if(PROJECT_IS_TOP_LEVEL)
-  # Compiles every public header on its own (all_verify_interface_header_sets).
-  set(CMAKE_VERIFY_INTERFACE_HEADER_SETS ON)
-endif()
 
 if(RTF_BUILD_TESTS OR RTF_BUILD_BENCH OR RTF_BUILD_EXAMPLES)
   include(rtfWarnings)

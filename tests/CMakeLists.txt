@@ -46,7 +46,13 @@ target_include_directories(rtf_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/example
 
 add_subdirectory(kernel)
 add_subdirectory(layering)
-add_subdirectory(compile_fail)
+# The compile-fail snippets are compiled without the build's flags (only the compiler and the
+# standard matter to a diagnostic), so a configuration that differs from another only in its
+# flags, such as the sanitizer build, can leave them out.
+option(RTF_COMPILE_FAIL_TESTS "Run the compile-fail tests of rtf's compile-time diagnostics" ON)
+if(RTF_COMPILE_FAIL_TESTS)
+  add_subdirectory(compile_fail)
+endif()
 add_subdirectory(no_exceptions)
 # The consumer tests install rtf, so they need its install rules.
 if(RTF_INSTALL)
