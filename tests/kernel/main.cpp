@@ -1,15 +1,10 @@
-// tests/kernel/main.cpp: Catch's runner, after checking that this CPU executes the
-// instructions the build targets; 77 (reported by ctest as skipped) when it does not.
-#if RTF_CATCH2_MAJOR == 3
-#include <catch2/catch_session.hpp>
-#else
-#define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
-#endif
-
+// tests/kernel/main.cpp: checks that this CPU executes the instructions this build targets
+// (77, which ctest reports as skipped, when it does not), then runs Catch (runner.cpp).
 #include <rtf/camera/detail/simd.hpp>
 
 #include <cstdio>
+
+#include "runner.hpp"
 
 namespace {
 // The first instruction-set extension this build needs that the CPU lacks, or nullptr.
@@ -38,5 +33,5 @@ int main(int argc, char** argv) {
     return 77;
   }
   std::printf("projection kernel: %s on this CPU\n", rtf::detail::simd::isa_name(rtf::detail::simd::best_isa()));
-  return Catch::Session().run(argc, argv);
+  return rtf_kernel_test_run(argc, argv);
 }

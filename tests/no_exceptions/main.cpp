@@ -48,7 +48,8 @@ RTF_FRAME(Cam);
   template class rtf::Camera<Cam, World, S>;                           \
   template class rtf::Camera<Cam, World, S, rtf::RadialTangential<S>>; \
   template class rtf::Camera<Cam, World, S, rtf::Fisheye<S>>;
-RTF_INSTANTIATE(float)
+// One scalar is enough here: whether a member compiles without exceptions does not depend on
+// it (tests/property/group_axioms.cpp instantiates both, with exceptions).
 RTF_INSTANTIATE(double)
 #undef RTF_INSTANTIATE
 
