@@ -17,6 +17,7 @@
 #include "rtf/detail/euler.hpp"
 #include "rtf/detail/quaternion.hpp"
 #include "rtf/detail/rotation_base.hpp"
+#include "rtf/detail/scale.hpp"
 #include "rtf/detail/so3.hpp"
 #include "rtf/error.hpp"
 #include "rtf/euler.hpp"
@@ -54,28 +55,37 @@ bool is_finite_angle(Scalar angle) {
 template <class Scalar>
 Verdict<Matrix3<Scalar>> axis_angle_matrix(const Eigen::Matrix<Scalar, 3, 1>& axis, Scalar angle) {
   constexpr const char* function = "rtf::Rotation::from_axis_angle";
-  const Scalar n = axis.norm();
+  // Scaled first: the norm of (0, DBL_MAX, 0) or of (1e-200, 0, 0) is not representable
+  // through its square, the direction is.
+  const Eigen::Matrix<Scalar, 3, 1> scaled = scaled_to_unit(axis);
+  const Scalar n = scaled.norm();
   if (!axis.allFinite() || !(n > Scalar(0)))
     return invalid<Matrix3<Scalar>>(function, "rotation axis is zero or not finite");
   if (!is_finite_angle(angle)) return invalid<Matrix3<Scalar>>(function, "rotation angle is NaN or Inf");
-  return valid(rodrigues(Eigen::Matrix<Scalar, 3, 1>(axis / n), angle));
+  return valid(rodrigues(Eigen::Matrix<Scalar, 3, 1>(scaled / n), angle));
 }
 
 template <class Scalar>
 Verdict<Matrix3<Scalar>> rotation_vector_matrix(const Eigen::Matrix<Scalar, 3, 1>& r) {
-  if (!r.allFinite())
-    return invalid<Matrix3<Scalar>>("rtf::Rotation::from_rotation_vector", "vector has a NaN or Inf entry");
+  constexpr const char* function = "rtf::Rotation::from_rotation_vector";
+  if (!r.allFinite()) return invalid<Matrix3<Scalar>>(function, "vector has a NaN or Inf entry");
+  using std::isfinite;
+  if (!isfinite(unit_scale(r) * scaled_to_unit(r).norm())) {
+    return invalid<Matrix3<Scalar>>(function, "vector is longer than the largest representable angle");
+  }
   return valid(so3_exp(r));
 }
 
 template <class Scalar>
 Verdict<Matrix3<Scalar>> quaternion_matrix(const Eigen::Quaternion<Scalar>& q) {
-  const Scalar n = q.norm();
+  // Scaled first, as the axis above: (0, DBL_MAX, 0, 0) is the half turn about x.
+  const Eigen::Matrix<Scalar, 4, 1> scaled = scaled_to_unit(q.coeffs());
+  const Scalar n = scaled.norm();
   if (!q.coeffs().allFinite() || !(n > Scalar(0))) {
     return invalid<Matrix3<Scalar>>("rtf::Rotation::from_quaternion",
                                     "quaternion is zero or not finite; it has no rotation");
   }
-  return valid(matrix_from_unit_quaternion(Eigen::Quaternion<Scalar>(q.coeffs() / n)));
+  return valid(matrix_from_unit_quaternion(Eigen::Quaternion<Scalar>(scaled / n)));
 }
 
 template <class Seq, class Scalar>
@@ -91,7 +101,9 @@ template <class Scalar>
 Verdict<Matrix3<Scalar>> nearest_rotation_matrix(const Matrix3<Scalar>& m) {
   constexpr const char* function = "rtf::Rotation::nearest";
   if (!m.allFinite()) return invalid<Matrix3<Scalar>>(function, "matrix has a NaN or Inf entry");
-  const Eigen::JacobiSVD<Matrix3<Scalar>> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // The nearest rotation of s M is that of M for s > 0: decompose M scaled to unit size,
+  // whose singular values neither overflow nor underflow.
+  const Eigen::JacobiSVD<Matrix3<Scalar>> svd(scaled_to_unit(m), Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& sigma = svd.singularValues();
   if (!(sigma(1) > std::numeric_limits<Scalar>::epsilon() * sigma(0))) {
     return invalid<Matrix3<Scalar>>(function, "matrix has rank < 2; its nearest rotation is not unique");

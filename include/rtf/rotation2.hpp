@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "rtf/detail/rotation_base.hpp"
+#include "rtf/detail/scale.hpp"
 #include "rtf/detail/so2.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
@@ -84,9 +85,11 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
     if (!isfinite(angle)) return detail::invalid<matrix_type>("rtf::Rotation2::from_angle", "angle is NaN or Inf");
     return detail::valid(detail::so2_exp(angle));
   }
-  static detail::Verdict<matrix_type> nearest_matrix(const matrix_type& m) {
+  static detail::Verdict<matrix_type> nearest_matrix(const matrix_type& input) {
     constexpr const char* function = "rtf::Rotation2::nearest";
-    if (!m.allFinite()) return detail::invalid<matrix_type>(function, "matrix has a NaN or Inf entry");
+    if (!input.allFinite()) return detail::invalid<matrix_type>(function, "matrix has a NaN or Inf entry");
+    // Scaled to unit size first: for entries near DBL_MAX, M10 - M01 would overflow.
+    const matrix_type m = detail::scaled_to_unit(input);
     if (!(m(1, 0) - m(0, 1) != Scalar(0) || m(0, 0) + m(1, 1) != Scalar(0))) {
       return detail::invalid<matrix_type>(function, "matrix has no rotation part; its nearest rotation is not unique");
     }

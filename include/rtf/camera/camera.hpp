@@ -18,6 +18,7 @@
 #include "rtf/camera/intrinsics.hpp"
 #include "rtf/camera/pixel.hpp"
 #include "rtf/detail/rotation_check.hpp"
+#include "rtf/detail/scale.hpp"
 #include "rtf/detail/so3.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
@@ -77,6 +78,15 @@ Verdict<CameraParts<Scalar>> decompose_projection(Eigen::Matrix<Scalar, 3, 4> p)
   using Parts = CameraParts<Scalar>;
   constexpr const char* function = "rtf::Camera::from_projection_matrix";
   if (!p.allFinite()) return invalid<Parts>(function, "P has a NaN or Inf entry");
+  // P is defined up to scale: decompose it scaled so that its left 3x3 block has unit size
+  // (exactly, by a power of two), so that the answer for s P is the answer for P at any
+  // representable s. Its last column may then overflow: t is beyond the scalar's range.
+  p /= unit_scale(p.template leftCols<3>());
+  if (!p.allFinite()) {
+    return invalid<Parts>(function,
+                          "the decomposition is beyond the scalar's range: P's last column is too large next to its "
+                          "left 3x3 block (t overflows)");
+  }
   Eigen::Matrix<Scalar, 3, 3> m = p.template leftCols<3>();
   const Scalar scale = m.cwiseAbs().maxCoeff();
   const Scalar det = m.determinant();
@@ -112,6 +122,12 @@ Verdict<CameraParts<Scalar>> decompose_projection(Eigen::Matrix<Scalar, 3, 4> p)
   if (!rotation_matrix_defect(r, Scalar(1e4) * std::numeric_limits<Scalar>::epsilon()).empty()) {
     return invalid<Parts>(function,
                           "the rotation of the decomposition is not orthonormal (P is at the edge of the range)");
+  }
+  if (!t.allFinite() || !k.allFinite() ||
+      !Intrinsics<Scalar>::try_from_parameters(k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1))) {
+    return invalid<Parts>(function,
+                          "the decomposition is beyond the scalar's range: P's last column is too large next to its "
+                          "left 3x3 block (t or K^-1 overflows)");
   }
   return valid(Parts{k(0, 0), k(1, 1), k(0, 2), k(1, 2), k(0, 1), r, t});
 }

@@ -80,11 +80,7 @@ class Intrinsics {
   /// K^-1 in closed form: [[1/fx, -s/(fx fy), (s cy - cx fy)/(fx fy)], [0, 1/fy, -cy/fy], [0, 0, 1]].
   matrix_type inverse_matrix() const {
     matrix_type k;
-    const Scalar fxfy = fx_ * fy_;
-    // clang-format off: one matrix row per line
-    k << Scalar(1) / fx_, -skew_ / fxfy, (skew_ * cy_ - cx_ * fy_) / fxfy, Scalar(0), Scalar(1) / fy_, -cy_ / fy_,
-        Scalar(0), Scalar(0), Scalar(1);
-    // clang-format on
+    inverse_entries(fx_, fy_, cx_, cy_, skew_, k);
     return k;
   }
 
@@ -117,7 +113,24 @@ class Intrinsics {
       why << "focal lengths must be positive, got fx = " << fx << ", fy = " << fy;
       return why.str();
     }
+    matrix_type inverse;
+    inverse_entries(fx, fy, cx, cy, skew, inverse);
+    if (!inverse.allFinite()) {
+      std::ostringstream why;
+      why << "K^-1 is not representable: the focal lengths fx = " << fx << ", fy = " << fy
+          << " are too small for the principal point (" << cx << ", " << cy << ") and skew " << skew;
+      return why.str();
+    }
     return {};
+  }
+  /// K^-1 = [[1/fx, -s/(fx fy), (s cy - cx fy)/(fx fy)], [0, 1/fy, -cy/fy], [0, 0, 1]], each
+  /// entry divided in an order whose intermediates stay within range when the entry does
+  /// (fx fy itself underflows for focal lengths of 1e-160).
+  static void inverse_entries(Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew, matrix_type& k) {
+    // clang-format off: one matrix row per line
+    k << Scalar(1) / fx, -(skew / fy) / fx, ((skew / fy) * cy - cx) / fx, Scalar(0), Scalar(1) / fy, -cy / fy,
+        Scalar(0), Scalar(0), Scalar(1);
+    // clang-format on
   }
   static std::string matrix_defect(const matrix_type& k, Scalar tolerance) {
     using std::abs;

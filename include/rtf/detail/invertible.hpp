@@ -1,5 +1,5 @@
 // rtf/detail/invertible.hpp: the singularity check of the general maps' inverses (Affine,
-// Projective), relative to the matrix's scale.
+// Projective), independent of the matrix's scale.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,40 +10,61 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 
+#include "rtf/detail/scale.hpp"
 #include "rtf/error.hpp"
 
 namespace rtf::detail {
 
-/// Empty if the square matrix m is invertible, else why not: singular when
-/// |det m| <= 16 eps max|m|^n (relative to its scale, so a uniformly tiny but regular
-/// matrix still inverts).
+/// Empty if the square matrix m is invertible, else why not: singular when |det m| <= 16 eps
+/// max|m|^n, evaluated on m scaled to unit size (unit_scale, exact), so that s m inverts for
+/// every s that m inverts for (det(1e100 I) overflows, det(1e-100 I) underflows; neither is
+/// singular). A NaN or Inf entry is a defect of its own.
 template <class Derived>
 std::string invertibility_defect(const Eigen::MatrixBase<Derived>& m) {
   using Scalar = typename Derived::Scalar;
   using std::abs;
+  std::ostringstream why;
+  if (!m.allFinite()) {
+    why << "the matrix has a NaN or Inf entry";
+    return why.str();
+  }
   using std::pow;
   constexpr int n = Derived::RowsAtCompileTime;
-  const Scalar scale = m.cwiseAbs().maxCoeff();
-  const Scalar det = m.determinant();
+  const auto unit = scaled_to_unit(m);
+  const Scalar det = unit.determinant();
+  const Scalar scale = unit.cwiseAbs().maxCoeff();
   if (abs(det) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * pow(scale, Scalar(n))) return {};
-  std::ostringstream why;
-  why << "the matrix is singular (det = " << det << ") and has no inverse";
+  why << "the matrix is singular (det = " << det << " at unit scale) and has no inverse";
   return why.str();
 }
 
-/// m^-1, or rtf::InvalidArgument naming `function` and the determinant.
+/// m^-1 = (m / s)^-1 / s with s = unit_scale(m), or the reason it has none: singular, or an
+/// inverse beyond the scalar's range (the inverse of 1e-320 I).
+template <class Scalar, int N>
+std::pair<Eigen::Matrix<Scalar, N, N>, std::string> inverse_and_defect(const Eigen::Matrix<Scalar, N, N>& m) {
+  std::string defect = invertibility_defect(m);
+  if (!defect.empty()) return {{}, std::move(defect)};
+  const Scalar s = unit_scale(m);
+  Eigen::Matrix<Scalar, N, N> inverse = scaled_to_unit(m).inverse() / s;
+  if (!inverse.allFinite()) return {{}, "the inverse overflows: the matrix is too small to invert in this scalar type"};
+  return {inverse, {}};
+}
+
+/// m^-1, or rtf::InvalidArgument naming `function` and the defect.
 template <class Scalar, int N>
 Eigen::Matrix<Scalar, N, N> inverse_or_fail(const Eigen::Matrix<Scalar, N, N>& m, const char* function) {
-  const std::string defect = invertibility_defect(m);
+  auto [inverse, defect] = inverse_and_defect(m);
   if (!defect.empty()) fail(std::string(function) + ": " + defect);
-  return m.inverse();
+  return inverse;
 }
-/// m^-1, or std::nullopt for a singular m.
+/// m^-1, or std::nullopt where inverse_or_fail throws.
 template <class Scalar, int N>
 std::optional<Eigen::Matrix<Scalar, N, N>> inverse_if_regular(const Eigen::Matrix<Scalar, N, N>& m) {
-  if (!invertibility_defect(m).empty()) return std::nullopt;
-  return Eigen::Matrix<Scalar, N, N>(m.inverse());
+  auto [inverse, defect] = inverse_and_defect(m);
+  if (!defect.empty()) return std::nullopt;
+  return inverse;
 }
 
 }  // namespace rtf::detail

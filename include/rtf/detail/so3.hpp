@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "rtf/detail/scale.hpp"
+
 namespace rtf::detail {
 
 /// [v]x, the matrix of the cross product with v: skew(v) x = v x x.
@@ -85,9 +87,17 @@ Eigen::Matrix<Scalar, 3, 3> rodrigues(const Eigen::Matrix<Scalar, 3, 1>& k, Scal
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 3> so3_exp(const Eigen::Matrix<Scalar, 3, 1>& w) {
   using std::cos;
+  using std::isfinite;
   using std::sin;
   using std::sqrt;
   const Scalar t2 = w.squaredNorm();
+  if (!isfinite(t2)) {
+    // |w| beyond sqrt(DBL_MAX) (or a NaN or Inf entry): t^2 overflows, the unit axis and the
+    // angle do not. An angle beyond DBL_MAX, or non-finite input, gives NaN.
+    const Eigen::Matrix<Scalar, 3, 1> u = scaled_to_unit(w);
+    const Scalar n = u.norm();
+    return rodrigues(Eigen::Matrix<Scalar, 3, 1>(u / n), unit_scale(w) * n);
+  }
   Scalar a, b;
   if (t2 < series_threshold<Scalar>()) {
     a = Scalar(1) - t2 / Scalar(6) + t2 * t2 / Scalar(120);

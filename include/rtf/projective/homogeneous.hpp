@@ -8,6 +8,7 @@
 #include <optional>
 #include <ostream>
 
+#include "rtf/detail/scale.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
@@ -77,17 +78,27 @@ class Homogeneous {
     return abs(h_(Dim)) <= tolerance * h_.template head<Dim>().cwiseAbs().maxCoeff();
   }
 
-  /// The Cartesian point (x/w, ...). Throws rtf::InvalidArgument for a point at infinity.
+  /// The Cartesian point (x/w, ...). Throws rtf::InvalidArgument for a point at infinity,
+  /// and for one so far out that x/w overflows (w tiny next to x: no double holds it).
   point_type to_point() const {
     if (!(h_(Dim) != Scalar(0))) {
       detail::fail("rtf::Homogeneous::to_point: the point is at infinity (w = 0); it has no Cartesian coordinates");
     }
-    return point_type(Eigen::Matrix<Scalar, Dim, 1>(h_.template head<Dim>() / h_(Dim)));
+    const Eigen::Matrix<Scalar, Dim, 1> x = h_.template head<Dim>() / h_(Dim);
+    if (!x.allFinite()) {
+      detail::fail(
+          "rtf::Homogeneous::to_point: x / w overflows (w is too small next to x); the point is beyond "
+          "the range of the scalar type");
+    }
+    return point_type(x);
   }
-  /// As to_point, but std::nullopt for a point at infinity.
+  /// As to_point, but std::nullopt for a point at infinity or one whose x/w overflows:
+  /// never Inf.
   std::optional<point_type> try_to_point() const {
     if (!(h_(Dim) != Scalar(0))) return std::nullopt;
-    return point_type(Eigen::Matrix<Scalar, Dim, 1>(h_.template head<Dim>() / h_(Dim)));
+    const Eigen::Matrix<Scalar, Dim, 1> x = h_.template head<Dim>() / h_(Dim);
+    if (!x.allFinite()) return std::nullopt;
+    return point_type(x);
   }
   /// The direction part (x, y[, z]), e.g. the direction of a point at infinity.
   vector_type direction() const { return vector_type(Eigen::Matrix<Scalar, Dim, 1>(h_.template head<Dim>())); }
@@ -95,7 +106,9 @@ class Homogeneous {
   /// The same point scaled to unit norm with its first non-zero coordinate from the end
   /// positive (w > 0 for finite points), a canonical representative.
   Homogeneous normalized() const {
-    eigen_type n = h_ / h_.norm();
+    // Scaled to unit size first, so that coordinates of 1e200 or 1e-200 keep their norm.
+    const eigen_type scaled = detail::scaled_to_unit(h_);
+    eigen_type n = scaled / scaled.norm();
     for (int i = Dim; i >= 0; --i) {
       if (n(i) != Scalar(0)) {
         if (n(i) < Scalar(0)) n = -n;
