@@ -70,3 +70,21 @@ find_program(RTF_VALGRIND NAMES valgrind)
 if(RTF_VALGRIND)
   rtf_add_compile_time_target(compile_time_instructions "-DVALGRIND=${RTF_VALGRIND}")
 endif()
+
+# `rtf_instructions` and `runtime_instructions`: the instructions of rtf's compositions and
+# of the Eigen code they replace, counted under callgrind (bench/instructions.cmake).
+add_executable(rtf_instructions instructions/main.cpp instructions/rtf.cpp instructions/eigen.cpp)
+target_link_libraries(rtf_instructions PRIVATE rtf::rtf rtf_warnings)
+# valgrind 3.19 (Debian 12) does not decode AVX-512: on a -march=native build for such a CPU
+# the program keeps the rest of the native instruction set (AVX2, FMA) and leaves AVX-512 out.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mno-avx512f RTF_COMPILER_HAS_NO_AVX512)
+if(RTF_COMPILER_HAS_NO_AVX512)
+  target_compile_options(rtf_instructions PRIVATE -mno-avx512f)
+endif()
+if(RTF_VALGRIND)
+  add_custom_target(runtime_instructions
+    COMMAND ${CMAKE_COMMAND} "-DVALGRIND=${RTF_VALGRIND}" "-DPROGRAM=$<TARGET_FILE:rtf_instructions>"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/instructions.cmake"
+    DEPENDS rtf_instructions USES_TERMINAL VERBATIM)
+endif()
