@@ -19,7 +19,11 @@ TEST_CASE("line2: join(p, q) = p x q passes through both points") {
   for (int i = 0; i < 200; ++i) {
     const P p(random.uniform(-5, 5), random.uniform(-5, 5)), q(random.uniform(-5, 5), random.uniform(-5, 5));
     const L l = rtf::join(p, q);
-    CHECK(l.eigen() == H(p).eigen().cross(H(q).eigen()));
+    // p x q: the normal exactly, the last coefficient from the difference (to rounding).
+    const Eigen::Vector3d cross = H(p).eigen().cross(H(q).eigen());
+    CHECK(l.eigen().head<2>() == cross.head<2>());
+    CHECK(std::abs(l.eigen()(2) - cross(2)) <=
+          8 * std::numeric_limits<double>::epsilon() * p.eigen().norm() * q.eigen().norm());
     CHECK(l.contains(p));
     CHECK(l.contains(q));
     CHECK(l.contains(p + 0.3 * (q - p), 1e-12));
@@ -79,4 +83,22 @@ TEST_CASE("line2: cast and equality, exact while is_approx is up to scale") {
   CHECK(l.is_approx(L(2, 4, 6)));
   CHECK(l.cast<float>().eigen() == Eigen::Vector3f(1, 2, 3));
   CHECK(l.cast<float>().cast<double>() == l);
+}
+
+TEST_CASE("line2: the line through two close points passes through both (a fuzzing finding)") {
+  // 1.2e-7 apart at 1e3 from the origin: the cross product's last coefficient,
+  // p_x q_y - p_y q_x, cancels to 3 digits and missed both points by 4e-4.
+  const P p(-1000, -999.99999988347099), q(-1000, -1000);
+  const L l = rtf::join(p, q).normalized();
+  CHECK(std::abs(l.signed_distance(p)) < 1e-12);
+  CHECK(std::abs(l.signed_distance(q)) < 1e-12);
+  // Far from the origin and close together, in any direction.
+  Random random(37);
+  for (int i = 0; i < 1000; ++i) {
+    const P a(random.uniform(-1e6, 1e6), random.uniform(-1e6, 1e6));
+    const P b = a + rtf::Vector2<World>(random.uniform(-1e-4, 1e-4), random.uniform(-1e-4, 1e-4));
+    const L through = rtf::join(a, b).normalized();
+    CHECK(std::abs(through.signed_distance(a)) < 1e-9);
+    CHECK(std::abs(through.signed_distance(b)) < 1e-9);
+  }
 }

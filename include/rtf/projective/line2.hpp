@@ -10,6 +10,7 @@
 #include <optional>
 #include <ostream>
 
+#include "rtf/detail/scale.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
@@ -109,21 +110,34 @@ class Line2 {
 
 namespace detail {
 // The cross product of two homogeneous triples, or why there is none: it vanishes (relative
-// to the operands) exactly when they are the same point or the same line.
+// to the operands, each scaled to unit size first so that the test neither overflows nor
+// underflows) exactly when they are the same point or the same line.
 template <class Scalar>
 Verdict<Eigen::Matrix<Scalar, 3, 1>> checked_cross(const Eigen::Matrix<Scalar, 3, 1>& a,
                                                    const Eigen::Matrix<Scalar, 3, 1>& b, const char* function,
                                                    const char* why) {
-  const Eigen::Matrix<Scalar, 3, 1> c = a.cross(b);
-  if (!(c.norm() > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * a.norm() * b.norm())) {
+  const Eigen::Matrix<Scalar, 3, 1> ua = scaled_to_unit(a), ub = scaled_to_unit(b);
+  if (!(ua.cross(ub).norm() > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * ua.norm() * ub.norm())) {
     return invalid<Eigen::Matrix<Scalar, 3, 1>>(function, why);
   }
-  return valid(c);
+  return valid(Eigen::Matrix<Scalar, 3, 1>(a.cross(b)));
 }
+// p x q. For two finite points its last coefficient is taken from their difference instead,
+// -n . (p + q) / 2 with n = (p_y - q_y, q_x - p_x) (the same value in exact arithmetic), so
+// that the line passes through both to rounding even when they are close: the cross
+// product's p_x q_y - p_y q_x cancels, and for points 1e-10 apart at 1e3 misses them by 1e-3.
 template <class Scalar>
 Verdict<Eigen::Matrix<Scalar, 3, 1>> join_coordinates(const Eigen::Matrix<Scalar, 3, 1>& p,
                                                       const Eigen::Matrix<Scalar, 3, 1>& q) {
-  return checked_cross(p, q, "rtf::join", "the two points are the same; no unique line");
+  auto l = checked_cross(p, q, "rtf::join", "the two points are the same; no unique line");
+  if (!l.value || !(p(2) != Scalar(0)) || !(q(2) != Scalar(0))) return l;
+  const Eigen::Matrix<Scalar, 2, 1> a = p.template head<2>() / p(2), b = q.template head<2>() / q(2);
+  if (!a.allFinite() || !b.allFinite()) return l;
+  const Scalar w = p(2) * q(2);
+  const Eigen::Matrix<Scalar, 2, 1> n(a.y() - b.y(), b.x() - a.x());
+  const Eigen::Matrix<Scalar, 3, 1> finite(w * n.x(), w * n.y(), -w * (n.dot(a + b) / Scalar(2)));
+  if (finite.allFinite()) *l.value = finite;
+  return l;
 }
 template <class Scalar>
 Verdict<Eigen::Matrix<Scalar, 3, 1>> meet_coordinates(const Eigen::Matrix<Scalar, 3, 1>& l,
