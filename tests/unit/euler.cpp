@@ -89,7 +89,20 @@ bool in_canonical_range(const Sequence& s, const std::array<double, 3>& a) {
 
 }  // namespace
 
-TEST_CASE("euler: 24 distinct sequences") { CHECK(all_sequences().size() == 24); }
+TEST_CASE("euler: the 24 sequences are 24 different conventions") {
+  // For generic angles every sequence type gives its own rotation: two sequences that rtf
+  // mapped to the same product (an intrinsic read as the extrinsic, two axes swapped) would
+  // give the same matrix here.
+  const double a = 0.3, b = 0.7, c = 1.1;
+  const auto& all = all_sequences();
+  REQUIRE(all.size() == 24);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (std::size_t j = i + 1; j < all.size(); ++j) {
+      CAPTURE(all[i].name, all[j].name);
+      CHECK(max_abs_diff(all[i].from_euler(a, b, c).matrix(), all[j].from_euler(a, b, c).matrix()) > 1e-3);
+    }
+  }
+}
 
 TEST_CASE("euler: from_euler applies the angles in the documented order") {
   Random random;
