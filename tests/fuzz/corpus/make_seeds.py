@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora of tests/fuzz (one folder per harness): a few inputs each that
+reach every branch of the harness with ordinary numbers and with the edges of the double
+range (NaN, Inf, DBL_MAX, subnormals, -0). libFuzzer grows its own corpus from these."""
+import math
+import os
+import struct
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+EDGES = [0.0, -0.0, 1.0, -1.0, 0.5, math.pi, 1e-300, 1e300, 5e-324, 1.7976931348623157e308,
+         float("nan"), float("inf"), -float("inf")]
+
+
+def doubles(values):
+    return b"".join(struct.pack("<d", v) for v in values)
+
+
+def write(harness, name, data):
+    folder = os.path.join(HERE, harness)
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, name), "wb") as f:
+        f.write(data)
+
+
+def main():
+    identity = [1, 0, 0, 0, 1, 0, 0, 0, 1]
+    rotation = [0.36, 0.48, -0.8, -0.8, 0.6, 0.0, 0.48, 0.64, 0.6]
+    for mode in range(5):
+        write("rotation_factories", f"identity_{mode}", bytes([mode]) + doubles(identity))
+        write("rotation_factories", f"rotation_{mode}", bytes([mode]) + doubles(rotation))
+        write("rotation_factories", f"edges_{mode}", bytes([mode]) + doubles(EDGES[:9]))
+        write("rotation_factories", f"huge_{mode}", bytes([mode]) + doubles([1.7976931348623157e308] + [0] * 8))
+    for which in (0, 5, 6, 11, 12, 23, 0x80, 0x86 + 12):
+        write("euler", f"sequence_{which}", bytes([which]) + bytes(range(24)))
+    for mode in range(3):
+        write("exp_log", f"mode_{mode}", bytes([mode]) + bytes(range(8 * 3)) + bytes([mode * 40]) + bytes(range(8, 8 + 8 * 5)))
+    for mode in range(16):
+        write("undistort", f"mode_{mode}", bytes([mode]) + doubles([0.3, -0.2]) + bytes([10, 20]) + bytes(range(40)))
+    write("undistort", "nan_target", bytes([1]) + doubles([float("nan"), 0.0]) + bytes([10, 20]) + bytes(range(40)))
+    write("camera_projective", "camera", bytes([1]) + bytes(range(64)) + bytes([0, 128]))
+    write("camera_projective", "camera_negative", bytes([1]) + bytes(range(64, 128)) + bytes([1, 3]))
+    write("camera_projective", "projective_identity", bytes([0]) + doubles([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]))
+    write("camera_projective", "projective_edges", bytes([0]) + doubles(EDGES + [2.0, 3.0, 4.0]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
