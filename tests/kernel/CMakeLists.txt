@@ -29,7 +29,9 @@ function(rtf_add_kernel_test variant)
 endfunction()
 
 rtf_add_kernel_test(native)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+# The -O2 build checks that no FMA is contracted where the kernel keeps two roundings; a
+# sanitizer build (-fsanitize in CMAKE_CXX_FLAGS) neither changes nor checks that, and skips it.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   rtf_add_kernel_test(optimized OPTIONS -O2)
 endif()
 rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
