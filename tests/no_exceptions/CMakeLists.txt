@@ -9,6 +9,7 @@ endif()
 add_executable(rtf_no_exceptions main.cpp)
 target_link_libraries(rtf_no_exceptions PRIVATE rtf::rtf rtf_warnings)
 target_compile_options(rtf_no_exceptions PRIVATE -fno-exceptions)
+target_include_directories(rtf_no_exceptions PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../support")
 
 function(rtf_add_no_exceptions_test name mode expected_result expected_output)
   add_test(NAME "no exceptions: ${name}"

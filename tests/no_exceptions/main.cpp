@@ -17,6 +17,8 @@
 #include <cstring>
 #include <limits>
 
+#include "instantiate_all.hpp"
+
 #if RTF_EXCEPTIONS
 #error "tests/no_exceptions must be compiled with exceptions disabled (-fno-exceptions)"
 #endif
@@ -25,33 +27,9 @@ RTF_FRAME(World);
 RTF_FRAME(Body);
 RTF_FRAME(Cam);
 
-#define RTF_INSTANTIATE(S)                                             \
-  template class rtf::Rotation<World, Body, S>;                        \
-  template class rtf::Rotation2<World, Body, S>;                       \
-  template class rtf::Transform<World, Body, S>;                       \
-  template class rtf::Transform2<World, Body, S>;                      \
-  template class rtf::Vector<World, S>;                                \
-  template class rtf::Point<World, S>;                                 \
-  template class rtf::Vector2<World, S>;                               \
-  template class rtf::Point2<World, S>;                                \
-  template class rtf::Points<World, S>;                                \
-  template class rtf::Affine<World, Body, S, 2>;                       \
-  template class rtf::Affine<World, Body, S, 3>;                       \
-  template class rtf::Projective<World, Body, S, 2>;                   \
-  template class rtf::Projective<World, Body, S, 3>;                   \
-  template class rtf::Homogeneous<World, S, 2>;                        \
-  template class rtf::Homogeneous<World, S, 3>;                        \
-  template class rtf::Line2<World, S>;                                 \
-  template class rtf::Pixel<S>;                                        \
-  template class rtf::Pixels<S>;                                       \
-  template class rtf::Intrinsics<S>;                                   \
-  template class rtf::Camera<Cam, World, S>;                           \
-  template class rtf::Camera<Cam, World, S, rtf::RadialTangential<S>>; \
-  template class rtf::Camera<Cam, World, S, rtf::Fisheye<S>>;
 // One scalar is enough here: whether a member compiles without exceptions does not depend on
 // it (tests/property/group_axioms.cpp instantiates both, with exceptions).
-RTF_INSTANTIATE(double)
-#undef RTF_INSTANTIATE
+RTF_INSTANTIATE_EVERY_CLASS(double, World, Body, Cam)
 
 namespace {
 

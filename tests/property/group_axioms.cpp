@@ -13,41 +13,14 @@
 #include <utility>
 
 #include "catch.hpp"
+#include "instantiate_all.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
 
 // -- Explicit instantiation of every class template, both scalars -----------------------
-#define RTF_TEST_INSTANTIATE(S)                                           \
-  template class rtf::detail::RotationBase<World, Body, S, 3>;            \
-  template class rtf::detail::RotationBase<World, Body, S, 2>;            \
-  template class rtf::Rotation<World, Body, S>;                           \
-  template class rtf::Rotation2<World, Body, S>;                          \
-  template class rtf::detail::TransformBase<World, Body, S, 3>;           \
-  template class rtf::detail::TransformBase<World, Body, S, 2>;           \
-  template class rtf::Transform<World, Body, S>;                          \
-  template class rtf::Transform2<World, Body, S>;                         \
-  template class rtf::Vector<World, S>;                                   \
-  template class rtf::Point<World, S>;                                    \
-  template class rtf::Vector2<World, S>;                                  \
-  template class rtf::Point2<World, S>;                                   \
-  template class rtf::Points<World, S>;                                   \
-  template class rtf::Affine<World, Body, S, 2>;                          \
-  template class rtf::Affine<World, Body, S, 3>;                          \
-  template class rtf::Projective<World, Body, S, 2>;                      \
-  template class rtf::Projective<World, Body, S, 3>;                      \
-  template class rtf::Homogeneous<World, S, 2>;                           \
-  template class rtf::Homogeneous<World, S, 3>;                           \
-  template class rtf::Line2<World, S>;                                    \
-  template class rtf::Pixel<S>;                                           \
-  template class rtf::Pixels<S>;                                          \
-  template class rtf::Intrinsics<S>;                                      \
-  template class rtf::Camera<Camera, World, S>;                           \
-  template class rtf::Camera<Camera, World, S, rtf::RadialTangential<S>>; \
-  template class rtf::Camera<Camera, World, S, rtf::Fisheye<S>>;
-RTF_TEST_INSTANTIATE(float)
-RTF_TEST_INSTANTIATE(double)
-#undef RTF_TEST_INSTANTIATE
+RTF_INSTANTIATE_EVERY_CLASS(float, World, Body, Camera)
+RTF_INSTANTIATE_EVERY_CLASS(double, World, Body, Camera)
 
 namespace {
 

@@ -17,37 +17,25 @@
 
 namespace rtf::detail {
 
-/// Empty if the square matrix m is invertible, else why not: singular when |det m| <= 16 eps
-/// max|m|^n, evaluated on m scaled to unit size (unit_scale, exact), so that s m inverts for
-/// every s that m inverts for (det(1e100 I) overflows, det(1e-100 I) underflows; neither is
-/// singular). A NaN or Inf entry is a defect of its own.
-template <class Derived>
-std::string invertibility_defect(const Eigen::MatrixBase<Derived>& m) {
-  using Scalar = typename Derived::Scalar;
-  using std::abs;
-  std::ostringstream why;
-  if (!m.allFinite()) {
-    why << "the matrix has a NaN or Inf entry";
-    return why.str();
-  }
-  using std::pow;
-  constexpr int n = Derived::RowsAtCompileTime;
-  const auto unit = scaled_to_unit(m);
-  const Scalar det = unit.determinant();
-  const Scalar scale = unit.cwiseAbs().maxCoeff();
-  if (abs(det) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * pow(scale, Scalar(n))) return {};
-  why << "the matrix is singular (det = " << det << " at unit scale) and has no inverse";
-  return why.str();
-}
-
-/// m^-1 = (m / s)^-1 / s with s = unit_scale(m), or the reason it has none: singular, or an
-/// inverse beyond the scalar's range (the inverse of 1e-320 I).
+/// m^-1, or why there is none: a NaN or Inf entry; singular, when |det m| <= 16 eps max|m|^n,
+/// evaluated on m scaled to unit size (unit_scale, exact), so that s m inverts for every s that
+/// m inverts for (det(1e100 I) overflows, det(1e-100 I) underflows; neither is singular); or an
+/// inverse beyond the scalar's range (the inverse of 1e-320 I). Computed as (m / s)^-1 / s.
 template <class Scalar, int N>
 std::pair<Eigen::Matrix<Scalar, N, N>, std::string> inverse_and_defect(const Eigen::Matrix<Scalar, N, N>& m) {
-  std::string defect = invertibility_defect(m);
-  if (!defect.empty()) return {{}, std::move(defect)};
+  using std::abs;
+  using std::pow;
+  if (!m.allFinite()) return {{}, "the matrix has a NaN or Inf entry"};
   const Scalar s = unit_scale(m);
-  Eigen::Matrix<Scalar, N, N> inverse = scaled_to_unit(m).inverse() / s;
+  const Eigen::Matrix<Scalar, N, N> unit = m / s;
+  const Scalar det = unit.determinant();
+  const Scalar scale = unit.cwiseAbs().maxCoeff();
+  if (!(abs(det) > Scalar(16) * std::numeric_limits<Scalar>::epsilon() * pow(scale, Scalar(N)))) {
+    std::ostringstream why;
+    why << "the matrix is singular (det = " << det << " at unit scale) and has no inverse";
+    return {{}, why.str()};
+  }
+  Eigen::Matrix<Scalar, N, N> inverse = unit.inverse() / s;
   if (!inverse.allFinite()) return {{}, "the inverse overflows: the matrix is too small to invert in this scalar type"};
   return {inverse, {}};
 }
