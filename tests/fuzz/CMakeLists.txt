@@ -20,7 +20,7 @@ endif()
 
 set(RTF_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz test runs its harness")
 set(_sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-foreach(_harness IN ITEMS rotation_factories euler exp_log undistort camera_projective)
+foreach(_harness IN ITEMS rotation_factories euler exp_log undistort camera_projective projection)
   set(_target rtf_fuzz_${_harness})
   add_executable(${_target} ${_harness}.cpp)
   target_link_libraries(${_target} PRIVATE rtf::rtf)

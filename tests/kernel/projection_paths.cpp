@@ -78,8 +78,8 @@ Scene<S> random_scene(std::size_t n, Random& random) {
 }
 
 template <class S>
-rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Camera, World, S>& camera) {
-  return rtf::detail::projection_rows(camera.projection_matrix());
+rtf::detail::PinholeParameters<S> rows_of(const rtf::Camera<Camera, World, S>& camera) {
+  return rtf::detail::pinhole_parameters(camera.intrinsics(), camera.extrinsics());
 }
 
 // Runs one layout under one policy with outputs starting `offset` scalars past a cache
@@ -89,7 +89,7 @@ rtf::detail::ProjectionRows<S> rows_of(const rtf::Camera<Camera, World, S>& came
 template <class S>
 void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t offset, std::size_t v_shift) {
   const std::size_t n = s.size();
-  const rtf::detail::ProjectionRows<S> rows = rows_of(s.camera);
+  const rtf::detail::PinholeParameters<S> rows = rows_of(s.camera);
   std::vector<S> ru(n), rv(n);
   std::size_t reference_valid = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -218,7 +218,7 @@ TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in
   const S eps = std::numeric_limits<S>::epsilon();
   for (int trial = 0; trial < 20; ++trial) {
     const Scene<S> s = random_scene<S>(500, random);
-    const rtf::detail::ProjectionRows<S> rows = rows_of(s.camera);
+    const rtf::detail::PinholeParameters<S> rows = rows_of(s.camera);
     // Independent: the camera's own K, R, t (not P), applied in long double.
     const Eigen::Matrix<long double, 3, 3> k = s.camera.intrinsics().matrix().template cast<long double>();
     const Eigen::Matrix<long double, 3, 3> r = s.camera.extrinsics().rotation().matrix().template cast<long double>();
@@ -230,7 +230,7 @@ TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in
       const Eigen::Matrix<long double, 3, 1> q = k * (r * X + t);
       CAPTURE(trial, i, static_cast<int>(s.kind[i]), s.x[i], s.y[i], s.z[i], u, v);
       switch (s.kind[i]) {
-        case Awkward::on_plane:  // w is the rounding noise of a zero: NaN, or any pixel
+        case Awkward::on_plane:  // z is the rounding noise of a zero: NaN, or any pixel
           if (!ok) CHECK((std::isnan(u) && std::isnan(v)));
           continue;
         case Awkward::nan:
@@ -240,7 +240,7 @@ TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in
           CHECK(std::isnan(u));
           CHECK(std::isnan(v));
           continue;
-        case Awkward::huge:  // P X overflows or not, but never a wrong finite pixel
+        case Awkward::huge:  // R X + t overflows or not, but never a wrong finite pixel
           if (!ok) {
             CHECK(std::isnan(u));
             CHECK(std::isnan(v));
@@ -255,12 +255,11 @@ TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in
         continue;
       }
       REQUIRE(ok);
-      // Rounding bound: P itself is rounded (K [R|t] in S), then three fused or unfused
-      // multiply-adds per row, one reciprocal, one product. Each error is a few eps of the
-      // magnitudes involved; 16 eps of (|row| . |X~|) / w covers them with margin.
+      // Rounding bound: three fused or unfused multiply-adds per row of R X + t, one
+      // reciprocal, two products, two multiply-adds of K. Each error is a few eps of the
+      // magnitudes involved; 16 eps of |K| (|R| |X| + |t|) / w covers them with margin.
       const Eigen::Matrix<long double, 3, 1> abs_x(std::fabs(X.x()), std::fabs(X.y()), std::fabs(X.z()));
-      const Eigen::Matrix<long double, 3, 3> abs_kr = (k * r).cwiseAbs();
-      const Eigen::Matrix<long double, 3, 1> scale = abs_kr * abs_x + (k.cwiseAbs() * t.cwiseAbs());
+      const Eigen::Matrix<long double, 3, 1> scale = k.cwiseAbs() * (r.cwiseAbs() * abs_x + t.cwiseAbs());
       const long double w = q.z();
       const long double exact_u = q.x() / w, exact_v = q.y() / w;
       const long double bound_u = 16 * eps * (scale.x() + std::fabs(exact_u) * scale.z()) / w;
@@ -283,7 +282,7 @@ TEMPLATE_TEST_CASE("points behind the camera, on its plane, NaN or Inf give NaN 
   const std::vector<S> z = {1, 2, -1, 0, 1, 1, 1, -S(0.5), nan, 4, 2, -inf, 1, inf, 1, S(-0.0), 5, 6, 1};
   std::vector<S> u(19), v(19);
   const std::size_t valid = camera.project(x.data(), y.data(), z.data(), 19, u.data(), v.data());
-  // (0, 0, +inf): a = 320 inf = inf and w = inf, so u = inf (1 / inf) = NaN: not a pixel.
+  // (0, 0, +inf): z^c = inf, so 1 / z^c = 0 and the pixel (cx, cy) would be of no finite point.
   const bool expected[19] = {true, true,  false, false, false, false, false, false, false, true,
                              true, false, false, false, true,  false, true,  true,  true};
   std::size_t count = 0;
@@ -313,7 +312,7 @@ TEMPLATE_TEST_CASE("denormal coordinates project like the reference", "", float,
   }
   const std::size_t valid = camera.project(x.data(), y.data(), z.data(), n, u.data(), v.data());
   CHECK(valid == n);
-  const rtf::detail::ProjectionRows<S> rows = rows_of(camera);
+  const rtf::detail::PinholeParameters<S> rows = rows_of(camera);
   for (std::size_t i = 0; i < n; ++i) {
     S ru, rv;
     rtf::detail::project_point(rows, x[i], y[i], z[i], ru, rv);
@@ -327,9 +326,9 @@ TEMPLATE_TEST_CASE("denormal coordinates project like the reference", "", float,
 
 TEMPLATE_TEST_CASE("a pixel with one coordinate that overflows is not a pixel, on every path", "", float, double) {
   using S = TestType;
-  // P = [I | 0]: a = x, b = y, w = z, so u = x / z and v = y / z can be made to overflow
-  // one at a time, with finite inputs and w > 0.
-  const rtf::detail::ProjectionRows<S> rows{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}};
+  // K = I, [R | t] = [I | 0]: u = x / z and v = y / z, which can be made to overflow
+  // one at a time, with finite inputs and z > 0.
+  const rtf::detail::PinholeParameters<S> rows{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}, 1, 1, 0, 0, 0};
   const S big = std::numeric_limits<S>::max() / 2, tiny = std::numeric_limits<S>::denorm_min();
   struct Case {
     S x, y, z;

@@ -63,6 +63,13 @@ Verdict<Eigen::Matrix<Scalar, 3, 3>> look_at_rotation(const Eigen::Matrix<Scalar
   return valid(r);
 }
 
+/// What every projection through K and the extrinsics [R | t] reads.
+template <class Scalar, class Cam, class World>
+PinholeParameters<Scalar> pinhole_parameters(const Intrinsics<Scalar>& k,
+                                             const Transform<Cam, World, Scalar>& extrinsics) {
+  return pinhole_parameters(extrinsics.matrix3x4(), k.fx(), k.fy(), k.cx(), k.cy(), k.skew());
+}
+
 /// K's five parameters, R and t of a decomposed projection matrix.
 template <class Scalar>
 struct CameraParts {
@@ -260,15 +267,17 @@ class Camera {
   /// describes the camera completely only without distortion.
   projection_matrix_type projection_matrix() const { return k_.matrix() * extrinsics_.matrix3x4(); }
 
-  /// The pixel of a world point, or (NaN, NaN) if it is not in front of the camera
-  /// (camera-frame z <= 0) or not finite.
+  /// The pixel of a world point, or (NaN, NaN) if it has none: if it is not in front of
+  /// the camera (camera-frame z <= 0, infinite or NaN) or its pixel is not finite. Every projection
+  /// call (this one, try_project, project_with_jacobians and the batched ones) evaluates
+  /// the same operations in the same order (rtf/camera/detail/project_point.hpp): one point
+  /// gets the same bits, and the same validity, from each.
   Pixel<Scalar> project(const Point<World, Scalar>& p) const {
-    const Point<Cam, Scalar> pc = extrinsics_ * p;
-    if (!(pc.z() > Scalar(0))) return Pixel<Scalar>::invalid();
-    const Scalar inv_z = Scalar(1) / pc.z();
-    const Eigen::Matrix<Scalar, 2, 1> d =
-        distortion_.distort(Eigen::Matrix<Scalar, 2, 1>(pc.x() * inv_z, pc.y() * inv_z));
-    return k_.to_pixel(d.x(), d.y());
+    Scalar u, v;
+    detail::project_point(
+        parameters(), [this](const Eigen::Matrix<Scalar, 2, 1>& n) { return distortion_.distort(n); }, p.x(), p.y(),
+        p.z(), u, v);
+    return Pixel<Scalar>(u, v);
   }
   /// As project, but std::nullopt for a point that has no image.
   std::optional<Pixel<Scalar>> try_project(const Point<World, Scalar>& p) const {
@@ -290,12 +299,12 @@ class Camera {
   /// others get (NaN, NaN). xyz and uv must not overlap.
   ///
   /// Without distortion this is the batched kernel of <rtf/camera/batched.hpp>, which the
-  /// call needs: P = K [R | t] composed once, one reciprocal per point, vector tiles for
+  /// call needs: the single-point operations, one reciprocal per point, vector tiles for
   /// the widest unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and
   /// clang++; plain C++ on other CPUs), no allocation. Outputs of
   /// RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache; with
   /// RTF_ENABLE_OPENMP, batches of RTF_PROJECTION_PARALLEL_POINTS (131072) or more are
-  /// split across the OpenMP threads. Every path gives the same bits.
+  /// split across the OpenMP threads. Every path gives the bits of the single-point project.
   template <class Kernel = detail::batched_projection<Scalar>>
   std::size_t project(const Scalar* xyz, std::size_t n, Scalar* uv) const {
     static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
@@ -307,7 +316,7 @@ class Camera {
       }
       return valid;
     } else {
-      return Kernel::interleaved(projection_rows(), xyz, n, uv);
+      return Kernel::interleaved(parameters(), xyz, n, uv);
     }
   }
   /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
@@ -321,7 +330,7 @@ class Camera {
       for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
       return valid;
     } else {
-      return Kernel::soa(projection_rows(), x, y, z, n, u, v);
+      return Kernel::soa(parameters(), x, y, z, n, u, v);
     }
   }
 
@@ -329,9 +338,22 @@ class Camera {
   /// d pixel/d d (K's 2x2) . d distort/d n (the model's) . d n/d p_Cam, with
   /// d p_Cam / d p_World = R and d p_Cam / d delta = [I, -[p_Cam]x].
   ProjectionJacobians<Scalar> project_with_jacobians(const Point<World, Scalar>& p) const {
+    // project's operations (rtf/camera/detail/project_point.hpp), keeping the steps.
     ProjectionJacobians<Scalar> out;
-    const Point<Cam, Scalar> pc = extrinsics_ * p;
-    if (!(pc.z() > Scalar(0)) || !pc.eigen().allFinite()) {
+    const detail::PinholeParameters<Scalar> m = parameters();
+    const Eigen::Matrix<Scalar, 3, 1> pc(detail::camera_coordinate(m, 0, p.x(), p.y(), p.z()),
+                                         detail::camera_coordinate(m, 1, p.x(), p.y(), p.z()),
+                                         detail::camera_coordinate(m, 2, p.x(), p.y(), p.z()));
+    Scalar u = detail::no_pixel_coordinate<Scalar>(), v = u;
+    Scalar inv_z = u;
+    Eigen::Matrix<Scalar, 2, 1> n(u, v), d(u, v);
+    if (pc.z() > Scalar(0)) {
+      inv_z = Scalar(1) / pc.z();
+      n = Eigen::Matrix<Scalar, 2, 1>(pc.x() * inv_z, pc.y() * inv_z);
+      d = distortion_.distort(n);
+      detail::normalized_to_pixel(m.fx, m.fy, m.cx, m.cy, m.skew, d.x(), d.y(), u, v);
+    }
+    if (!detail::pixel_exists(inv_z, u, v)) {
       const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
       out.pixel = Pixel<Scalar>::invalid();
       out.J_pixel_point.setConstant(nan);
@@ -339,10 +361,7 @@ class Camera {
       out.J_pixel_intrinsics.setConstant(nan);
       return out;
     }
-    const Scalar inv_z = Scalar(1) / pc.z();
-    const Eigen::Matrix<Scalar, 2, 1> n(pc.x() * inv_z, pc.y() * inv_z);
-    const Eigen::Matrix<Scalar, 2, 1> d = distortion_.distort(n);
-    out.pixel = k_.to_pixel(d.x(), d.y());
+    out.pixel = Pixel<Scalar>(u, v);
     Eigen::Matrix<Scalar, 2, 2> j_pixel_d;
     j_pixel_d << k_.fx(), k_.skew(), Scalar(0), k_.fy();
     Eigen::Matrix<Scalar, 2, 3> j_n_pc;
@@ -350,7 +369,7 @@ class Camera {
     const Eigen::Matrix<Scalar, 2, 3> j_pixel_pc = j_pixel_d * distortion_.jacobian(n) * j_n_pc;
     out.J_pixel_point = j_pixel_pc * extrinsics_.rotation().matrix();
     Eigen::Matrix<Scalar, 3, 6> j_pc_delta;
-    j_pc_delta << Eigen::Matrix<Scalar, 3, 3>::Identity(), -detail::skew(pc.eigen());
+    j_pc_delta << Eigen::Matrix<Scalar, 3, 3>::Identity(), -detail::skew(pc);
     out.J_pixel_pose = j_pixel_pc * j_pc_delta;
     out.J_pixel_intrinsics << d.x(), Scalar(0), Scalar(1), Scalar(0), d.y(), Scalar(0), d.y(), Scalar(0), Scalar(1),
         Scalar(0);
@@ -407,8 +426,8 @@ class Camera {
     return px.is_valid() ? 1 : 0;
   }
 
-  // P = K [R | t] row-major, for the batched kernels (composed once per call).
-  detail::ProjectionRows<Scalar> projection_rows() const { return detail::projection_rows(projection_matrix()); }
+  // What every projection reads (rtf/camera/detail/project_point.hpp).
+  detail::PinholeParameters<Scalar> parameters() const { return detail::pinhole_parameters(k_, extrinsics_); }
 
   Intrinsics<Scalar> k_;
   extrinsics_type extrinsics_;

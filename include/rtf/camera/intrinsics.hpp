@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "rtf/camera/detail/project_point.hpp"
 #include "rtf/camera/pixel.hpp"
 #include "rtf/error.hpp"
 #include "rtf/tolerance.hpp"
@@ -84,8 +85,13 @@ class Intrinsics {
     return k;
   }
 
-  /// Normalized image coordinates (x, y) to the pixel K (x, y, 1).
-  Pixel<Scalar> to_pixel(Scalar x, Scalar y) const { return Pixel<Scalar>(fx_ * x + skew_ * y + cx_, fy_ * y + cy_); }
+  /// Normalized image coordinates (x, y) to the pixel K (x, y, 1), by Camera::project's
+  /// operations: u = fx x + (skew y + cx), v = fy y + cy.
+  Pixel<Scalar> to_pixel(Scalar x, Scalar y) const {
+    Scalar u, v;
+    detail::normalized_to_pixel(fx_, fy_, cx_, cy_, skew_, x, y, u, v);
+    return Pixel<Scalar>(u, v);
+  }
   /// The pixel back to normalized image coordinates: K^-1 (u, v, 1).
   Eigen::Matrix<Scalar, 2, 1> to_normalized(const Pixel<Scalar>& p) const {
     const Scalar y = (p.v() - cy_) / fy_;

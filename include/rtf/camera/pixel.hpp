@@ -5,13 +5,34 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <ostream>
+#include <type_traits>
 #include <utility>
 
 #include "rtf/tolerance.hpp"
 
 namespace rtf {
+
+namespace detail {
+/// The coordinate of a pixel that does not exist: for float and double the NaN with every
+/// bit set (what a vector compare mask is, so that the batched kernel writes it with one
+/// OR, and the single-point calls write the same bits); the quiet NaN for other scalars.
+template <class Scalar>
+inline Scalar no_pixel_coordinate() noexcept {
+  if constexpr (std::is_floating_point_v<Scalar> && (sizeof(Scalar) == 4 || sizeof(Scalar) == 8)) {
+    using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+    const Bits ones = ~Bits{0};
+    Scalar nan;
+    std::memcpy(&nan, &ones, sizeof nan);
+    return nan;
+  } else {
+    return std::numeric_limits<Scalar>::quiet_NaN();
+  }
+}
+}  // namespace detail
 
 /// Image coordinates (u, v) in pixels: u to the right (column), v down (row), the origin
 /// at the top-left corner of the top-left pixel, as in OpenCV. A pixel that could not be
@@ -27,10 +48,9 @@ class Pixel {
   template <class Derived>
   explicit Pixel(const Eigen::MatrixBase<Derived>& p) : p_(p) {}
 
-  /// The pixel of nothing: (NaN, NaN).
-  static Pixel invalid() {
-    return Pixel(std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::quiet_NaN());
-  }
+  /// The pixel of nothing: (NaN, NaN), in float and double the NaN with every bit set
+  /// (printed -nan), the same bits from every projection call.
+  static Pixel invalid() { return Pixel(detail::no_pixel_coordinate<Scalar>(), detail::no_pixel_coordinate<Scalar>()); }
 
   Scalar u() const { return p_.x(); }
   Scalar v() const { return p_.y(); }

@@ -42,6 +42,18 @@ def main():
     write("camera_projective", "camera_negative", bytes([1]) + bytes(range(64, 128)) + bytes([1, 3]))
     write("camera_projective", "projective_identity", bytes([0]) + doubles([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]))
     write("camera_projective", "projective_edges", bytes([0]) + doubles(EDGES + [2.0, 3.0, 4.0]))
+    # projection: model byte, K (5), rvec (3), t (3 or 3 raw), n, then (kind, value) per coordinate.
+    ordinary_points = bytes([12]) + b"".join(bytes([0]) + struct.pack("<Q", (i * 0x9E3779B97F4A7C15) % 2**64)
+                                            for i in range(36))
+    edge_points = bytes([len(EDGES)]) + b"".join(bytes([200]) + doubles([e]) for e in EDGES * 3)
+    for model in (0, 1, 2, 0x80, 0x81, 0x82):
+        camera = bytes([model]) + bytes(range(40, 40 + 8 * 8))
+        if model & 0x80:
+            camera += doubles([0.1, -0.2, 1e300])
+        else:
+            camera += bytes(range(100, 100 + 8 * 3))
+        write("projection", f"ordinary_{model}", camera + ordinary_points)
+        write("projection", f"edges_{model}", camera + edge_points)
     return 0
 
 

@@ -69,8 +69,8 @@ namespace rtf::detail::simd {
 
 // Each namespace below has vec<float> and vec<double>, describing one vector register:
 //   width, registers (how many the instruction set has), type, mask, set1, load,
-//   madd (a * b + c), div, mul, invalid (the lanes without a pixel, !(v * 0 + u * 0 < w):
-//   see project_point), nan_where (all bits set, a NaN, in the masked lanes), bits (one
+//   madd (a * b + c), div, mul, invalid (the lanes without a pixel, !(v * 0 + u * 0 < 1 / z):
+//   see pixel_exists), nan_where (all bits set, a NaN, in the masked lanes), bits (one
 //   bit per lane), load_xyz (width interleaved points into x, y, z), store/stream,
 //   store_uv/stream_uv (u, v interleaved; stream bypasses the cache). The AVX-512 vectors
 //   also have store_nan_where (a store, then a masked store of the NaN), for the in-cache
@@ -141,8 +141,8 @@ struct vec<double> {
 #endif
   static type mul(type a, type b) { return _mm512_mul_pd(a, b); }
   static type div(type a, type b) { return _mm512_div_pd(a, b); }
-  static mask invalid(type w, type u, type v) {
-    return _mm512_cmp_pd_mask(madd(v, _mm512_setzero_pd(), mul(u, _mm512_setzero_pd())), w, _CMP_NLT_UQ);
+  static mask invalid(type inv_z, type u, type v) {
+    return _mm512_cmp_pd_mask(madd(v, _mm512_setzero_pd(), mul(u, _mm512_setzero_pd())), inv_z, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm512_mask_mov_pd(a, m, _mm512_castsi512_pd(_mm512_set1_epi64(-1))); }
   static unsigned bits(mask m) { return static_cast<unsigned>(m); }
@@ -190,8 +190,8 @@ struct vec<float> {
 #endif
   static type mul(type a, type b) { return _mm512_mul_ps(a, b); }
   static type div(type a, type b) { return _mm512_div_ps(a, b); }
-  static mask invalid(type w, type u, type v) {
-    return _mm512_cmp_ps_mask(madd(v, _mm512_setzero_ps(), mul(u, _mm512_setzero_ps())), w, _CMP_NLT_UQ);
+  static mask invalid(type inv_z, type u, type v) {
+    return _mm512_cmp_ps_mask(madd(v, _mm512_setzero_ps(), mul(u, _mm512_setzero_ps())), inv_z, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm512_mask_mov_ps(a, m, _mm512_castsi512_ps(_mm512_set1_epi32(-1))); }
   static unsigned bits(mask m) { return static_cast<unsigned>(m); }
@@ -244,8 +244,8 @@ struct vec<double> {
 #endif
   static type mul(type a, type b) { return _mm256_mul_pd(a, b); }
   static type div(type a, type b) { return _mm256_div_pd(a, b); }
-  static mask invalid(type w, type u, type v) {
-    return _mm256_cmp_pd(madd(v, _mm256_setzero_pd(), mul(u, _mm256_setzero_pd())), w, _CMP_NLT_UQ);
+  static mask invalid(type inv_z, type u, type v) {
+    return _mm256_cmp_pd(madd(v, _mm256_setzero_pd(), mul(u, _mm256_setzero_pd())), inv_z, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm256_or_pd(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_pd(m)); }
@@ -292,8 +292,8 @@ struct vec<float> {
 #endif
   static type mul(type a, type b) { return _mm256_mul_ps(a, b); }
   static type div(type a, type b) { return _mm256_div_ps(a, b); }
-  static mask invalid(type w, type u, type v) {
-    return _mm256_cmp_ps(madd(v, _mm256_setzero_ps(), mul(u, _mm256_setzero_ps())), w, _CMP_NLT_UQ);
+  static mask invalid(type inv_z, type u, type v) {
+    return _mm256_cmp_ps(madd(v, _mm256_setzero_ps(), mul(u, _mm256_setzero_ps())), inv_z, _CMP_NLT_UQ);
   }
   static type nan_where(mask m, type a) { return _mm256_or_ps(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
@@ -350,8 +350,8 @@ struct vec<double> {
 #endif
   static type mul(type a, type b) { return _mm_mul_pd(a, b); }
   static type div(type a, type b) { return _mm_div_pd(a, b); }
-  static mask invalid(type w, type u, type v) {
-    return _mm_cmpnlt_pd(madd(v, _mm_setzero_pd(), mul(u, _mm_setzero_pd())), w);
+  static mask invalid(type inv_z, type u, type v) {
+    return _mm_cmpnlt_pd(madd(v, _mm_setzero_pd(), mul(u, _mm_setzero_pd())), inv_z);
   }
   static type nan_where(mask m, type a) { return _mm_or_pd(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_pd(m)); }
@@ -392,8 +392,8 @@ struct vec<float> {
 #endif
   static type mul(type a, type b) { return _mm_mul_ps(a, b); }
   static type div(type a, type b) { return _mm_div_ps(a, b); }
-  static mask invalid(type w, type u, type v) {
-    return _mm_cmpnlt_ps(madd(v, _mm_setzero_ps(), mul(u, _mm_setzero_ps())), w);
+  static mask invalid(type inv_z, type u, type v) {
+    return _mm_cmpnlt_ps(madd(v, _mm_setzero_ps(), mul(u, _mm_setzero_ps())), inv_z);
   }
   static type nan_where(mask m, type a) { return _mm_or_ps(a, m); }
   static unsigned bits(mask m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
@@ -436,8 +436,8 @@ struct vec {
   static type madd(type a, type b, type c) { return simd::madd(a, b, c); }
   static type mul(type a, type b) { return a * b; }
   static type div(type a, type b) { return a / b; }
-  static mask invalid(type w, type u, type v) { return !(madd(v, Scalar(0), u * Scalar(0)) < w); }
-  static type nan_where(mask m, type a) { return m ? all_bits_set<Scalar>() : a; }
+  static mask invalid(type inv_z, type u, type v) { return !(madd(v, Scalar(0), u * Scalar(0)) < inv_z); }
+  static type nan_where(mask m, type a) { return m ? no_pixel_coordinate<Scalar>() : a; }
   static unsigned bits(mask m) { return m ? 1u : 0u; }
   static void load_xyz(const Scalar* p, type& x, type& y, type& z) {
     x = p[0];
