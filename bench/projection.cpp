@@ -113,8 +113,8 @@ void rtf_interleaved(benchmark::State& state) {
 // built with RTF_ENABLE_OPENMP; called here through the kernel so that one binary measures
 // both). Wall-clock time.
 template <class S>
-rtf::detail::PinholeParameters<S> rows_of(const rtf::Camera<Cam, World, S>& camera) {
-  return rtf::detail::pinhole_parameters(camera.intrinsics(), camera.extrinsics());
+rtf::detail::PinholeRows<S> rows_of(const rtf::Camera<Cam, World, S>& camera) {
+  return rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics());
 }
 const rtf::detail::ProjectionPolicy parallel_policy{RTF_PROJECTION_STREAM_BYTES, 0};
 

@@ -78,8 +78,8 @@ Scene<S> random_scene(std::size_t n, Random& random) {
 }
 
 template <class S>
-rtf::detail::PinholeParameters<S> rows_of(const rtf::Camera<Camera, World, S>& camera) {
-  return rtf::detail::pinhole_parameters(camera.intrinsics(), camera.extrinsics());
+rtf::detail::PinholeRows<S> rows_of(const rtf::Camera<Camera, World, S>& camera) {
+  return rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics());
 }
 
 // Runs one layout under one policy with outputs starting `offset` scalars past a cache
@@ -89,7 +89,7 @@ rtf::detail::PinholeParameters<S> rows_of(const rtf::Camera<Camera, World, S>& c
 template <class S>
 void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t offset, std::size_t v_shift) {
   const std::size_t n = s.size();
-  const rtf::detail::PinholeParameters<S> rows = rows_of(s.camera);
+  const rtf::detail::PinholeRows<S> rows = rows_of(s.camera);
   std::vector<S> ru(n), rv(n);
   std::size_t reference_valid = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -218,7 +218,7 @@ TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in
   const S eps = std::numeric_limits<S>::epsilon();
   for (int trial = 0; trial < 20; ++trial) {
     const Scene<S> s = random_scene<S>(500, random);
-    const rtf::detail::PinholeParameters<S> rows = rows_of(s.camera);
+    const rtf::detail::PinholeRows<S> rows = rows_of(s.camera);
     // Independent: the camera's own K, R, t (not P), applied in long double.
     const Eigen::Matrix<long double, 3, 3> k = s.camera.intrinsics().matrix().template cast<long double>();
     const Eigen::Matrix<long double, 3, 3> r = s.camera.extrinsics().rotation().matrix().template cast<long double>();
@@ -255,9 +255,10 @@ TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in
         continue;
       }
       REQUIRE(ok);
-      // Rounding bound: three fused or unfused multiply-adds per row of R X + t, one
-      // reciprocal, two products, two multiply-adds of K. Each error is a few eps of the
-      // magnitudes involved; 16 eps of |K| (|R| |X| + |t|) / w covers them with margin.
+      // Rounding bound: the rows of K0 [R | t] are rounded (fx r0 + skew r1, fy r1), then
+      // three fused or unfused multiply-adds per row, one reciprocal, one multiply-add with
+      // the principal point. Each error is a few eps of the magnitudes involved; 16 eps of
+      // |K| (|R| |X| + |t|) / w covers them with margin.
       const Eigen::Matrix<long double, 3, 1> abs_x(std::fabs(X.x()), std::fabs(X.y()), std::fabs(X.z()));
       const Eigen::Matrix<long double, 3, 1> scale = k.cwiseAbs() * (r.cwiseAbs() * abs_x + t.cwiseAbs());
       const long double w = q.z();
@@ -312,7 +313,7 @@ TEMPLATE_TEST_CASE("denormal coordinates project like the reference", "", float,
   }
   const std::size_t valid = camera.project(x.data(), y.data(), z.data(), n, u.data(), v.data());
   CHECK(valid == n);
-  const rtf::detail::PinholeParameters<S> rows = rows_of(camera);
+  const rtf::detail::PinholeRows<S> rows = rows_of(camera);
   for (std::size_t i = 0; i < n; ++i) {
     S ru, rv;
     rtf::detail::project_point(rows, x[i], y[i], z[i], ru, rv);
@@ -326,9 +327,9 @@ TEMPLATE_TEST_CASE("denormal coordinates project like the reference", "", float,
 
 TEMPLATE_TEST_CASE("a pixel with one coordinate that overflows is not a pixel, on every path", "", float, double) {
   using S = TestType;
-  // K = I, [R | t] = [I | 0]: u = x / z and v = y / z, which can be made to overflow
+  // K0 [R | t] = [I | 0], principal point 0: u = x / z and v = y / z, which can be made to overflow
   // one at a time, with finite inputs and z > 0.
-  const rtf::detail::PinholeParameters<S> rows{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}, 1, 1, 0, 0, 0};
+  const rtf::detail::PinholeRows<S> rows{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}, 0, 0};
   const S big = std::numeric_limits<S>::max() / 2, tiny = std::numeric_limits<S>::denorm_min();
   struct Case {
     S x, y, z;

@@ -6,6 +6,7 @@
 #include <rtf/camera/batched.hpp>
 #include <rtf/camera/camera.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -202,6 +203,59 @@ TEMPLATE_TEST_CASE("projection: a point whose pixel overflows has none, in every
   CHECK_FALSE(shifted.project(far).is_valid());
   const S far_xyz[3] = {far.x(), far.y(), far.z()};
   CHECK(shifted.project(far_xyz, 1, uv) == 0);
+}
+
+// The pixel error of Camera::project against long double, in units of the ulp of 1000 px,
+// over random cameras (skewed or not) and points in front of them, as its header states.
+template <class S>
+void check_accuracy(double mean_bound, double p999_bound) {
+  Random random(37);
+  std::vector<double> errors;
+  const long double ulp = std::nextafter(S(1000), S(2000)) - S(1000);
+  for (int c = 0; c < 100; ++c) {
+    const rtf::Intrinsics<S> k(S(random.uniform(400, 1600)), S(random.uniform(400, 1600)), S(random.uniform(270, 370)),
+                               S(random.uniform(190, 290)), c % 2 ? S(0) : S(random.uniform(-0.5, 0.5)));
+    const rtf::Transform<Camera, World, S> extrinsics =
+        rtf::Transform<Camera, World>(
+            rtf::Rotation<Camera, World>(random.rotation()),
+            rtf::Vector<Camera>(random.uniform(-1, 1), random.uniform(-1, 1), 5 + random.uniform(-1, 1)))
+            .template cast<S>();
+    const rtf::Camera<Camera, World, S> camera(k, extrinsics);
+    // The reference: the camera's own (rounded) K, R and t, applied in long double.
+    const Eigen::Matrix<long double, 3, 3> kl = k.matrix().template cast<long double>();
+    const Eigen::Matrix<long double, 3, 3> rl = extrinsics.rotation().matrix().template cast<long double>();
+    const Eigen::Matrix<long double, 3, 1> tl = extrinsics.translation().eigen().template cast<long double>();
+    for (int i = 0; i < 1000; ++i) {
+      const rtf::Point<World, S> p(S(random.uniform(-3, 3)), S(random.uniform(-3, 3)), S(random.uniform(-3, 3)));
+      const Eigen::Matrix<long double, 3, 1> q = kl * (rl * p.eigen().template cast<long double>() + tl);
+      const long double u = q.x() / q.z(), v = q.y() / q.z();
+      if (!(q.z() > 0.1L) || std::fabs(u) > 2000 || std::fabs(v) > 2000) continue;
+      const rtf::Pixel<S> px = camera.project(p);
+      REQUIRE(px.is_valid());
+      errors.push_back(double(std::max(std::fabs(px.u() - u), std::fabs(px.v() - v)) / ulp));
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  double sum = 0;
+  for (const double e : errors) sum += e;
+  const double mean = sum / double(errors.size());
+  const double p999 = errors[errors.size() * 999 / 1000];
+  CAPTURE(errors.size(), mean, p999, errors.back());
+  CHECK(errors.size() > 50000);
+  CHECK(mean <= mean_bound);
+  CHECK(p999 <= p999_bound);
+}
+
+TEMPLATE_TEST_CASE("projection: pixel error against long double is what project_point.hpp states", "", float, double) {
+  // On this test's cameras and points the formulation measures a mean of 0.62 ulp of 1000 px
+  // with FMA and 0.71 without (99.9th percentile 6.1 and 7.1); the rows of P = K [R | t],
+  // which the kernel used before, measure 0.76 and 0.84 (6.3 and 7.2): the mean bounds below
+  // fail for them.
+#if defined(RTF_SIMD_FMA)
+  check_accuracy<TestType>(0.66, 6.6);
+#else
+  check_accuracy<TestType>(0.75, 7.5);
+#endif
 }
 
 TEST_CASE("projection: the invalid pixel is the NaN with every bit set, in float and double") {

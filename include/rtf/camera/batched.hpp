@@ -14,12 +14,11 @@ namespace rtf::detail {
 template <class Scalar>
 struct batched_kernel {
   static constexpr bool available = true;
-  static std::size_t interleaved(const PinholeParameters<Scalar>& m, const Scalar* xyz, std::size_t n,
-                                 Scalar* uv) noexcept {
+  static std::size_t interleaved(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv) noexcept {
     return project_interleaved(m, xyz, n, uv);
   }
-  static std::size_t soa(const PinholeParameters<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
-                         std::size_t n, Scalar* u, Scalar* v) noexcept {
+  static std::size_t soa(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
+                         Scalar* u, Scalar* v) noexcept {
     return project_soa(m, x, y, z, n, u, v);
   }
 };

@@ -63,11 +63,10 @@ Verdict<Eigen::Matrix<Scalar, 3, 3>> look_at_rotation(const Eigen::Matrix<Scalar
   return valid(r);
 }
 
-/// What every projection through K and the extrinsics [R | t] reads.
+/// What the projection through K and the extrinsics [R | t] without a lens reads.
 template <class Scalar, class Cam, class World>
-PinholeParameters<Scalar> pinhole_parameters(const Intrinsics<Scalar>& k,
-                                             const Transform<Cam, World, Scalar>& extrinsics) {
-  return pinhole_parameters(extrinsics.matrix3x4(), k.fx(), k.fy(), k.cx(), k.cy(), k.skew());
+PinholeRows<Scalar> pinhole_rows(const Intrinsics<Scalar>& k, const Transform<Cam, World, Scalar>& extrinsics) {
+  return pinhole_rows(extrinsics.matrix3x4(), k.fx(), k.fy(), k.cx(), k.cy(), k.skew());
 }
 
 /// K's five parameters, R and t of a decomposed projection matrix.
@@ -274,9 +273,14 @@ class Camera {
   /// gets the same bits, and the same validity, from each.
   Pixel<Scalar> project(const Point<World, Scalar>& p) const {
     Scalar u, v;
-    detail::project_point(
-        parameters(), [this](const Eigen::Matrix<Scalar, 2, 1>& n) { return distortion_.distort(n); }, p.x(), p.y(),
-        p.z(), u, v);
+    if constexpr (has_distortion) {
+      const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
+      detail::project_point_through_lens(
+          rt.data(), k_.fx(), k_.fy(), k_.cx(), k_.cy(), k_.skew(),
+          [this](const Eigen::Matrix<Scalar, 2, 1>& n) { return distortion_.distort(n); }, p.x(), p.y(), p.z(), u, v);
+    } else {
+      detail::project_point(rows(), p.x(), p.y(), p.z(), u, v);
+    }
     return Pixel<Scalar>(u, v);
   }
   /// As project, but std::nullopt for a point that has no image.
@@ -316,7 +320,7 @@ class Camera {
       }
       return valid;
     } else {
-      return Kernel::interleaved(parameters(), xyz, n, uv);
+      return Kernel::interleaved(rows(), xyz, n, uv);
     }
   }
   /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
@@ -330,7 +334,7 @@ class Camera {
       for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
       return valid;
     } else {
-      return Kernel::soa(parameters(), x, y, z, n, u, v);
+      return Kernel::soa(rows(), x, y, z, n, u, v);
     }
   }
 
@@ -338,30 +342,23 @@ class Camera {
   /// d pixel/d d (K's 2x2) . d distort/d n (the model's) . d n/d p_Cam, with
   /// d p_Cam / d p_World = R and d p_Cam / d delta = [I, -[p_Cam]x].
   ProjectionJacobians<Scalar> project_with_jacobians(const Point<World, Scalar>& p) const {
-    // project's operations (rtf/camera/detail/project_point.hpp), keeping the steps.
     ProjectionJacobians<Scalar> out;
-    const detail::PinholeParameters<Scalar> m = parameters();
-    const Eigen::Matrix<Scalar, 3, 1> pc(detail::camera_coordinate(m, 0, p.x(), p.y(), p.z()),
-                                         detail::camera_coordinate(m, 1, p.x(), p.y(), p.z()),
-                                         detail::camera_coordinate(m, 2, p.x(), p.y(), p.z()));
-    Scalar u = detail::no_pixel_coordinate<Scalar>(), v = u;
-    Scalar inv_z = u;
-    Eigen::Matrix<Scalar, 2, 1> n(u, v), d(u, v);
-    if (pc.z() > Scalar(0)) {
-      inv_z = Scalar(1) / pc.z();
-      n = Eigen::Matrix<Scalar, 2, 1>(pc.x() * inv_z, pc.y() * inv_z);
-      d = distortion_.distort(n);
-      detail::normalized_to_pixel(m.fx, m.fy, m.cx, m.cy, m.skew, d.x(), d.y(), u, v);
-    }
-    if (!detail::pixel_exists(inv_z, u, v)) {
+    out.pixel = project(p);  // the pixel and its existence as every projection call has them
+    if (!out.pixel.is_valid()) {
       const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-      out.pixel = Pixel<Scalar>::invalid();
       out.J_pixel_point.setConstant(nan);
       out.J_pixel_pose.setConstant(nan);
       out.J_pixel_intrinsics.setConstant(nan);
       return out;
     }
-    out.pixel = Pixel<Scalar>(u, v);
+    // X^c with the operations of the projection, so that z^c is the one its pixel came from.
+    const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
+    const Eigen::Matrix<Scalar, 3, 1> pc(detail::apply_row(rt.data(), p.x(), p.y(), p.z()),
+                                         detail::apply_row(rt.data() + 4, p.x(), p.y(), p.z()),
+                                         detail::apply_row(rt.data() + 8, p.x(), p.y(), p.z()));
+    const Scalar inv_z = Scalar(1) / pc.z();
+    const Eigen::Matrix<Scalar, 2, 1> n(pc.x() * inv_z, pc.y() * inv_z);
+    const Eigen::Matrix<Scalar, 2, 1> d = distortion_.distort(n);
     Eigen::Matrix<Scalar, 2, 2> j_pixel_d;
     j_pixel_d << k_.fx(), k_.skew(), Scalar(0), k_.fy();
     Eigen::Matrix<Scalar, 2, 3> j_n_pc;
@@ -426,8 +423,8 @@ class Camera {
     return px.is_valid() ? 1 : 0;
   }
 
-  // What every projection reads (rtf/camera/detail/project_point.hpp).
-  detail::PinholeParameters<Scalar> parameters() const { return detail::pinhole_parameters(k_, extrinsics_); }
+  // What the projection without a lens reads (rtf/camera/detail/project_point.hpp).
+  detail::PinholeRows<Scalar> rows() const { return detail::pinhole_rows(k_, extrinsics_); }
 
   Intrinsics<Scalar> k_;
   extrinsics_type extrinsics_;

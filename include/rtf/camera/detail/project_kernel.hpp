@@ -147,9 +147,8 @@ RTF_SIMD_END
 /// instruction set, split across threads or serial, streamed or not (project_kernel_tiles.hpp). Returns
 /// the number of valid pixels. Inputs and outputs must not overlap.
 template <class Scalar>
-std::size_t project_soa(const PinholeParameters<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
-                        std::size_t n, Scalar* u, Scalar* v,
-                        const ProjectionPolicy& policy = default_projection_policy()) noexcept {
+std::size_t project_soa(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
+                        Scalar* u, Scalar* v, const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   const bool parallel = n >= policy.parallel_above_points;
   switch (policy.isa) {
@@ -177,7 +176,7 @@ std::size_t project_soa(const PinholeParameters<Scalar>& m, const Scalar* x, con
 /// Interleaved: x0 y0 z0 x1 ... in, u0 v0 u1 ... out, following `policy`, as project_soa.
 /// Returns the number of valid pixels. Input and output must not overlap.
 template <class Scalar>
-std::size_t project_interleaved(const PinholeParameters<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
+std::size_t project_interleaved(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
                                 const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   const bool parallel = n >= policy.parallel_above_points;

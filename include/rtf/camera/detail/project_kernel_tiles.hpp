@@ -8,35 +8,32 @@
 // No include guard: it is meant to be included several times.
 #if defined(RTF_DETAIL_PROJECTION_TILES)
 
-/// The camera's parameters broadcast once; project_point's operations lane by lane.
+/// The camera's rows and principal point broadcast once; project_point's operations lane by lane.
 template <class Scalar>
 struct Tiles {
   using V = vec<Scalar>;
   using T = typename V::type;
 
-  explicit Tiles(const PinholeParameters<Scalar>& m) noexcept
-      : fx(V::set1(m.fx)), fy(V::set1(m.fy)), cx(V::set1(m.cx)), cy(V::set1(m.cy)), skew(V::set1(m.skew)) {
-    for (int i = 0; i < 12; ++i) rt[i] = V::set1(m.rt[i]);
+  explicit Tiles(const PinholeRows<Scalar>& m) noexcept : cx(V::set1(m.cx)), cy(V::set1(m.cy)) {
+    for (int i = 0; i < 12; ++i) p[i] = V::set1(m.rows[i]);
   }
 
-  /// project_point's first half on every lane: the camera-frame point R X + t and the
-  /// reciprocal of its z, the division that bounds the kernel in cache (see one_vector_ahead).
+  /// project_point's first half on every lane: the three rows applied to the points and the
+  /// reciprocal of z, the division that bounds the kernel in cache (see one_vector_ahead).
   struct Ahead {
-    T xc, yc, inv_z;
+    T a, b, inv_z;
   };
   RTF_SIMD_INLINE Ahead front(T x, T y, T z) const noexcept {
-    const T xc = V::madd(rt[2], z, V::madd(rt[1], y, V::madd(rt[0], x, rt[3])));
-    const T yc = V::madd(rt[6], z, V::madd(rt[5], y, V::madd(rt[4], x, rt[7])));
-    const T zc = V::madd(rt[10], z, V::madd(rt[9], y, V::madd(rt[8], x, rt[11])));
-    return {xc, yc, V::div(V::set1(Scalar(1)), zc)};
+    const T a = V::madd(p[2], z, V::madd(p[1], y, V::madd(p[0], x, p[3])));
+    const T b = V::madd(p[6], z, V::madd(p[5], y, V::madd(p[4], x, p[7])));
+    const T w = V::madd(p[10], z, V::madd(p[9], y, V::madd(p[8], x, p[11])));
+    return {a, b, V::div(V::set1(Scalar(1)), w)};
   }
-  /// The second half: the normalized point by two products, then K; returns the lanes
-  /// without a pixel (where u and v are not yet NaN).
+  /// The second half: u and v by one multiply-add each; returns the lanes without a pixel
+  /// (where u and v are not yet NaN).
   RTF_SIMD_INLINE typename V::mask back(const Ahead& f, T& u, T& v) const noexcept {
-    const T xn = V::mul(f.xc, f.inv_z);
-    const T yn = V::mul(f.yc, f.inv_z);
-    u = V::madd(fx, xn, V::madd(skew, yn, cx));
-    v = V::madd(fy, yn, cy);
+    u = V::madd(f.a, f.inv_z, cx);
+    v = V::madd(f.b, f.inv_z, cy);
     return V::invalid(f.inv_z, u, v);
   }
   /// project_point on every lane, NaN where there is no pixel; returns those lanes.
@@ -82,8 +79,8 @@ struct Tiles {
     return ~invalid_bits & full_tile;
   }
 
-  T rt[12];
-  T fx, fy, cx, cy, skew;
+  T p[12];
+  T cx, cy;
 
  private:
   template <bool Stream>
@@ -136,10 +133,10 @@ struct ShiftedStream {
 /// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
 /// (which has no pixel and is not counted), projected by the same code, copied back.
 /// They build their own Tiles: the callers' stays private to their loops, so that the
-/// compiler keeps the camera's parameters in registers there (a store to u or v could otherwise
+/// compiler keeps the camera's rows in registers there (a store to u or v could otherwise
 /// overwrite an object whose address has escaped, as far as it knows).
 template <class Scalar>
-std::size_t partial_soa(const PinholeParameters<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+std::size_t partial_soa(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
                         std::size_t count, Scalar* u, Scalar* v) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
@@ -157,7 +154,7 @@ std::size_t partial_soa(const PinholeParameters<Scalar>& m, const Scalar* x, con
   return simd::popcount(bits);
 }
 template <class Scalar>
-std::size_t partial_interleaved(const PinholeParameters<Scalar>& m, const Scalar* xyz, std::size_t count,
+std::size_t partial_interleaved(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t count,
                                 Scalar* uv) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
@@ -254,8 +251,8 @@ struct InterleavedVectors {
 /// placed before this vector's products, test and stores, the division's inputs are ready
 /// sooner and the divider idles less. Two vectors per iteration, so that `even` and `odd`
 /// keep their registers (handing the next vector's values to the current one would cost a
-/// register copy each). Two vectors in flight and the camera's seventeen parameters take about
-/// 26 registers: it runs where there are 32 (AVX-512); with 16 (AVX, SSE2) it would spill, and
+/// register copy each). Two vectors in flight and the camera's fourteen numbers take about
+/// 24 registers: it runs where there are 32 (AVX-512); with 16 (AVX, SSE2) it would spill, and
 /// those keep the tile loop (BENCH.md, "Kernel design").
 template <class Vectors>
 std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
@@ -285,7 +282,7 @@ std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
 /// streamed directly when that aligns it too, through ShiftedStream otherwise. (Normal
 /// stores are used when u or v is not aligned to its scalar.)
 template <class Scalar>
-std::size_t soa_serial(const PinholeParameters<Scalar>& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
+std::size_t soa_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
                        bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
@@ -333,7 +330,7 @@ std::size_t soa_serial(const PinholeParameters<Scalar>& m, const Scalar* RTF_RES
 
 /// Interleaved, one thread: x0 y0 z0 x1 ... in, u0 v0 u1 ... out; streaming as above.
 template <class Scalar>
-std::size_t interleaved_serial(const PinholeParameters<Scalar>& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
+std::size_t interleaved_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
                                Scalar* RTF_RESTRICT uv, bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Tiles<Scalar> tiles(m);  // its address never escapes: see partial_soa
@@ -362,8 +359,8 @@ std::size_t interleaved_serial(const PinholeParameters<Scalar>& m, const Scalar*
 /// Structure of arrays on this instruction set, split across the OpenMP threads, each part
 /// walked by soa_serial (the dispatch calls soa_serial itself for a serial call).
 template <class Scalar>
-std::size_t soa_parallel(const PinholeParameters<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
-                         std::size_t n, Scalar* u, Scalar* v, bool stream) noexcept {
+std::size_t soa_parallel(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
+                         Scalar* u, Scalar* v, bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
   });
@@ -371,7 +368,7 @@ std::size_t soa_parallel(const PinholeParameters<Scalar>& m, const Scalar* x, co
 
 /// Interleaved on this instruction set, split across the threads, as soa_parallel.
 template <class Scalar>
-std::size_t interleaved_parallel(const PinholeParameters<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
+std::size_t interleaved_parallel(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
                                  bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);

@@ -1,6 +1,6 @@
 // rtf/camera/detail/project_point.hpp: the pinhole projection of one point, the one formulation
-// every projection call shares: Camera::project and project_with_jacobians evaluate it as
-// written here, and every path of the batched kernel reproduces it bit for bit.
+// every projection call of a camera shares: Camera::project and project_with_jacobians
+// evaluate it as written here, and every path of the batched kernel reproduces it bit for bit.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,41 +30,43 @@ inline Scalar madd(Scalar a, Scalar b, Scalar c) noexcept {
 
 }  // namespace simd
 
-/// What projecting through one camera reads, once per call: the extrinsics [R | t]
-/// (Transform<Cam, World>, row-major) and K's five entries.
+/// One row (p0, p1, p2, p3) of a 3x4 map applied to (x, y, z, 1), as ((p0 x + p3) + p1 y) + p2 z.
 template <class Scalar>
-struct PinholeParameters {
-  Scalar rt[12];
-  Scalar fx, fy, cx, cy, skew;
+inline Scalar apply_row(const Scalar* p, Scalar x, Scalar y, Scalar z) noexcept {
+  return simd::madd(p[2], z, simd::madd(p[1], y, simd::madd(p[0], x, p[3])));
+}
+
+/// What projecting through a camera without lens distortion reads, once per call. K is split
+/// as K = [1 0 cx; 0 1 cy; 0 0 1] K0 with K0 = [fx skew 0; 0 fy 0; 0 0 1]: `rows` holds
+/// K0 [R | t] row-major (fx r0 + skew r1, fy r1 and r2, each with its entry of t), and the
+/// principal point is added after the division. Folding all of K into the rows instead
+/// (P = K [R | t]) loses accuracy: cx r2 and fx r0 are summed at the rounding of their
+/// larger term (see project_point).
+template <class Scalar>
+struct PinholeRows {
+  Scalar rows[12];
+  Scalar cx, cy;
 };
 
-/// The parameters of extrinsics [R | t] (3x4) and K = [fx skew cx; 0 fy cy; 0 0 1].
+/// The rows for extrinsics [R | t] (3x4) and K = [fx skew cx; 0 fy cy; 0 0 1].
 template <class Derived>
-PinholeParameters<typename Derived::Scalar> pinhole_parameters(const Eigen::MatrixBase<Derived>& rt,
-                                                               typename Derived::Scalar fx, typename Derived::Scalar fy,
-                                                               typename Derived::Scalar cx, typename Derived::Scalar cy,
-                                                               typename Derived::Scalar skew) {
+PinholeRows<typename Derived::Scalar> pinhole_rows(const Eigen::MatrixBase<Derived>& rt, typename Derived::Scalar fx,
+                                                   typename Derived::Scalar fy, typename Derived::Scalar cx,
+                                                   typename Derived::Scalar cy, typename Derived::Scalar skew) {
   static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 4, "rtf: [R | t] must be 3x4");
-  PinholeParameters<typename Derived::Scalar> m{};
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 4; ++c) m.rt[4 * r + c] = rt(r, c);
-  m.fx = fx;
-  m.fy = fy;
+  PinholeRows<typename Derived::Scalar> m{};
+  for (int c = 0; c < 4; ++c) {
+    m.rows[c] = simd::madd(skew, rt(1, c), fx * rt(0, c));
+    m.rows[4 + c] = fy * rt(1, c);
+    m.rows[8 + c] = rt(2, c);
+  }
   m.cx = cx;
   m.cy = cy;
-  m.skew = skew;
   return m;
 }
 
-/// Row `row` of the camera-frame point X^c = R X + t, as ((r0 x + t) + r1 y) + r2 z.
-template <class Scalar>
-inline Scalar camera_coordinate(const PinholeParameters<Scalar>& m, int row, Scalar x, Scalar y, Scalar z) noexcept {
-  const Scalar* r = m.rt + 4 * row;
-  return simd::madd(r[2], z, simd::madd(r[1], y, simd::madd(r[0], x, r[3])));
-}
-
 /// The pixel K (x, y, 1) of normalized image coordinates: u = fx x + (skew y + cx),
-/// v = fy y + cy (Intrinsics::to_pixel).
+/// v = fy y + cy (Intrinsics::to_pixel, and the last step of a projection through a lens).
 template <class Scalar>
 inline void normalized_to_pixel(Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew, Scalar x, Scalar y, Scalar& u,
                                 Scalar& v) noexcept {
@@ -84,45 +86,52 @@ inline bool pixel_exists(Scalar inv_z, Scalar u, Scalar v) noexcept {
   return simd::madd(v, Scalar(0), u * Scalar(0)) < inv_z;
 }
 
-/// The projection of one world point (x, y, z) by a camera with lens model `distort` (a
-/// function of the normalized image point; the identity without distortion):
-///   X^c = R X + t (camera_coordinate), one reciprocal of z^c, the normalized point
-///   (x^c / z^c, y^c / z^c) by two products, distorted, then K (normalized_to_pixel).
-/// Where the pixel does not exist (pixel_exists) both coordinates are
-/// no_pixel_coordinate. Returns whether it exists.
+/// The projection of one world point (x, y, z) by a camera without lens distortion, the
+/// reference every path of the batched kernel reproduces: a, b and z the rows of K0 [R | t]
+/// applied to it (apply_row), one reciprocal of z, then u = a (1/z) + cx and v = b (1/z) + cy
+/// by one multiply-add each. Where the pixel does not exist (pixel_exists) both coordinates
+/// are no_pixel_coordinate. Returns whether it exists.
 ///
-/// This is the projection of Hartley & Zisserman 6.1 evaluated as extrinsics, division, K
-/// rather than as the rows of P = K [R | t]: with the same one division per point, it is the
-/// more accurate of the two (pixel errors against a long-double reference, 4e5 points of 400
-/// cameras, in units of the ulp at 1000 px: mean 0.57 and 99.9th percentile 5.3, against
-/// 0.73 and 6.1, in float and in double, with or without FMA).
-template <class Scalar, class Distort>
-inline bool project_point(const PinholeParameters<Scalar>& m, const Distort& distort, Scalar x, Scalar y, Scalar z,
-                          Scalar& u, Scalar& v) {
-  const Scalar zc = camera_coordinate(m, 2, x, y, z);
-  Scalar pu = no_pixel_coordinate<Scalar>();
-  Scalar pv = pu;
-  Scalar inv_z = pu;
-  // Behind the camera pixel_exists fails whatever u and v are: skip the lens model.
-  if (zc > Scalar(0)) {
-    inv_z = Scalar(1) / zc;
-    const Eigen::Matrix<Scalar, 2, 1> normalized(camera_coordinate(m, 0, x, y, z) * inv_z,
-                                                 camera_coordinate(m, 1, x, y, z) * inv_z);
-    const Eigen::Matrix<Scalar, 2, 1> d = distort(normalized);
-    normalized_to_pixel(m.fx, m.fy, m.cx, m.cy, m.skew, d.x(), d.y(), pu, pv);
-  }
+/// This is P = K [R | t] (Hartley & Zisserman 6.1) with the principal point kept out of the
+/// rows. Pixel errors against a long-double reference, 4e5 points of 400 cameras, in units of
+/// the ulp at 1000 px: mean 0.58, 99.9th percentile 5.5 (with FMA; 0.67 and 6.4 without);
+/// the rows of P: 0.73 and 6.1 (0.81, 7.1); extrinsics, division and then all of K: 0.57 and
+/// 5.3 (0.66, 6.2), for three more operations per point. Float and double alike.
+template <class Scalar>
+inline bool project_point(const PinholeRows<Scalar>& m, Scalar x, Scalar y, Scalar z, Scalar& u, Scalar& v) noexcept {
+  const Scalar a = apply_row(m.rows, x, y, z);
+  const Scalar b = apply_row(m.rows + 4, x, y, z);
+  const Scalar inv_z = Scalar(1) / apply_row(m.rows + 8, x, y, z);
+  const Scalar pu = simd::madd(a, inv_z, m.cx);
+  const Scalar pv = simd::madd(b, inv_z, m.cy);
   const bool exists = pixel_exists(inv_z, pu, pv);
   u = exists ? pu : no_pixel_coordinate<Scalar>();
   v = exists ? pv : no_pixel_coordinate<Scalar>();
   return exists;
 }
 
-/// The same without lens distortion: the reference the batched kernel reproduces.
-template <class Scalar>
-inline bool project_point(const PinholeParameters<Scalar>& m, Scalar x, Scalar y, Scalar z, Scalar& u,
-                          Scalar& v) noexcept {
-  return project_point(
-      m, [](const Eigen::Matrix<Scalar, 2, 1>& normalized) { return normalized; }, x, y, z, u, v);
+/// The projection of one world point through a lens: X^c = [R | t] (x, y, z, 1) row by row
+/// (apply_row on `rt`, row-major 3x4), one reciprocal of z^c, the normalized point
+/// (x^c / z^c, y^c / z^c) by two products, `distort` (the lens model), then K
+/// (normalized_to_pixel). The pixel exists as for project_point.
+template <class Scalar, class Distort>
+inline bool project_point_through_lens(const Scalar* rt, Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew,
+                                       const Distort& distort, Scalar x, Scalar y, Scalar z, Scalar& u, Scalar& v) {
+  const Scalar zc = apply_row(rt + 8, x, y, z);
+  Scalar pu = no_pixel_coordinate<Scalar>();
+  Scalar pv = pu;
+  Scalar inv_z = pu;
+  // Behind the camera pixel_exists fails whatever u and v are: skip the lens model.
+  if (zc > Scalar(0)) {
+    inv_z = Scalar(1) / zc;
+    const Eigen::Matrix<Scalar, 2, 1> normalized(apply_row(rt, x, y, z) * inv_z, apply_row(rt + 4, x, y, z) * inv_z);
+    const Eigen::Matrix<Scalar, 2, 1> d = distort(normalized);
+    normalized_to_pixel(fx, fy, cx, cy, skew, d.x(), d.y(), pu, pv);
+  }
+  const bool exists = pixel_exists(inv_z, pu, pv);
+  u = exists ? pu : no_pixel_coordinate<Scalar>();
+  v = exists ? pv : no_pixel_coordinate<Scalar>();
+  return exists;
 }
 
 }  // namespace rtf::detail
