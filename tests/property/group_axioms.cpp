@@ -2,7 +2,8 @@
 // SO(2), SE(3), SE(2), the affine and projective maps of the plane and space), each in float
 // and double, on random samples: associativity, identity, inverse, action, exp/log round
 // trips, interpolation end points, printing, cast, equality, x *= motion and composable_v.
-// Every class template is explicitly instantiated below, so that every member compiles.
+// Every class template is explicitly instantiated, so that every member compiles, in
+// instantiate_every_class_float.cpp and instantiate_every_class_double.cpp.
 #include <rtf/camera/batched.hpp>
 #include <rtf/rtf.hpp>
 
@@ -13,14 +14,9 @@
 #include <utility>
 
 #include "catch.hpp"
-#include "instantiate_all.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
-
-// -- Explicit instantiation of every class template, both scalars -----------------------
-RTF_INSTANTIATE_EVERY_CLASS(float, World, Body, Camera)
-RTF_INSTANTIATE_EVERY_CLASS(double, World, Body, Camera)
 
 namespace {
 

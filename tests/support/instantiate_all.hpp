@@ -1,6 +1,6 @@
 // tests/support/instantiate_all.hpp: explicit instantiation of every class template of rtf,
-// so that every member compiles (tests/property/group_axioms.cpp with exceptions, both
-// scalars; tests/no_exceptions/main.cpp without them). No Catch: the latter builds without it.
+// so that every member compiles (tests/property/instantiate_every_class_*.cpp with exceptions,
+// one scalar each; tests/no_exceptions/main.cpp without them). No Catch: the latter builds without it.
 #pragma once
 
 #include <rtf/camera/batched.hpp>
