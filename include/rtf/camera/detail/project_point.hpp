@@ -39,9 +39,9 @@ inline Scalar apply_row(const Scalar* p, Scalar x, Scalar y, Scalar z) noexcept 
 /// What projecting through a camera without lens distortion reads, once per call. K is split
 /// as K = [1 0 cx; 0 1 cy; 0 0 1] K0 with K0 = [fx skew 0; 0 fy 0; 0 0 1]: `rows` holds
 /// K0 [R | t] row-major (fx r0 + skew r1, fy r1 and r2, each with its entry of t), and the
-/// principal point is added after the division. Folding all of K into the rows instead
-/// (P = K [R | t]) loses accuracy: cx r2 and fx r0 are summed at the rounding of their
-/// larger term (see project_point).
+/// principal point is added after the division, rounded once. Folded into the rows as well
+/// (P = K [R | t]), its rounding in cx r2 + fx r0 would be multiplied by |X| / z for every
+/// point X (see project_point for what that costs).
 template <class Scalar>
 struct PinholeRows {
   Scalar rows[12];
