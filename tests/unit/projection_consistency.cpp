@@ -25,6 +25,10 @@ template <class S>
 bool same_bits(S a, S b) {
   return std::memcmp(&a, &b, sizeof(S)) == 0;
 }
+template <class S>
+bool same_pixel(const rtf::Pixel<S>& a, const rtf::Pixel<S>& b) {
+  return same_bits(a.u(), b.u()) && same_bits(a.v(), b.v());
+}
 
 // Every value an adversary would try for one coordinate.
 template <class S>
@@ -107,32 +111,41 @@ void check_every_call(const Cam& camera, std::size_t copies) {
   const rtf::Pixels<S> pixels = camera.project(rtf::Points<W, S>(matrix));
   REQUIRE(pixels.size() == n);
 
-  std::size_t valid = 0, mismatches = 0, infinite = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const rtf::Point<W, S> p(x[i], y[i], z[i]);
+  // The single-point calls once per distinct point; the copies share their answers.
+  std::vector<rtf::Pixel<S>> singles;
+  std::size_t distinct_valid = 0, mismatches = 0, infinite = 0;
+  for (const auto& q : set) {
+    const rtf::Point<W, S> p(q.x(), q.y(), q.z());
     const rtf::Pixel<S> single = camera.project(p);
     const bool ok = single.is_valid();
-    valid += ok ? 1 : 0;
+    distinct_valid += ok ? 1 : 0;
     const std::optional<rtf::Pixel<S>> tried = camera.try_project(p);
     const rtf::ProjectionJacobians<S> with_jacobians = camera.project_with_jacobians(p);
-    const auto same = [&](const rtf::Pixel<S>& other) {
-      return same_bits(single.u(), other.u()) && same_bits(single.v(), other.v());
-    };
-    const bool agree = tried.has_value() == ok && (!ok || same(*tried)) && same(with_jacobians.pixel) &&
-                       same(pixels[i]) && same(rtf::Pixel<S>(uv[2 * i], uv[2 * i + 1])) &&
-                       same(rtf::Pixel<S>(u[i], v[i])) &&
-                       (ok || same(rtf::Pixel<S>::invalid()));  // every invalid pixel has the same bits
+    const bool agree = tried.has_value() == ok && (!ok || same_pixel(single, *tried)) &&
+                       same_pixel(single, with_jacobians.pixel) &&
+                       (ok || same_pixel(single, rtf::Pixel<S>::invalid()));  // every invalid pixel has the same bits
     // A pixel is finite or (NaN, NaN): Inf never leaves a projection.
     const bool no_inf = !std::isinf(single.u()) && !std::isinf(single.v()) && (ok || std::isnan(single.u()));
     if (!agree || !no_inf) {
-      CAPTURE(i, x[i], y[i], z[i], single.u(), single.v(), with_jacobians.pixel.u(), uv[2 * i], uv[2 * i + 1], u[i],
-              v[i], pixels[i].u());
+      CAPTURE(q.x(), q.y(), q.z(), single.u(), single.v(), with_jacobians.pixel.u());
       CHECK(agree);
       CHECK(no_inf);
     }
     mismatches += agree ? 0 : 1;
     infinite += no_inf ? 0 : 1;
+    singles.push_back(single);
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    const rtf::Pixel<S>& single = singles[i % set.size()];
+    const bool agree = same_pixel(single, pixels[i]) && same_pixel(single, rtf::Pixel<S>(uv[2 * i], uv[2 * i + 1])) &&
+                       same_pixel(single, rtf::Pixel<S>(u[i], v[i]));
+    if (!agree) {
+      CAPTURE(i, x[i], y[i], z[i], single.u(), single.v(), uv[2 * i], uv[2 * i + 1], u[i], v[i], pixels[i].u());
+      CHECK(agree);
+    }
+    mismatches += agree ? 0 : 1;
+  }
+  const std::size_t valid = distinct_valid * copies;
   CHECK(mismatches == 0);
   CHECK(infinite == 0);
   CHECK(interleaved_valid == valid);
