@@ -161,8 +161,8 @@ struct Ray {
 /// J_pixel_point = d pixel / d p_World (2x3); J_pixel_pose = d pixel / d delta (2x6) for
 /// the left perturbation extrinsics <- exp(delta) extrinsics of Transform<Cam, World>,
 /// delta = (rho, omega) a twist in the camera frame (Transform::exp's order);
-/// J_pixel_intrinsics = d pixel / d (fx, fy, cx, cy, skew) (2x5). For a point not in
-/// front of the camera the pixel and all Jacobians are NaN.
+/// J_pixel_intrinsics = d pixel / d (fx, fy, cx, cy, skew) (2x5). For a point without a
+/// pixel (Camera::project's (NaN, NaN)) the pixel and all Jacobians are NaN.
 template <class Scalar>
 struct ProjectionJacobians {
   Pixel<Scalar> pixel;
