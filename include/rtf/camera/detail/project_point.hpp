@@ -113,7 +113,9 @@ inline bool project_point(const PinholeRows<Scalar>& m, Scalar x, Scalar y, Scal
 /// The projection of one world point through a lens: X^c = [R | t] (x, y, z, 1) row by row
 /// (apply_row on `rt`, row-major 3x4), one reciprocal of z^c, the normalized point
 /// (x^c / z^c, y^c / z^c) by two products, `distort` (the lens model), then K
-/// (normalized_to_pixel). The pixel exists as for project_point.
+/// (normalized_to_pixel). The pixel exists as for project_point. The model needs the
+/// normalized point, so K cannot be folded into the rows here: a lens model with zero
+/// coefficients gives the pinhole's pixel to rounding, not bit for bit.
 template <class Scalar, class Distort>
 inline bool project_point_through_lens(const Scalar* rt, Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew,
                                        const Distort& distort, Scalar x, Scalar y, Scalar z, Scalar& u, Scalar& v) {
