@@ -198,7 +198,10 @@ class Camera {
 
   Camera(const Intrinsics<Scalar>& intrinsics, const extrinsics_type& extrinsics,
          const Distortion& distortion = Distortion())
-      : k_(intrinsics), extrinsics_(extrinsics), distortion_(distortion) {}
+      : k_(intrinsics),
+        extrinsics_(extrinsics),
+        distortion_(distortion),
+        rows_(detail::pinhole_rows(intrinsics, extrinsics)) {}
 
   /// From the camera's pose in the world, Transform<World, Cam> (its inverse is the extrinsics).
   static Camera from_pose(const Intrinsics<Scalar>& intrinsics, const pose_type& pose,
@@ -272,16 +275,14 @@ class Camera {
   /// the same operations in the same order (rtf/camera/detail/project_point.hpp): one point
   /// gets the same bits, and the same validity, from each.
   Pixel<Scalar> project(const Point<World, Scalar>& p) const {
-    Scalar u, v;
     if constexpr (has_distortion) {
-      const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
-      detail::project_point_through_lens(
-          rt.data(), k_.fx(), k_.fy(), k_.cx(), k_.cy(), k_.skew(),
-          [this](const Eigen::Matrix<Scalar, 2, 1>& n) { return distortion_.distort(n); }, p.x(), p.y(), p.z(), u, v);
+      const detail::LensProjection<Scalar> steps = through_lens(p);
+      return Pixel<Scalar>(steps.u, steps.v);
     } else {
-      detail::project_point(rows(), p.x(), p.y(), p.z(), u, v);
+      Scalar u, v;
+      detail::project_point(rows_, p.x(), p.y(), p.z(), u, v);
+      return Pixel<Scalar>(u, v);
     }
-    return Pixel<Scalar>(u, v);
   }
   /// As project, but std::nullopt for a point that has no image.
   std::optional<Pixel<Scalar>> try_project(const Point<World, Scalar>& p) const {
@@ -320,7 +321,7 @@ class Camera {
       }
       return valid;
     } else {
-      return Kernel::interleaved(rows(), xyz, n, uv);
+      return Kernel::interleaved(rows_, xyz, n, uv);
     }
   }
   /// Projects n points stored as separate x, y, z arrays into separate u, v arrays.
@@ -334,7 +335,7 @@ class Camera {
       for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
       return valid;
     } else {
-      return Kernel::soa(rows(), x, y, z, n, u, v);
+      return Kernel::soa(rows_, x, y, z, n, u, v);
     }
   }
 
@@ -343,7 +344,10 @@ class Camera {
   /// d p_Cam / d p_World = R and d p_Cam / d delta = [I, -[p_Cam]x].
   ProjectionJacobians<Scalar> project_with_jacobians(const Point<World, Scalar>& p) const {
     ProjectionJacobians<Scalar> out;
-    out.pixel = project(p);  // the pixel and its existence as every projection call has them
+    // The steps through the lens (the identity without one), from which the Jacobians follow;
+    // the pixel and its existence as project has them (without a lens, from the rows).
+    const detail::LensProjection<Scalar> steps = through_lens(p);
+    out.pixel = has_distortion ? Pixel<Scalar>(steps.u, steps.v) : project(p);
     if (!out.pixel.is_valid()) {
       const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
       out.J_pixel_point.setConstant(nan);
@@ -351,14 +355,10 @@ class Camera {
       out.J_pixel_intrinsics.setConstant(nan);
       return out;
     }
-    // X^c with the operations of the projection, so that z^c is the one its pixel came from.
-    const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
-    const Eigen::Matrix<Scalar, 3, 1> pc(detail::apply_row(rt.data(), p.x(), p.y(), p.z()),
-                                         detail::apply_row(rt.data() + 4, p.x(), p.y(), p.z()),
-                                         detail::apply_row(rt.data() + 8, p.x(), p.y(), p.z()));
-    const Scalar inv_z = Scalar(1) / pc.z();
-    const Eigen::Matrix<Scalar, 2, 1> n(pc.x() * inv_z, pc.y() * inv_z);
-    const Eigen::Matrix<Scalar, 2, 1> d = distortion_.distort(n);
+    const Eigen::Matrix<Scalar, 3, 1>& pc = steps.camera;
+    const Scalar inv_z = steps.inv_z;
+    const Eigen::Matrix<Scalar, 2, 1>& n = steps.normalized;
+    const Eigen::Matrix<Scalar, 2, 1>& d = steps.distorted;
     Eigen::Matrix<Scalar, 2, 2> j_pixel_d;
     j_pixel_d << k_.fx(), k_.skew(), Scalar(0), k_.fy();
     Eigen::Matrix<Scalar, 2, 3> j_n_pc;
@@ -423,12 +423,20 @@ class Camera {
     return px.is_valid() ? 1 : 0;
   }
 
-  // What the projection without a lens reads (rtf/camera/detail/project_point.hpp).
-  detail::PinholeRows<Scalar> rows() const { return detail::pinhole_rows(k_, extrinsics_); }
+  // The projection through the lens model, step by step (rtf/camera/detail/project_point.hpp).
+  detail::LensProjection<Scalar> through_lens(const Point<World, Scalar>& p) const {
+    const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
+    return detail::project_through_lens(
+        rt.data(), k_.fx(), k_.fy(), k_.cx(), k_.cy(), k_.skew(),
+        [this](const Eigen::Matrix<Scalar, 2, 1>& n) { return distortion_.distort(n); }, p.x(), p.y(), p.z());
+  }
 
   Intrinsics<Scalar> k_;
   extrinsics_type extrinsics_;
   Distortion distortion_;
+  // K0 [R | t] and the principal point (project_point), what the projection without a lens
+  // reads: derived from k_ and extrinsics_ once, here, rather than on every call.
+  detail::PinholeRows<Scalar> rows_;
 };
 
 /// Exact equality of intrinsics, extrinsics and lens model.

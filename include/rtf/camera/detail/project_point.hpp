@@ -110,6 +110,17 @@ inline bool project_point(const PinholeRows<Scalar>& m, Scalar x, Scalar y, Scal
   return exists;
 }
 
+/// The steps of a projection through a lens, which its Jacobians reuse.
+template <class Scalar>
+struct LensProjection {
+  Eigen::Matrix<Scalar, 3, 1> camera;      ///< X^c = [R | t] (x, y, z, 1)
+  Scalar inv_z;                            ///< 1 / z^c
+  Eigen::Matrix<Scalar, 2, 1> normalized;  ///< (x^c / z^c, y^c / z^c)
+  Eigen::Matrix<Scalar, 2, 1> distorted;   ///< the lens model's image of `normalized`
+  Scalar u, v;                             ///< the pixel, both no_pixel_coordinate where it does not exist
+  bool exists;
+};
+
 /// The projection of one world point through a lens: X^c = [R | t] (x, y, z, 1) row by row
 /// (apply_row on `rt`, row-major 3x4), one reciprocal of z^c, the normalized point
 /// (x^c / z^c, y^c / z^c) by two products, `distort` (the lens model), then K
@@ -117,23 +128,23 @@ inline bool project_point(const PinholeRows<Scalar>& m, Scalar x, Scalar y, Scal
 /// normalized point, so K cannot be folded into the rows here: a lens model with zero
 /// coefficients gives the pinhole's pixel to rounding, not bit for bit.
 template <class Scalar, class Distort>
-inline bool project_point_through_lens(const Scalar* rt, Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew,
-                                       const Distort& distort, Scalar x, Scalar y, Scalar z, Scalar& u, Scalar& v) {
-  const Scalar zc = apply_row(rt + 8, x, y, z);
-  Scalar pu = no_pixel_coordinate<Scalar>();
-  Scalar pv = pu;
-  Scalar inv_z = pu;
+LensProjection<Scalar> project_through_lens(const Scalar* rt, Scalar fx, Scalar fy, Scalar cx, Scalar cy, Scalar skew,
+                                            const Distort& distort, Scalar x, Scalar y, Scalar z) {
+  const Scalar none = no_pixel_coordinate<Scalar>();
+  LensProjection<Scalar> p{
+      {none, none, apply_row(rt + 8, x, y, z)}, none, {none, none}, {none, none}, none, none, false};
   // Behind the camera pixel_exists fails whatever u and v are: skip the lens model.
-  if (zc > Scalar(0)) {
-    inv_z = Scalar(1) / zc;
-    const Eigen::Matrix<Scalar, 2, 1> normalized(apply_row(rt, x, y, z) * inv_z, apply_row(rt + 4, x, y, z) * inv_z);
-    const Eigen::Matrix<Scalar, 2, 1> d = distort(normalized);
-    normalized_to_pixel(fx, fy, cx, cy, skew, d.x(), d.y(), pu, pv);
+  if (p.camera.z() > Scalar(0)) {
+    p.camera.x() = apply_row(rt, x, y, z);
+    p.camera.y() = apply_row(rt + 4, x, y, z);
+    p.inv_z = Scalar(1) / p.camera.z();
+    p.normalized = Eigen::Matrix<Scalar, 2, 1>(p.camera.x() * p.inv_z, p.camera.y() * p.inv_z);
+    p.distorted = distort(p.normalized);
+    normalized_to_pixel(fx, fy, cx, cy, skew, p.distorted.x(), p.distorted.y(), p.u, p.v);
   }
-  const bool exists = pixel_exists(inv_z, pu, pv);
-  u = exists ? pu : no_pixel_coordinate<Scalar>();
-  v = exists ? pv : no_pixel_coordinate<Scalar>();
-  return exists;
+  p.exists = pixel_exists(p.inv_z, p.u, p.v);
+  if (!p.exists) p.u = p.v = none;
+  return p;
 }
 
 }  // namespace rtf::detail
