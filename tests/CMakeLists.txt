@@ -44,7 +44,11 @@ endforeach()
 # The lecture's closed-form formulas live with the lecture walkthrough example.
 target_include_directories(rtf_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/examples")
 
+# Catch's session, compiled once and linked into every test built once per instruction set.
+add_library(rtf_catch_session OBJECT support/catch_session.cpp)
+target_link_libraries(rtf_catch_session PRIVATE rtf_test_common)
 add_subdirectory(kernel)
+add_subdirectory(rotation_product)
 add_subdirectory(layering)
 # The compile-fail snippets are compiled without the build's flags (only the compiler and the
 # standard matter to a diagnostic), so a configuration that differs from another only in its

@@ -11,6 +11,8 @@
 #include <string>
 #include <utility>
 
+#include "rtf/detail/attributes.hpp"
+
 /// RTF_EXCEPTIONS: 1 when the translation unit is compiled with exceptions (the default), 0
 /// under -fno-exceptions (g++, clang++) or /EHs- (MSVC). Define it yourself to override.
 #ifndef RTF_EXCEPTIONS
@@ -62,16 +64,6 @@ inline ErrorHandler set_error_handler(ErrorHandler handler) noexcept {
 
 /// The handler in force.
 inline ErrorHandler error_handler() noexcept { return detail::error_handler_slot().load(); }
-
-/// RTF_COLD: for the functions that build and throw error messages. Kept out of line, so that
-/// the many frame-typed factories that may fail do not each carry a copy of that code.
-#if defined(__GNUC__) || defined(__clang__)
-#define RTF_COLD __attribute__((noinline, cold))
-#elif defined(_MSC_VER)
-#define RTF_COLD __declspec(noinline)
-#else
-#define RTF_COLD
-#endif
 
 namespace detail {
 

@@ -11,14 +11,10 @@
 #            overloads take the parallel split with uneven chunks
 include(CheckCXXCompilerFlag)
 
-# Catch's session, compiled once and linked into every build below.
-add_library(rtf_kernel_test_runner OBJECT runner.cpp)
-target_link_libraries(rtf_kernel_test_runner PRIVATE rtf_test_common)
-
 function(rtf_add_kernel_test variant)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "OPTIONS;DEFINITIONS;LIBRARIES;ENVIRONMENT")
   set(target rtf_kernel_tests_${variant})
-  add_executable(${target} main.cpp projection_paths.cpp $<TARGET_OBJECTS:rtf_kernel_test_runner>)
+  add_executable(${target} main.cpp projection_paths.cpp $<TARGET_OBJECTS:rtf_catch_session>)
   target_link_libraries(${target} PRIVATE rtf_test_common ${arg_LIBRARIES})
   target_compile_options(${target} PRIVATE ${arg_OPTIONS})
   target_compile_definitions(${target} PRIVATE ${arg_DEFINITIONS})

@@ -17,7 +17,7 @@ endif()
 function(layer_of header out)
   set(_layer -1)
   if(header MATCHES "^rtf/(version|error|tolerance|frame|euler)\\.hpp$"
-     OR header MATCHES "^rtf/detail/(space|so2|so3|quaternion|euler|rotation_check|scale|invertible)\\.hpp$")
+     OR header MATCHES "^rtf/detail/(attributes|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible)\\.hpp$")
     set(_layer 0)
   elseif(header MATCHES "^rtf/(point|rotation|rotation2|transform|transform2)\\.hpp$"
          OR header MATCHES "^rtf/detail/(rigid_map|rotation_base|transform_base)\\.hpp$")

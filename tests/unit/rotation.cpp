@@ -124,7 +124,10 @@ TEST_CASE("rotation: composition multiplies the matrices in the order written") 
   Random random;
   const Eigen::Matrix3d a = random.rotation(), b = random.rotation();
   const rtf::Rotation<World, Camera> r = R_wb(a) * rtf::Rotation<Body, Camera>(b);
-  CHECK(max_abs_diff(r.matrix(), a * b) == 0.0);
+  // a b to rounding (its last column is the cross product of the first two, which keeps it
+  // in SO(3)), and not b a.
+  CHECK(max_abs_diff(r.matrix(), a * b) <= 8 * std::numeric_limits<double>::epsilon());
+  CHECK(max_abs_diff(r.matrix(), b * a) > 1e-3);
 }
 
 TEST_CASE("rotation: application to vectors, points and batches") {

@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "rtf/detail/attributes.hpp"
+#include "rtf/detail/rotation_product.hpp"
 #include "rtf/detail/space.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
@@ -52,23 +54,15 @@ class RigidMap {
 };
 
 /// The rotation matrix and translation of a rigid motion, without frames: what the
-/// frame-free halves of the operations return. Every frame-typed operation is a one-line
-/// forwarder to one of these, so that a program with many pairs of frames compiles each
-/// operation once per scalar type, not once per pair.
+/// frame-free halves of the operations return. A frame-typed operation is a one-line
+/// forwarder to a frame-free function (these, rotation_product for composition), so that a
+/// program with many pairs of frames compiles the arithmetic once per scalar type, not once
+/// per pair.
 template <class Scalar, int Dim>
 struct RigidParts {
   Eigen::Matrix<Scalar, Dim, Dim> r;
   Eigen::Matrix<Scalar, Dim, 1> d;
 };
-
-/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1].
-template <class Scalar, int Dim>
-RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
-                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
-  return {r1 * r2, r1 * d2 + d1};
-}
 
 /// [R d]^-1 = [R^T, -R^T d].
 template <class Scalar, int Dim>
@@ -100,24 +94,27 @@ namespace rtf {
 /// The product of two rigid maps of one dimension, X<A, B> * Y<B, C> -> Z<A, C>: two
 /// rotations give a rotation, R_C^A = R_B^A R_C^B (Spong, Hutchinson & Vidyasagar, Robot
 /// Modeling and Control, 2.4); a transform on either side gives a transform,
-/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (2.7), a rotation being [R 0]. Any other pairing
+/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (2.7), a rotation being [R 0]. R1 R2 stays a rotation
+/// however many products are chained (rtf/detail/rotation_product.hpp). Any other pairing
 /// stops at maps_must_compose, which names the rule that failed.
 template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
-detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::RigidMap<K1, A, B, S1, D1>& left,
-                                                        const detail::RigidMap<K2, C, D, S2, D2>& right) {
+inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::RigidMap<K1, A, B, S1, D1>& left,
+                                                               const detail::RigidMap<K2, C, D, S2, D2>& right) {
   using Result = detail::rigid_product_t<K1, K2, A, D, S1, D1>;
   if constexpr (detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value) {
     const auto& l = static_cast<const typename detail::RigidMap<K1, A, B, S1, D1>::self_type&>(left);
     const auto& r = static_cast<const typename detail::RigidMap<K2, C, D, S2, D2>::self_type&>(right);
     if constexpr (detail::is_rotation_kind<K1> && detail::is_rotation_kind<K2>) {
-      return Result(detail::trusted, l.matrix() * r.matrix());
+      return Result(detail::trusted, detail::rotation_product(l.matrix(), r.matrix()));
     } else if constexpr (detail::is_rotation_kind<K2>) {
-      return Result(detail::trusted, l.rotation().matrix() * r.matrix(), l.translation().eigen());
+      return Result(detail::trusted, detail::rotation_product(l.rotation().matrix(), r.matrix()),
+                    l.translation().eigen());
     } else if constexpr (detail::is_rotation_kind<K1>) {
-      return Result(detail::trusted, l.matrix() * r.rotation().matrix(), l.matrix() * r.translation().eigen());
+      return Result(detail::trusted, detail::rotation_product(l.matrix(), r.rotation().matrix()),
+                    l.matrix() * r.translation().eigen());
     } else {
-      return Result(detail::trusted, detail::compose_rigid(l.rotation().matrix(), l.translation().eigen(),
-                                                           r.rotation().matrix(), r.translation().eigen()));
+      return Result(detail::trusted, detail::rotation_product(l.rotation().matrix(), r.rotation().matrix()),
+                    l.rotation().matrix() * r.translation().eigen() + l.translation().eigen());
     }
   } else {
     return Result();

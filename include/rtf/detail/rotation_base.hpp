@@ -107,7 +107,8 @@ class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim> {
     static_assert(same_frame<To, From>,
                   "rtf: frame mismatch: expressed_in applies to a motion X<F, F>, not to a map "
                   "between two frames");
-    return rotation_t<F1, F1>(trusted, r01.matrix().transpose() * r_ * r01.matrix());
+    const matrix_type r10 = r01.matrix().transpose();
+    return rotation_t<F1, F1>(trusted, rotation_product(rotation_product(r10, r_), r01.matrix()));
   }
 
   /// x = x * motion, for a motion of the From frame (a rotation about the current axes).
@@ -115,7 +116,7 @@ class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim> {
   self_type& operator*=(const RotationBase<RightTo, RightFrom, RightScalar, Dim>& motion) {
     if constexpr (compound_must_keep_frames<To, From, RightTo, RightFrom>::value &&
                   scalars_must_match<Scalar, RightScalar>::value) {
-      r_ = r_ * motion.matrix();
+      r_ = rotation_product(r_, motion.matrix());
     }
     return static_cast<self_type&>(*this);
   }

@@ -23,7 +23,7 @@ struct Tiles {
   struct Ahead {
     T a, b, inv_z;
   };
-  RTF_SIMD_INLINE Ahead front(T x, T y, T z) const noexcept {
+  RTF_ALWAYS_INLINE Ahead front(T x, T y, T z) const noexcept {
     const T a = V::madd(p[2], z, V::madd(p[1], y, V::madd(p[0], x, p[3])));
     const T b = V::madd(p[6], z, V::madd(p[5], y, V::madd(p[4], x, p[7])));
     const T w = V::madd(p[10], z, V::madd(p[9], y, V::madd(p[8], x, p[11])));
@@ -31,7 +31,7 @@ struct Tiles {
   }
   /// The second half: u and v by one multiply-add each; returns the lanes without a pixel
   /// (where u and v are not yet NaN).
-  RTF_SIMD_INLINE typename V::mask back(const Ahead& f, T& u, T& v) const noexcept {
+  RTF_ALWAYS_INLINE typename V::mask back(const Ahead& f, T& u, T& v) const noexcept {
     u = V::madd(f.a, f.inv_z, cx);
     v = V::madd(f.b, f.inv_z, cy);
     return V::invalid(f.inv_z, u, v);
@@ -205,11 +205,11 @@ template <class Scalar>
 struct SoaVectors {
   using V = vec<Scalar>;
   using Ahead = typename Tiles<Scalar>::Ahead;
-  RTF_SIMD_INLINE Ahead front(std::size_t at) const noexcept {
+  RTF_ALWAYS_INLINE Ahead front(std::size_t at) const noexcept {
     return tiles.front(V::load(x + at), V::load(y + at), V::load(z + at));
   }
   // Returns the points without a pixel.
-  RTF_SIMD_INLINE std::size_t back(const Ahead& ahead, std::size_t at) const noexcept {
+  RTF_ALWAYS_INLINE std::size_t back(const Ahead& ahead, std::size_t at) const noexcept {
     typename V::type pu, pv;
     const typename V::mask invalid = tiles.back(ahead, pu, pv);
     V::store_nan_where(u + at, invalid, pu);
@@ -228,12 +228,12 @@ template <class Scalar>
 struct InterleavedVectors {
   using V = vec<Scalar>;
   using Ahead = typename Tiles<Scalar>::Ahead;
-  RTF_SIMD_INLINE Ahead front(std::size_t at) const noexcept {
+  RTF_ALWAYS_INLINE Ahead front(std::size_t at) const noexcept {
     typename V::type x, y, z;
     V::load_xyz(xyz + 3 * at, x, y, z);
     return tiles.front(x, y, z);
   }
-  RTF_SIMD_INLINE std::size_t back(const Ahead& ahead, std::size_t at) const noexcept {
+  RTF_ALWAYS_INLINE std::size_t back(const Ahead& ahead, std::size_t at) const noexcept {
     typename V::type pu, pv;
     const typename V::mask invalid = tiles.back(ahead, pu, pv);
     V::store_uv(uv + 2 * at, V::nan_where(invalid, pu), V::nan_where(invalid, pv));

@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "rtf/camera/detail/project_point.hpp"
+#include "rtf/detail/attributes.hpp"
 
 #if !defined(RTF_DISABLE_SIMD) && (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
 #include <immintrin.h>
@@ -43,17 +44,6 @@
 #define RTF_SIMD_BEGIN_AVX
 #define RTF_SIMD_BEGIN_AVX512
 #define RTF_SIMD_END
-#endif
-
-// For the kernel's small per-vector functions whose call sites g++ would otherwise leave
-// out of line (one_vector_ahead calls each half at four places): a call per vector of points
-// costs more than the vector's arithmetic.
-#if defined(__GNUC__) || defined(__clang__)
-#define RTF_SIMD_INLINE __attribute__((always_inline)) inline
-#elif defined(_MSC_VER)
-#define RTF_SIMD_INLINE __forceinline
-#else
-#define RTF_SIMD_INLINE inline
 #endif
 
 // Keeps a product rounded on its own: g++ fuses a multiply intrinsic and an add intrinsic

@@ -1,0 +1,246 @@
+// rtf/detail/rotation_product.hpp: the product of two rotation matrices, kept in SO(n) however
+// many products are chained.
+//
+// Rounding leaves a plain product a few eps from orthonormal, and chains compound it: in
+// r = r q r each step doubles the defect (scipy's test_multiplication_stability reaches
+// |R R^T - I| = 2.4 after 50 steps). Here only the first columns of R1 R2 are computed; the
+// last one is fixed by them (SO(3): c2 = c0 x c1; SO(2): c1 is c0 turned by +90 degrees), so
+// the whole defect of the result sits in the Gram matrix of the computed columns: three
+// numbers in SO(3) (|c0|^2 - 1, |c1|^2 - 1, c0 . c1), one in SO(2). They are checked on every
+// product, and the rare product they put past drift_tolerance (8 eps) is re-orthonormalized
+// by Gram-Schmidt, out of line (Barfoot, State Estimation for Robotics, 7.1.1, on why a
+// chain of rotations must be projected back onto the group). Every product is then within
+// about 2 drift_tolerance of SO(n) (|c2|^2 - 1 = g00 + g11 + g00 g11 - g01^2), whatever its
+// factors' defects; a factor that is far from a rotation (built with from_matrix_unchecked)
+// comes out of the product replaced by its nearest orthonormal frame.
+//
+// The SO(3) product of doubles has vector forms for the instruction sets Eigen itself
+// vectorizes with (so no header is added): AVX2 with FMA, and SSE2 (every x86-64 CPU). With
+// the check they take about the instructions of Eigen's plain 3x3 product (BENCH.md,
+// "Instructions per composition").
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "rtf/detail/attributes.hpp"
+
+namespace rtf::detail {
+
+/// The largest Gram-matrix defect a product keeps without re-orthonormalization: 8 eps.
+/// Products of rotations reach it by a random walk of rounding errors every few hundred
+/// products, or at once from a factor accepted with a loose tolerance.
+template <class Scalar>
+constexpr Scalar drift_tolerance() noexcept {
+  return Scalar(8) * std::numeric_limits<Scalar>::epsilon();
+}
+
+/// Whether a Gram defect (|c0|^2 - 1, |c1|^2 - 1, c0 . c1) is within drift_tolerance; false
+/// for NaN, so that a NaN product takes the repair path (and stays NaN).
+template <class Scalar>
+bool within_drift(const Scalar& g00, const Scalar& g11, const Scalar& g01) noexcept {
+  using std::abs;
+  const Scalar tolerance = drift_tolerance<Scalar>();
+  return abs(g00) <= tolerance && abs(g11) <= tolerance && abs(g01) <= tolerance;
+}
+
+/// R1 R2 for column-major 3x3 `a`, `b`, its columns 0 and 1 made orthonormal by Gram-Schmidt
+/// and column 2 their cross product, written column-major to `out`: the repair of a product
+/// that drifted. It computes the product anew from the factors and writes to a scratch
+/// array of the caller's, so that the common path's result never has its address taken (it
+/// stays in registers and is stored once, into the caller's object).
+template <class Scalar>
+RTF_COLD void reorthonormalized_product(const Scalar* a, const Scalar* b, Scalar* out) noexcept {
+  using std::sqrt;
+  Scalar c[2][3];
+  for (int j = 0; j < 2; ++j) {
+    for (int k = 0; k < 3; ++k) c[j][k] = a[k] * b[3 * j] + a[3 + k] * b[3 * j + 1] + a[6 + k] * b[3 * j + 2];
+  }
+  const Scalar n0 = sqrt(c[0][0] * c[0][0] + c[0][1] * c[0][1] + c[0][2] * c[0][2]);
+  for (Scalar& x : c[0]) x /= n0;
+  const Scalar d = c[0][0] * c[1][0] + c[0][1] * c[1][1] + c[0][2] * c[1][2];
+  for (int k = 0; k < 3; ++k) c[1][k] -= d * c[0][k];
+  const Scalar n1 = sqrt(c[1][0] * c[1][0] + c[1][1] * c[1][1] + c[1][2] * c[1][2]);
+  for (Scalar& x : c[1]) x /= n1;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = c[0][k];
+    out[3 + k] = c[1][k];
+  }
+  out[6] = c[0][1] * c[1][2] - c[0][2] * c[1][1];
+  out[7] = c[0][2] * c[1][0] - c[0][0] * c[1][2];
+  out[8] = c[0][0] * c[1][1] - c[0][1] * c[1][0];
+}
+
+/// SO(3) for any scalar (float, long double, autodiff types), column-major `a`, `b`.
+template <class Scalar>
+RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> so3_product_generic(const Scalar* a, const Scalar* b) noexcept {
+  Scalar c0[3], c1[3];
+  for (int k = 0; k < 3; ++k) {
+    c0[k] = a[k] * b[0] + a[3 + k] * b[1] + a[6 + k] * b[2];
+    c1[k] = a[k] * b[3] + a[3 + k] * b[4] + a[6 + k] * b[5];
+  }
+  Scalar c2[3] = {c0[1] * c1[2] - c0[2] * c1[1], c0[2] * c1[0] - c0[0] * c1[2], c0[0] * c1[1] - c0[1] * c1[0]};
+  const Scalar g00 = c0[0] * c0[0] + c0[1] * c0[1] + c0[2] * c0[2] - Scalar(1);
+  const Scalar g11 = c1[0] * c1[0] + c1[1] * c1[1] + c1[2] * c1[2] - Scalar(1);
+  const Scalar g01 = c0[0] * c1[0] + c0[1] * c1[1] + c0[2] * c1[2];
+  if (!within_drift(g00, g11, g01)) {
+    Scalar repaired[9];
+    reorthonormalized_product(a, b, repaired);
+    for (int k = 0; k < 3; ++k) {
+      c0[k] = repaired[k];
+      c1[k] = repaired[3 + k];
+      c2[k] = repaired[6 + k];
+    }
+  }
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << c0[0], c1[0], c2[0],  //
+      c0[1], c1[1], c2[1],   //
+      c0[2], c1[2], c2[2];
+  return r;
+}
+
+#if defined(EIGEN_VECTORIZE_AVX2) && defined(EIGEN_VECTORIZE_FMA)
+/// The name of the form so3_product_double takes in this translation unit.
+inline constexpr const char* so3_product_double_form = "AVX2 with FMA";
+
+/// SO(3) of doubles with AVX2 and FMA: each column in one register, lane 3 zero.
+RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const double* b) noexcept {
+  const __m256i first_three = _mm256_set_epi64x(0, -1, -1, -1);
+  const __m256d a0 = _mm256_maskload_pd(a, first_three);
+  const __m256d a1 = _mm256_maskload_pd(a + 3, first_three);
+  const __m256d a2 = _mm256_maskload_pd(a + 6, first_three);
+  __m256d c0 =
+      _mm256_fmadd_pd(a2, _mm256_broadcast_sd(b + 2),
+                      _mm256_fmadd_pd(a1, _mm256_broadcast_sd(b + 1), _mm256_mul_pd(a0, _mm256_broadcast_sd(b))));
+  __m256d c1 =
+      _mm256_fmadd_pd(a2, _mm256_broadcast_sd(b + 5),
+                      _mm256_fmadd_pd(a1, _mm256_broadcast_sd(b + 4), _mm256_mul_pd(a0, _mm256_broadcast_sd(b + 3))));
+  // c2 = c0 x c1 = c0.yzx c1.zxy - c0.zxy c1.yzx (lane 3 stays 0).
+  constexpr int yzx = 1 | (2 << 2) | (0 << 4) | (3 << 6);
+  constexpr int zxy = 2 | (0 << 2) | (1 << 4) | (3 << 6);
+  __m256d c2 = _mm256_fmsub_pd(_mm256_permute4x64_pd(c0, yzx), _mm256_permute4x64_pd(c1, zxy),
+                               _mm256_mul_pd(_mm256_permute4x64_pd(c0, zxy), _mm256_permute4x64_pd(c1, yzx)));
+  // The horizontal adds sum lanes 0, 1 (low half) and lanes 2, 3 (high half) of c0 c0, c1 c1
+  // and c0 c1; adding the halves gives (|c0|^2, |c1|^2, c0 . c1, c0 . c1).
+  const __m256d squares = _mm256_hadd_pd(_mm256_mul_pd(c0, c0), _mm256_mul_pd(c1, c1));
+  const __m256d cross_terms = _mm256_hadd_pd(_mm256_mul_pd(c0, c1), _mm256_mul_pd(c0, c1));
+  const __m256d gram = _mm256_add_pd(_mm256_permute2f128_pd(squares, cross_terms, 0x20),
+                                     _mm256_permute2f128_pd(squares, cross_terms, 0x31));
+  const __m256d defect = _mm256_and_pd(_mm256_sub_pd(gram, _mm256_setr_pd(1.0, 1.0, 0.0, 0.0)),
+                                       _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff)));
+  // NaN compares "not less or equal" (unordered): a NaN product takes the repair path.
+  const __m256d drifted = _mm256_cmp_pd(defect, _mm256_set1_pd(drift_tolerance<double>()), _CMP_NLE_UQ);
+  if (!_mm256_testz_pd(drifted, drifted)) {
+    double repaired[9];
+    reorthonormalized_product(a, b, repaired);
+    c0 = _mm256_maskload_pd(repaired, first_three);
+    c1 = _mm256_maskload_pd(repaired + 3, first_three);
+    c2 = _mm256_maskload_pd(repaired + 6, first_three);
+  }
+  Eigen::Matrix3d r;
+  double* out = r.data();
+  // Three doubles a column, as two stores: four-wide stores that overlap the next column
+  // count fewer instructions but measured twice the time per composition (BENCH.md).
+  const auto store3 = [](double* p, __m256d v) {
+    _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
+    _mm_store_sd(p + 2, _mm256_extractf128_pd(v, 1));
+  };
+  store3(out, c0);
+  store3(out + 3, c1);
+  store3(out + 6, c2);
+  return r;
+}
+#elif defined(EIGEN_VECTORIZE_SSE2)
+inline constexpr const char* so3_product_double_form = "SSE2";
+
+/// SO(3) of doubles with SSE2, by columns as Eigen does: rows 0 and 1 of a column in one
+/// register, row 2 in the low lane of another.
+RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const double* b) noexcept {
+  const __m128d a0 = _mm_loadu_pd(a), a0z = _mm_load_sd(a + 2);
+  const __m128d a1 = _mm_loadu_pd(a + 3), a1z = _mm_load_sd(a + 5);
+  const __m128d a2 = _mm_loadu_pd(a + 6), a2z = _mm_load_sd(a + 8);
+  const auto column = [&](const double* bj, __m128d& z) {
+    const __m128d b0 = _mm_set1_pd(bj[0]), b1 = _mm_set1_pd(bj[1]), b2 = _mm_set1_pd(bj[2]);
+    z = _mm_add_sd(_mm_add_sd(_mm_mul_sd(a0z, b0), _mm_mul_sd(a1z, b1)), _mm_mul_sd(a2z, b2));
+    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(a0, b0), _mm_mul_pd(a1, b1)), _mm_mul_pd(a2, b2));
+  };
+  __m128d z0, z1;
+  __m128d c0 = column(b, z0), c1 = column(b + 3, z1);
+  // c2 = c0 x c1: (y0 z1 - z0 y1, -(x0 z1 - z0 x1)) and x0 y1 - y0 x1.
+  const __m128d s0 = _mm_shuffle_pd(c0, c0, 1), s1 = _mm_shuffle_pd(c1, c1, 1);
+  __m128d c2xy =
+      _mm_xor_pd(_mm_sub_pd(_mm_mul_pd(s0, _mm_unpacklo_pd(z1, z1)), _mm_mul_pd(_mm_unpacklo_pd(z0, z0), s1)),
+                 _mm_set_pd(-0.0, 0.0));
+  const __m128d q = _mm_mul_pd(c0, s1);
+  __m128d c2z = _mm_sub_sd(q, _mm_unpackhi_pd(q, q));
+  // (|c0|^2 - 1, |c1|^2 - 1) in the two lanes, c0 . c1 in the low lane of another.
+  const __m128d p0 = _mm_mul_pd(c0, c0), p1 = _mm_mul_pd(c1, c1), p01 = _mm_mul_pd(c0, c1);
+  const __m128d zz = _mm_unpacklo_pd(z0, z1);
+  const __m128d norms = _mm_add_pd(_mm_add_pd(_mm_unpacklo_pd(p0, p1), _mm_unpackhi_pd(p0, p1)), _mm_mul_pd(zz, zz));
+  const __m128d dot = _mm_add_sd(_mm_add_sd(p01, _mm_unpackhi_pd(p01, p01)), _mm_mul_sd(z0, z1));
+  const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+  const __m128d defect =
+      _mm_max_sd(_mm_and_pd(_mm_sub_pd(norms, _mm_set1_pd(1.0)), magnitude), _mm_and_pd(dot, magnitude));
+  // NaN compares "not less or equal" (unordered): a NaN product takes the repair path. (max_sd
+  // returns its second operand when either is NaN, so a NaN in |c0|^2 is caught by the dot.)
+  if (_mm_movemask_pd(_mm_cmpnle_pd(defect, _mm_set1_pd(drift_tolerance<double>()))) != 0) {
+    double repaired[9];
+    reorthonormalized_product(a, b, repaired);
+    c0 = _mm_loadu_pd(repaired), z0 = _mm_load_sd(repaired + 2);
+    c1 = _mm_loadu_pd(repaired + 3), z1 = _mm_load_sd(repaired + 5);
+    c2xy = _mm_loadu_pd(repaired + 6), c2z = _mm_load_sd(repaired + 8);
+  }
+  Eigen::Matrix3d r;
+  double* out = r.data();
+  _mm_storeu_pd(out, c0);
+  _mm_store_sd(out + 2, z0);
+  _mm_storeu_pd(out + 3, c1);
+  _mm_store_sd(out + 5, z1);
+  _mm_storeu_pd(out + 6, c2xy);
+  _mm_store_sd(out + 8, c2z);
+  return r;
+}
+#else
+inline constexpr const char* so3_product_double_form = "scalar";
+
+RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const double* b) noexcept {
+  return so3_product_generic(a, b);
+}
+#endif
+
+/// SO(2): c0 = R1 (R2's first column), c1 = c0 turned by +90 degrees, c0 rescaled to unit
+/// length when |c0|^2 - 1 passes drift_tolerance.
+template <class Scalar>
+RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 2, 2> so2_product(const Scalar* a, const Scalar* b) noexcept {
+  using std::sqrt;
+  Scalar x = a[0] * b[0] + a[2] * b[1];
+  Scalar y = a[1] * b[0] + a[3] * b[1];
+  if (!within_drift(x * x + y * y - Scalar(1), Scalar(0), Scalar(0))) {
+    const Scalar n = sqrt(x * x + y * y);
+    x /= n;
+    y /= n;
+  }
+  Eigen::Matrix<Scalar, 2, 2> r;
+  r << x, -y,  //
+      y, x;
+  return r;
+}
+
+/// R1 R2 for rotation matrices, kept in SO(n) (see the top of this file). NaN propagates.
+template <class Scalar, int Dim>
+inline Eigen::Matrix<Scalar, Dim, Dim> rotation_product(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
+                                                        const Eigen::Matrix<Scalar, Dim, Dim>& r2) noexcept {
+  static_assert(Dim == 2 || Dim == 3, "rtf: rotations are of the plane or of space");
+  if constexpr (Dim == 2) {
+    return so2_product(r1.data(), r2.data());
+  } else if constexpr (std::is_same_v<Scalar, double>) {
+    return so3_product_double(r1.data(), r2.data());
+  } else {
+    return so3_product_generic(r1.data(), r2.data());
+  }
+}
+
+}  // namespace rtf::detail
