@@ -32,7 +32,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_CXX_FLAGS MATCHES "-f
 endif()
 rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
 
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
+# The native build compiles the AVX and AVX-512 tiles too and runs each the CPU has; the avx2
+# and avx512 builds add the baseline compiled for those sets, which a sanitizer build (whose
+# instrumentation is the same for either) leaves out.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   check_cxx_compiler_flag("-mavx2 -mfma" RTF_COMPILER_HAS_AVX2)
   if(RTF_COMPILER_HAS_AVX2)
     rtf_add_kernel_test(avx2 OPTIONS -mavx2 -mfma)
