@@ -42,7 +42,7 @@ struct Samples {
       Eigen::Matrix<double, 6, 1> xi;
       xi << normal(rng), normal(rng), normal(rng), rotation_vectors.back();
       twists.push_back(xi);
-      transforms.push_back(T::exp(xi));
+      transforms.push_back(T::from_exp_coordinates(xi));
     }
   }
 };
@@ -109,7 +109,7 @@ void from_euler_eigen(benchmark::State& s) {
   });
 }
 void so3_exp_rtf(benchmark::State& s) {
-  run(s, samples().rotation_vectors, [](const Eigen::Vector3d& w) { return R::exp(w); });
+  run(s, samples().rotation_vectors, [](const Eigen::Vector3d& w) { return R::from_rotation_vector_unchecked(w); });
 }
 void so3_exp_eigen(benchmark::State& s) {
   run(s, samples().rotation_vectors,
@@ -125,7 +125,7 @@ void so3_log_eigen(benchmark::State& s) {
   });
 }
 void se3_exp_rtf(benchmark::State& s) {
-  run(s, samples().twists, [](const Eigen::Matrix<double, 6, 1>& xi) { return T::exp(xi); });
+  run(s, samples().twists, [](const Eigen::Matrix<double, 6, 1>& xi) { return T::from_exp_coordinates(xi); });
 }
 void se3_exp_eigen(benchmark::State& s) {
   run(s, samples().twists, [](const Eigen::Matrix<double, 6, 1>& xi) {
@@ -136,7 +136,7 @@ void se3_exp_eigen(benchmark::State& s) {
   });
 }
 void se3_log_rtf(benchmark::State& s) {
-  run(s, samples().transforms, [](const T& t) { return t.log(); });
+  run(s, samples().transforms, [](const T& t) { return t.to_exp_coordinates(); });
 }
 void se3_log_eigen(benchmark::State& s) {
   run(s, samples().transforms, [](const T& t) { return Eigen::Matrix4d(t.matrix().log()); });

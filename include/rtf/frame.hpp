@@ -108,12 +108,12 @@ struct frames_must_chain {
   using diagnosis = chain_diagnosis<LeftTo, LeftFrom, RightTo, RightFrom>;
   static_assert(!diagnosis::fixed_motion_on_right,
                 "rtf: frame mismatch: the right operand is a motion about the fixed frame "
-                "(X<F, F> with F the left operand's To frame); a fixed-frame motion is "
-                "pre-multiplied: write motion * pose, not pose * motion");
+                "(X<F, F> with F the left operand's To frame, such as exp of a tangent of F); a "
+                "fixed-frame motion is pre-multiplied: write motion * pose, not pose * motion");
   static_assert(!diagnosis::current_motion_on_left,
                 "rtf: frame mismatch: the left operand is a motion about the current frame "
-                "(X<F, F> with F the right operand's From frame); a current-frame motion is "
-                "post-multiplied: write pose * motion, not motion * pose");
+                "(X<F, F> with F the right operand's From frame, such as exp of a tangent of F); a "
+                "current-frame motion is post-multiplied: write pose * motion, not motion * pose");
   static_assert(!diagnosis::reversed,
                 "rtf: frame mismatch: the operands chain the other way round; "
                 "did you mean b * a?");
@@ -171,10 +171,66 @@ struct frames_must_be_equal {
                 "rtf: frame mismatch: the value maps the other way round (X<B, A> where X<A, B> "
                 "is declared): it is the inverse of what is wanted; add .inverse() to the value, "
                 "or remove the one it has");
-  static_assert(equal || swapped,
+  static constexpr bool motion_as_pose = !equal && !swapped && same_frame<OtherTo, OtherFrom> && !same_frame<To, From>;
+  static_assert(!motion_as_pose,
+                "rtf: frame mismatch: a motion X<F, F> (such as exp of a tangent of F) is not a pose "
+                "X<A, B>: apply it to one, pose * motion (F = B, about the current axes) or motion * "
+                "pose (F = A, about the fixed axes)");
+  static_assert(equal || swapped || motion_as_pose,
                 "rtf: frame mismatch: conversion between different frames; if the relabelling "
                 "is really meant, say so with .relabel<NewTo, NewFrom>()");
   static constexpr bool value = equal;
+};
+
+/// exp of a tangent of frame F is a motion X<F, F>: the call X<To, From>::exp(tangent of F)
+/// needs To = From = F.
+template <class To, class From, class F>
+struct exp_must_give_motion_of_its_frame {
+  static constexpr bool motion = same_frame<To, From>;
+  static_assert(motion,
+                "rtf: frame mismatch: exp of a tangent of frame F is a motion X<F, F>, not a map "
+                "between two frames; perturb a pose with it instead (pose * exp(xi_b) on the right, "
+                "exp(xi_a) * pose on the left), or use from_exp_coordinates for frame-free coordinates");
+  static_assert(!motion || same_frame<To, F>,
+                "rtf: frame mismatch: exp of a tangent of frame F is a motion X<F, F>, and this motion "
+                "is of another frame; carry the tangent into that frame with the adjoint first "
+                "(T_ab * xi_b is a Twist<A>)");
+  static constexpr bool value = motion && same_frame<To, F>;
+};
+
+/// A tangent perturbing X<To, From> on the right (x * exp(tau)) is of From, on the left
+/// (exp(tau) * x) of To.
+template <bool OnTheRight, class To, class From, class F>
+struct tangent_must_perturb_its_side {
+  static_assert(!OnTheRight || same_frame<From, F>,
+                "rtf: frame mismatch: x * exp(tau) perturbs x : X<A, B> on the right, by a tangent of B; "
+                "this tangent is of another frame (a tangent of A perturbs on the left: exp(tau) * x)");
+  static_assert(OnTheRight || same_frame<To, F>,
+                "rtf: frame mismatch: exp(tau) * x perturbs x : X<A, B> on the left, by a tangent of A; "
+                "this tangent is of another frame (a tangent of B perturbs on the right: x * exp(tau))");
+  static constexpr bool value = OnTheRight ? same_frame<From, F> : same_frame<To, F>;
+};
+
+/// log() is the tangent of a motion X<F, F>; a map between two frames has none.
+template <class To, class From>
+struct log_needs_a_motion {
+  static_assert(same_frame<To, From>,
+                "rtf: frame mismatch: log() gives the tangent of a motion X<F, F>; a pose X<A, B> "
+                "between two frames has no tangent of either: use rminus(T1, T0) or lminus(T1, T0) "
+                "for the difference of two poses, or to_exp_coordinates() for its frame-free "
+                "coordinates");
+  static constexpr bool value = same_frame<To, From>;
+};
+
+/// A tangent of frame F carried to another frame by a map X<To, From> (the adjoint) must be
+/// of From.
+template <class From, class F>
+struct adjoint_must_accept {
+  static_assert(same_frame<From, F>,
+                "rtf: frame mismatch: X<To, From> * xi carries a tangent of From into To (the "
+                "adjoint); this tangent is of another frame: use the inverse, or carry it into From "
+                "first");
+  static constexpr bool value = same_frame<From, F>;
 };
 
 /// Operands of different scalar types (float with double): rtf never converts silently.

@@ -31,7 +31,7 @@ Rotation<To, From, Scalar> slerp(const Rotation<To, From, Scalar>& r0, const Rot
                                  typename Rotation<To, From, Scalar>::scalar_type t) {
   detail::check_interpolation_parameter(t, "rtf::slerp");
   const Rotation<From, From, Scalar> relative = r0.inverse() * r1;
-  return r0 * Rotation<From, From, Scalar>::exp(t * relative.to_rotation_vector());
+  return r0 * exp(t * relative.log());
 }
 
 /// Interpolation of plane rotations along the shorter arc: R0 exp(t log(R0^-1 R1)).
@@ -53,7 +53,7 @@ Transform<To, From, Scalar> interpolate(const Transform<To, From, Scalar>& t0, c
                                         typename Transform<To, From, Scalar>::scalar_type t) {
   detail::check_interpolation_parameter(t, "rtf::interpolate");
   const Transform<From, From, Scalar> relative = t0.inverse() * t1;
-  return t0 * Transform<From, From, Scalar>::exp(t * relative.log());
+  return t0 * exp(t * relative.log());
 }
 
 }  // namespace rtf

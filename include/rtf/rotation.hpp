@@ -23,6 +23,7 @@
 #include "rtf/euler.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
+#include "rtf/tangent.hpp"
 #include "rtf/tolerance.hpp"
 
 namespace rtf {
@@ -147,6 +148,10 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   using typename Base::matrix_type;
   using vector_type = Eigen::Matrix<Scalar, 3, 1>;
   static constexpr std::string_view kind_name = "Rotation";
+  /// The tangent of frame F of this group (a rotation vector of F): for X<To, From>, tangent_type<From>
+  /// perturbs it on the right, tangent_type<To> on the left.
+  template <class F>
+  using tangent_type = RotationVector<F, Scalar>;
 
   /// The identity.
   Rotation() = default;
@@ -235,17 +240,43 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
     static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation vector is a 3-vector");
     return Base::try_from_verdict(detail::rotation_vector_matrix(vector_type(r)));
   }
-  /// The rotation vector angle * axis with angle in [0, pi]: the log of SO(3), the inverse
-  /// of exp, exact near 0 and near pi.
+  /// The rotation vector angle * axis with angle in [0, pi], frame-free (the axis has the
+  /// same coordinates in To and From), exact near 0 and near pi; for a motion Rotation<F, F>,
+  /// log() gives it as a RotationVector<F>.
   vector_type to_rotation_vector() const { return detail::so3_log(this->r_); }
 
-  /// exp of so(3): the rotation by |omega| about omega, Taylor series near 0 so that
-  /// autodiff scalars stay finite at the identity. Unchecked, for optimizers: a NaN or
-  /// Inf component gives NaN entries (use from_rotation_vector for checked input).
+  /// As from_rotation_vector, unchecked, for optimizers: the rotation by |r| about r, with
+  /// the Taylor series near 0 so that autodiff scalars stay finite at the identity. A NaN or
+  /// Inf component gives NaN entries. The coordinates are frame-free (R r = r: the axis has
+  /// the same coordinates in To and From); for a motion of a frame, exp(RotationVector<F>).
   template <class Derived>
-  static Rotation exp(const Eigen::MatrixBase<Derived>& omega) {
-    static_assert(Derived::SizeAtCompileTime == 3, "rtf: Rotation::exp takes a 3-vector");
-    return Rotation(detail::trusted, detail::so3_exp(vector_type(omega)));
+  static Rotation from_rotation_vector_unchecked(const Eigen::MatrixBase<Derived>& r) {
+    static_assert(Derived::SizeAtCompileTime == 3, "rtf: a rotation vector is a 3-vector");
+    return Rotation(detail::trusted, detail::so3_exp(vector_type(r)));
+  }
+
+  /// exp of so(3) for a motion of frame F (Rotation<F, F>): the rotation by |w| about the
+  /// axis w of F; unchecked as from_rotation_vector_unchecked. Rotation<A, B>::exp with
+  /// A != B, or of a tangent of another frame, does not compile. Same as rtf::exp(w).
+  template <class F>
+  static Rotation exp(const RotationVector<F, Scalar>& w) {
+    if constexpr (detail::exp_must_give_motion_of_its_frame<To, From, F>::value) {
+      return Rotation(detail::trusted, detail::so3_exp(w.eigen()));
+    } else {
+      return Rotation();
+    }
+  }
+  /// log of SO(3) for a motion Rotation<F, F>: its rotation vector, angle in [0, pi], exact
+  /// near 0 and near pi (detail::so3_log). Same as rtf::log(R). A rotation between two
+  /// frames has no tangent of either: to_rotation_vector() gives its frame-free coordinates.
+  // (A template, so that an explicit instantiation of a pose's class leaves it out.)
+  template <int Deferred = 0>
+  RotationVector<To, Scalar> log() const {
+    if constexpr (detail::log_needs_a_motion<To, From>::value) {
+      return RotationVector<To, Scalar>(detail::so3_log(this->r_));
+    } else {
+      return {};
+    }
   }
 
   // -- Quaternions (Hamilton convention, as Eigen's: v' = q v q*) ---------------------
@@ -306,6 +337,10 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
     return detail::euler_from_matrix<Seq>(this->r_);
   }
 
+  /// The adjoint matrix of SO(3), Ad(R) = R: R exp(w) R^-1 = exp(R w), the rotation vector w
+  /// of From carried into To (what R * RotationVector<From> computes).
+  const matrix_type& adjoint() const noexcept { return this->r_; }
+
   /// From's axes written in To: the columns of the matrix (Spong et al.'s n, s, a).
   Vector<To, Scalar> x_axis() const { return Vector<To, Scalar>(this->r_.col(0)); }
   Vector<To, Scalar> y_axis() const { return Vector<To, Scalar>(this->r_.col(1)); }
@@ -320,23 +355,38 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   }
 };
 
-/// The left Jacobian of SO(3), J_l(w) = I + B [w]x + C [w]x^2 with
-/// B = (1 - cos t)/t^2, C = (t - sin t)/t^3, t = |w|: exp(w + d) = exp(J_l(w) d) exp(w)
-/// to first order in d. It is also the V of SE(3)'s exp: translation = J_l(omega) rho.
-/// Taylor series in t^2 near 0 (Barfoot, State Estimation for Robotics, eq. 7.77).
-template <class Derived>
-Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian(const Eigen::MatrixBase<Derived>& w) {
-  static_assert(Derived::SizeAtCompileTime == 3, "rtf: so3_left_jacobian takes a 3-vector");
-  return detail::so3_left_jacobian(Eigen::Matrix<typename Derived::Scalar, 3, 1>(w));
+/// The adjoint action: R_ab * w_b is the RotationVector<A> of w_b, R w (Ad(R) = R), so that
+/// R_ab exp(w_b) = exp(R_ab * w_b) R_ab. Any other frame stops at adjoint_must_accept.
+template <class A, class B, class S, class F>
+RotationVector<A, S> operator*(const Rotation<A, B, S>& r, const RotationVector<F, S>& w) {
+  if constexpr (detail::adjoint_must_accept<B, F>::value) {
+    return RotationVector<A, S>(Eigen::Matrix<S, 3, 1>(r.matrix() * w.eigen()));
+  } else {
+    return {};
+  }
+}
+/// The adjoint action of a rotation (a transform without translation) on a twist:
+/// R_ab * xi_b = (R rho, R omega), a Twist<A>.
+template <class A, class B, class S, class F>
+Twist<A, S> operator*(const Rotation<A, B, S>& r, const Twist<F, S>& xi) {
+  if constexpr (detail::adjoint_must_accept<B, F>::value) {
+    typename Twist<A, S>::eigen_type out;
+    out << r.matrix() * xi.eigen().template head<3>(), r.matrix() * xi.eigen().template tail<3>();
+    return Twist<A, S>(out);
+  } else {
+    return {};
+  }
 }
 
-/// The inverse of so3_left_jacobian: J_l^-1(w) = I - [w]x / 2 + D [w]x^2 with
-/// D = (1 - t sin t / (2 (1 - cos t))) / t^2; Taylor series in t^2 near 0. Finite for
-/// |w| < 2 pi, which covers every rotation vector returned by log (|w| <= pi).
-template <class Derived>
-Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian_inverse(const Eigen::MatrixBase<Derived>& w) {
-  static_assert(Derived::SizeAtCompileTime == 3, "rtf: so3_left_jacobian_inverse takes a 3-vector");
-  return detail::so3_left_jacobian_inverse(Eigen::Matrix<typename Derived::Scalar, 3, 1>(w));
+/// exp of so(3): the motion Rotation<F, F> of a rotation vector of F (Rotation::exp).
+template <class F, class S>
+Rotation<F, F, S> exp(const RotationVector<F, S>& w) {
+  return Rotation<F, F, S>::exp(w);
+}
+/// log of SO(3): the rotation vector of F of a motion Rotation<F, F> (Rotation::log).
+template <class F, class S>
+RotationVector<F, S> log(const Rotation<F, F, S>& r) {
+  return r.log();
 }
 
 /// Prints "Rotation<To, From>" and the matrix.

@@ -14,12 +14,20 @@
 #include "rtf/point.hpp"
 #include "rtf/rotation.hpp"
 #include "rtf/rotation2.hpp"
+#include "rtf/tangent.hpp"
+#include "rtf/tangent2.hpp"
 #include "rtf/transform.hpp"
 #include "rtf/transform2.hpp"
 
 // Operations: basic motions, textbook sequences, interpolation.
 #include "rtf/compose.hpp"
 #include "rtf/interpolation.hpp"
+#include "rtf/lie/jacobian.hpp"
+#include "rtf/lie/jacobians.hpp"
+#include "rtf/lie/plus_minus.hpp"
+#include "rtf/lie/se2.hpp"
+#include "rtf/lie/se3.hpp"
+#include "rtf/lie/so3.hpp"
 #include "rtf/motion.hpp"
 
 // Projective geometry: homogeneous points, lines, affine and projective maps.

@@ -19,7 +19,8 @@ void decomposition(rtf_fuzz::Input& in) {
   const Eigen::Vector3d rvec(in.bounded(4), in.bounded(4), in.bounded(4));
   const Eigen::Vector3d t(in.bounded(100), in.bounded(100), in.bounded(100));
   if (!k) return;
-  const C camera(*k, rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::exp(rvec), rtf::Vector<Cam>(t)));
+  const C camera(*k, rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_rotation_vector_unchecked(rvec),
+                                                rtf::Vector<Cam>(t)));
   const double scale = std::ldexp((in.byte() & 1) ? -1.0 : 1.0, int(in.byte()) * 8 - 1024);
   const Eigen::Matrix<double, 3, 4> p = camera.projection_matrix();
   const Eigen::Matrix<double, 3, 4> scaled = scale * p;

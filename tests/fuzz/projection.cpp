@@ -75,7 +75,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The translation takes any bits (huge, subnormal, NaN) when the model byte's high bit is set.
   const Eigen::Vector3d t = (model & 0x80) ? Eigen::Vector3d(in.real(), in.real(), in.real())
                                            : Eigen::Vector3d(in.bounded(20), in.bounded(20), in.bounded(20));
-  const rtf::Transform<Cam, World> extrinsics(rtf::Rotation<Cam, World>::exp(rvec), rtf::Vector<Cam>(t));
+  const rtf::Transform<Cam, World> extrinsics(rtf::Rotation<Cam, World>::from_rotation_vector_unchecked(rvec),
+                                              rtf::Vector<Cam>(t));
   switch (model % 3) {
     case 0:
       every_call_agrees(in, *k, extrinsics, rtf::NoDistortion<double>());

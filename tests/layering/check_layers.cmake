@@ -1,13 +1,16 @@
 # The include graph of include/rtf follows the layers of the architecture (README,
 # "Layout"). Each header belongs to one layer, by its path:
 #   0 foundation  version, error, tolerance, frame, euler, and rtf/detail's math
-#   1 values      point, rotation, rotation2, transform, transform2 and their detail bases
+#   1 values      point, tangent, tangent2, rotation, rotation2, transform, transform2 and their
+#                 detail bases
 #   2 operations  motion, compose, interpolation
-#   3 projective  rtf/projective/
-#   4 camera      rtf/camera/ (its detail/ is the batched kernel)
-#   5 umbrella    rtf.hpp
+#   3 lie         rtf/lie/: Jacobians, plus and minus, the calculus of each group
+#   4 projective  rtf/projective/
+#   5 camera      rtf/camera/ (its detail/ is the batched kernel)
+#   6 umbrella    rtf.hpp
 # and fails when a header includes one of a higher layer, when a plane header (rotation2,
-# transform2) includes a space one (rotation, transform), when a header other than
+# transform2, tangent2, lie/se2) includes a space one (rotation, transform, tangent, lie/so3,
+# lie/se3), when a header other than
 # rtf/camera/batched.hpp includes the SIMD kernel, or when a header has no layer.
 # Run as: cmake -DINCLUDE_DIR=<dir holding rtf/> -P check_layers.cmake
 if(NOT INCLUDE_DIR)
@@ -17,25 +20,27 @@ endif()
 function(layer_of header out)
   set(_layer -1)
   if(header MATCHES "^rtf/(version|error|tolerance|frame|euler)\\.hpp$"
-     OR header MATCHES "^rtf/detail/(attributes|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible)\\.hpp$")
+     OR header MATCHES "^rtf/detail/(attributes|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible|lie_coefficients)\\.hpp$")
     set(_layer 0)
-  elseif(header MATCHES "^rtf/(point|rotation|rotation2|transform|transform2)\\.hpp$"
-         OR header MATCHES "^rtf/detail/(rigid_map|rotation_base|transform_base)\\.hpp$")
+  elseif(header MATCHES "^rtf/(point|tangent|tangent2|rotation|rotation2|transform|transform2)\\.hpp$"
+         OR header MATCHES "^rtf/detail/(rigid_map|rotation_base|transform_base|tangent_base)\\.hpp$")
     set(_layer 1)
   elseif(header MATCHES "^rtf/(motion|compose|interpolation)\\.hpp$")
     set(_layer 2)
-  elseif(header MATCHES "^rtf/projective/[a-z0-9_]+\\.hpp$")
+  elseif(header MATCHES "^rtf/lie/[a-z0-9_]+\\.hpp$")
     set(_layer 3)
-  elseif(header MATCHES "^rtf/camera/([a-z0-9_]+|detail/[a-z0-9_]+)\\.hpp$")
+  elseif(header MATCHES "^rtf/projective/[a-z0-9_]+\\.hpp$")
     set(_layer 4)
-  elseif(header STREQUAL "rtf/rtf.hpp")
+  elseif(header MATCHES "^rtf/camera/([a-z0-9_]+|detail/[a-z0-9_]+)\\.hpp$")
     set(_layer 5)
+  elseif(header STREQUAL "rtf/rtf.hpp")
+    set(_layer 6)
   endif()
   set(${out} ${_layer} PARENT_SCOPE)
 endfunction()
 
-set(_plane "^rtf/(rotation2|transform2)\\.hpp$")
-set(_space "^rtf/(rotation|transform)\\.hpp$")
+set(_plane "^rtf/(rotation2|transform2|tangent2|lie/se2)\\.hpp$")
+set(_space "^rtf/(rotation|transform|tangent|lie/so3|lie/se3)\\.hpp$")
 set(_kernel "^rtf/camera/detail/(project_kernel|project_kernel_tiles|simd)\\.hpp$")
 
 file(GLOB_RECURSE _headers RELATIVE "${INCLUDE_DIR}" "${INCLUDE_DIR}/rtf/*.hpp")

@@ -149,8 +149,8 @@ TEST_CASE("drift: a product differs from Eigen's only by the drift it removes") 
 TEST_CASE("drift: NaN propagates through products, it is never projected into a number") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   // exp is unchecked (for optimizers): NaN in, NaN out, and products keep it.
-  const auto broken = Motion<double>::exp(Eigen::Vector3d(nan, 0, 0));
-  const auto product = broken * Motion<double>::exp(Eigen::Vector3d(0.1, 0.2, 0.3));
+  const auto broken = rtf::exp(rtf::RotationVector<World>(Eigen::Vector3d(nan, 0, 0)));
+  const auto product = broken * rtf::exp(rtf::RotationVector<World>(Eigen::Vector3d(0.1, 0.2, 0.3)));
   CHECK(product.matrix().hasNaN());
   auto compound = Motion<double>();
   compound *= broken;

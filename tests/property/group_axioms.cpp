@@ -74,8 +74,8 @@ struct Group<rtf::Rotation, S> {
   }
   static constexpr bool has_exp = true;
   static Eigen::Matrix<S, 3, 1> sample_tangent(Random& random) { return random.vector<S>(1.0); }
-  static type<World, World> exp(const Eigen::Matrix<S, 3, 1>& v) { return type<World, World>::exp(v); }
-  static Eigen::Matrix<S, 3, 1> log(const type<World, World>& r) { return r.to_rotation_vector(); }
+  static type<World, World> exp(const Eigen::Matrix<S, 3, 1>& v) { return rtf::exp(rtf::RotationVector<World, S>(v)); }
+  static Eigen::Matrix<S, 3, 1> log(const type<World, World>& r) { return rtf::log(r).eigen(); }
   static constexpr bool has_interpolation = true;
   template <class To, class From>
   static type<To, From> interpolate(const type<To, From>& a, const type<To, From>& b, S t) {
@@ -133,8 +133,8 @@ struct Group<rtf::Transform, S> {
     xi << random.vector<S>(5.0), random.vector<S>(1.0);
     return xi;
   }
-  static type<World, World> exp(const Eigen::Matrix<S, 6, 1>& xi) { return type<World, World>::exp(xi); }
-  static Eigen::Matrix<S, 6, 1> log(const type<World, World>& t) { return t.log(); }
+  static type<World, World> exp(const Eigen::Matrix<S, 6, 1>& xi) { return rtf::exp(rtf::Twist<World, S>(xi)); }
+  static Eigen::Matrix<S, 6, 1> log(const type<World, World>& t) { return rtf::log(t).eigen(); }
   static constexpr bool has_interpolation = true;
   template <class To, class From>
   static type<To, From> interpolate(const type<To, From>& a, const type<To, From>& b, S t) {

@@ -91,7 +91,7 @@ TEST_CASE("axis_angle: round trips are exact at and near 0 and pi, about every s
       // The rotation vector and exp/log agree with it.
       const Eigen::Vector3d w = r.to_rotation_vector();
       CHECK(max_abs_diff(R::from_rotation_vector(w).matrix(), r.matrix()) < 1e-12);
-      CHECK(max_abs_diff(R::exp(r.to_rotation_vector()).matrix(), r.matrix()) < 1e-12);
+      CHECK(max_abs_diff(R::from_rotation_vector_unchecked(r.to_rotation_vector()).matrix(), r.matrix()) < 1e-12);
       if (t < pi) CHECK(max_abs_diff(w, t * k) < 1e-10);
     }
   }
@@ -157,30 +157,9 @@ TEMPLATE_TEST_CASE("axis_angle: round trips on 10^4 random rotations", "", float
     // The axis of a rotation by t is determined to about eps / sin(t); skip t within
     // 1e-3 of pi in float, where that exceeds the bound.
     if (std::is_same_v<S, double> || t < S(pi - 1e-2)) CHECK(max_abs_diff(aa.axis, k) <= param_tol * 10);
-    const auto via_log = rtf::Rotation<World, Body, S>::exp(r.to_rotation_vector());
+    const auto via_log = rtf::Rotation<World, Body, S>::from_rotation_vector_unchecked(r.to_rotation_vector());
     CHECK(max_abs_diff(via_log.matrix(), r.matrix()) <= matrix_tol);
   }
-}
-
-TEST_CASE("axis_angle: the left Jacobian is the derivative of exp, and its inverse inverts it") {
-  Random random;
-  for (double scale : {1e-8, 1e-4, 1e-2, 0.5, 2.0, 3.0}) {
-    const Eigen::Vector3d w = random.vector().normalized() * scale;
-    const Eigen::Matrix3d j = rtf::so3_left_jacobian(w);
-    CHECK(max_abs_diff(j * rtf::so3_left_jacobian_inverse(w), Eigen::Matrix3d::Identity()) < 1e-12);
-    // exp(w + d) ~ exp(J_l d) exp(w): compare the left perturbation with a central difference.
-    const double h = 1e-6;
-    for (int axis = 0; axis < 3; ++axis) {
-      const Eigen::Vector3d d = Eigen::Vector3d::Unit(axis) * h;
-      const Eigen::Matrix3d forward = R::exp(w + d).matrix() * R::exp(w).matrix().transpose();
-      const Eigen::Matrix3d backward = R::exp(w - d).matrix() * R::exp(w).matrix().transpose();
-      const Eigen::Vector3d numeric =
-          (R::from_matrix(forward, 1e-9).to_rotation_vector() - R::from_matrix(backward, 1e-9).to_rotation_vector()) /
-          (2 * h);
-      CHECK(max_abs_diff(numeric, j.col(axis)) < 1e-8);
-    }
-  }
-  CHECK(max_abs_diff(rtf::so3_left_jacobian(Eigen::Vector3d::Zero()), Eigen::Matrix3d::Identity()) == 0.0);
 }
 
 TEST_CASE("axis_angle: 1e5 compositions of a small rotation stay in SO(3) with normalized() every 1000") {
@@ -212,5 +191,5 @@ TEST_CASE("axis_angle: bad input to the checked factories is an error, exp propa
   CHECK_THROWS_WITH(R::from_axis_angle(Eigen::Vector3d::UnitX(), nan), ContainsSubstring("NaN or Inf"));
   CHECK_THROWS_AS(R::from_axis_angle(Eigen::Vector3d::UnitX(), inf), rtf::InvalidArgument);
   CHECK_THROWS_WITH(R::from_rotation_vector(Eigen::Vector3d(0, inf, 0)), ContainsSubstring("NaN or Inf"));
-  CHECK(R::exp(Eigen::Vector3d(nan, 0, 0)).matrix().array().isNaN().any());
+  CHECK(R::from_rotation_vector_unchecked(Eigen::Vector3d(nan, 0, 0)).matrix().array().isNaN().any());
 }

@@ -2,6 +2,7 @@
 // image, P = K [R | t], decomposition, look_at, back-projection and rays, and OpenCV.
 #include <rtf/camera/batched.hpp>
 #include <rtf/camera/camera.hpp>
+#include <rtf/lie/jacobians.hpp>
 #include <rtf/motion.hpp>
 
 #include <cmath>
@@ -224,17 +225,30 @@ void check_jacobians(const Camera_& camera, const rtf::Point<World>& p) {
   for (int i = 0; i < 3; ++i) {
     const rtf::Vector<World> d(Eigen::Vector3d(Eigen::Vector3d::Unit(i) * h));
     const Eigen::Vector2d numeric = (camera.project(p + d).eigen() - camera.project(p - d).eigen()) / (2 * h);
-    CHECK(max_abs_diff(numeric, j.J_pixel_point.col(i)) < 1e-5 * std::max(1.0, j.J_pixel_point.col(i).norm()));
+    CHECK(max_abs_diff(numeric, j.J_pixel_point.matrix().col(i)) <
+          1e-5 * std::max(1.0, j.J_pixel_point.matrix().col(i).norm()));
   }
   for (int i = 0; i < 6; ++i) {
     const Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Unit(i) * h;
     const auto moved = [&](double sign) {
-      const auto extrinsics =
-          rtf::Transform<Camera, Camera>::exp(Eigen::Matrix<double, 6, 1>(sign * d)) * camera.extrinsics();
+      const auto extrinsics = rtf::exp(rtf::Twist<Camera>(Eigen::Matrix<double, 6, 1>(sign * d))) * camera.extrinsics();
       return Camera_(camera.intrinsics(), extrinsics, camera.distortion()).project(p).eigen();
     };
     const Eigen::Vector2d numeric = (moved(1) - moved(-1)) / (2 * h);
-    CHECK(max_abs_diff(numeric, j.J_pixel_pose.col(i)) < 1e-5 * std::max(1.0, j.J_pixel_pose.col(i).norm()));
+    CHECK(max_abs_diff(numeric, j.J_pixel_pose.matrix().col(i)) <
+          1e-5 * std::max(1.0, j.J_pixel_pose.matrix().col(i).norm()));
+  }
+  // The right perturbation, extrinsics * exp(delta_world), by the typed chain rule.
+  const rtf::Jacobian<rtf::Pixel<double>, rtf::Twist<World>> right =
+      j.J_pixel_pose * rtf::adjoint_jacobian(camera.extrinsics());
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Unit(i) * h;
+    const auto moved = [&](double sign) {
+      const auto extrinsics = camera.extrinsics() * rtf::exp(rtf::Twist<World>(Eigen::Matrix<double, 6, 1>(sign * d)));
+      return Camera_(camera.intrinsics(), extrinsics, camera.distortion()).project(p).eigen();
+    };
+    const Eigen::Vector2d numeric = (moved(1) - moved(-1)) / (2 * h);
+    CHECK(max_abs_diff(numeric, right.matrix().col(i)) < 1e-5 * std::max(1.0, right.matrix().col(i).norm()));
   }
   const rtf::Intrinsics<double>& k = camera.intrinsics();
   const double params[5] = {k.fx(), k.fy(), k.cx(), k.cy(), k.skew()};
@@ -269,7 +283,8 @@ TEST_CASE("camera: Jacobians of projection match first-order perturbations") {
   const Cam camera = random_camera(random);
   const auto behind = camera.project_with_jacobians(camera.pose() * rtf::Point<Camera>(0, 0, -1));
   CHECK_FALSE(behind.pixel.is_valid());
-  CHECK(behind.J_pixel_pose.array().isNaN().all());
+  CHECK(behind.J_pixel_pose.matrix().array().isNaN().all());
+  CHECK(behind.J_pixel_point.matrix().array().isNaN().all());
 }
 
 TEST_CASE("camera: skew is honoured, where cv2.projectPoints ignores it") {

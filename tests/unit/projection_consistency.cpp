@@ -120,7 +120,7 @@ void check_every_call(const Cam& camera, std::size_t copies) {
     const bool ok = single.is_valid();
     distinct_valid += ok ? 1 : 0;
     const std::optional<rtf::Pixel<S>> tried = camera.try_project(p);
-    const rtf::ProjectionJacobians<S> with_jacobians = camera.project_with_jacobians(p);
+    const auto with_jacobians = camera.project_with_jacobians(p);
     const bool agree = tried.has_value() == ok && (!ok || same_pixel(single, *tried)) &&
                        same_pixel(single, with_jacobians.pixel) &&
                        (ok || same_pixel(single, rtf::Pixel<S>::invalid()));  // every invalid pixel has the same bits

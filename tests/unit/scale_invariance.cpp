@@ -78,7 +78,7 @@ TEST_CASE("scale invariance: rotation vectors from 1e-300 to 1e300 radians") {
     // std::sin and std::cos reduce any double argument exactly.
     CHECK(max_abs_diff(r, rot_x(s)) <= 4 * eps);
     // The unchecked exp (for optimizers) agrees.
-    CHECK(R::exp(Eigen::Vector3d(s, 0, 0)).matrix() == r);
+    CHECK(R::from_rotation_vector_unchecked(Eigen::Vector3d(s, 0, 0)).matrix() == r);
   }
   // Each component representable, the length not: no angle to take the sine of.
   CHECK_THROWS_WITH(R::from_rotation_vector(Eigen::Vector3d(DBL_MAX, DBL_MAX, 0)),

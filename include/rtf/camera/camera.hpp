@@ -22,8 +22,10 @@
 #include "rtf/detail/so3.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
+#include "rtf/lie/jacobian.hpp"
 #include "rtf/point.hpp"
 #include "rtf/rotation.hpp"
+#include "rtf/tangent.hpp"
 #include "rtf/transform.hpp"
 
 namespace rtf {
@@ -157,17 +159,19 @@ struct Ray {
   Point<F, Scalar> at(Scalar s) const { return origin + direction * s; }
 };
 
-/// A projected pixel with the Jacobians optimizers need (manif's J_out_in naming):
-/// J_pixel_point = d pixel / d p_World (2x3); J_pixel_pose = d pixel / d delta (2x6) for
-/// the left perturbation extrinsics <- exp(delta) extrinsics of Transform<Cam, World>,
-/// delta = (rho, omega) a twist in the camera frame (Transform::exp's order);
-/// J_pixel_intrinsics = d pixel / d (fx, fy, cx, cy, skew) (2x5). For a point without a
-/// pixel (Camera::project's (NaN, NaN)) the pixel and all Jacobians are NaN.
-template <class Scalar>
+/// A projected pixel with the Jacobians optimizers need, typed (manif's J_out_in naming):
+/// J_pixel_point = d pixel / d p_World, a Jacobian<Pixel, Point<World>> (2x3); J_pixel_pose =
+/// d pixel / d delta for the left perturbation exp(delta) * extrinsics of the
+/// Transform<Cam, World>, delta = (rho, omega) a Twist<Cam> (2x6; the right perturbation
+/// extrinsics * exp(delta_world) has J_pixel_pose * adjoint_jacobian(extrinsics), a
+/// Jacobian<Pixel, Twist<World>>, by the chain rule); J_pixel_intrinsics = d pixel /
+/// d (fx, fy, cx, cy, skew) (2x5). For a point without a pixel (Camera::project's NaN pixel)
+/// the pixel and all Jacobians are NaN.
+template <class Cam, class World, class Scalar>
 struct ProjectionJacobians {
   Pixel<Scalar> pixel;
-  Eigen::Matrix<Scalar, 2, 3> J_pixel_point;
-  Eigen::Matrix<Scalar, 2, 6> J_pixel_pose;
+  Jacobian<Pixel<Scalar>, Point<World, Scalar>> J_pixel_point;
+  Jacobian<Pixel<Scalar>, Twist<Cam, Scalar>> J_pixel_pose;
   Eigen::Matrix<Scalar, 2, 5> J_pixel_intrinsics;
 };
 
@@ -342,16 +346,16 @@ class Camera {
   /// project(p) with its Jacobians (see ProjectionJacobians), by the chain rule
   /// d pixel/d d (K's 2x2) . d distort/d n (the model's) . d n/d p_Cam, with
   /// d p_Cam / d p_World = R and d p_Cam / d delta = [I, -[p_Cam]x].
-  ProjectionJacobians<Scalar> project_with_jacobians(const Point<World, Scalar>& p) const {
-    ProjectionJacobians<Scalar> out;
+  ProjectionJacobians<Cam, World, Scalar> project_with_jacobians(const Point<World, Scalar>& p) const {
+    ProjectionJacobians<Cam, World, Scalar> out;
     // The steps through the lens (the identity without one), from which the Jacobians follow;
     // the pixel and its existence as project has them (without a lens, from the rows).
     const detail::LensProjection<Scalar> steps = through_lens(p);
     out.pixel = has_distortion ? Pixel<Scalar>(steps.u, steps.v) : project(p);
     if (!out.pixel.is_valid()) {
       const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-      out.J_pixel_point.setConstant(nan);
-      out.J_pixel_pose.setConstant(nan);
+      out.J_pixel_point = Jacobian<Pixel<Scalar>, Point<World, Scalar>>(Eigen::Matrix<Scalar, 2, 3>::Constant(nan));
+      out.J_pixel_pose = Jacobian<Pixel<Scalar>, Twist<Cam, Scalar>>(Eigen::Matrix<Scalar, 2, 6>::Constant(nan));
       out.J_pixel_intrinsics.setConstant(nan);
       return out;
     }
@@ -364,10 +368,12 @@ class Camera {
     Eigen::Matrix<Scalar, 2, 3> j_n_pc;
     j_n_pc << inv_z, Scalar(0), -n.x() * inv_z, Scalar(0), inv_z, -n.y() * inv_z;
     const Eigen::Matrix<Scalar, 2, 3> j_pixel_pc = j_pixel_d * distortion_.jacobian(n) * j_n_pc;
-    out.J_pixel_point = j_pixel_pc * extrinsics_.rotation().matrix();
+    out.J_pixel_point = Jacobian<Pixel<Scalar>, Point<World, Scalar>>(
+        Eigen::Matrix<Scalar, 2, 3>(j_pixel_pc * extrinsics_.rotation().matrix()));
     Eigen::Matrix<Scalar, 3, 6> j_pc_delta;
     j_pc_delta << Eigen::Matrix<Scalar, 3, 3>::Identity(), -detail::skew(pc);
-    out.J_pixel_pose = j_pixel_pc * j_pc_delta;
+    out.J_pixel_pose =
+        Jacobian<Pixel<Scalar>, Twist<Cam, Scalar>>(Eigen::Matrix<Scalar, 2, 6>(j_pixel_pc * j_pc_delta));
     out.J_pixel_intrinsics << d.x(), Scalar(0), Scalar(1), Scalar(0), d.y(), Scalar(0), d.y(), Scalar(0), Scalar(1),
         Scalar(0);
     return out;

@@ -1,17 +1,24 @@
 // rtf/detail/so2.hpp: the plane-rotation math every angle uses: pi, wrapping into (-pi, pi],
-// and exp/log of SO(2).
+// exp/log of SO(2) and the V matrix of SE(2)'s exp.
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <type_traits>
 
 namespace rtf::detail {
 
-/// pi in the scalar type, rounded once from a long double literal.
+/// pi in the scalar type, rounded once from a long double literal (an autodiff scalar gets
+/// the double nearest to pi, its value type's).
 template <class Scalar>
 Scalar pi_v() {
-  return Scalar(3.141592653589793238462643383279502884L);
+  constexpr long double pi = 3.141592653589793238462643383279502884L;
+  if constexpr (std::is_floating_point_v<Scalar>) {
+    return static_cast<Scalar>(pi);
+  } else {
+    return Scalar(static_cast<double>(pi));
+  }
 }
 
 /// Wraps an angle into (-pi, pi]. Exact for inputs in (-3 pi, 3 pi], which is every sum or
@@ -41,6 +48,35 @@ template <class Derived>
 typename Derived::Scalar so2_log(const Eigen::MatrixBase<Derived>& r) {
   using std::atan2;
   return wrap_angle(atan2(r(1, 0) - r(0, 1), r(0, 0) + r(1, 1)));
+}
+
+/// The matrix V(theta) = [[a, -b], [b, a]] of SE(2)'s exp, translation = V(omega) rho, as
+/// (a, b) = (sin t / t, (1 - cos t) / t) (Sola, Deray & Atchuthan, A micro Lie theory, eq.
+/// 156), from the half-angle sine and cosine; Taylor series in t^2 below 1e-6 (exact to
+/// double precision there, and finite derivatives for autodiff scalars at 0).
+template <class Scalar>
+Eigen::Matrix<Scalar, 2, 1> se2_v_coefficients(Scalar t) {
+  using std::cos;
+  using std::sin;
+  const Scalar t2 = t * t;
+  if (t2 < Scalar(1e-6)) {
+    return {Scalar(1) - t2 / Scalar(6) + t2 * t2 / Scalar(120),
+            t * (Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720))};
+  }
+  const Scalar sh = sin(t / Scalar(2)), ch = cos(t / Scalar(2));
+  return {Scalar(2) * sh * ch / t, Scalar(2) * sh * sh / t};
+}
+
+/// V(t)^-1 = [[h, t / 2], [-t / 2, h]] with h = (t / 2) cot(t / 2), finite for |t| < 2 pi
+/// (every angle log gives, (-pi, pi]); h by its Taylor series in t^2 below 1e-6.
+template <class Scalar>
+Scalar se2_v_inverse_diagonal(Scalar t) {
+  using std::cos;
+  using std::sin;
+  const Scalar t2 = t * t;
+  if (t2 < Scalar(1e-6)) return Scalar(1) - t2 / Scalar(12) - t2 * t2 / Scalar(720);
+  const Scalar half = t / Scalar(2);
+  return half * cos(half) / sin(half);
 }
 
 }  // namespace rtf::detail
