@@ -60,10 +60,19 @@ if(RTF_ENABLE_OPENMP)
 endif()
 file(GLOB_RECURSE _rtf_headers CONFIGURE_DEPENDS
   RELATIVE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/include/rtf/*.hpp")
+# The optional headers need a library rtf itself does not (rtf/ceres.hpp: Ceres); they are
+# installed with the others but left out of the self-containment check, which their own
+# tests make where the library is found.
+set(_rtf_optional_headers include/rtf/ceres.hpp)
+list(REMOVE_ITEM _rtf_headers ${_rtf_optional_headers})
 target_sources(rtf INTERFACE
   FILE_SET HEADERS
   BASE_DIRS include
-  FILES ${_rtf_headers})
+  FILES ${_rtf_headers}
+  FILE_SET optional_headers TYPE HEADERS
+  BASE_DIRS include
+  FILES ${_rtf_optional_headers})
+set_target_properties(rtf PROPERTIES INTERFACE_HEADER_SETS_TO_VERIFY HEADERS)
 
 if(RTF_BUILD_TESTS OR RTF_BUILD_BENCH OR RTF_BUILD_EXAMPLES)
   include(rtfWarnings)

@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 set(RTF_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/rtf"
   CACHE STRING "Where rtfConfig.cmake is installed, relative to the prefix")
 
-install(TARGETS rtf EXPORT rtfTargets FILE_SET HEADERS)
+install(TARGETS rtf EXPORT rtfTargets FILE_SET HEADERS FILE_SET optional_headers)
 install(EXPORT rtfTargets
   NAMESPACE rtf::
   DESTINATION "${RTF_INSTALL_CMAKEDIR}")

@@ -34,4 +34,13 @@ else()
   message(STATUS "rtf: ceres/jet.h not found; the autodiff example is not built")
 endif()
 
+# pose_graph needs the Ceres solver (Debian/Ubuntu: libceres-dev) and rtf/ceres.hpp.
+find_package(Ceres 2.1 QUIET)
+if(Ceres_FOUND)
+  rtf_add_example(pose_graph EXPECT "pose graph: the three solutions agree")
+  target_link_libraries(pose_graph PRIVATE Ceres::ceres)
+else()
+  message(STATUS "rtf: Ceres 2.1 not found; the pose_graph example is not built")
+endif()
+
 set(RTF_EXAMPLES ${RTF_EXAMPLES} PARENT_SCOPE)

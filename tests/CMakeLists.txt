@@ -49,6 +49,7 @@ add_library(rtf_catch_session OBJECT support/catch_session.cpp)
 target_link_libraries(rtf_catch_session PRIVATE rtf_test_common)
 add_subdirectory(kernel)
 add_subdirectory(rotation_product)
+add_subdirectory(ceres)
 add_subdirectory(layering)
 # The compile-fail snippets are compiled without the build's flags (only the compiler and the
 # standard matter to a diagnostic), so a configuration that differs from another only in its

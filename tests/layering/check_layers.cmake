@@ -6,7 +6,7 @@
 #   2 operations  motion, compose, interpolation
 #   3 lie         rtf/lie/: Jacobians, plus and minus, the calculus of each group
 #   4 projective  rtf/projective/
-#   5 camera      rtf/camera/ (its detail/ is the batched kernel)
+#   5 camera      rtf/camera/ (its detail/ is the batched kernel), and the optional rtf/ceres.hpp
 #   6 umbrella    rtf.hpp
 # and fails when a header includes one of a higher layer, when a plane header (rotation2,
 # transform2, tangent2, lie/se2) includes a space one (rotation, transform, tangent, lie/so3,
@@ -31,7 +31,7 @@ function(layer_of header out)
     set(_layer 3)
   elseif(header MATCHES "^rtf/projective/[a-z0-9_]+\\.hpp$")
     set(_layer 4)
-  elseif(header MATCHES "^rtf/camera/([a-z0-9_]+|detail/[a-z0-9_]+)\\.hpp$")
+  elseif(header MATCHES "^rtf/camera/([a-z0-9_]+|detail/[a-z0-9_]+)\\.hpp$" OR header STREQUAL "rtf/ceres.hpp")
     set(_layer 5)
   elseif(header STREQUAL "rtf/rtf.hpp")
     set(_layer 6)
