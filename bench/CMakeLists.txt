@@ -26,6 +26,16 @@ set(RTF_BENCH_ARGS
   "--benchmark_repetitions=5;--benchmark_enable_random_interleaving=true;--benchmark_report_aggregates_only=true;--benchmark_min_time=0.1"
   CACHE STRING "Arguments for rtf_bench when the bench preset runs it (a ;-list)")
 
+# The typed Jacobians are measured against ceres::Jet autodiff of the same functions when
+# ceres/jet.h is found (header only; Debian/Ubuntu: libceres-dev).
+find_path(RTF_CERES_INCLUDE_DIR ceres/jet.h)
+if(RTF_CERES_INCLUDE_DIR)
+  target_include_directories(rtf_bench SYSTEM PRIVATE "${RTF_CERES_INCLUDE_DIR}")
+  target_compile_definitions(rtf_bench PRIVATE RTF_BENCH_HAVE_CERES_JET=1)
+else()
+  message(STATUS "rtf: ceres/jet.h not found; rtf_bench runs without the Jacobians against autodiff")
+endif()
+
 # rtf's parallel projection split and the all-core memory floor are measured when OpenMP
 # is found (g++ has it; clang++ needs libomp-dev). Camera::project itself stays serial
 # here: only RTF_ENABLE_OPENMP makes the library split by default.
