@@ -54,7 +54,7 @@ class Transform2 : public detail::TransformBase<To, From, Scalar, 2> {
   /// exp of se(2) for a motion of frame F (Transform2<F, F>): for the twist (rho, omega),
   /// the rotation by omega and the translation V(omega) rho, V = [[a, -b], [b, a]] with
   /// a = sin(omega) / omega, b = (1 - cos omega) / omega (Sola, Deray & Atchuthan, A micro Lie
-  /// theory, eq. 156; Taylor series near 0). Unchecked: NaN propagates. Transform2<A, B>::exp
+  /// theory, the SE(2) appendix; Taylor series near 0). Unchecked: NaN propagates. Transform2<A, B>::exp
   /// with A != B, or of a twist of another frame, does not compile. Same as rtf::exp(xi).
   template <class F>
   static Transform2 exp(const Twist2<F, Scalar>& xi) {

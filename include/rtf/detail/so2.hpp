@@ -51,9 +51,9 @@ typename Derived::Scalar so2_log(const Eigen::MatrixBase<Derived>& r) {
 }
 
 /// The matrix V(theta) = [[a, -b], [b, a]] of SE(2)'s exp, translation = V(omega) rho, as
-/// (a, b) = (sin t / t, (1 - cos t) / t) (Sola, Deray & Atchuthan, A micro Lie theory, eq.
-/// 156), from the half-angle sine and cosine; Taylor series in t^2 below 1e-6 (exact to
-/// double precision there, and finite derivatives for autodiff scalars at 0).
+/// (a, b) = (sin t / t, (1 - cos t) / t) (Sola, Deray & Atchuthan, A micro Lie theory, the
+/// SE(2) appendix), from the half-angle sine and cosine; Taylor series in t^2 below 1e-6
+/// (exact to double precision there, and finite derivatives for autodiff scalars at 0).
 template <class Scalar>
 Eigen::Matrix<Scalar, 2, 1> se2_v_coefficients(Scalar t) {
   using std::cos;

@@ -51,13 +51,14 @@ Jacobian<detail::tangent_of<X, typename X::to_frame>, detail::tangent_of<X, type
       x.adjoint());
 }
 
-// Conventions (Sola, Deray & Atchuthan, A micro Lie theory, 2018, section 4): for
+// Conventions (Sola, Deray & Atchuthan, A micro Lie theory for state estimation in robotics,
+// 2018, whose Jacobian blocks of the elementary operations these are): for
 // f : X -> Y, the right Jacobian is d f / d tau with f(x exp(tau)) = f(x) exp(J tau), the left
 // one with f(exp(tau) x) = exp(J tau) f(x). For x : X<A, B>, a right Jacobian's columns are
 // tangents of B and a left one's of A, so the type of each says the side.
 
 /// d x^-1 / d x. Right: -Ad(x), a Jacobian<tangent of A, tangent of B> (x^-1 : X<B, A> is
-/// perturbed on the right by tangents of A); left: -Ad(x^-1) (eq. 176).
+/// perturbed on the right by tangents of A); left: -Ad(x^-1).
 template <class Side = Right, class X>
 auto J_inverse_x(const X& x) {
   detail::check_side<Side>();
@@ -68,7 +69,7 @@ auto J_inverse_x(const X& x) {
   }
 }
 
-/// d (x y) / d x, for x : X<A, B>, y : X<B, C>. Right: Ad(y^-1), tangents of B to C (eq. 177);
+/// d (x y) / d x, for x : X<A, B>, y : X<B, C>. Right: Ad(y^-1), tangents of B to C;
 /// left: the identity of the tangents of A.
 template <class Side = Right, class X, class Y>
 auto J_compose_x(const X&, const Y& y) {
@@ -81,8 +82,8 @@ auto J_compose_x(const X&, const Y& y) {
   }
 }
 
-/// d (x y) / d y, for x : X<A, B>, y : X<B, C>. Right: the identity of the tangents of C
-/// (eq. 178); left: Ad(x), tangents of B to A.
+/// d (x y) / d y, for x : X<A, B>, y : X<B, C>. Right: the identity of the tangents of C;
+/// left: Ad(x), tangents of B to A.
 template <class Side = Right, class X, class Y>
 auto J_compose_y(const X& x, const Y&) {
   detail::check_side<Side>();
@@ -94,8 +95,8 @@ auto J_compose_y(const X& x, const Y&) {
   }
 }
 
-/// d exp(tau) / d tau for a tangent of F: the right Jacobian J_r(tau) (eq. 41), or with Left
-/// the left Jacobian J_l(tau) (eq. 44).
+/// d exp(tau) / d tau for a tangent of F: the right Jacobian J_r(tau), or with Left
+/// the left Jacobian J_l(tau).
 template <class Side = Right, class Tangent>
 auto J_exp_tau(const Tangent& tau) {
   detail::check_side<Side>();
@@ -106,7 +107,7 @@ auto J_exp_tau(const Tangent& tau) {
   }
 }
 
-/// d log(x) / d x for a motion x : X<F, F>: J_r^-1(log x) (eq. 82), or with Left J_l^-1(log x).
+/// d log(x) / d x for a motion x : X<F, F>: J_r^-1(log x), or with Left J_l^-1(log x).
 template <class Side = Right, class X>
 auto J_log_x(const X& x) {
   detail::check_side<Side>();
@@ -117,13 +118,13 @@ auto J_log_x(const X& x) {
   }
 }
 
-/// d rplus(x, tau) / d x, right perturbations: Ad(exp(tau))^-1 = Ad(exp(-tau)) (eq. 180).
+/// d rplus(x, tau) / d x, right perturbations: Ad(exp(tau))^-1 = Ad(exp(-tau)).
 template <class X, class Tangent>
 auto J_rplus_x(const X&, const Tangent& tau) {
   detail::check_perturbation<true, X, Tangent>();
   return adjoint_jacobian(exp(-tau));
 }
-/// d rplus(x, tau) / d tau: J_r(tau) (eq. 181).
+/// d rplus(x, tau) / d tau: J_r(tau).
 template <class X, class Tangent>
 auto J_rplus_tau(const X&, const Tangent& tau) {
   detail::check_perturbation<true, X, Tangent>();
@@ -141,12 +142,12 @@ auto J_lplus_tau(const Tangent& tau, const X&) {
   detail::check_perturbation<false, X, Tangent>();
   return left_jacobian(tau);
 }
-/// d rminus(y, x) / d y, right perturbations: J_r^-1(rminus(y, x)) (eq. 182).
+/// d rminus(y, x) / d y, right perturbations: J_r^-1(rminus(y, x)).
 template <class Y, class X>
 auto J_rminus_y(const Y& y, const X& x) {
   return right_jacobian_inverse(rminus(y, x));
 }
-/// d rminus(y, x) / d x, right perturbations: -J_l^-1(rminus(y, x)) (eq. 183).
+/// d rminus(y, x) / d x, right perturbations: -J_l^-1(rminus(y, x)).
 template <class Y, class X>
 auto J_rminus_x(const Y& y, const X& x) {
   return -left_jacobian_inverse(rminus(y, x));

@@ -1,5 +1,5 @@
 // rtf/lie/plus_minus.hpp: the perturbation sides Right and Left, and the four operators of
-// calculus on a Lie group (Sola, Deray & Atchuthan, A micro Lie theory, 2018, eqs. 25-28):
+// calculus on a Lie group (Sola, Deray & Atchuthan, A micro Lie theory, 2018, section 2):
 // rplus, rminus, lplus, lminus, typed by the composition law.
 #pragma once
 

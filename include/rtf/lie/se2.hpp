@@ -22,7 +22,7 @@ namespace rtf {
 namespace detail {
 
 /// J_r(xi) of SE(2) for xi = (rho_1, rho_2, t) (Sola, Deray & Atchuthan, A micro Lie theory,
-/// eq. 163): [[a, b, rho_1 p - rho_2 q], [-b, a, rho_1 q + rho_2 p], [0, 0, 1]] with
+/// the SE(2) appendix): [[a, b, rho_1 p - rho_2 q], [-b, a, rho_1 q + rho_2 p], [0, 0, 1]] with
 /// (a, b) = (sin t / t, (1 - cos t) / t), q = (1 - cos t) / t^2 and p = (t - sin t) / t^2.
 template <class Scalar>
 Eigen::Matrix<Scalar, 3, 3> se2_right_jacobian(const Eigen::Matrix<Scalar, 3, 1>& xi) {

@@ -22,7 +22,7 @@ namespace rtf {
 namespace detail {
 
 /// The block Q(rho, omega) of SE(3)'s left Jacobian (Barfoot, State Estimation for Robotics,
-/// eq. 7.86a), with P = [rho]x, W = [omega]x, t = |omega|:
+/// 7.1.5), with P = [rho]x, W = [omega]x, t = |omega|:
 /// Q = P / 2 + c1 (W P + P W + W P W) + c2 (W W P + P W W - 3 W P W) + c3 (W P W W + W W P W),
 /// c1 = (t - sin t) / t^3, c2 = (t^2 + 2 cos t - 2) / (2 t^4), c3 = (2 t - 3 sin t + t cos t) / (2 t^5)
 /// (series near 0: rtf/detail/lie_coefficients.hpp).
@@ -67,7 +67,7 @@ Eigen::Matrix<Scalar, 6, 6> se3_left_jacobian_inverse(const Eigen::Matrix<Scalar
 }  // namespace detail
 
 /// The left Jacobian of SE(3), [[J_l(omega), Q(rho, omega)], [0, J_l(omega)]] in the
-/// (rho, omega) order (Barfoot, State Estimation for Robotics, eq. 7.85): exp(xi + d) =
+/// (rho, omega) order (Barfoot, State Estimation for Robotics, 7.1.5): exp(xi + d) =
 /// exp(J_l(xi) d) exp(xi) to first order in d.
 template <class F, class S>
 Jacobian<Twist<F, S>, Twist<F, S>> left_jacobian(const Twist<F, S>& xi) {
@@ -92,7 +92,7 @@ Jacobian<Twist<F, S>, Twist<F, S>> right_jacobian_inverse(const Twist<F, S>& xi)
 /// d (T p) / d T for p a Point<B> or Vector<B> and T : Transform<A, B>, in the (rho, omega)
 /// order. Right (T exp(xi_b)): R [I, -[p]x] for a point, R [0, -[v]x] for a vector, columns
 /// a Twist<B>; left (exp(xi_a) T): [I, -[T p]x] and [0, -[R v]x], columns a Twist<A> (Sola,
-/// Deray & Atchuthan, A micro Lie theory, eq. 180).
+/// Deray & Atchuthan, A micro Lie theory, the SE(3) appendix).
 template <class Side = Right, class A, class B, class S, class P>
 auto J_act_x(const Transform<A, B, S>& t, const P& p) {
   detail::check_side<Side>();

@@ -53,7 +53,8 @@ using acted_t =
 
 /// d (R p) / d R for p a Point<B> or Vector<B> and R : Rotation<A, B>. Right (R exp(w_b)):
 /// -R [p]x, columns a RotationVector<B>; left (exp(w_a) R): -[R p]x, columns a
-/// RotationVector<A> (Sola, Deray & Atchuthan, A micro Lie theory, eq. 155).
+/// RotationVector<A> (Sola, Deray & Atchuthan, A micro Lie theory for state estimation in
+/// robotics, 2018, the SO(3) appendix).
 template <class Side = Right, class A, class B, class S, class P>
 auto J_act_x(const Rotation<A, B, S>& r, const P& p) {
   detail::check_side<Side>();
