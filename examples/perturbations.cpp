@@ -46,9 +46,14 @@ int main() {
   std::vector<rtf::Point<Tool>> p_tool;
   std::vector<rtf::Point<World>> q_world;
   for (int i = 0; i < 50; ++i) {
-    const rtf::Point<Tool> p(coordinate(rng), coordinate(rng), coordinate(rng));
+    // One draw per statement, so that every compiler makes the same points (the order of a
+    // call's arguments is unspecified).
+    Eigen::Vector3d coordinates, error;
+    for (int k = 0; k < 3; ++k) coordinates(k) = coordinate(rng);
+    for (int k = 0; k < 3; ++k) error(k) = noise(rng);
+    const rtf::Point<Tool> p(coordinates);
     p_tool.push_back(p);
-    q_world.push_back(T_world_tool * p + rtf::Vector<World>(noise(rng), noise(rng), noise(rng)));
+    q_world.push_back(T_world_tool * p + rtf::Vector<World>(error));
   }
   rtf::Transform<World, Tool> estimate;  // start at the identity
   double cost = 0;

@@ -195,8 +195,11 @@ int main() {
   std::mt19937_64 rng(42);
   std::normal_distribution<double> rotation_noise(0.0, 0.01), translation_noise(0.0, 0.02);
   const auto noisy = [&](const Motion& m) {
-    const rtf::Twist<Node> e(rtf::Vector<Node>(translation_noise(rng), translation_noise(rng), translation_noise(rng)),
-                             rtf::Vector<Node>(rotation_noise(rng), rotation_noise(rng), rotation_noise(rng)));
+    // One draw per statement: the order of a call's arguments is unspecified (g++ and clang++
+    // differ), and the problem must be the same with every compiler.
+    Eigen::Matrix<double, 6, 1> sample;
+    for (int k = 0; k < 6; ++k) sample(k) = k < 3 ? translation_noise(rng) : rotation_noise(rng);
+    const rtf::Twist<Node> e(sample);
     return Motion(m * rtf::exp(e));
   };
   std::vector<Edge> edges;
