@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "batch_runner.hpp"
 #include "ratio_reporter.hpp"
 
 namespace {
@@ -44,16 +45,14 @@ const LieSamples& samples() {
   return s;
 }
 
-template <class Input, class F>
-void run(benchmark::State& state, const std::vector<Input>& inputs, F f) {
-  using Output = decltype(f(inputs[0]));
-  std::vector<Output> out(inputs.size());
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < inputs.size(); ++i) out[i] = f(inputs[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<benchmark::IterationCount>(inputs.size()));
+using rtf_bench::run_batch;
+
+// N Jets with the given values whose derivative slots are the identity: d / d values.
+template <int N, class Values>
+Eigen::Matrix<ceres::Jet<double, N>, N, 1> seeded(const Values& values) {
+  Eigen::Matrix<ceres::Jet<double, N>, N, 1> out;
+  for (int i = 0; i < N; ++i) out(i) = ceres::Jet<double, N>(values[i], i);
+  return out;
 }
 
 template <int N, class Vector>
@@ -64,59 +63,56 @@ Eigen::Matrix<double, Vector::RowsAtCompileTime, N> derivatives(const Vector& v)
 }
 
 void so3_right_jacobian_rtf(benchmark::State& s) {
-  run(s, samples().rotation_vectors, [](const rtf::RotationVector<Body>& w) { return rtf::right_jacobian(w); });
+  run_batch(s, samples().rotation_vectors, [](const rtf::RotationVector<Body>& w) { return rtf::right_jacobian(w); });
 }
 void so3_right_jacobian_jet(benchmark::State& s) {
   using Jet = ceres::Jet<double, 3>;
-  run(s, samples().rotation_vectors, [](const rtf::RotationVector<Body>& w) {
-    Eigen::Matrix<Jet, 3, 1> v;
-    for (int i = 0; i < 3; ++i) v(i) = Jet(w[i], i);
+  run_batch(s, samples().rotation_vectors, [](const rtf::RotationVector<Body>& w) {
+    const Eigen::Matrix<Jet, 3, 1> v = seeded<3>(w);
     const auto base = rtf::exp(w).cast<Jet>();
     return derivatives<3>(rtf::log(base.inverse() * rtf::exp(rtf::RotationVector<Body, Jet>(v))).eigen());
   });
 }
 void so3_right_jacobian_inverse_rtf(benchmark::State& s) {
-  run(s, samples().rotation_vectors, [](const rtf::RotationVector<Body>& w) { return rtf::right_jacobian_inverse(w); });
+  run_batch(s, samples().rotation_vectors,
+            [](const rtf::RotationVector<Body>& w) { return rtf::right_jacobian_inverse(w); });
 }
 void so3_right_jacobian_inverse_jet(benchmark::State& s) {
   using Jet = ceres::Jet<double, 3>;
-  run(s, samples().rotation_vectors, [](const rtf::RotationVector<Body>& w) {
-    Eigen::Matrix<Jet, 3, 1> d;
-    for (int i = 0; i < 3; ++i) d(i) = Jet(0.0, i);
+  run_batch(s, samples().rotation_vectors, [](const rtf::RotationVector<Body>& w) {
+    const Eigen::Matrix<Jet, 3, 1> d = seeded<3>(Eigen::Vector3d::Zero());
     return derivatives<3>(rtf::log(rtf::exp(w).cast<Jet>() * rtf::exp(rtf::RotationVector<Body, Jet>(d))).eigen());
   });
 }
 void se3_right_jacobian_rtf(benchmark::State& s) {
-  run(s, samples().twists, [](const rtf::Twist<Body>& xi) { return rtf::right_jacobian(xi); });
+  run_batch(s, samples().twists, [](const rtf::Twist<Body>& xi) { return rtf::right_jacobian(xi); });
 }
 void se3_right_jacobian_jet(benchmark::State& s) {
   using Jet = ceres::Jet<double, 6>;
-  run(s, samples().twists, [](const rtf::Twist<Body>& xi) {
-    Eigen::Matrix<Jet, 6, 1> v;
-    for (int i = 0; i < 6; ++i) v(i) = Jet(xi[i], i);
+  run_batch(s, samples().twists, [](const rtf::Twist<Body>& xi) {
+    const Eigen::Matrix<Jet, 6, 1> v = seeded<6>(xi);
     const auto base = rtf::exp(xi).cast<Jet>();
     return derivatives<6>(rtf::log(base.inverse() * rtf::exp(rtf::Twist<Body, Jet>(v))).eigen());
   });
 }
 void se3_right_jacobian_inverse_rtf(benchmark::State& s) {
-  run(s, samples().twists, [](const rtf::Twist<Body>& xi) { return rtf::right_jacobian_inverse(xi); });
+  run_batch(s, samples().twists, [](const rtf::Twist<Body>& xi) { return rtf::right_jacobian_inverse(xi); });
 }
 void se3_right_jacobian_inverse_jet(benchmark::State& s) {
   using Jet = ceres::Jet<double, 6>;
-  run(s, samples().twists, [](const rtf::Twist<Body>& xi) {
-    Eigen::Matrix<Jet, 6, 1> d;
-    for (int i = 0; i < 6; ++i) d(i) = Jet(0.0, i);
+  run_batch(s, samples().twists, [](const rtf::Twist<Body>& xi) {
+    const Eigen::Matrix<Jet, 6, 1> d = seeded<6>(Eigen::Matrix<double, 6, 1>::Zero());
     return derivatives<6>(rtf::log(rtf::exp(xi).cast<Jet>() * rtf::exp(rtf::Twist<Body, Jet>(d))).eigen());
   });
 }
 void se3_act_jacobian_rtf(benchmark::State& s) {
-  run(s, samples().poses, [](const rtf::Transform<World, Body>& t) { return rtf::J_act_x(t, samples().points[0]); });
+  run_batch(s, samples().poses,
+            [](const rtf::Transform<World, Body>& t) { return rtf::J_act_x(t, samples().points[0]); });
 }
 void se3_act_jacobian_jet(benchmark::State& s) {
   using Jet = ceres::Jet<double, 6>;
-  run(s, samples().poses, [](const rtf::Transform<World, Body>& t) {
-    Eigen::Matrix<Jet, 6, 1> d;
-    for (int i = 0; i < 6; ++i) d(i) = Jet(0.0, i);
+  run_batch(s, samples().poses, [](const rtf::Transform<World, Body>& t) {
+    const Eigen::Matrix<Jet, 6, 1> d = seeded<6>(Eigen::Matrix<double, 6, 1>::Zero());
     const auto moved = rtf::rplus(t.cast<Jet>(), rtf::Twist<Body, Jet>(d)) * samples().points[0].cast<Jet>();
     return derivatives<6>(moved.eigen());
   });

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "batch_runner.hpp"
 #include "ratio_reporter.hpp"
 
 namespace {
@@ -52,83 +53,73 @@ const Samples& samples() {
   return s;
 }
 
-// Applies f to each of the batch's inputs per iteration, keeping every result.
-template <class Input, class F>
-void run(benchmark::State& state, const std::vector<Input>& inputs, F f) {
-  using Output = decltype(f(inputs[0]));
-  std::vector<Output> out(inputs.size());
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < inputs.size(); ++i) out[i] = f(inputs[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<benchmark::IterationCount>(inputs.size()));
-}
+using rtf_bench::run_batch;
 
 using Seq = rtf::intrinsic<rtf::Axis::z, rtf::Axis::y, rtf::Axis::x>;
 
 void to_quaternion_rtf(benchmark::State& s) {
-  run(s, samples().rotations, [](const R& r) { return r.to_quaternion(); });
+  run_batch(s, samples().rotations, [](const R& r) { return r.to_quaternion(); });
 }
 void to_quaternion_eigen(benchmark::State& s) {
-  run(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::Quaterniond(m); });
+  run_batch(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::Quaterniond(m); });
 }
 void from_quaternion_rtf(benchmark::State& s) {
-  run(s, samples().quaternions, [](const Eigen::Quaterniond& q) { return R::from_quaternion(q); });
+  run_batch(s, samples().quaternions, [](const Eigen::Quaterniond& q) { return R::from_quaternion(q); });
 }
 void from_quaternion_eigen(benchmark::State& s) {
-  run(s, samples().quaternions, [](const Eigen::Quaterniond& q) { return q.normalized().toRotationMatrix(); });
+  run_batch(s, samples().quaternions, [](const Eigen::Quaterniond& q) { return q.normalized().toRotationMatrix(); });
 }
 void to_axis_angle_rtf(benchmark::State& s) {
-  run(s, samples().rotations, [](const R& r) { return r.to_axis_angle(); });
+  run_batch(s, samples().rotations, [](const R& r) { return r.to_axis_angle(); });
 }
 void to_axis_angle_eigen(benchmark::State& s) {
-  run(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::AngleAxisd(m); });
+  run_batch(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::AngleAxisd(m); });
 }
 void from_axis_angle_rtf(benchmark::State& s) {
-  run(s, samples().rotation_vectors, [](const Eigen::Vector3d& w) { return R::from_axis_angle(w, w.norm()); });
+  run_batch(s, samples().rotation_vectors, [](const Eigen::Vector3d& w) { return R::from_axis_angle(w, w.norm()); });
 }
 void from_axis_angle_eigen(benchmark::State& s) {
-  run(s, samples().rotation_vectors,
-      [](const Eigen::Vector3d& w) { return Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix(); });
+  run_batch(s, samples().rotation_vectors,
+            [](const Eigen::Vector3d& w) { return Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix(); });
 }
 void to_euler_rtf(benchmark::State& s) {
-  run(s, samples().rotations, [](const R& r) { return r.to_euler<Seq>(); });
+  run_batch(s, samples().rotations, [](const R& r) { return r.to_euler<Seq>(); });
 }
 void to_euler_eigen(benchmark::State& s) {
-  run(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::Vector3d(m.eulerAngles(2, 1, 0)); });
+  run_batch(s, samples().matrices, [](const Eigen::Matrix3d& m) { return Eigen::Vector3d(m.eulerAngles(2, 1, 0)); });
 }
 void from_euler_rtf(benchmark::State& s) {
-  run(s, samples().euler_zyx, [](const Eigen::Vector3d& a) { return R::from_euler<Seq>(a.x(), a.y(), a.z()); });
+  run_batch(s, samples().euler_zyx, [](const Eigen::Vector3d& a) { return R::from_euler<Seq>(a.x(), a.y(), a.z()); });
 }
 void from_euler_eigen(benchmark::State& s) {
-  run(s, samples().euler_zyx, [](const Eigen::Vector3d& a) {
+  run_batch(s, samples().euler_zyx, [](const Eigen::Vector3d& a) {
     return Eigen::Matrix3d(Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitZ()) *
                            Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
                            Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitX()));
   });
 }
 void so3_exp_rtf(benchmark::State& s) {
-  run(s, samples().rotation_vectors, [](const Eigen::Vector3d& w) { return R::from_rotation_vector_unchecked(w); });
+  run_batch(s, samples().rotation_vectors,
+            [](const Eigen::Vector3d& w) { return R::from_rotation_vector_unchecked(w); });
 }
 void so3_exp_eigen(benchmark::State& s) {
-  run(s, samples().rotation_vectors,
-      [](const Eigen::Vector3d& w) { return Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix(); });
+  run_batch(s, samples().rotation_vectors,
+            [](const Eigen::Vector3d& w) { return Eigen::AngleAxisd(w.norm(), w / w.norm()).toRotationMatrix(); });
 }
 void so3_log_rtf(benchmark::State& s) {
-  run(s, samples().rotations, [](const R& r) { return r.to_rotation_vector(); });
+  run_batch(s, samples().rotations, [](const R& r) { return r.to_rotation_vector(); });
 }
 void so3_log_eigen(benchmark::State& s) {
-  run(s, samples().matrices, [](const Eigen::Matrix3d& m) {
+  run_batch(s, samples().matrices, [](const Eigen::Matrix3d& m) {
     const Eigen::AngleAxisd aa(m);
     return Eigen::Vector3d(aa.angle() * aa.axis());
   });
 }
 void se3_exp_rtf(benchmark::State& s) {
-  run(s, samples().twists, [](const Eigen::Matrix<double, 6, 1>& xi) { return T::from_exp_coordinates(xi); });
+  run_batch(s, samples().twists, [](const Eigen::Matrix<double, 6, 1>& xi) { return T::from_exp_coordinates(xi); });
 }
 void se3_exp_eigen(benchmark::State& s) {
-  run(s, samples().twists, [](const Eigen::Matrix<double, 6, 1>& xi) {
+  run_batch(s, samples().twists, [](const Eigen::Matrix<double, 6, 1>& xi) {
     Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
     m.topLeftCorner<3, 3>() << 0, -xi(5), xi(4), xi(5), 0, -xi(3), -xi(4), xi(3), 0;
     m.topRightCorner<3, 1>() = xi.head<3>();
@@ -136,10 +127,10 @@ void se3_exp_eigen(benchmark::State& s) {
   });
 }
 void se3_log_rtf(benchmark::State& s) {
-  run(s, samples().transforms, [](const T& t) { return t.to_exp_coordinates(); });
+  run_batch(s, samples().transforms, [](const T& t) { return t.to_exp_coordinates(); });
 }
 void se3_log_eigen(benchmark::State& s) {
-  run(s, samples().transforms, [](const T& t) { return Eigen::Matrix4d(t.matrix().log()); });
+  run_batch(s, samples().transforms, [](const T& t) { return Eigen::Matrix4d(t.matrix().log()); });
 }
 
 }  // namespace
