@@ -16,6 +16,7 @@
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
+#include "rtf/tangent2.hpp"
 
 namespace rtf {
 
@@ -30,6 +31,10 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
  public:
   using typename Base::matrix_type;
   static constexpr std::string_view kind_name = "Rotation2";
+  /// The tangent of frame F of this group (a rotation angle of F): for X<To, From>,
+  /// tangent_type<From> perturbs it on the right, tangent_type<To> on the left.
+  template <class F>
+  using tangent_type = RotationAngle<F, Scalar>;
 
   /// The identity.
   Rotation2() = default;
@@ -54,6 +59,31 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
   static std::optional<Rotation2> try_from_angle(Scalar angle) { return Base::try_from_verdict(angle_matrix(angle)); }
   /// exp of so(2): the rotation by `angle`, unchecked (NaN propagates), for optimizers.
   static Rotation2 exp(Scalar angle) { return Rotation2(detail::trusted, detail::so2_exp(angle)); }
+  /// exp of so(2) for a motion of frame F (Rotation2<F, F>): the rotation by a's angle,
+  /// unchecked. Rotation2<A, B>::exp with A != B, or of an angle of another frame, does not
+  /// compile. Same as rtf::exp(a).
+  template <class F>
+  static Rotation2 exp(const RotationAngle<F, Scalar>& a) {
+    if constexpr (detail::exp_must_give_motion_of_its_frame<To, From, F>::value) {
+      return exp(a.angle());
+    } else {
+      return Rotation2();
+    }
+  }
+  /// log of SO(2) for a motion Rotation2<F, F>: its angle in (-pi, pi] as a RotationAngle<F>.
+  /// Same as rtf::log(R). For a rotation between two frames, angle() gives the scalar.
+  // (A template, so that an explicit instantiation of a pose's class leaves it out.)
+  template <int Deferred = 0>
+  RotationAngle<To, Scalar> log() const {
+    if constexpr (detail::log_needs_a_motion<To, From>::value) {
+      return RotationAngle<To, Scalar>(angle());
+    } else {
+      return {};
+    }
+  }
+  /// The adjoint matrix of SO(2), the 1x1 identity: R exp(a) R^-1 = exp(a), rotations of the
+  /// plane commute (what R * RotationAngle<From> computes: the same angle, of To).
+  static Eigen::Matrix<Scalar, 1, 1> adjoint() noexcept { return Eigen::Matrix<Scalar, 1, 1>::Identity(); }
 
   /// The angle in (-pi, pi]: atan2(R10 - R01, R00 + R11), exact for every matrix in SO(2).
   /// It is also the log of SO(2).
@@ -96,6 +126,28 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
     return detail::valid(detail::so2_exp(detail::so2_log(m)));
   }
 };
+
+/// The adjoint action: R_ab * a_b is the RotationAngle<A> of a_b, the same angle (Ad(R) = 1),
+/// so that R_ab exp(a_b) = exp(R_ab * a_b) R_ab. Any other frame stops at adjoint_must_accept.
+template <class A, class B, class S, class F>
+RotationAngle<A, S> operator*(const Rotation2<A, B, S>&, const RotationAngle<F, S>& a) {
+  if constexpr (detail::adjoint_must_accept<B, F>::value) {
+    return RotationAngle<A, S>(a.angle());
+  } else {
+    return {};
+  }
+}
+
+/// exp of so(2): the motion Rotation2<F, F> of a rotation angle of F (Rotation2::exp).
+template <class F, class S>
+Rotation2<F, F, S> exp(const RotationAngle<F, S>& a) {
+  return Rotation2<F, F, S>::exp(a);
+}
+/// log of SO(2): the rotation angle of F of a motion Rotation2<F, F> (Rotation2::log).
+template <class F, class S>
+RotationAngle<F, S> log(const Rotation2<F, F, S>& r) {
+  return r.log();
+}
 
 /// Prints "Rotation2<To, From>(angle rad)".
 template <class To, class From, class S>

@@ -27,6 +27,7 @@
 #include "rtf/lie/plus_minus.hpp"
 #include "rtf/lie/se2.hpp"
 #include "rtf/lie/se3.hpp"
+#include "rtf/lie/so2.hpp"
 #include "rtf/lie/so3.hpp"
 #include "rtf/motion.hpp"
 

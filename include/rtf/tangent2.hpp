@@ -1,6 +1,6 @@
-// rtf/tangent2.hpp: Twist2<F>, the tangent of the rigid motions of a frame in the plane (se(2),
-// ordered (rho_x, rho_y, omega)); the plane's counterpart of Twist. SO(2)'s tangent is the
-// angle itself, a scalar.
+// rtf/tangent2.hpp: the tangents of the motions of a frame in the plane: Twist2<F> (se(2),
+// ordered (rho_x, rho_y, omega)), the plane's counterpart of Twist, and RotationAngle<F>
+// (so(2): one angle), the plane's counterpart of RotationVector.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,6 +12,50 @@
 #include "rtf/point.hpp"
 
 namespace rtf {
+
+/// A rotation angle of frame F: an element of so(2), one coordinate, the counter-clockwise
+/// angle in radians. exp of it is a motion Rotation2<F, F> (rtf::exp), and it is the tangent
+/// that perturbs a plane rotation R : Rotation2<A, B> as R * exp(a_b) (right) or exp(a_a) * R
+/// (left). SO(2) is commutative (Ad(R) = 1), so the two perturbations are the same number; the
+/// frame is kept so that a Jacobian in it chains with the other groups' (a Jacobian<Point2<A>,
+/// RotationAngle<B>> is the derivative for the right side). Rotation2::exp and angle() keep the
+/// plain scalar for users who need no frame. Default: zero.
+template <class F, class Scalar = double>
+class RotationAngle : public detail::TangentBase<RotationAngle, F, Scalar, 1> {
+  using Base = detail::TangentBase<RotationAngle, F, Scalar, 1>;
+
+ public:
+  using typename Base::eigen_type;
+  static constexpr std::string_view kind_name = "RotationAngle";
+
+  /// Zero, or from an Eigen 1-vector (explicit).
+  using Base::Base;
+  /// From the angle (radians, counter-clockwise), which the caller asserts is of F.
+  explicit RotationAngle(Scalar angle) noexcept : Base(eigen_type(angle)) {}
+  /// Angles of other frames or scalars never convert implicitly; this overload exists only
+  /// to say why.
+  template <class OtherF, class OtherScalar>
+  RotationAngle(const RotationAngle<OtherF, OtherScalar>& other) : Base(other) {}
+
+  /// The angle (radians, counter-clockwise).
+  Scalar angle() const { return this->c_.x(); }
+
+  /// hat: the 2x2 matrix [[0, -a], [a, 0]] of so(2), whose matrix exponential is exp(a).
+  Eigen::Matrix<Scalar, 2, 2> hat() const {
+    Eigen::Matrix<Scalar, 2, 2> m;
+    m << Scalar(0), -this->c_.x(), this->c_.x(), Scalar(0);
+    return m;
+  }
+  /// vee, the inverse of hat: M10 (the other entries are not read), in F.
+  template <class Derived>
+  static RotationAngle vee(const Eigen::MatrixBase<Derived>& m) {
+    static_assert(Derived::RowsAtCompileTime == 2 && Derived::ColsAtCompileTime == 2,
+                  "rtf: vee of so(2) takes a 2x2 matrix");
+    return RotationAngle(Scalar(m(1, 0)));
+  }
+  /// The adjoint ad(a) of so(2), the 1x1 zero: so(2) is commutative.
+  Eigen::Matrix<Scalar, 1, 1> ad() const { return Eigen::Matrix<Scalar, 1, 1>::Zero(); }
+};
 
 /// A twist of frame F in the plane: an element of se(2), ordered (rho_x, rho_y, omega) with
 /// rho a free vector of F and omega the angle (radians, counter-clockwise). exp of it is a

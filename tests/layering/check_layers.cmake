@@ -9,7 +9,7 @@
 #   5 camera      rtf/camera/ (its detail/ is the batched kernel), and the optional rtf/ceres.hpp
 #   6 umbrella    rtf.hpp
 # and fails when a header includes one of a higher layer, when a plane header (rotation2,
-# transform2, tangent2, lie/se2) includes a space one (rotation, transform, tangent, lie/so3,
+# transform2, tangent2, lie/so2, lie/se2) includes a space one (rotation, transform, tangent, lie/so3,
 # lie/se3), when a header other than
 # rtf/camera/batched.hpp includes the SIMD kernel, or when a header has no layer.
 # Run as: cmake -DINCLUDE_DIR=<dir holding rtf/> -P check_layers.cmake
@@ -20,7 +20,7 @@ endif()
 function(layer_of header out)
   set(_layer -1)
   if(header MATCHES "^rtf/(version|error|tolerance|frame|euler)\\.hpp$"
-     OR header MATCHES "^rtf/detail/(attributes|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible|lie_coefficients)\\.hpp$")
+     OR header MATCHES "^rtf/detail/(attributes|literal|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible|lie_coefficients)\\.hpp$")
     set(_layer 0)
   elseif(header MATCHES "^rtf/(point|tangent|tangent2|rotation|rotation2|transform|transform2)\\.hpp$"
          OR header MATCHES "^rtf/detail/(rigid_map|rotation_base|transform_base|tangent_base)\\.hpp$")
@@ -39,7 +39,7 @@ function(layer_of header out)
   set(${out} ${_layer} PARENT_SCOPE)
 endfunction()
 
-set(_plane "^rtf/(rotation2|transform2|tangent2|lie/se2)\\.hpp$")
+set(_plane "^rtf/(rotation2|transform2|tangent2|lie/so2|lie/se2)\\.hpp$")
 set(_space "^rtf/(rotation|transform|tangent|lie/so3|lie/se3)\\.hpp$")
 set(_kernel "^rtf/camera/detail/(project_kernel|project_kernel_tiles|simd)\\.hpp$")
 

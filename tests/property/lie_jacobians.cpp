@@ -1,10 +1,11 @@
-// Property tests of the typed Jacobians (rtf/lie/): every Jacobian of SO(3), SE(3) and SE(2)
+// Property tests of the typed Jacobians (rtf/lie/): every Jacobian of SO(2), SE(2), SO(3) and SE(3)
 // against central differences of the function it differentiates, on random values and
 // within 1e-6 of 0 and of pi; the identities between them; autodiff (a dual number, and
 // ceres::Jet when Ceres is installed) of the same functions; float against double.
 #include <rtf/lie/jacobians.hpp>
 #include <rtf/lie/se2.hpp>
 #include <rtf/lie/se3.hpp>
+#include <rtf/lie/so2.hpp>
 #include <rtf/lie/so3.hpp>
 
 #include <Eigen/Core>
@@ -24,8 +25,9 @@ using namespace rtf_test;
 
 namespace {
 
-// The three groups with typed tangents, each with its samplers; the two of space share the
-// points and vectors they act on.
+// The four groups, each with its samplers and `with_scalar` for its autodiff and float
+// variants; the two of space share the points and vectors they act on, as do the two of the
+// plane.
 template <class S>
 struct Space {
   template <class F>
@@ -44,6 +46,8 @@ struct Space {
 
 template <class S>
 struct SO3 : Space<S> {
+  template <class S2>
+  using with_scalar = SO3<S2>;
   template <class A, class B>
   using X = rtf::Rotation<A, B, S>;
   template <class F>
@@ -61,6 +65,8 @@ struct SO3 : Space<S> {
 
 template <class S>
 struct SE3 : Space<S> {
+  template <class S2>
+  using with_scalar = SE3<S2>;
   template <class A, class B>
   using X = rtf::Transform<A, B, S>;
   template <class F>
@@ -80,15 +86,48 @@ struct SE3 : Space<S> {
 };
 
 template <class S>
-struct SE2 {
-  template <class A, class B>
-  using X = rtf::Transform2<A, B, S>;
-  template <class F>
-  using T = rtf::Twist2<F, S>;
+struct Plane {
   template <class F>
   using P = rtf::Point2<F, S>;
   template <class F>
   using V = rtf::Vector2<F, S>;
+  template <class F>
+  static P<F> point(Random& random) {
+    return P<F>(S(random.uniform(-3, 3)), S(random.uniform(-3, 3)));
+  }
+  template <class F>
+  static V<F> vector(Random& random) {
+    return V<F>(S(random.uniform(-3, 3)), S(random.uniform(-3, 3)));
+  }
+};
+
+template <class S>
+struct SO2 : Plane<S> {
+  template <class S2>
+  using with_scalar = SO2<S2>;
+  template <class A, class B>
+  using X = rtf::Rotation2<A, B, S>;
+  template <class F>
+  using T = rtf::RotationAngle<F, S>;
+  static constexpr int n = 1;
+  template <class A, class B>
+  static X<A, B> sample(Random& random) {
+    return X<A, B>::from_angle(S(random.angle()));
+  }
+  template <class F>
+  static T<F> tangent(Random& random, double angle) {
+    return T<F>(S(random.uniform(0, 1) < 0.5 ? -angle : angle));
+  }
+};
+
+template <class S>
+struct SE2 : Plane<S> {
+  template <class S2>
+  using with_scalar = SE2<S2>;
+  template <class A, class B>
+  using X = rtf::Transform2<A, B, S>;
+  template <class F>
+  using T = rtf::Twist2<F, S>;
   static constexpr int n = 3;
   template <class A, class B>
   static X<A, B> sample(Random& random) {
@@ -99,14 +138,6 @@ struct SE2 {
   static T<F> tangent(Random& random, double angle) {
     return T<F>(Eigen::Matrix<S, 3, 1>(S(random.uniform(-2, 2)), S(random.uniform(-2, 2)),
                                        S(random.uniform(0, 1) < 0.5 ? -angle : angle)));
-  }
-  template <class F>
-  static P<F> point(Random& random) {
-    return P<F>(S(random.uniform(-3, 3)), S(random.uniform(-3, 3)));
-  }
-  template <class F>
-  static V<F> vector(Random& random) {
-    return V<F>(S(random.uniform(-3, 3)), S(random.uniform(-3, 3)));
   }
 };
 
@@ -187,8 +218,8 @@ constexpr double fd_tolerance = 2e-7;
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("lie jacobians: exp's right and left Jacobians are its derivatives", "", SO3<double>, SE3<double>,
-                   SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: exp's right and left Jacobians are its derivatives", "", SO2<double>, SO3<double>,
+                   SE3<double>, SE2<double>) {
   using G = TestType;
   Random random;
   for (double angle : angles) {
@@ -203,8 +234,8 @@ TEMPLATE_TEST_CASE("lie jacobians: exp's right and left Jacobians are its deriva
   }
 }
 
-TEMPLATE_TEST_CASE("lie jacobians: the identities between right, left, inverse and adjoint hold", "", SO3<double>,
-                   SE3<double>, SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: the identities between right, left, inverse and adjoint hold", "", SO2<double>,
+                   SO3<double>, SE3<double>, SE2<double>) {
   using G = TestType;
   Random random;
   for (double angle : angles) {
@@ -228,8 +259,8 @@ TEMPLATE_TEST_CASE("lie jacobians: the identities between right, left, inverse a
   CHECK(rtf::left_jacobian_inverse(origin) == J::identity());
 }
 
-TEMPLATE_TEST_CASE("lie jacobians: log's Jacobians are its derivatives and invert exp's", "", SO3<double>, SE3<double>,
-                   SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: log's Jacobians are its derivatives and invert exp's", "", SO2<double>, SO3<double>,
+                   SE3<double>, SE2<double>) {
   using G = TestType;
   Random random;
   for (double angle : angles) {
@@ -249,8 +280,8 @@ TEMPLATE_TEST_CASE("lie jacobians: log's Jacobians are its derivatives and inver
   }
 }
 
-TEMPLATE_TEST_CASE("lie jacobians: inverse, compose and action, right and left, with frames", "", SO3<double>,
-                   SE3<double>, SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: inverse, compose and action, right and left, with frames", "", SO2<double>,
+                   SO3<double>, SE3<double>, SE2<double>) {
   using G = TestType;
   Random random;
   for (int i = 0; i < 20; ++i) {
@@ -304,7 +335,7 @@ TEMPLATE_TEST_CASE("lie jacobians: inverse, compose and action, right and left, 
   }
 }
 
-TEMPLATE_TEST_CASE("lie jacobians: rplus, rminus, lplus and lminus", "", SO3<double>, SE3<double>, SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: rplus, rminus, lplus and lminus", "", SO2<double>, SO3<double>, SE3<double>, SE2<double>) {
   using G = TestType;
   Random random;
   for (double angle : {1e-7, 0.4, 2.0, pi - 1e-3}) {
@@ -335,11 +366,10 @@ TEMPLATE_TEST_CASE("lie jacobians: rplus, rminus, lplus and lminus", "", SO3<dou
   }
 }
 
-TEMPLATE_TEST_CASE("lie jacobians: autodiff of exp through a dual number gives the right Jacobian", "", SO3<double>,
-                   SE3<double>, SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: autodiff of exp through a dual number gives the right Jacobian", "", SO2<double>,
+                   SO3<double>, SE3<double>, SE2<double>) {
   using G = TestType;
-  using GD = std::conditional_t<std::is_same_v<G, SO3<double>>, SO3<Dual>,
-                                std::conditional_t<std::is_same_v<G, SE3<double>>, SE3<Dual>, SE2<Dual>>>;
+  using GD = typename G::template with_scalar<Dual>;
   Random random;
   for (double angle : angles) {
     const auto tau = G::template tangent<Body>(random, angle);
@@ -358,43 +388,48 @@ TEMPLATE_TEST_CASE("lie jacobians: autodiff of exp through a dual number gives t
 }
 
 #if defined(RTF_HAVE_CERES_JET)
-TEMPLATE_TEST_CASE("lie jacobians: ceres::Jet autodiff of log, inverse and action agrees", "", SE3<double>, SO3<double>,
-                   SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: ceres::Jet autodiff of log, inverse and action agrees, in double and float", "",
+                   SO2<double>, SO3<double>, SE3<double>, SE2<double>, SO2<float>, SO3<float>, SE3<float>,
+                   SE2<float>) {
   using G = TestType;
+  using S = typename G::template T<Body>::scalar_type;
   constexpr int n = G::n;
-  using Jet = ceres::Jet<double, n>;
-  using GJ = std::conditional_t<std::is_same_v<G, SO3<double>>, SO3<Jet>,
-                                std::conditional_t<std::is_same_v<G, SE3<double>>, SE3<Jet>, SE2<Jet>>>;
+  using Jet = ceres::Jet<S, n>;
+  using GJ = typename G::template with_scalar<Jet>;
+  // Against the analytic Jacobian in the same scalar: rounding of the two computations.
+  const double tolerance = std::is_same_v<S, float> ? 2e-4 : 1e-9;
   Random random;
   for (double angle : {0.2, 1.0, 2.8}) {
     const auto x = rtf::exp(G::template tangent<Body>(random, angle)).template relabel<World, Body>();
     using TB = typename GJ::template T<Body>;
     typename TB::eigen_type delta;
-    for (int i = 0; i < n; ++i) delta(i) = Jet(0.0, i);
+    for (int i = 0; i < n; ++i) delta(i) = Jet(S(0), i);
     const auto perturbed = rtf::rplus(x.template cast<Jet>(), TB(delta));
     // d x^-1 / d x (right): the Jet's derivatives of rminus(x exp(d))^-1 against x^-1.
     const auto inv = rtf::rminus(perturbed.inverse(), x.inverse().template cast<Jet>());
     Eigen::MatrixXd j_inverse(n, n);
-    for (int row = 0; row < n; ++row) j_inverse.row(row) = inv.eigen()(row).v.transpose();
-    CHECK(error(rtf::J_inverse_x(x), j_inverse) < 1e-9);
+    for (int row = 0; row < n; ++row) j_inverse.row(row) = inv.eigen()(row).v.transpose().template cast<double>();
+    CHECK(error(rtf::J_inverse_x(x), j_inverse) < tolerance);
     // d (x p) / d x (right).
     const auto p = G::template point<Body>(random);
     const auto moved = perturbed * p.template cast<Jet>();
     Eigen::MatrixXd j_act(p.eigen().size(), n);
-    for (int row = 0; row < p.eigen().size(); ++row) j_act.row(row) = moved.eigen()(row).v.transpose();
-    CHECK(error(rtf::J_act_x(x, p), j_act) < 1e-9);
+    for (int row = 0; row < p.eigen().size(); ++row) {
+      j_act.row(row) = moved.eigen()(row).v.transpose().template cast<double>();
+    }
+    CHECK(error(rtf::J_act_x(x, p), j_act) < tolerance);
     // d log(m) / d m (right), m a motion of Body.
     const auto m = x.template relabel<Body, Body>();
     const auto logged = rtf::log(rtf::rplus(m.template cast<Jet>(), TB(delta)));
     Eigen::MatrixXd j_log(n, n);
-    for (int row = 0; row < n; ++row) j_log.row(row) = logged.eigen()(row).v.transpose();
-    CHECK(error(rtf::J_log_x(m), j_log) < 1e-9);
+    for (int row = 0; row < n; ++row) j_log.row(row) = logged.eigen()(row).v.transpose().template cast<double>();
+    CHECK(error(rtf::J_log_x(m), j_log) < tolerance);
   }
 }
 #endif
 
-TEMPLATE_TEST_CASE("lie jacobians: float Jacobians are double's to float precision", "", SO3<float>, SE3<float>,
-                   SE2<float>) {
+TEMPLATE_TEST_CASE("lie jacobians: float Jacobians are double's to float precision", "", SO2<float>, SO3<float>,
+                   SE3<float>, SE2<float>) {
   using G = TestType;
   Random random;
   for (double angle : angles) {

@@ -1,6 +1,7 @@
 // Tests for the tangents (rtf/tangent.hpp, rtf/tangent2.hpp), the typed exp and log, the
 // adjoint action and rplus/rminus/lplus/lminus (rtf/lie/plus_minus.hpp).
 #include <rtf/lie/plus_minus.hpp>
+#include <rtf/rotation2.hpp>
 #include <rtf/tangent.hpp>
 #include <rtf/tangent2.hpp>
 #include <rtf/transform.hpp>
@@ -186,6 +187,46 @@ TEST_CASE("tangent: the adjoint carries a twist of B into A, as T carries a poin
   }
 }
 
+TEST_CASE("tangent: a rotation angle is so(2), of a frame, and SO(2)'s adjoint is 1") {
+  static_assert(sizeof(rtf::RotationAngle<Body>) == sizeof(double));
+  static_assert(!std::is_convertible_v<double, rtf::RotationAngle<Body>>, "construction from the angle is explicit");
+  static_assert(std::is_same_v<decltype(rtf::exp(rtf::RotationAngle<Body>())), rtf::Rotation2<Body, Body>>);
+  static_assert(std::is_same_v<rtf::Rotation2<World, Body>::tangent_type<Body>, rtf::RotationAngle<Body>>);
+  const rtf::RotationAngle<Body> a(0.5);
+  CHECK(a.angle() == 0.5);
+  CHECK(a.eigen() == Eigen::Matrix<double, 1, 1>(0.5));
+  // hat, vee, and exp of the hat is the rotation.
+  CHECK(a.hat() == (Eigen::Matrix2d() << 0, -0.5, 0.5, 0).finished());
+  CHECK(rtf::RotationAngle<Body>::vee(a.hat()) == a);
+  CHECK(max_abs_diff(Eigen::Matrix2d(a.hat().exp()), rtf::exp(a).matrix()) < 1e-15);
+  CHECK(a.ad() == Eigen::Matrix<double, 1, 1>::Zero());
+  CHECK(rtf::exp(a) == rtf::Rotation2<Body, Body>::exp(0.5));
+  std::ostringstream os;
+  os << a;
+  CHECK(os.str() == "RotationAngle<Body>(0.5)");
+  // log inverts exp in (-pi, pi], and wraps outside it.
+  for (double angle : {0.0, 1e-9, 0.3, -2.0, pi - 1e-9, pi}) {
+    CHECK(rtf::log(rtf::exp(rtf::RotationAngle<Body>(angle))).angle() == Approx(angle).margin(1e-15));
+  }
+  CHECK(rtf::log(rtf::exp(rtf::RotationAngle<Body>(3 * pi / 2))).angle() == Approx(-pi / 2).margin(1e-15));
+  CHECK(std::abs(rtf::log(rtf::exp(rtf::RotationAngle<Body>(-pi))).angle()) == Approx(pi).margin(1e-15));
+  // The adjoint action relabels: R exp(a_b) R^-1 = exp(R * a_b), and the angle is unchanged.
+  Random random;
+  for (int i = 0; i < 10; ++i) {
+    const rtf::Rotation2<World, Body> r = rtf::Rotation2<World, Body>::from_angle(random.angle());
+    const rtf::RotationAngle<Body> b(random.angle());
+    const rtf::RotationAngle<World> carried = r * b;
+    CHECK(carried.angle() == b.angle());
+    CHECK((r * rtf::exp(b) * r.inverse()).is_approx(rtf::exp(carried), 1e-15));
+    CHECK(r.adjoint() == Eigen::Matrix<double, 1, 1>::Identity());
+    // rplus and lplus agree in SO(2), and rminus and lminus.
+    const rtf::Rotation2<World, Body> q = rtf::Rotation2<World, Body>::from_angle(random.angle());
+    CHECK(rtf::rplus(r, rtf::rminus(q, r)).is_approx(q, 1e-15));
+    CHECK(rtf::lplus(rtf::lminus(q, r), r).is_approx(q, 1e-15));
+    CHECK(rtf::rminus(q, r).angle() == Approx(rtf::lminus(q, r).angle()).margin(1e-15));
+  }
+}
+
 TEST_CASE("tangent: rplus, rminus, lplus and lminus are typed by the side they perturb") {
   Random random;
   for (int i = 0; i < 20; ++i) {
@@ -226,4 +267,5 @@ TEST_CASE("tangent: exp and log of NaN propagate NaN, never a number") {
   CHECK(rtf::exp(rtf::Twist<Body>(Vec6(0, 0, 0, nan, 0, 0))).matrix().hasNaN());
   CHECK(rtf::exp(rtf::Twist2<Body>(Eigen::Vector3d(0, nan, 0))).matrix().hasNaN());
   CHECK(rtf::exp(rtf::RotationVector<Body>(Eigen::Vector3d(nan, 0, 0))).matrix().hasNaN());
+  CHECK(rtf::exp(rtf::RotationAngle<Body>(nan)).matrix().hasNaN());
 }

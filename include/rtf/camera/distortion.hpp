@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "rtf/detail/literal.hpp"
 #include "rtf/error.hpp"
 
 namespace rtf {
@@ -37,7 +38,7 @@ struct Undistorted {
 /// honestly be said to meet it.
 template <class Scalar>
 struct UndistortOptions {
-  Scalar tolerance = Scalar(1e-14);
+  Scalar tolerance = detail::literal<Scalar>(1e-14L);
   int max_iterations = 20;
 };
 
@@ -196,7 +197,7 @@ struct Fisheye {
   /// The factor theta_d / r, by its series 1 + (k1 - 1/3) r^2 + ... near r = 0.
   Scalar scale(Scalar r) const {
     using std::atan;
-    if (r < Scalar(1e-8)) return Scalar(1) + (k1 - Scalar(1) / Scalar(3)) * r * r;
+    if (r < detail::literal<Scalar>(1e-8L)) return Scalar(1) + (k1 - Scalar(1) / Scalar(3)) * r * r;
     return theta_d(atan(r)) / r;
   }
 
@@ -207,7 +208,7 @@ struct Fisheye {
     using std::atan;
     const Scalar r = p.norm();
     const Scalar s = scale(r);
-    if (r < Scalar(1e-8)) return Eigen::Matrix<Scalar, 2, 2>::Identity() * s;
+    if (r < detail::literal<Scalar>(1e-8L)) return Eigen::Matrix<Scalar, 2, 2>::Identity() * s;
     const Scalar theta = atan(r);
     const Scalar ds_dr = (theta_d_derivative(theta) / (Scalar(1) + r * r) - s) / r;
     return Eigen::Matrix<Scalar, 2, 2>::Identity() * s + (ds_dr / r) * p * p.transpose();

@@ -5,20 +5,16 @@
 #include <Eigen/Core>
 
 #include <cmath>
-#include <type_traits>
+
+#include "rtf/detail/literal.hpp"
 
 namespace rtf::detail {
 
 /// pi in the scalar type, rounded once from a long double literal (an autodiff scalar gets
-/// the double nearest to pi, its value type's).
+/// its value type's nearest to pi).
 template <class Scalar>
 Scalar pi_v() {
-  constexpr long double pi = 3.141592653589793238462643383279502884L;
-  if constexpr (std::is_floating_point_v<Scalar>) {
-    return static_cast<Scalar>(pi);
-  } else {
-    return Scalar(static_cast<double>(pi));
-  }
+  return literal<Scalar>(3.141592653589793238462643383279502884L);
 }
 
 /// Wraps an angle into (-pi, pi]. Exact for inputs in (-3 pi, 3 pi], which is every sum or
@@ -59,7 +55,7 @@ Eigen::Matrix<Scalar, 2, 1> se2_v_coefficients(Scalar t) {
   using std::cos;
   using std::sin;
   const Scalar t2 = t * t;
-  if (t2 < Scalar(1e-6)) {
+  if (t2 < literal<Scalar>(1e-6L)) {
     return {Scalar(1) - t2 / Scalar(6) + t2 * t2 / Scalar(120),
             t * (Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720))};
   }
@@ -74,7 +70,7 @@ Scalar se2_v_inverse_diagonal(Scalar t) {
   using std::cos;
   using std::sin;
   const Scalar t2 = t * t;
-  if (t2 < Scalar(1e-6)) return Scalar(1) - t2 / Scalar(12) - t2 * t2 / Scalar(720);
+  if (t2 < literal<Scalar>(1e-6L)) return Scalar(1) - t2 / Scalar(12) - t2 * t2 / Scalar(720);
   const Scalar half = t / Scalar(2);
   return half * cos(half) / sin(half);
 }

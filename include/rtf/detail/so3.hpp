@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "rtf/detail/literal.hpp"
 #include "rtf/detail/scale.hpp"
 
 namespace rtf::detail {
@@ -56,7 +57,7 @@ Scalar axis_rotation_angle(int axis, const Eigen::Matrix<Scalar, 3, 3>& r) {
 /// forms and the sqrt(0) that gives autodiff scalars a NaN derivative at the identity.
 template <class Scalar>
 Scalar series_threshold() {
-  return Scalar(1e-6);
+  return literal<Scalar>(1e-6L);
 }
 
 /// Rodrigues' formula (Spong, Hutchinson & Vidyasagar, Robot Modeling and Control, 2.5.3):
@@ -159,7 +160,7 @@ Eigen::Matrix<Scalar, 3, 1> axis_near_pi(const Eigen::Matrix<Scalar, 3, 3>& r, c
 /// long enough (|v| > 0.71) to normalize accurately; below it the symmetric part is.
 template <class Scalar>
 Scalar near_pi_cosine() {
-  return Scalar(-0.7);
+  return literal<Scalar>(-0.7L);
 }
 
 /// log of SO(3): the rotation vector w = angle * axis with angle in [0, pi].

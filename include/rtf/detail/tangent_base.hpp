@@ -1,4 +1,4 @@
-// rtf/detail/tangent_base.hpp: TangentBase, what every tangent (Twist, RotationVector, Twist2)
+// rtf/detail/tangent_base.hpp: TangentBase, what every tangent (Twist, RotationVector, Twist2, RotationAngle)
 // shares: N coordinates in the Lie algebra of the motions of frame F, their vector-space
 // operations, relabel, cast, comparison and printing, written once.
 #pragma once
@@ -25,7 +25,7 @@ struct tangents_must_share_frame {
   static constexpr bool value = same_frame<Left, Right>;
 };
 
-/// An element of the Lie algebra of the motions of frame F (so(3), se(3), se(2)) in
+/// An element of the Lie algebra of the motions of frame F (so(3), se(3), so(2), se(2)) in
 /// exponential coordinates, N of them. `Self` is the public class template, so results keep
 /// their type. Tangents form a vector space: they add, subtract and scale, within one frame.
 template <template <class, class> class Self, class F, class Scalar, int N>
@@ -44,7 +44,7 @@ class TangentBase {
   explicit TangentBase(const Eigen::MatrixBase<Derived>& c) : c_(c) {
     static_assert(Derived::SizeAtCompileTime == N,
                   "rtf: wrong number of coordinates for this tangent (Twist: 6 (rho, omega), RotationVector: 3, "
-                  "Twist2: 3 (rho, omega))");
+                  "Twist2: 3 (rho, omega), RotationAngle: 1)");
   }
   /// Tangents of other frames or scalars never convert implicitly; the public classes'
   /// converting constructors call this only to say why (use relabel<>(), cast<>(), or the

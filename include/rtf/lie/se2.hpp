@@ -13,6 +13,7 @@
 #include "rtf/frame.hpp"
 #include "rtf/lie/jacobian.hpp"
 #include "rtf/lie/jacobians.hpp"
+#include "rtf/lie/so2.hpp"
 #include "rtf/point.hpp"
 #include "rtf/tangent2.hpp"
 #include "rtf/transform2.hpp"
@@ -30,7 +31,7 @@ Eigen::Matrix<Scalar, 3, 3> se2_right_jacobian(const Eigen::Matrix<Scalar, 3, 1>
   const Scalar t = xi.z(), t2 = t * t;
   const Eigen::Matrix<Scalar, 2, 1> ab = se2_v_coefficients(t);
   Scalar q;
-  if (t2 < Scalar(1e-6)) {
+  if (t2 < detail::literal<Scalar>(1e-6L)) {
     q = Scalar(0.5) - t2 / Scalar(24) + t2 * t2 / Scalar(720);
   } else {
     const Scalar half = sin(t / Scalar(2));
@@ -57,11 +58,6 @@ Eigen::Matrix<Scalar, 3, 3> se2_right_jacobian_inverse(const Eigen::Matrix<Scala
   m.template topRightCorner<2, 1>() = -a_inv * j.template topRightCorner<2, 1>();
   return m;
 }
-
-/// The point or vector of the plane of A a map X<A, B> gives for P of B.
-template <class A, class P>
-using acted2_t =
-    std::conditional_t<P::is_position, Point2<A, typename P::scalar_type>, Vector2<A, typename P::scalar_type>>;
 
 }  // namespace detail
 
