@@ -22,5 +22,6 @@ int main() {
   const rtf::Rotation2<World, Body> heading;
   const rtf::Rotation2<World, Body> turned = rtf::rplus(heading, rtf::RotationAngle<Body>(0.1));
   const rtf::Jacobian<rtf::Point2<World>, rtf::RotationAngle<Body>> j_turn = rtf::J_act_x(heading, rtf::Point2<Body>());
-  (void)left, (void)right, (void)plus, (void)difference, (void)sum, (void)chained, (void)logged, (void)turned, (void)j_turn;
+  (void)left, (void)right, (void)plus, (void)difference, (void)sum, (void)chained, (void)logged, (void)turned,
+      (void)j_turn;
 }

@@ -335,7 +335,8 @@ TEMPLATE_TEST_CASE("lie jacobians: inverse, compose and action, right and left, 
   }
 }
 
-TEMPLATE_TEST_CASE("lie jacobians: rplus, rminus, lplus and lminus", "", SO2<double>, SO3<double>, SE3<double>, SE2<double>) {
+TEMPLATE_TEST_CASE("lie jacobians: rplus, rminus, lplus and lminus", "", SO2<double>, SO3<double>, SE3<double>,
+                   SE2<double>) {
   using G = TestType;
   Random random;
   for (double angle : {1e-7, 0.4, 2.0, pi - 1e-3}) {
@@ -389,8 +390,7 @@ TEMPLATE_TEST_CASE("lie jacobians: autodiff of exp through a dual number gives t
 
 #if defined(RTF_HAVE_CERES_JET)
 TEMPLATE_TEST_CASE("lie jacobians: ceres::Jet autodiff of log, inverse and action agrees, in double and float", "",
-                   SO2<double>, SO3<double>, SE3<double>, SE2<double>, SO2<float>, SO3<float>, SE3<float>,
-                   SE2<float>) {
+                   SO2<double>, SO3<double>, SE3<double>, SE2<double>, SO2<float>, SO3<float>, SE3<float>, SE2<float>) {
   using G = TestType;
   using S = typename G::template T<Body>::scalar_type;
   constexpr int n = G::n;
