@@ -56,6 +56,7 @@ add_subdirectory(kernel)
 add_subdirectory(rotation_product)
 add_subdirectory(ceres)
 add_subdirectory(layering)
+add_subdirectory(readme)
 # The compile-fail snippets are compiled without the build's flags (only the compiler and the
 # standard matter to a diagnostic), so a configuration that differs from another only in its
 # flags, such as the sanitizer build, can leave them out.

@@ -2,6 +2,8 @@
 // checked. (Its two compiler errors are tests/compile_fail snippets.)
 #include <rtf/rtf.hpp>
 
+#include <type_traits>
+
 #include "catch.hpp"
 
 namespace readme {
@@ -37,4 +39,43 @@ TEST_CASE("README tour: the code compiles and gives the values the text implies"
   CHECK(px.u() == Approx(320).margin(1e-9));
   CHECK(px.v() == Approx(240).margin(1e-9));
   CHECK_FALSE(camera.project(rtf::Point<World>(1, 0, 0)).is_valid());
+
+  // --- begin README perturbations ---
+  rtf::Twist<Tool> xi_tool(rtf::Vector<Tool>(0.1, 0, 0), rtf::Vector<Tool>(0, 0, 0.05));  // (rho, omega)
+  rtf::Twist<World> xi_world = T_world_tool * xi_tool;  // the adjoint: the same motion, seen from World
+
+  auto right = T_world_tool * rtf::exp(xi_tool);  // perturbs on the right: a Twist<Tool>
+  auto left = rtf::exp(xi_world) * T_world_tool;  // on the left: a Twist<World>; right == left
+  // T_world_tool * rtf::exp(xi_world) does not compile: a Twist<World> belongs on the left.
+  rtf::Twist<Tool> step = rtf::rminus(right, T_world_tool);  // log(T0^-1 T1): a tangent of Tool
+
+  // Jacobians name their rows and columns: J_inverse_x(x) for x : Transform<World, Tool> is a
+  // Jacobian<Twist<World>, Twist<Tool>>; the chain rule is checked by the compiler.
+  rtf::Jacobian<rtf::Twist<World>, rtf::Twist<Base>> J =
+      rtf::J_inverse_x(T_world_base * T_base_tool) * rtf::J_compose_x(T_world_base, T_base_tool);
+  auto J_pixel_pose = camera.project_with_jacobians(rtf::Point<World>(1, 0, 2)).J_pixel_pose;  // Pixel by Twist<Tool>
+  // --- end README perturbations ---
+
+  // The two perturbations are one motion, and rminus recovers the body one.
+  static_assert(std::is_same_v<decltype(right), rtf::Transform<World, Tool>>);
+  CHECK(right.is_approx(left, 1e-15));
+  CHECK(step.is_approx(xi_tool, 1e-15));
+  // The tool's x axis is World's turned by 0.3 about z: rho = 0.1 along it, omega along z.
+  CHECK(xi_world.omega().is_approx(rtf::Vector<World>(0, 0, 0.05), 1e-15));
+  // d (x y)^-1 / d x = -Ad(x y) Ad(y^-1) = -Ad(x), for x = T_world_base.
+  CHECK(J.is_approx(-rtf::adjoint_jacobian(T_world_base), 1e-14));
+  // J_pixel_pose is for exp(xi_tool) * extrinsics (a Twist<Tool>, the camera's frame): one
+  // column against central differences.
+  static_assert(std::is_same_v<decltype(J_pixel_pose), rtf::Jacobian<rtf::Pixel<double>, rtf::Twist<Tool>>>);
+  for (int k = 0; k < 6; ++k) {
+    Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Zero();
+    e(k) = 1e-6;
+    const auto moved = [&](double sign) {
+      const rtf::Camera<Tool, World> c(
+          camera.intrinsics(), rtf::exp(rtf::Twist<Tool>(Eigen::Matrix<double, 6, 1>(sign * e))) * camera.extrinsics());
+      return c.project(rtf::Point<World>(1, 0, 2)).eigen();
+    };
+    const Eigen::Vector2d column = (moved(1) - moved(-1)) / 2e-6;
+    CHECK((J_pixel_pose.matrix().col(k) - column).cwiseAbs().maxCoeff() < 1e-5);
+  }
 }
