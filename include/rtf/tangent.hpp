@@ -50,6 +50,9 @@ class RotationVector : public detail::TangentBase<RotationVector, F, Scalar, 3> 
                   "rtf: vee of so(3) takes a 3x3 skew matrix");
     return RotationVector(eigen_type(m(2, 1), m(0, 2), m(1, 0)));
   }
+  /// The adjoint ad(w) of so(3): [w]x, the same matrix as hat (ad(w) v = w x v is the Lie
+  /// bracket), so that exp(ad w) = Ad(exp w) = exp(w).
+  Eigen::Matrix<Scalar, 3, 3> ad() const { return detail::skew(this->c_); }
 };
 
 /// A twist of frame F: an element of se(3) in exponential coordinates, ordered (rho, omega)

@@ -178,6 +178,7 @@ TEST_CASE("tangent: the adjoint carries a twist of B into A, as T carries a poin
     CHECK((t.rotation() * rtf::exp(w) * t.rotation().inverse()).is_approx(rtf::exp(t.rotation() * w), 1e-12));
     CHECK((t.rotation() * xi).is_approx(rtf::Transform<World, Body>(t.rotation()) * xi, 1e-15));
     CHECK(t.rotation().adjoint() == t.rotation().matrix());
+    CHECK(max_abs_diff(rtf::exp(w).adjoint(), Eigen::Matrix3d(w.ad().exp())) < 1e-13);
     // SE(2) alike.
     const rtf::Transform2<World, Body> p = random_pose2(random);
     const rtf::Twist2<Body> eta = random_twist2<Body>(random, 1.0);
@@ -200,6 +201,7 @@ TEST_CASE("tangent: a rotation angle is so(2), of a frame, and SO(2)'s adjoint i
   CHECK(rtf::RotationAngle<Body>::vee(a.hat()) == a);
   CHECK(max_abs_diff(Eigen::Matrix2d(a.hat().exp()), rtf::exp(a).matrix()) < 1e-15);
   CHECK(a.ad() == Eigen::Matrix<double, 1, 1>::Zero());
+  CHECK(rtf::exp(a).adjoint() == Eigen::Matrix<double, 1, 1>(a.ad().exp()));
   CHECK(rtf::exp(a) == rtf::Rotation2<Body, Body>::exp(0.5));
   std::ostringstream os;
   os << a;
