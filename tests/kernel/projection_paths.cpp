@@ -10,9 +10,12 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "catch.hpp"
+#include "reference_data.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
@@ -82,19 +85,56 @@ rtf::detail::PinholeRows<S> rows_of(const rtf::Camera<Camera, World, S>& camera)
   return rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics());
 }
 
+// The scene's camera with OpenCV's radial-tangential lens, coefficients drawn in the range of
+// real lenses (barrel and pincushion, some tangential).
+template <class S>
+rtf::Camera<Camera, World, S, rtf::RadialTangential<S>> with_lens(const rtf::Camera<Camera, World, S>& camera,
+                                                                  Random& random) {
+  rtf::RadialTangential<S> lens;
+  lens.k1 = S(random.uniform(-0.4, 0.2));
+  lens.k2 = S(random.uniform(-0.1, 0.2));
+  lens.p1 = S(random.uniform(-2e-3, 2e-3));
+  lens.p2 = S(random.uniform(-2e-3, 2e-3));
+  lens.k3 = S(random.uniform(-0.05, 0.05));
+  return rtf::Camera<Camera, World, S, rtf::RadialTangential<S>>(camera.intrinsics(), camera.extrinsics(), lens);
+}
+
+// What the kernel reads for a camera: its PinholeRows without a lens, its RadialTangentialRows
+// with one (the numbers Camera::lens_rows gives the public calls).
+template <class S>
+rtf::detail::RadialTangentialRows<S> rows_of(const rtf::Camera<Camera, World, S, rtf::RadialTangential<S>>& camera) {
+  return rtf::detail::radial_tangential_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion());
+}
+
+// The single-point answer for every point of a scene, which every path must reproduce.
+template <class S>
+struct Reference {
+  std::vector<S> u, v;
+  std::size_t valid = 0;
+};
+template <class S, class Lens>
+Reference<S> single_point_reference(const rtf::Camera<Camera, World, S, Lens>& camera, const Scene<S>& s) {
+  Reference<S> r;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const rtf::Pixel<S> px = camera.project(rtf::Point<World, S>(s.x[i], s.y[i], s.z[i]));
+    r.u.push_back(px.u());
+    r.v.push_back(px.v());
+    r.valid += px.is_valid() ? std::size_t{1} : std::size_t{0};
+  }
+  return r;
+}
+
 // Runs one layout under one policy with outputs starting `offset` scalars past a cache
 // line (so that the streaming prologue meets every misalignment) and v a further
 // `v_shift` scalars along (so that u and v are aligned differently, as two std::vectors
 // usually are), and compares every pixel with the reference bits.
-template <class S>
-void check_paths(const Scene<S>& s, const ProjectionPolicy& policy, std::size_t offset, std::size_t v_shift) {
+template <class Rows, class S>
+void check_paths(const Rows& rows, const Scene<S>& s, const Reference<S>& reference, const ProjectionPolicy& policy,
+                 std::size_t offset, std::size_t v_shift) {
   const std::size_t n = s.size();
-  const rtf::detail::PinholeRows<S> rows = rows_of(s.camera);
-  std::vector<S> ru(n), rv(n);
-  std::size_t reference_valid = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    reference_valid += rtf::detail::project_point(rows, s.x[i], s.y[i], s.z[i], ru[i], rv[i]);
-  }
+  const std::vector<S>& ru = reference.u;
+  const std::vector<S>& rv = reference.v;
+  const std::size_t reference_valid = reference.valid;
 
   std::vector<S> xyz(3 * n + 3 * offset);
   for (std::size_t i = 0; i < n; ++i) {
@@ -154,8 +194,9 @@ std::vector<rtf::detail::simd::Isa> runnable_isas() {
   return isas;
 }
 
-TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float, double) {
-  Random random(11);
+// Every path of every kernel this CPU runs, for the camera `make_camera` makes of a scene's.
+template <class S, class MakeCamera>
+void check_every_path(Random& random, MakeCamera make_camera) {
   for (const rtf::detail::simd::Isa isa : runnable_isas()) {
     INFO("kernel: " << rtf::detail::simd::isa_name(isa));
     const ProjectionPolicy policies[] = {
@@ -165,14 +206,29 @@ TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float
         {0, 0, isa},          // both
     };
     for (std::size_t n : sizes) {
-      const Scene<TestType> s = random_scene<TestType>(n, random);
+      const Scene<S> s = random_scene<S>(n, random);
+      const auto camera = make_camera(s.camera);
+      const Reference<S> reference = single_point_reference(camera, s);
       for (const ProjectionPolicy& policy : policies) {
         for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) {
-          for (std::size_t v_shift : {0u, 1u, 6u, 13u}) check_paths(s, policy, offset, v_shift);
+          for (std::size_t v_shift : {0u, 1u, 6u, 13u})
+            check_paths(rows_of(camera), s, reference, policy, offset, v_shift);
         }
       }
     }
   }
+}
+
+TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float, double) {
+  Random random(11);
+  check_every_path<TestType>(random, [](const rtf::Camera<Camera, World, TestType>& c) { return c; });
+}
+
+TEMPLATE_TEST_CASE("every projection path through a radial-tangential lens gives the single-point bits", "", float,
+                   double) {
+  Random random(13);
+  check_every_path<TestType>(random,
+                             [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens(c, random); });
 }
 
 TEST_CASE("the widest kernel the CPU runs is the default, and the portable one is always there") {
@@ -191,24 +247,29 @@ TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default
   Random random(12);
   for (std::size_t n : {std::size_t(0), std::size_t(37), std::size_t(1000)}) {
     const Scene<TestType> s = random_scene<TestType>(n, random);
-    std::vector<TestType> u(n), v(n), uv(2 * n), ku(n), kv(n);
-    const std::size_t valid = s.camera.project(s.x.data(), s.y.data(), s.z.data(), n, u.data(), v.data());
-    const std::size_t expected = rtf::detail::project_soa(rows_of(s.camera), s.x.data(), s.y.data(), s.z.data(), n,
-                                                          ku.data(), kv.data(), {never, never});
-    CHECK(valid == expected);
-    Eigen::Matrix<TestType, 3, Eigen::Dynamic> cloud(3, static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n; ++i) cloud.col(static_cast<Eigen::Index>(i)) << s.x[i], s.y[i], s.z[i];
-    CHECK(s.camera.project(cloud.data(), n, uv.data()) == expected);
-    const rtf::Pixels<TestType> pixels = s.camera.project(rtf::Points<World, TestType>(cloud));
-    for (std::size_t i = 0; i < n; ++i) {
-      CAPTURE(n, i);
-      CHECK(same(u[i], ku[i]));
-      CHECK(same(v[i], kv[i]));
-      CHECK(same(uv[2 * i], ku[i]));
-      CHECK(same(uv[2 * i + 1], kv[i]));
-      CHECK(same(pixels[i].u(), ku[i]));
-      CHECK(same(pixels[i].v(), kv[i]));
-    }
+    // The pinhole camera and the same camera with a lens, in turn.
+    const auto check = [&](const auto& camera) {
+      std::vector<TestType> u(n), v(n), uv(2 * n), ku(n), kv(n);
+      const std::size_t valid = camera.project(s.x.data(), s.y.data(), s.z.data(), n, u.data(), v.data());
+      const std::size_t expected = rtf::detail::project_soa(rows_of(camera), s.x.data(), s.y.data(), s.z.data(), n,
+                                                            ku.data(), kv.data(), {never, never});
+      CHECK(valid == expected);
+      Eigen::Matrix<TestType, 3, Eigen::Dynamic> cloud(3, static_cast<Eigen::Index>(n));
+      for (std::size_t i = 0; i < n; ++i) cloud.col(static_cast<Eigen::Index>(i)) << s.x[i], s.y[i], s.z[i];
+      CHECK(camera.project(cloud.data(), n, uv.data()) == expected);
+      const rtf::Pixels<TestType> pixels = camera.project(rtf::Points<World, TestType>(cloud));
+      for (std::size_t i = 0; i < n; ++i) {
+        CAPTURE(n, i);
+        CHECK(same(u[i], ku[i]));
+        CHECK(same(v[i], kv[i]));
+        CHECK(same(uv[2 * i], ku[i]));
+        CHECK(same(uv[2 * i + 1], kv[i]));
+        CHECK(same(pixels[i].u(), ku[i]));
+        CHECK(same(pixels[i].v(), kv[i]));
+      }
+    };
+    check(s.camera);
+    check(with_lens(s.camera, random));
   }
 }
 
@@ -381,6 +442,49 @@ TEMPLATE_TEST_CASE("a pixel with one coordinate that overflows is not a pixel, o
         } else {
           CHECK((std::isnan(u[i]) && std::isnan(v[i])));
         }
+      }
+    }
+  }
+}
+
+TEST_CASE("batched radial-tangential projection agrees with cv2.projectPoints on every kernel") {
+  // tests/data/camera_distortion.csv (tests/data/generate_camera.py): 20 radial-tangential
+  // cameras with 25 points each, and OpenCV's pixels for them.
+  struct Batch {
+    std::vector<double> fields;  // the camera's columns of its first row
+    std::vector<double> x, y, z, u, v;
+  };
+  std::map<std::string, Batch> batches;
+  for (const auto& row : read_csv("camera_distortion.csv")) {
+    std::vector<double> f;
+    for (std::size_t i = 1; i < row.size(); ++i) f.push_back(std::stod(row[i]));
+    if (f[0] == 1.0) continue;  // fisheye
+    Batch& b = batches[row[0]];
+    if (b.fields.empty()) b.fields = f;
+    b.x.push_back(f[17]);
+    b.y.push_back(f[18]);
+    b.z.push_back(f[19]);
+    b.u.push_back(f[20]);
+    b.v.push_back(f[21]);
+  }
+  REQUIRE(batches.size() == 20);
+  for (const auto& [name, b] : batches) {
+    const std::vector<double>& f = b.fields;
+    const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
+        rtf::Intrinsics<double>(f[1], f[2], f[3], f[4], f[5]),
+        rtf::Transform<Camera, World>(
+            rtf::Rotation<Camera, World>::from_rotation_vector(Eigen::Vector3d(f[11], f[12], f[13])),
+            rtf::Vector<Camera>(f[14], f[15], f[16])),
+        {f[6], f[7], f[8], f[9], f[10]});
+    const std::size_t n = b.x.size();
+    for (const rtf::detail::simd::Isa isa : runnable_isas()) {
+      CAPTURE(name, rtf::detail::simd::isa_name(isa));
+      std::vector<double> u(n), v(n);
+      CHECK(rtf::detail::project_soa(rows_of(camera), b.x.data(), b.y.data(), b.z.data(), n, u.data(), v.data(),
+                                     {never, never, isa}) == n);
+      for (std::size_t i = 0; i < n; ++i) {
+        CHECK(std::abs(u[i] - b.u[i]) < 1e-9);
+        CHECK(std::abs(v[i] - b.v[i]) < 1e-9);
       }
     }
   }

@@ -10,15 +10,18 @@
 namespace rtf::detail {
 
 /// Camera's batched calls, on the kernel of rtf/camera/detail/project_kernel.hpp (float
-/// and double; the widest instruction set the CPU has, chosen at run time).
+/// and double; the widest instruction set the CPU has, chosen at run time), for a camera's
+/// rows: PinholeRows without a lens, RadialTangentialRows with OpenCV's radial-tangential one.
 template <class Scalar>
 struct batched_kernel {
   static constexpr bool available = true;
-  static std::size_t interleaved(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv) noexcept {
+  template <class Rows>
+  static std::size_t interleaved(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv) noexcept {
     return project_interleaved(m, xyz, n, uv);
   }
-  static std::size_t soa(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
-                         Scalar* u, Scalar* v) noexcept {
+  template <class Rows>
+  static std::size_t soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
+                         Scalar* v) noexcept {
     return project_soa(m, x, y, z, n, u, v);
   }
 };

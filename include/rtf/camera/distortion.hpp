@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "rtf/camera/detail/lane.hpp"
 #include "rtf/detail/literal.hpp"
 #include "rtf/error.hpp"
 
@@ -128,6 +129,11 @@ Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Sca
 }
 }  // namespace detail
 
+namespace detail {
+// radial_tangential_distort, for one point (the kernel's tiles include it once per vector unit).
+#include "rtf/camera/detail/lens_formulas.hpp"
+}  // namespace detail
+
 /// OpenCV's radial-tangential (Brown-Conrady) model with coefficients (k1, k2, p1, p2, k3):
 /// with r^2 = x^2 + y^2 and radial = 1 + k1 r^2 + k2 r^4 + k3 r^6,
 ///     x' = x radial + 2 p1 x y + p2 (r^2 + 2 x^2)
@@ -144,11 +150,12 @@ struct RadialTangential {
     return {NewScalar(k1), NewScalar(k2), NewScalar(p1), NewScalar(p2), NewScalar(k3)};
   }
 
+  /// The distorted point, in the order of operations detail::radial_tangential_distort
+  /// documents (the batched projection's).
   Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const {
-    const Scalar x = p.x(), y = p.y(), r2 = x * x + y * y;
-    const Scalar radial = Scalar(1) + r2 * (k1 + r2 * (k2 + r2 * k3));
-    return {x * radial + Scalar(2) * p1 * x * y + p2 * (r2 + Scalar(2) * x * x),
-            y * radial + p1 * (r2 + Scalar(2) * y * y) + Scalar(2) * p2 * x * y};
+    Eigen::Matrix<Scalar, 2, 1> out;
+    detail::radial_tangential_distort<detail::ScalarLane<Scalar>>(k1, k2, p1, p2, k3, p.x(), p.y(), out.x(), out.y());
+    return out;
   }
   /// d distort / d (x, y).
   Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {

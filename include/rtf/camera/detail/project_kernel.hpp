@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "rtf/camera/detail/project_point.hpp"
 #include "rtf/camera/detail/simd.hpp"
 
 #if defined(RTF_ENABLE_OPENMP) && !defined(_OPENMP)
@@ -146,8 +147,8 @@ RTF_SIMD_END
 /// Structure of arrays: x, y, z in, u, v out, following `policy`: the kernel of its
 /// instruction set, split across threads or serial, streamed or not (project_kernel_tiles.hpp). Returns
 /// the number of valid pixels. Inputs and outputs must not overlap.
-template <class Scalar>
-std::size_t project_soa(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
+template <class Rows, class Scalar>
+std::size_t project_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
                         Scalar* u, Scalar* v, const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   const bool parallel = n >= policy.parallel_above_points;
@@ -175,8 +176,8 @@ std::size_t project_soa(const PinholeRows<Scalar>& m, const Scalar* x, const Sca
 
 /// Interleaved: x0 y0 z0 x1 ... in, u0 v0 u1 ... out, following `policy`, as project_soa.
 /// Returns the number of valid pixels. Input and output must not overlap.
-template <class Scalar>
-std::size_t project_interleaved(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
+template <class Rows, class Scalar>
+std::size_t project_interleaved(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv,
                                 const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   const bool parallel = n >= policy.parallel_above_points;

@@ -8,13 +8,20 @@
 // No include guard: it is meant to be included several times.
 #if defined(RTF_DETAIL_PROJECTION_TILES)
 
-/// The camera's rows and principal point broadcast once; project_point's operations lane by lane.
+// The lens models' formulas, compiled for this instruction set's vectors.
+#include "rtf/camera/detail/lens_formulas.hpp"
+
+/// A camera without a lens: its rows and principal point broadcast once, and project_point's
+/// operations lane by lane.
 template <class Scalar>
-struct Tiles {
+struct PinholeLanes {
+  using scalar_type = Scalar;
   using V = vec<Scalar>;
   using T = typename V::type;
+  /// It splits a projection at the division (front, back), for one_vector_ahead.
+  static constexpr bool splits_at_division = true;
 
-  explicit Tiles(const PinholeRows<Scalar>& m) noexcept : cx(V::set1(m.cx)), cy(V::set1(m.cy)) {
+  explicit PinholeLanes(const PinholeRows<Scalar>& m) noexcept : cx(V::set1(m.cx)), cy(V::set1(m.cy)) {
     for (int i = 0; i < 12; ++i) p[i] = V::set1(m.rows[i]);
   }
 
@@ -37,12 +44,87 @@ struct Tiles {
     return V::invalid(f.inv_z, u, v);
   }
   /// project_point on every lane, NaN where there is no pixel; returns those lanes.
-  typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+  RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
     const typename V::mask invalid = back(front(x, y, z), u, v);
     u = V::nan_where(invalid, u);
     v = V::nan_where(invalid, v);
     return invalid;
   }
+
+  T p[12];
+  T cx, cy;
+};
+
+/// A camera with OpenCV's radial-tangential lens: [R | t], K and the coefficients broadcast
+/// once, and project_through_lens with RadialTangential::distort lane by lane (the same
+/// operations: the rows, one reciprocal, the normalized point by two products,
+/// radial_tangential_distort, then K). The lens model is computed for points behind the
+/// camera too, which the single-point call skips: their pixel does not exist either way.
+template <class Scalar>
+struct RadialTangentialLanes {
+  using scalar_type = Scalar;
+  using V = vec<Scalar>;
+  using T = typename V::type;
+  static constexpr bool splits_at_division = false;
+
+  explicit RadialTangentialLanes(const RadialTangentialRows<Scalar>& m) noexcept
+      : fx(V::set1(m.fx)),
+        fy(V::set1(m.fy)),
+        cx(V::set1(m.cx)),
+        cy(V::set1(m.cy)),
+        skew(V::set1(m.skew)),
+        k1(V::set1(m.k1)),
+        k2(V::set1(m.k2)),
+        p1(V::set1(m.p1)),
+        p2(V::set1(m.p2)),
+        k3(V::set1(m.k3)) {
+    for (int i = 0; i < 12; ++i) rt[i] = V::set1(m.rt[i]);
+  }
+
+  /// project_through_lens on every lane, NaN where there is no pixel; returns those lanes.
+  RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+    const T xc = V::madd(rt[2], z, V::madd(rt[1], y, V::madd(rt[0], x, rt[3])));
+    const T yc = V::madd(rt[6], z, V::madd(rt[5], y, V::madd(rt[4], x, rt[7])));
+    const T zc = V::madd(rt[10], z, V::madd(rt[9], y, V::madd(rt[8], x, rt[11])));
+    const T inv_z = V::div(V::set1(Scalar(1)), zc);
+    T xd, yd;
+    radial_tangential_distort<V>(k1, k2, p1, p2, k3, V::mul(xc, inv_z), V::mul(yc, inv_z), xd, yd);
+    u = V::madd(fx, xd, V::madd(skew, yd, cx));
+    v = V::madd(fy, yd, cy);
+    const typename V::mask invalid = V::invalid(inv_z, u, v);
+    u = V::nan_where(invalid, u);
+    v = V::nan_where(invalid, v);
+    return invalid;
+  }
+
+  T rt[12];
+  T fx, fy, cx, cy, skew;
+  T k1, k2, p1, p2, k3;
+};
+
+/// The lanes that project with a camera's rows.
+template <class Rows>
+struct lanes_for;
+template <class Scalar>
+struct lanes_for<PinholeRows<Scalar>> {
+  using type = PinholeLanes<Scalar>;
+};
+template <class Scalar>
+struct lanes_for<RadialTangentialRows<Scalar>> {
+  using type = RadialTangentialLanes<Scalar>;
+};
+
+template <class Rows>
+using lanes_t = typename lanes_for<Rows>::type;
+
+/// The tile loops of a camera's lanes: a tile of points through Lanes::project.
+template <class Lanes>
+struct Tiles : Lanes {
+  using Scalar = typename Lanes::scalar_type;
+  using V = typename Lanes::V;
+  using T = typename V::type;
+  template <class Rows>
+  explicit Tiles(const Rows& m) noexcept : Lanes(m) {}
 
   // One tile of structure-of-arrays points, u and v each written with streaming or with
   // normal stores; returns one bit per point with a pixel.
@@ -52,7 +134,7 @@ struct Tiles {
     std::uint32_t invalid_bits = 0;
     for (std::size_t i = 0; i < projection_tile; i += V::width) {
       T pu, pv;
-      const auto invalid = project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
+      const auto invalid = this->project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
       put<StreamU>(u + i, pu);
       put<StreamV>(v + i, pv);
       invalid_bits |= V::bits(invalid) << i;
@@ -68,7 +150,7 @@ struct Tiles {
     for (std::size_t i = 0; i < projection_tile; i += V::width) {
       T x, y, z, pu, pv;
       V::load_xyz(xyz + 3 * i, x, y, z);
-      const auto invalid = project(x, y, z, pu, pv);
+      const auto invalid = this->project(x, y, z, pu, pv);
       if constexpr (Stream) {
         V::stream_uv(uv + 2 * i, pu, pv);
       } else {
@@ -78,9 +160,6 @@ struct Tiles {
     }
     return ~invalid_bits & full_tile;
   }
-
-  T p[12];
-  T cx, cy;
 
  private:
   template <bool Stream>
@@ -135,8 +214,8 @@ struct ShiftedStream {
 /// They build their own Tiles: the callers' stays private to their loops, so that the
 /// compiler keeps the camera's rows in registers there (a store to u or v could otherwise
 /// overwrite an object whose address has escaped, as far as it knows).
-template <class Scalar>
-std::size_t partial_soa(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+template <class Rows, class Scalar>
+std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z,
                         std::size_t count, Scalar* u, Scalar* v) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
@@ -146,21 +225,21 @@ std::size_t partial_soa(const PinholeRows<Scalar>& m, const Scalar* x, const Sca
     ty[j] = j < count ? y[j] : nan;
     tz[j] = j < count ? z[j] : nan;
   }
-  const std::uint32_t bits = Tiles<Scalar>(m).template soa<false, false>(tx, ty, tz, tu, tv);
+  const std::uint32_t bits = Tiles<lanes_t<Rows>>(m).template soa<false, false>(tx, ty, tz, tu, tv);
   for (std::size_t j = 0; j < count; ++j) {
     u[j] = tu[j];
     v[j] = tv[j];
   }
   return simd::popcount(bits);
 }
-template <class Scalar>
-std::size_t partial_interleaved(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t count,
+template <class Rows, class Scalar>
+std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t count,
                                 Scalar* uv) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
   alignas(64) Scalar txyz[3 * tile], tuv[2 * tile];
   for (std::size_t j = 0; j < 3 * tile; ++j) txyz[j] = j < 3 * count ? xyz[j] : nan;
-  const std::uint32_t bits = Tiles<Scalar>(m).template interleaved<false>(txyz, tuv);
+  const std::uint32_t bits = Tiles<lanes_t<Rows>>(m).template interleaved<false>(txyz, tuv);
   for (std::size_t j = 0; j < 2 * count; ++j) uv[j] = tuv[j];
   return simd::popcount(bits);
 }
@@ -204,7 +283,7 @@ std::size_t sum_over_streamed_tiles(std::size_t begin, std::size_t n, std::size_
 template <class Scalar>
 struct SoaVectors {
   using V = vec<Scalar>;
-  using Ahead = typename Tiles<Scalar>::Ahead;
+  using Ahead = typename PinholeLanes<Scalar>::Ahead;
   RTF_ALWAYS_INLINE Ahead front(std::size_t at) const noexcept {
     return tiles.front(V::load(x + at), V::load(y + at), V::load(z + at));
   }
@@ -216,7 +295,7 @@ struct SoaVectors {
     V::store_nan_where(v + at, invalid, pv);
     return simd::popcount(V::bits(invalid));
   }
-  Tiles<Scalar> tiles;
+  Tiles<PinholeLanes<Scalar>> tiles;
   const Scalar* RTF_RESTRICT x;
   const Scalar* RTF_RESTRICT y;
   const Scalar* RTF_RESTRICT z;
@@ -227,7 +306,7 @@ struct SoaVectors {
 template <class Scalar>
 struct InterleavedVectors {
   using V = vec<Scalar>;
-  using Ahead = typename Tiles<Scalar>::Ahead;
+  using Ahead = typename PinholeLanes<Scalar>::Ahead;
   RTF_ALWAYS_INLINE Ahead front(std::size_t at) const noexcept {
     typename V::type x, y, z;
     V::load_xyz(xyz + 3 * at, x, y, z);
@@ -239,7 +318,7 @@ struct InterleavedVectors {
     V::store_uv(uv + 2 * at, V::nan_where(invalid, pu), V::nan_where(invalid, pv));
     return simd::popcount(V::bits(invalid));
   }
-  Tiles<Scalar> tiles;
+  Tiles<PinholeLanes<Scalar>> tiles;
   const Scalar* RTF_RESTRICT xyz;
   Scalar* RTF_RESTRICT uv;
 };
@@ -281,12 +360,13 @@ std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
 /// written with streaming stores after a prologue that aligns u to a cache line; v is
 /// streamed directly when that aligns it too, through ShiftedStream otherwise. (Normal
 /// stores are used when u or v is not aligned to its scalar.)
-template <class Scalar>
-std::size_t soa_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
+template <class Rows, class Scalar>
+std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
                        bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
-  const Tiles<Scalar> tiles(m);  // its address never escapes: see partial_soa
+  using Lanes = lanes_t<Rows>;
+  const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
@@ -316,7 +396,7 @@ std::size_t soa_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_RESTRICT 
     });
     for (auto& s : shifted) s.finish();
     simd::stream_fence();
-  } else if constexpr (vec<Scalar>::registers < 32) {  // see one_vector_ahead
+  } else if constexpr (vec<Scalar>::registers < 32 || !Lanes::splits_at_division) {  // see one_vector_ahead
     for (; i + tile <= n; i += tile) {
       valid += simd::popcount(tiles.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
     }
@@ -329,11 +409,12 @@ std::size_t soa_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_RESTRICT 
 }
 
 /// Interleaved, one thread: x0 y0 z0 x1 ... in, u0 v0 u1 ... out; streaming as above.
-template <class Scalar>
-std::size_t interleaved_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
+template <class Rows, class Scalar>
+std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
                                Scalar* RTF_RESTRICT uv, bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
-  const Tiles<Scalar> tiles(m);  // its address never escapes: see partial_soa
+  using Lanes = lanes_t<Rows>;
+  const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
@@ -344,7 +425,7 @@ std::size_t interleaved_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_R
       return simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
     });
     simd::stream_fence();
-  } else if constexpr (vec<Scalar>::registers < 32) {
+  } else if constexpr (vec<Scalar>::registers < 32 || !Lanes::splits_at_division) {
     for (; i + tile <= n; i += tile) {
       valid += simd::popcount(tiles.template interleaved<false>(xyz + 3 * i, uv + 2 * i));
     }
@@ -358,8 +439,8 @@ std::size_t interleaved_serial(const PinholeRows<Scalar>& m, const Scalar* RTF_R
 
 /// Structure of arrays on this instruction set, split across the OpenMP threads, each part
 /// walked by soa_serial (the dispatch calls soa_serial itself for a serial call).
-template <class Scalar>
-std::size_t soa_parallel(const PinholeRows<Scalar>& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
+template <class Rows, class Scalar>
+std::size_t soa_parallel(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
                          Scalar* u, Scalar* v, bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
@@ -367,8 +448,8 @@ std::size_t soa_parallel(const PinholeRows<Scalar>& m, const Scalar* x, const Sc
 }
 
 /// Interleaved on this instruction set, split across the threads, as soa_parallel.
-template <class Scalar>
-std::size_t interleaved_parallel(const PinholeRows<Scalar>& m, const Scalar* xyz, std::size_t n, Scalar* uv,
+template <class Rows, class Scalar>
+std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv,
                                  bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);

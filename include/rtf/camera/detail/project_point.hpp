@@ -5,30 +5,10 @@
 
 #include <Eigen/Core>
 
-#include <cmath>
-#include <type_traits>
-
+#include "rtf/camera/detail/lane.hpp"
 #include "rtf/camera/pixel.hpp"
 
-// a * b + c rounded once, in every path of the kernel (the scalar one with std::fma), when
-// the baseline has fused multiply-add; otherwise rounded twice, again in every path.
-#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
-#define RTF_SIMD_FMA 1
-#endif
-
 namespace rtf::detail {
-namespace simd {
-
-/// a * b + c for one scalar, rounded once exactly where the vector paths fuse it.
-template <class Scalar>
-inline Scalar madd(Scalar a, Scalar b, Scalar c) noexcept {
-#if defined(RTF_SIMD_FMA)
-  if constexpr (std::is_floating_point_v<Scalar>) return std::fma(a, b, c);
-#endif
-  return a * b + c;
-}
-
-}  // namespace simd
 
 /// One row (p0, p1, p2, p3) of a 3x4 map applied to (x, y, z, 1), as ((p0 x + p3) + p1 y) + p2 z.
 template <class Scalar>
@@ -109,6 +89,17 @@ inline bool project_point(const PinholeRows<Scalar>& m, Scalar x, Scalar y, Scal
   v = exists ? pv : no_pixel_coordinate<Scalar>();
   return exists;
 }
+
+/// What projecting through OpenCV's radial-tangential lens reads, once per call: [R | t]
+/// row-major, K's five numbers and the model's coefficients. The batched kernel's input; its
+/// single-point form is project_through_lens with RadialTangential::distort, whose operations
+/// the kernel repeats lane by lane.
+template <class Scalar>
+struct RadialTangentialRows {
+  Scalar rt[12];
+  Scalar fx, fy, cx, cy, skew;
+  Scalar k1, k2, p1, p2, k3;
+};
 
 /// The steps of a projection through a lens, which its Jacobians reuse.
 template <class Scalar>

@@ -55,6 +55,16 @@
 #define RTF_SIMD_ROUNDED(x) ((void)0)
 #endif
 
+// A product kept rounded on its own where the kernel's madd is a product and a sum (no FMA
+// in the baseline): a lens formula adds products to products, and g++ would otherwise fuse
+// one of them into an FMA inside a target region that has one. With FMA every sum is inside
+// a madd, and nothing is left to fuse.
+#if defined(RTF_SIMD_FMA)
+#define RTF_SIMD_ROUNDED_PRODUCT(x) ((void)0)
+#else
+#define RTF_SIMD_ROUNDED_PRODUCT(x) RTF_SIMD_ROUNDED(x)
+#endif
+
 namespace rtf::detail::simd {
 
 // Each namespace below has vec<float> and vec<double>, describing one vector register:
@@ -129,7 +139,11 @@ struct vec<double> {
     return _mm512_add_pd(product, c);
   }
 #endif
-  static type mul(type a, type b) { return _mm512_mul_pd(a, b); }
+  static type mul(type a, type b) {
+    type product = _mm512_mul_pd(a, b);
+    RTF_SIMD_ROUNDED_PRODUCT(product);
+    return product;
+  }
   static type div(type a, type b) { return _mm512_div_pd(a, b); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm512_cmp_pd_mask(madd(v, _mm512_setzero_pd(), mul(u, _mm512_setzero_pd())), inv_z, _CMP_NLT_UQ);
@@ -178,7 +192,11 @@ struct vec<float> {
     return _mm512_add_ps(product, c);
   }
 #endif
-  static type mul(type a, type b) { return _mm512_mul_ps(a, b); }
+  static type mul(type a, type b) {
+    type product = _mm512_mul_ps(a, b);
+    RTF_SIMD_ROUNDED_PRODUCT(product);
+    return product;
+  }
   static type div(type a, type b) { return _mm512_div_ps(a, b); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm512_cmp_ps_mask(madd(v, _mm512_setzero_ps(), mul(u, _mm512_setzero_ps())), inv_z, _CMP_NLT_UQ);
@@ -232,7 +250,11 @@ struct vec<double> {
     return _mm256_add_pd(product, c);
   }
 #endif
-  static type mul(type a, type b) { return _mm256_mul_pd(a, b); }
+  static type mul(type a, type b) {
+    type product = _mm256_mul_pd(a, b);
+    RTF_SIMD_ROUNDED_PRODUCT(product);
+    return product;
+  }
   static type div(type a, type b) { return _mm256_div_pd(a, b); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm256_cmp_pd(madd(v, _mm256_setzero_pd(), mul(u, _mm256_setzero_pd())), inv_z, _CMP_NLT_UQ);
@@ -280,7 +302,11 @@ struct vec<float> {
     return _mm256_add_ps(product, c);
   }
 #endif
-  static type mul(type a, type b) { return _mm256_mul_ps(a, b); }
+  static type mul(type a, type b) {
+    type product = _mm256_mul_ps(a, b);
+    RTF_SIMD_ROUNDED_PRODUCT(product);
+    return product;
+  }
   static type div(type a, type b) { return _mm256_div_ps(a, b); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm256_cmp_ps(madd(v, _mm256_setzero_ps(), mul(u, _mm256_setzero_ps())), inv_z, _CMP_NLT_UQ);
@@ -338,7 +364,11 @@ struct vec<double> {
     return _mm_add_pd(product, c);
   }
 #endif
-  static type mul(type a, type b) { return _mm_mul_pd(a, b); }
+  static type mul(type a, type b) {
+    type product = _mm_mul_pd(a, b);
+    RTF_SIMD_ROUNDED_PRODUCT(product);
+    return product;
+  }
   static type div(type a, type b) { return _mm_div_pd(a, b); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm_cmpnlt_pd(madd(v, _mm_setzero_pd(), mul(u, _mm_setzero_pd())), inv_z);
@@ -380,7 +410,11 @@ struct vec<float> {
     return _mm_add_ps(product, c);
   }
 #endif
-  static type mul(type a, type b) { return _mm_mul_ps(a, b); }
+  static type mul(type a, type b) {
+    type product = _mm_mul_ps(a, b);
+    RTF_SIMD_ROUNDED_PRODUCT(product);
+    return product;
+  }
   static type div(type a, type b) { return _mm_div_ps(a, b); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm_cmpnlt_ps(madd(v, _mm_setzero_ps(), mul(u, _mm_setzero_ps())), inv_z);
