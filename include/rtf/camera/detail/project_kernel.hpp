@@ -148,8 +148,8 @@ RTF_SIMD_END
 /// instruction set, split across threads or serial, streamed or not (project_kernel_tiles.hpp). Returns
 /// the number of valid pixels. Inputs and outputs must not overlap.
 template <class Rows, class Scalar>
-std::size_t project_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
-                        Scalar* u, Scalar* v, const ProjectionPolicy& policy = default_projection_policy()) noexcept {
+std::size_t project_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
+                        Scalar* v, const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   const bool parallel = n >= policy.parallel_above_points;
   switch (policy.isa) {

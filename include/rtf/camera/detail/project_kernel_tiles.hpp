@@ -215,8 +215,8 @@ struct ShiftedStream {
 /// compiler keeps the camera's rows in registers there (a store to u or v could otherwise
 /// overwrite an object whose address has escaped, as far as it knows).
 template <class Rows, class Scalar>
-std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z,
-                        std::size_t count, Scalar* u, Scalar* v) noexcept {
+std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t count, Scalar* u,
+                        Scalar* v) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
   alignas(64) Scalar tx[tile], ty[tile], tz[tile], tu[tile], tv[tile];
@@ -233,8 +233,7 @@ std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const S
   return simd::popcount(bits);
 }
 template <class Rows, class Scalar>
-std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t count,
-                                Scalar* uv) noexcept {
+std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t count, Scalar* uv) noexcept {
   constexpr std::size_t tile = projection_tile;
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
   alignas(64) Scalar txyz[3 * tile], tuv[2 * tile];
@@ -410,8 +409,8 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
 
 /// Interleaved, one thread: x0 y0 z0 x1 ... in, u0 v0 u1 ... out; streaming as above.
 template <class Rows, class Scalar>
-std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, std::size_t n,
-                               Scalar* RTF_RESTRICT uv, bool stream) noexcept {
+std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, std::size_t n, Scalar* RTF_RESTRICT uv,
+                               bool stream) noexcept {
   constexpr std::size_t tile = projection_tile;
   using Lanes = lanes_t<Rows>;
   const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
@@ -440,8 +439,8 @@ std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, st
 /// Structure of arrays on this instruction set, split across the OpenMP threads, each part
 /// walked by soa_serial (the dispatch calls soa_serial itself for a serial call).
 template <class Rows, class Scalar>
-std::size_t soa_parallel(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n,
-                         Scalar* u, Scalar* v, bool stream) noexcept {
+std::size_t soa_parallel(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
+                         Scalar* v, bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
   });
@@ -449,8 +448,7 @@ std::size_t soa_parallel(const Rows& m, const Scalar* x, const Scalar* y, const 
 
 /// Interleaved on this instruction set, split across the threads, as soa_parallel.
 template <class Rows, class Scalar>
-std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv,
-                                 bool stream) noexcept {
+std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv, bool stream) noexcept {
   return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
     return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
   });
