@@ -1,7 +1,9 @@
-// bench/projection.cpp: batched pinhole projection over N points, rtf's layouts against the
-// per-point Eigen Isometry3 loop, Eigen's batched one-liner, cv::projectPoints (when OpenCV
-// is found) and two floors measured in the same run: a streaming copy of the same bytes
-// (memory) and a loop of one division per point (arithmetic). With OpenMP, rtf's parallel
+// bench/projection.cpp: batched projection over N points, pinhole and through OpenCV's
+// radial-tangential lens, rtf's layouts against the per-point Eigen Isometry3 loop, Eigen's
+// batched one-liner, cv::projectPoints (when OpenCV is found; with the same lens for the
+// distorted ones), the single-point project in a loop, and two floors measured in the same
+// run: a streaming copy of the same bytes (memory) and a loop of one division per point
+// (arithmetic). With OpenMP, rtf's parallel
 // split is measured against the same copy on every thread (the all-core memory floor),
 // and a denormal-input run shows whether subnormal coordinates slow the kernel down.
 #include <benchmark/benchmark.h>
@@ -17,6 +19,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #if defined(_OPENMP)
@@ -34,16 +37,39 @@ namespace {
 RTF_FRAME(World);
 RTF_FRAME(Cam);
 
+// The lens of the distorted benchmarks: OpenCV's radial-tangential model with coefficients of
+// a typical wide lens (barrel distortion; those of OpenCV's calibration sample camera are of
+// this size).
 template <class S>
+rtf::RadialTangential<S> typical_lens() {
+  rtf::RadialTangential<S> lens;
+  lens.k1 = S(-0.28);
+  lens.k2 = S(0.07);
+  lens.p1 = S(1e-3);
+  lens.p2 = S(-5e-4);
+  lens.k3 = S(0.01);
+  return lens;
+}
+template <class S, class Lens>
+Lens lens_of() {
+  if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
+    return typical_lens<S>();
+  } else {
+    return Lens();
+  }
+}
+
+template <class S, class Lens = rtf::NoDistortion<S>>
 struct Scene {
-  rtf::Camera<Cam, World, S> camera;
+  rtf::Camera<Cam, World, S, Lens> camera;
   std::vector<S> xyz, x, y, z, uv, u, v;
   // `scale` multiplies every coordinate: min() / 4 makes them all subnormal.
   explicit Scene(std::size_t n, S scale = S(1))
       : camera(rtf::Intrinsics<S>(S(800), S(780), S(320), S(240)),
                rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.1, -0.2, 0.3),
                                           rtf::Vector<Cam>(0.1, -0.2, 4.0))
-                   .template cast<S>()),
+                   .template cast<S>(),
+               lens_of<S, Lens>()),
         xyz(3 * n),
         x(n),
         y(n),
@@ -71,10 +97,10 @@ void set_counters(benchmark::State& state, std::size_t n) {
                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-template <class S>
+template <class S, class Lens = rtf::NoDistortion<S>>
 void rtf_soa(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  Scene<S> s(n);
+  Scene<S, Lens> s(n);
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.camera.project(s.x.data(), s.y.data(), s.z.data(), n, s.u.data(), s.v.data()));
     benchmark::ClobberMemory();
@@ -98,12 +124,38 @@ void rtf_soa_one_output_buffer(benchmark::State& state) {
   set_counters<S>(state, n);
 }
 
-template <class S>
+template <class S, class Lens = rtf::NoDistortion<S>>
 void rtf_interleaved(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  Scene<S> s(n);
+  Scene<S, Lens> s(n);
   for (auto _ : state) {
     benchmark::DoNotOptimize(s.camera.project(s.xyz.data(), n, s.uv.data()));
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
+}
+
+// Through the radial-tangential lens (typical_lens), the batched calls and what a caller
+// without them writes: the single-point project in a loop.
+template <class S>
+void rtf_soa_radial_tangential(benchmark::State& state) {
+  rtf_soa<S, rtf::RadialTangential<S>>(state);
+}
+template <class S>
+void rtf_interleaved_radial_tangential(benchmark::State& state) {
+  rtf_interleaved<S, rtf::RadialTangential<S>>(state);
+}
+template <class S>
+void per_point_radial_tangential(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S, rtf::RadialTangential<S>> s(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const rtf::Pixel<S> px = s.camera.project(rtf::Point<World, S>(s.x[i], s.y[i], s.z[i]));
+      s.u[i] = px.u();
+      s.v[i] = px.v();
+    }
+    benchmark::DoNotOptimize(s.u.data());
     benchmark::ClobberMemory();
   }
   set_counters<S>(state, n);
@@ -190,10 +242,10 @@ void eigen_one_liner(benchmark::State& state) {
 }
 
 #if RTF_BENCH_HAVE_OPENCV
-template <class S>
+template <class S, class Lens = rtf::NoDistortion<S>>
 void opencv_project_points(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  Scene<S> s(n);
+  Scene<S, Lens> s(n);
   constexpr int type = sizeof(S) == 8 ? CV_64FC3 : CV_32FC3;
   const cv::Mat points(static_cast<int>(n), 1, type, s.xyz.data());
   const Eigen::Matrix<double, 3, 1> rvec_e =
@@ -205,13 +257,23 @@ void opencv_project_points(benchmark::State& state) {
   cv::Mat k(3, 3, CV_64F);
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) k.at<double>(r, c) = k_e(r, c);
+  cv::Mat distortion;  // empty: no distortion, as cv::noArray()
+  if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
+    const Lens& d = s.camera.distortion();
+    distortion = (cv::Mat_<double>(1, 5) << d.k1, d.k2, d.p1, d.p2, d.k3);
+  }
   cv::Mat out;
   for (auto _ : state) {
-    cv::projectPoints(points, rvec, tvec, k, cv::noArray(), out);
+    cv::projectPoints(points, rvec, tvec, k, distortion, out);
     benchmark::DoNotOptimize(out.data);
     benchmark::ClobberMemory();
   }
   set_counters<S>(state, n);
+}
+// With the same radial-tangential coefficients as rtf's distorted benchmarks.
+template <class S>
+void opencv_project_points_radial_tangential(benchmark::State& state) {
+  opencv_project_points<S, rtf::RadialTangential<S>>(state);
 }
 #endif
 
@@ -335,7 +397,16 @@ BENCHMARK_TEMPLATE(floor_divide, float)->Apply(sizes);
 #if RTF_BENCH_HAVE_OPENCV
 BENCHMARK_TEMPLATE(opencv_project_points, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(opencv_project_points_radial_tangential, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(opencv_project_points_radial_tangential, float)->Apply(sizes);
 #endif
+BENCHMARK_TEMPLATE(rtf_soa_radial_tangential, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_radial_tangential, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(per_point_radial_tangential, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_radial_tangential, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_radial_tangential, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(per_point_radial_tangential, float)->Apply(sizes);
+
 BENCHMARK_TEMPLATE(rtf_soa_denormal, double)->Arg(10'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(rtf_soa_denormal, float)->Arg(10'000)->Unit(benchmark::kMicrosecond);
 #if defined(_OPENMP)
@@ -365,6 +436,20 @@ const bool registered = [] {
         rtf_bench::compare(name(subject), name("floor_memory_copy"));
         rtf_bench::compare(name(subject), name("floor_divide"));
       }
+    }
+    // Through the lens: against OpenCV with the same coefficients, the per-point loop, rtf's
+    // own pinhole kernel and the memory floor.
+    for (const char* n : {"100", "1000", "10000", "100000", "1000000", "10000000"}) {
+      const auto name = [&](const char* kernel) { return std::string(kernel) + "<" + scalar + ">/" + n; };
+      for (const char* subject : {"rtf_soa_radial_tangential", "rtf_interleaved_radial_tangential"}) {
+#if RTF_BENCH_HAVE_OPENCV
+        rtf_bench::compare(name(subject), name("opencv_project_points_radial_tangential"));
+#endif
+        rtf_bench::compare(name(subject), name("per_point_radial_tangential"));
+        rtf_bench::compare(name(subject), name("floor_memory_copy"));
+      }
+      rtf_bench::compare(name("rtf_soa_radial_tangential"), name("rtf_soa"));
+      rtf_bench::compare(name("rtf_interleaved_radial_tangential"), name("rtf_interleaved"));
     }
     rtf_bench::compare(std::string("rtf_soa_denormal<") + scalar + ">/10000",
                        std::string("rtf_soa<") + scalar + ">/10000");
