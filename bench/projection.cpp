@@ -50,10 +50,23 @@ rtf::RadialTangential<S> typical_lens() {
   lens.k3 = S(0.01);
   return lens;
 }
+// The fisheye lens of the fisheye benchmarks: OpenCV's equidistant model with the small
+// corrections of a typical calibrated fisheye.
+template <class S>
+rtf::Fisheye<S> typical_fisheye() {
+  rtf::Fisheye<S> lens;
+  lens.k1 = S(-0.013);
+  lens.k2 = S(0.02);
+  lens.k3 = S(-0.01);
+  lens.k4 = S(0.002);
+  return lens;
+}
 template <class S, class Lens>
 Lens lens_of() {
   if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
     return typical_lens<S>();
+  } else if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
+    return typical_fisheye<S>();
   } else {
     return Lens();
   }
@@ -145,10 +158,10 @@ template <class S>
 void rtf_interleaved_radial_tangential(benchmark::State& state) {
   rtf_interleaved<S, rtf::RadialTangential<S>>(state);
 }
-template <class S>
-void per_point_radial_tangential(benchmark::State& state) {
+template <class S, class Lens>
+void per_point_through_lens(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  Scene<S, rtf::RadialTangential<S>> s(n);
+  Scene<S, Lens> s(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) {
       const rtf::Pixel<S> px = s.camera.project(rtf::Point<World, S>(s.x[i], s.y[i], s.z[i]));
@@ -159,6 +172,24 @@ void per_point_radial_tangential(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   set_counters<S>(state, n);
+}
+template <class S>
+void per_point_radial_tangential(benchmark::State& state) {
+  per_point_through_lens<S, rtf::RadialTangential<S>>(state);
+}
+
+// Through the fisheye lens (typical_fisheye), the same three.
+template <class S>
+void rtf_soa_fisheye(benchmark::State& state) {
+  rtf_soa<S, rtf::Fisheye<S>>(state);
+}
+template <class S>
+void rtf_interleaved_fisheye(benchmark::State& state) {
+  rtf_interleaved<S, rtf::Fisheye<S>>(state);
+}
+template <class S>
+void per_point_fisheye(benchmark::State& state) {
+  per_point_through_lens<S, rtf::Fisheye<S>>(state);
 }
 
 // The same kernel split across the OpenMP threads (Camera::project does this when rtf is
@@ -274,6 +305,32 @@ void opencv_project_points(benchmark::State& state) {
 template <class S>
 void opencv_project_points_radial_tangential(benchmark::State& state) {
   opencv_project_points<S, rtf::RadialTangential<S>>(state);
+}
+// cv::fisheye::projectPoints with typical_fisheye's coefficients.
+template <class S>
+void opencv_fisheye_project_points(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S, rtf::Fisheye<S>> s(n);
+  constexpr int type = sizeof(S) == 8 ? CV_64FC3 : CV_32FC3;
+  const cv::Mat points(static_cast<int>(n), 1, type, s.xyz.data());
+  const Eigen::Matrix<double, 3, 1> rvec_e =
+      s.camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
+  const Eigen::Matrix<double, 3, 1> tvec_e = s.camera.extrinsics().translation().eigen().template cast<double>();
+  const cv::Mat rvec = (cv::Mat_<double>(3, 1) << rvec_e.x(), rvec_e.y(), rvec_e.z());
+  const cv::Mat tvec = (cv::Mat_<double>(3, 1) << tvec_e.x(), tvec_e.y(), tvec_e.z());
+  const Eigen::Matrix3d k_e = s.camera.intrinsics().matrix().template cast<double>();
+  cv::Mat k(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) k.at<double>(r, c) = k_e(r, c);
+  const rtf::Fisheye<S>& d = s.camera.distortion();
+  const cv::Mat distortion = (cv::Mat_<double>(1, 4) << d.k1, d.k2, d.k3, d.k4);
+  cv::Mat out;
+  for (auto _ : state) {
+    cv::fisheye::projectPoints(points, out, rvec, tvec, k, distortion);
+    benchmark::DoNotOptimize(out.data);
+    benchmark::ClobberMemory();
+  }
+  set_counters<S>(state, n);
 }
 #endif
 
@@ -399,6 +456,8 @@ BENCHMARK_TEMPLATE(opencv_project_points, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points_radial_tangential, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points_radial_tangential, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(opencv_fisheye_project_points, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(opencv_fisheye_project_points, float)->Apply(sizes);
 #endif
 BENCHMARK_TEMPLATE(rtf_soa_radial_tangential, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved_radial_tangential, double)->Apply(sizes);
@@ -406,6 +465,12 @@ BENCHMARK_TEMPLATE(per_point_radial_tangential, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_soa_radial_tangential, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved_radial_tangential, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_radial_tangential, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_fisheye, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_fisheye, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(per_point_fisheye, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_fisheye, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_fisheye, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(per_point_fisheye, float)->Apply(sizes);
 
 BENCHMARK_TEMPLATE(rtf_soa_denormal, double)->Arg(10'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(rtf_soa_denormal, float)->Arg(10'000)->Unit(benchmark::kMicrosecond);
@@ -450,6 +515,15 @@ const bool registered = [] {
       }
       rtf_bench::compare(name("rtf_soa_radial_tangential"), name("rtf_soa"));
       rtf_bench::compare(name("rtf_interleaved_radial_tangential"), name("rtf_interleaved"));
+      for (const char* subject : {"rtf_soa_fisheye", "rtf_interleaved_fisheye"}) {
+#if RTF_BENCH_HAVE_OPENCV
+        rtf_bench::compare(name(subject), name("opencv_fisheye_project_points"));
+#endif
+        rtf_bench::compare(name(subject), name("per_point_fisheye"));
+        rtf_bench::compare(name(subject), name("floor_memory_copy"));
+      }
+      rtf_bench::compare(name("rtf_soa_fisheye"), name("rtf_soa"));
+      rtf_bench::compare(name("rtf_interleaved_fisheye"), name("rtf_interleaved"));
     }
     rtf_bench::compare(std::string("rtf_soa_denormal<") + scalar + ">/10000",
                        std::string("rtf_soa<") + scalar + ">/10000");

@@ -30,7 +30,12 @@ rtf_add_kernel_test(native)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   rtf_add_kernel_test(optimized OPTIONS -O2)
 endif()
-rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
+# The portable build is the plain C++ loop alone; the native build runs that same loop too
+# (the scalar kernel is one of the paths every build tests), so a sanitizer build, whose
+# checks do not depend on which other kernels were compiled, leaves the portable build out.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
+endif()
 
 # The native build compiles the AVX and AVX-512 tiles too and runs each the CPU has; the avx2
 # and avx512 builds add the baseline compiled for those sets, which a sanitizer build (whose

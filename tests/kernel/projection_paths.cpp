@@ -85,25 +85,38 @@ rtf::detail::PinholeRows<S> rows_of(const rtf::Camera<Camera, World, S>& camera)
   return rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics());
 }
 
-// The scene's camera with OpenCV's radial-tangential lens, coefficients drawn in the range of
-// real lenses (barrel and pincushion, some tangential).
+// The scene's camera with one of OpenCV's lenses, coefficients drawn in the range of real
+// lenses (radial-tangential: barrel and pincushion, some tangential; fisheye: an equidistant
+// lens' small corrections).
 template <class S>
-rtf::Camera<Camera, World, S, rtf::RadialTangential<S>> with_lens(const rtf::Camera<Camera, World, S>& camera,
-                                                                  Random& random) {
+rtf::RadialTangential<S> random_lens(Random& random, rtf::RadialTangential<S>) {
   rtf::RadialTangential<S> lens;
   lens.k1 = S(random.uniform(-0.4, 0.2));
   lens.k2 = S(random.uniform(-0.1, 0.2));
   lens.p1 = S(random.uniform(-2e-3, 2e-3));
   lens.p2 = S(random.uniform(-2e-3, 2e-3));
   lens.k3 = S(random.uniform(-0.05, 0.05));
-  return rtf::Camera<Camera, World, S, rtf::RadialTangential<S>>(camera.intrinsics(), camera.extrinsics(), lens);
+  return lens;
+}
+template <class S>
+rtf::Fisheye<S> random_lens(Random& random, rtf::Fisheye<S>) {
+  rtf::Fisheye<S> lens;
+  lens.k1 = S(random.uniform(-0.1, 0.1));
+  lens.k2 = S(random.uniform(-0.05, 0.05));
+  lens.k3 = S(random.uniform(-0.01, 0.01));
+  lens.k4 = S(random.uniform(-0.005, 0.005));
+  return lens;
+}
+template <class Lens, class S>
+rtf::Camera<Camera, World, S, Lens> with_lens(const rtf::Camera<Camera, World, S>& camera, Random& random) {
+  return rtf::Camera<Camera, World, S, Lens>(camera.intrinsics(), camera.extrinsics(), random_lens(random, Lens()));
 }
 
-// What the kernel reads for a camera: its PinholeRows without a lens, its RadialTangentialRows
-// with one (the numbers Camera::lens_rows gives the public calls).
-template <class S>
-rtf::detail::RadialTangentialRows<S> rows_of(const rtf::Camera<Camera, World, S, rtf::RadialTangential<S>>& camera) {
-  return rtf::detail::radial_tangential_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion());
+// What the kernel reads for a camera: its PinholeRows without a lens, its LensRows
+// with one (detail::lens_rows, what the public calls give the kernel).
+template <class S, class Lens>
+rtf::detail::LensRows<S, Lens> rows_of(const rtf::Camera<Camera, World, S, Lens>& camera) {
+  return rtf::detail::lens_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion());
 }
 
 // The single-point answer for every point of a scene, which every path must reproduce.
@@ -227,8 +240,16 @@ TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float
 TEMPLATE_TEST_CASE("every projection path through a radial-tangential lens gives the single-point bits", "", float,
                    double) {
   Random random(13);
-  check_every_path<TestType>(random,
-                             [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens(c, random); });
+  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::RadialTangential<TestType>>(c, random);
+  });
+}
+
+TEMPLATE_TEST_CASE("every projection path through a fisheye lens gives the single-point bits", "", float, double) {
+  Random random(14);
+  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::Fisheye<TestType>>(c, random);
+  });
 }
 
 TEST_CASE("the widest kernel the CPU runs is the default, and the portable one is always there") {
@@ -269,7 +290,8 @@ TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default
       }
     };
     check(s.camera);
-    check(with_lens(s.camera, random));
+    check(with_lens<rtf::RadialTangential<TestType>>(s.camera, random));
+    check(with_lens<rtf::Fisheye<TestType>>(s.camera, random));
   }
 }
 
@@ -447,9 +469,10 @@ TEMPLATE_TEST_CASE("a pixel with one coordinate that overflows is not a pixel, o
   }
 }
 
-TEST_CASE("batched radial-tangential projection agrees with cv2.projectPoints on every kernel") {
-  // tests/data/camera_distortion.csv (tests/data/generate_camera.py): 20 radial-tangential
-  // cameras with 25 points each, and OpenCV's pixels for them.
+TEST_CASE("batched projection through a lens agrees with cv2.projectPoints on every kernel") {
+  // tests/data/camera_distortion.csv (tests/data/generate_camera.py): 20 radial-tangential and
+  // 20 fisheye cameras with 25 points each, and OpenCV's pixels for them (cv2.projectPoints,
+  // cv2.fisheye.projectPoints).
   struct Batch {
     std::vector<double> fields;  // the camera's columns of its first row
     std::vector<double> x, y, z, u, v;
@@ -458,7 +481,6 @@ TEST_CASE("batched radial-tangential projection agrees with cv2.projectPoints on
   for (const auto& row : read_csv("camera_distortion.csv")) {
     std::vector<double> f;
     for (std::size_t i = 1; i < row.size(); ++i) f.push_back(std::stod(row[i]));
-    if (f[0] == 1.0) continue;  // fisheye
     Batch& b = batches[row[0]];
     if (b.fields.empty()) b.fields = f;
     b.x.push_back(f[17]);
@@ -467,15 +489,8 @@ TEST_CASE("batched radial-tangential projection agrees with cv2.projectPoints on
     b.u.push_back(f[20]);
     b.v.push_back(f[21]);
   }
-  REQUIRE(batches.size() == 20);
-  for (const auto& [name, b] : batches) {
-    const std::vector<double>& f = b.fields;
-    const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
-        rtf::Intrinsics<double>(f[1], f[2], f[3], f[4], f[5]),
-        rtf::Transform<Camera, World>(
-            rtf::Rotation<Camera, World>::from_rotation_vector(Eigen::Vector3d(f[11], f[12], f[13])),
-            rtf::Vector<Camera>(f[14], f[15], f[16])),
-        {f[6], f[7], f[8], f[9], f[10]});
+  REQUIRE(batches.size() == 40);
+  const auto check = [](const std::string& name, const auto& camera, const Batch& b) {
     const std::size_t n = b.x.size();
     for (const rtf::detail::simd::Isa isa : runnable_isas()) {
       CAPTURE(name, rtf::detail::simd::isa_name(isa));
@@ -487,5 +502,23 @@ TEST_CASE("batched radial-tangential projection agrees with cv2.projectPoints on
         CHECK(std::abs(v[i] - b.v[i]) < 1e-9);
       }
     }
+  };
+  int fisheye = 0;
+  for (const auto& [name, b] : batches) {
+    const std::vector<double>& f = b.fields;
+    const rtf::Intrinsics<double> k(f[1], f[2], f[3], f[4], f[5]);
+    const rtf::Transform<Camera, World> extrinsics(
+        rtf::Rotation<Camera, World>::from_rotation_vector(Eigen::Vector3d(f[11], f[12], f[13])),
+        rtf::Vector<Camera>(f[14], f[15], f[16]));
+    if (f[0] == 1.0) {
+      check(name, rtf::Camera<Camera, World, double, rtf::Fisheye<double>>(k, extrinsics, {f[6], f[7], f[8], f[9]}), b);
+      ++fisheye;
+    } else {
+      check(name,
+            rtf::Camera<Camera, World, double, rtf::RadialTangential<double>>(k, extrinsics,
+                                                                              {f[6], f[7], f[8], f[9], f[10]}),
+            b);
+    }
   }
+  CHECK(fisheye == 20);
 }

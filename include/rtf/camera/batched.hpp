@@ -11,7 +11,7 @@ namespace rtf::detail {
 
 /// Camera's batched calls, on the kernel of rtf/camera/detail/project_kernel.hpp (float
 /// and double; the widest instruction set the CPU has, chosen at run time), for a camera's
-/// rows: PinholeRows without a lens, RadialTangentialRows with OpenCV's radial-tangential one.
+/// rows: PinholeRows without a lens, LensRows with OpenCV's radial-tangential or fisheye one.
 template <class Scalar>
 struct batched_kernel {
   static constexpr bool available = true;

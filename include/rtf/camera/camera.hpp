@@ -40,26 +40,21 @@ struct batched_projection {
   static constexpr bool available = false;
 };
 
-/// What the batched kernel reads to project through a radial-tangential lens: [R | t]
-/// row-major, K, the coefficients: the numbers Camera's single-point projection through the
-/// lens uses, so that the kernel repeats its operations on them.
-template <class Cam, class World, class Scalar>
-RadialTangentialRows<Scalar> radial_tangential_rows(const Intrinsics<Scalar>& k,
-                                                    const Transform<Cam, World, Scalar>& extrinsics,
-                                                    const RadialTangential<Scalar>& lens) {
+/// What the batched kernel reads to project through a lens: [R | t] row-major, K, the model:
+/// the numbers Camera's single-point projection through the lens uses, so that the kernel
+/// repeats its operations on them.
+template <class Cam, class World, class Scalar, class Lens>
+LensRows<Scalar, Lens> lens_rows(const Intrinsics<Scalar>& k, const Transform<Cam, World, Scalar>& extrinsics,
+                                 const Lens& lens) {
   const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics.matrix3x4();
-  RadialTangentialRows<Scalar> m{};
+  LensRows<Scalar, Lens> m{};
   for (int i = 0; i < 12; ++i) m.rt[i] = rt.data()[i];
   m.fx = k.fx();
   m.fy = k.fy();
   m.cx = k.cx();
   m.cy = k.cy();
   m.skew = k.skew();
-  m.k1 = lens.k1;
-  m.k2 = lens.k2;
-  m.p1 = lens.p1;
-  m.p2 = lens.p2;
-  m.k3 = lens.k3;
+  m.lens = lens;
   return m;
 }
 
@@ -330,9 +325,8 @@ class Camera {
   /// interleaved (u0 v0 u1 ...), in caller memory. Returns how many are valid; the
   /// others get (NaN, NaN). xyz and uv must not overlap.
   ///
-  /// Without distortion and with RadialTangential this is the batched kernel of
-  /// <rtf/camera/batched.hpp>, which the call needs (Fisheye loops over the single-point
-  /// project): the single-point operations, one reciprocal per point, vector tiles for
+  /// This is the batched kernel of <rtf/camera/batched.hpp>, which the call needs, without a
+  /// lens and with RadialTangential or Fisheye: the single-point operations, one reciprocal per point, vector tiles for
   /// the widest unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and
   /// clang++; plain C++ on other CPUs), no allocation. Outputs of
   /// RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache; with
@@ -342,7 +336,7 @@ class Camera {
   std::size_t project(const Scalar* xyz, std::size_t n, Scalar* uv) const {
     static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
     if constexpr (has_batched_lens) {
-      return Kernel::interleaved(detail::radial_tangential_rows(k_, extrinsics_, distortion_), xyz, n, uv);
+      return Kernel::interleaved(detail::lens_rows(k_, extrinsics_, distortion_), xyz, n, uv);
     } else if constexpr (has_distortion) {
       std::size_t valid = 0;
       for (std::size_t i = 0; i < n; ++i) {
@@ -361,7 +355,7 @@ class Camera {
   std::size_t project(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u, Scalar* v) const {
     static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
     if constexpr (has_batched_lens) {
-      return Kernel::soa(detail::radial_tangential_rows(k_, extrinsics_, distortion_), x, y, z, n, u, v);
+      return Kernel::soa(detail::lens_rows(k_, extrinsics_, distortion_), x, y, z, n, u, v);
     } else if constexpr (has_distortion) {
       std::size_t valid = 0;
       for (std::size_t i = 0; i < n; ++i) valid += store(project(Point<World, Scalar>(x[i], y[i], z[i])), u[i], v[i]);
@@ -458,7 +452,8 @@ class Camera {
   }
 
   // Lens models the batched kernel runs in vector tiles (the others loop over project).
-  static constexpr bool has_batched_lens = std::is_same_v<Distortion, RadialTangential<Scalar>>;
+  static constexpr bool has_batched_lens =
+      std::is_same_v<Distortion, RadialTangential<Scalar>> || std::is_same_v<Distortion, Fisheye<Scalar>>;
 
   // The projection through the lens model, step by step (rtf/camera/detail/project_point.hpp).
   detail::LensProjection<Scalar> through_lens(const Point<World, Scalar>& p) const {

@@ -130,8 +130,11 @@ Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Sca
 }  // namespace detail
 
 namespace detail {
-// radial_tangential_distort, for one point (the kernel's tiles include it once per vector unit).
+// radial_tangential_distort and fisheye_distort, for one point (the kernel's tiles include them
+// once per vector unit).
+#define RTF_DETAIL_LENS_FORMULAS 1
 #include "rtf/camera/detail/lens_formulas.hpp"
+#undef RTF_DETAIL_LENS_FORMULAS
 }  // namespace detail
 
 /// OpenCV's radial-tangential (Brown-Conrady) model with coefficients (k1, k2, p1, p2, k3):
@@ -208,7 +211,13 @@ struct Fisheye {
     return theta_d(atan(r)) / r;
   }
 
-  Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const { return p * scale(p.norm()); }
+  /// The distorted point, in the order of operations detail::fisheye_distort documents (the
+  /// batched projection's; its atan is detail::atan_of_nonnegative, within 2 ulp of std::atan).
+  Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const {
+    Eigen::Matrix<Scalar, 2, 1> out;
+    detail::fisheye_distort<detail::ScalarLane<Scalar>, Scalar>(k1, k2, k3, k4, p.x(), p.y(), out.x(), out.y());
+    return out;
+  }
 
   /// d distort / d (x, y) = s I + (ds/dr) p p^T / r.
   Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {

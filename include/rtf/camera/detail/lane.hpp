@@ -32,10 +32,19 @@ inline Scalar madd(Scalar a, Scalar b, Scalar c) noexcept {
 template <class Scalar>
 struct ScalarLane {
   using type = Scalar;
-  /// A small integer constant (exact in every scalar type).
+  using mask = bool;
+  /// A constant: a small integer (exact in every scalar type), or a Scalar.
   static Scalar set1(int a) { return Scalar(a); }
+  static Scalar set1(const Scalar& a) { return a; }
   static Scalar mul(Scalar a, Scalar b) { return a * b; }
   static Scalar madd(Scalar a, Scalar b, Scalar c) { return simd::madd(a, b, c); }
+  static Scalar div(Scalar a, Scalar b) { return a / b; }
+  static Scalar sqrt(Scalar a) {
+    using std::sqrt;
+    return sqrt(a);
+  }
+  static bool less(const Scalar& a, const Scalar& b) { return a < b; }
+  static Scalar select(bool m, Scalar a, Scalar b) { return m ? a : b; }
 };
 
 }  // namespace rtf::detail

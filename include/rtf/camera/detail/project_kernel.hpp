@@ -15,6 +15,7 @@
 
 #include "rtf/camera/detail/project_point.hpp"
 #include "rtf/camera/detail/simd.hpp"
+#include "rtf/camera/distortion.hpp"
 
 #if defined(RTF_ENABLE_OPENMP) && !defined(_OPENMP)
 #error \

@@ -9,7 +9,9 @@
 #if defined(RTF_DETAIL_PROJECTION_TILES)
 
 // The lens models' formulas, compiled for this instruction set's vectors.
+#define RTF_DETAIL_LENS_FORMULAS 1
 #include "rtf/camera/detail/lens_formulas.hpp"
+#undef RTF_DETAIL_LENS_FORMULAS
 
 /// A camera without a lens: its rows and principal point broadcast once, and project_point's
 /// operations lane by lane.
@@ -55,29 +57,51 @@ struct PinholeLanes {
   T cx, cy;
 };
 
-/// A camera with OpenCV's radial-tangential lens: [R | t], K and the coefficients broadcast
-/// once, and project_through_lens with RadialTangential::distort lane by lane (the same
-/// operations: the rows, one reciprocal, the normalized point by two products,
-/// radial_tangential_distort, then K). The lens model is computed for points behind the
-/// camera too, which the single-point call skips: their pixel does not exist either way.
+/// A lens model's coefficients broadcast once, and its distort lane by lane (lens_formulas.hpp).
+template <class Scalar, class Lens>
+struct ModelLanes;
 template <class Scalar>
-struct RadialTangentialLanes {
+struct ModelLanes<Scalar, RadialTangential<Scalar>> {
+  using V = vec<Scalar>;
+  using T = typename V::type;
+  explicit ModelLanes(const RadialTangential<Scalar>& m) noexcept
+      : k1(V::set1(m.k1)), k2(V::set1(m.k2)), p1(V::set1(m.p1)), p2(V::set1(m.p2)), k3(V::set1(m.k3)) {}
+  RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
+    radial_tangential_distort<V>(k1, k2, p1, p2, k3, x, y, xd, yd);
+  }
+  T k1, k2, p1, p2, k3;
+};
+template <class Scalar>
+struct ModelLanes<Scalar, Fisheye<Scalar>> {
+  using V = vec<Scalar>;
+  using T = typename V::type;
+  explicit ModelLanes(const Fisheye<Scalar>& m) noexcept
+      : k1(V::set1(m.k1)), k2(V::set1(m.k2)), k3(V::set1(m.k3)), k4(V::set1(m.k4)) {}
+  RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
+    fisheye_distort<V, Scalar>(k1, k2, k3, k4, x, y, xd, yd);
+  }
+  T k1, k2, k3, k4;
+};
+
+/// A camera with a lens (OpenCV's radial-tangential or fisheye model): [R | t], K and the
+/// model broadcast once, and project_through_lens with the model's distort lane by lane (the
+/// same operations: the rows, one reciprocal, the normalized point by two products, the
+/// model, then K). The model is computed for points behind the camera too, which the
+/// single-point call skips: their pixel does not exist either way.
+template <class Scalar, class Lens>
+struct LensLanes {
   using scalar_type = Scalar;
   using V = vec<Scalar>;
   using T = typename V::type;
   static constexpr bool splits_at_division = false;
 
-  explicit RadialTangentialLanes(const RadialTangentialRows<Scalar>& m) noexcept
+  explicit LensLanes(const LensRows<Scalar, Lens>& m) noexcept
       : fx(V::set1(m.fx)),
         fy(V::set1(m.fy)),
         cx(V::set1(m.cx)),
         cy(V::set1(m.cy)),
         skew(V::set1(m.skew)),
-        k1(V::set1(m.k1)),
-        k2(V::set1(m.k2)),
-        p1(V::set1(m.p1)),
-        p2(V::set1(m.p2)),
-        k3(V::set1(m.k3)) {
+        model(m.lens) {
     for (int i = 0; i < 12; ++i) rt[i] = V::set1(m.rt[i]);
   }
 
@@ -88,7 +112,7 @@ struct RadialTangentialLanes {
     const T zc = V::madd(rt[10], z, V::madd(rt[9], y, V::madd(rt[8], x, rt[11])));
     const T inv_z = V::div(V::set1(Scalar(1)), zc);
     T xd, yd;
-    radial_tangential_distort<V>(k1, k2, p1, p2, k3, V::mul(xc, inv_z), V::mul(yc, inv_z), xd, yd);
+    model.distort(V::mul(xc, inv_z), V::mul(yc, inv_z), xd, yd);
     u = V::madd(fx, xd, V::madd(skew, yd, cx));
     v = V::madd(fy, yd, cy);
     const typename V::mask invalid = V::invalid(inv_z, u, v);
@@ -99,7 +123,7 @@ struct RadialTangentialLanes {
 
   T rt[12];
   T fx, fy, cx, cy, skew;
-  T k1, k2, p1, p2, k3;
+  ModelLanes<Scalar, Lens> model;
 };
 
 /// The lanes that project with a camera's rows.
@@ -109,9 +133,9 @@ template <class Scalar>
 struct lanes_for<PinholeRows<Scalar>> {
   using type = PinholeLanes<Scalar>;
 };
-template <class Scalar>
-struct lanes_for<RadialTangentialRows<Scalar>> {
-  using type = RadialTangentialLanes<Scalar>;
+template <class Scalar, class Lens>
+struct lanes_for<LensRows<Scalar, Lens>> {
+  using type = LensLanes<Scalar, Lens>;
 };
 
 template <class Rows>

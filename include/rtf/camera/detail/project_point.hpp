@@ -90,15 +90,15 @@ inline bool project_point(const PinholeRows<Scalar>& m, Scalar x, Scalar y, Scal
   return exists;
 }
 
-/// What projecting through OpenCV's radial-tangential lens reads, once per call: [R | t]
-/// row-major, K's five numbers and the model's coefficients. The batched kernel's input; its
-/// single-point form is project_through_lens with RadialTangential::distort, whose operations
-/// the kernel repeats lane by lane.
-template <class Scalar>
-struct RadialTangentialRows {
+/// What projecting through a lens reads, once per call: [R | t] row-major, K's five numbers
+/// and the lens model (RadialTangential or Fisheye, its coefficients). The batched kernel's
+/// input; its single-point form is project_through_lens with the model's distort, whose
+/// operations the kernel repeats lane by lane.
+template <class Scalar, class Lens>
+struct LensRows {
   Scalar rt[12];
   Scalar fx, fy, cx, cy, skew;
-  Scalar k1, k2, p1, p2, k3;
+  Lens lens;
 };
 
 /// The steps of a projection through a lens, which its Jacobians reuse.

@@ -69,7 +69,8 @@ namespace rtf::detail::simd {
 
 // Each namespace below has vec<float> and vec<double>, describing one vector register:
 //   width, registers (how many the instruction set has), type, mask, set1, load,
-//   madd (a * b + c), div, mul, invalid (the lanes without a pixel, !(v * 0 + u * 0 < 1 / z):
+//   madd (a * b + c), div, mul, sqrt, less (a < b, false for NaN), select (a where the mask
+//   is set, else b), invalid (the lanes without a pixel, !(v * 0 + u * 0 < 1 / z):
 //   see pixel_exists), nan_where (all bits set, a NaN, in the masked lanes), bits (one
 //   bit per lane), load_xyz (width interleaved points into x, y, z), store/stream,
 //   store_uv/stream_uv (u, v interleaved; stream bypasses the cache). The AVX-512 vectors
@@ -145,6 +146,11 @@ struct vec<double> {
     return product;
   }
   static type div(type a, type b) { return _mm512_div_pd(a, b); }
+  // The masked form with every lane set: g++ 12's _mm512_sqrt_pd reads an undefined vector
+  // and warns (-Wuninitialized) wherever it is inlined.
+  static type sqrt(type a) { return _mm512_mask_sqrt_pd(a, static_cast<mask>(0xff), a); }
+  static mask less(type a, type b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+  static type select(mask m, type a, type b) { return _mm512_mask_blend_pd(m, b, a); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm512_cmp_pd_mask(madd(v, _mm512_setzero_pd(), mul(u, _mm512_setzero_pd())), inv_z, _CMP_NLT_UQ);
   }
@@ -198,6 +204,9 @@ struct vec<float> {
     return product;
   }
   static type div(type a, type b) { return _mm512_div_ps(a, b); }
+  static type sqrt(type a) { return _mm512_mask_sqrt_ps(a, static_cast<mask>(0xffff), a); }
+  static mask less(type a, type b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  static type select(mask m, type a, type b) { return _mm512_mask_blend_ps(m, b, a); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm512_cmp_ps_mask(madd(v, _mm512_setzero_ps(), mul(u, _mm512_setzero_ps())), inv_z, _CMP_NLT_UQ);
   }
@@ -256,6 +265,9 @@ struct vec<double> {
     return product;
   }
   static type div(type a, type b) { return _mm256_div_pd(a, b); }
+  static type sqrt(type a) { return _mm256_sqrt_pd(a); }
+  static mask less(type a, type b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+  static type select(mask m, type a, type b) { return _mm256_blendv_pd(b, a, m); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm256_cmp_pd(madd(v, _mm256_setzero_pd(), mul(u, _mm256_setzero_pd())), inv_z, _CMP_NLT_UQ);
   }
@@ -308,6 +320,9 @@ struct vec<float> {
     return product;
   }
   static type div(type a, type b) { return _mm256_div_ps(a, b); }
+  static type sqrt(type a) { return _mm256_sqrt_ps(a); }
+  static mask less(type a, type b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static type select(mask m, type a, type b) { return _mm256_blendv_ps(b, a, m); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm256_cmp_ps(madd(v, _mm256_setzero_ps(), mul(u, _mm256_setzero_ps())), inv_z, _CMP_NLT_UQ);
   }
@@ -370,6 +385,9 @@ struct vec<double> {
     return product;
   }
   static type div(type a, type b) { return _mm_div_pd(a, b); }
+  static type sqrt(type a) { return _mm_sqrt_pd(a); }
+  static mask less(type a, type b) { return _mm_cmplt_pd(a, b); }
+  static type select(mask m, type a, type b) { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm_cmpnlt_pd(madd(v, _mm_setzero_pd(), mul(u, _mm_setzero_pd())), inv_z);
   }
@@ -416,6 +434,9 @@ struct vec<float> {
     return product;
   }
   static type div(type a, type b) { return _mm_div_ps(a, b); }
+  static type sqrt(type a) { return _mm_sqrt_ps(a); }
+  static mask less(type a, type b) { return _mm_cmplt_ps(a, b); }
+  static type select(mask m, type a, type b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
   static mask invalid(type inv_z, type u, type v) {
     return _mm_cmpnlt_ps(madd(v, _mm_setzero_ps(), mul(u, _mm_setzero_ps())), inv_z);
   }
@@ -460,6 +481,12 @@ struct vec {
   static type madd(type a, type b, type c) { return simd::madd(a, b, c); }
   static type mul(type a, type b) { return a * b; }
   static type div(type a, type b) { return a / b; }
+  static type sqrt(type a) {
+    using std::sqrt;
+    return sqrt(a);
+  }
+  static mask less(type a, type b) { return a < b; }
+  static type select(mask m, type a, type b) { return m ? a : b; }
   static mask invalid(type inv_z, type u, type v) { return !(madd(v, Scalar(0), u * Scalar(0)) < inv_z); }
   static type nan_where(mask m, type a) { return m ? no_pixel_coordinate<Scalar>() : a; }
   static unsigned bits(mask m) { return m ? 1u : 0u; }
