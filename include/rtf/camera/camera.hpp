@@ -294,8 +294,9 @@ class Camera {
   /// The pixel of a world point, or (NaN, NaN) if it has none: if it is not in front of
   /// the camera (camera-frame z <= 0, infinite or NaN) or its pixel is not finite. Every projection
   /// call (this one, try_project, project_with_jacobians and the batched ones) evaluates
-  /// the same operations in the same order (rtf/camera/detail/project_point.hpp): one point
-  /// gets the same bits, and the same validity, from each.
+  /// the same operations in the same order (rtf/camera/detail/project_point.hpp, and through
+  /// a lens rtf/camera/detail/lens_formulas.hpp): one point gets the same bits, and the same
+  /// validity, from each.
   Pixel<Scalar> project(const Point<World, Scalar>& p) const {
     if constexpr (has_distortion) {
       const detail::LensProjection<Scalar> steps = through_lens(p);
@@ -326,8 +327,9 @@ class Camera {
   /// others get (NaN, NaN). xyz and uv must not overlap.
   ///
   /// This is the batched kernel of <rtf/camera/batched.hpp>, which the call needs, without a
-  /// lens and with RadialTangential or Fisheye: the single-point operations, one reciprocal per point, vector tiles for
-  /// the widest unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and
+  /// lens and with RadialTangential or Fisheye (any other lens model loops over the
+  /// single-point project): the single-point operations, one reciprocal per point, vector
+  /// tiles for the widest unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and
   /// clang++; plain C++ on other CPUs), no allocation. Outputs of
   /// RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache; with
   /// RTF_ENABLE_OPENMP, batches of RTF_PROJECTION_PARALLEL_POINTS (131072) or more are
