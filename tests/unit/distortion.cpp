@@ -3,6 +3,7 @@
 #include <rtf/camera/camera.hpp>
 #include <rtf/camera/distortion.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -188,6 +189,40 @@ TEST_CASE("distortion: distorted cameras agree with cv2.projectPoints and its in
     }
   }
   CHECK(undistort_checked == 750);
+}
+
+TEMPLATE_TEST_CASE("distortion: the fisheye's atan is within 1 ulp of the correctly rounded atan", "", float, double) {
+  // detail::atan_of_nonnegative (Fisheye::distort's, and the batched kernel's): against
+  // std::atan in long double rounded to the scalar, over 2^-40 .. 2^41 and at its switches.
+  using S = TestType;
+  const auto ulps = [](S mine, S reference) {
+    const S next = std::nextafter(std::fabs(reference), std::numeric_limits<S>::infinity());
+    return static_cast<double>(std::fabs(static_cast<long double>(mine) - static_cast<long double>(reference)) /
+                               static_cast<long double>(next - std::fabs(reference)));
+  };
+  const auto atan_of = [](S x) { return rtf::detail::atan_of_nonnegative<rtf::detail::ScalarLane<S>, S>(x); };
+  Random random;
+  double worst = 0;
+  for (int e = -40; e <= 40; ++e) {
+    for (int i = 0; i < 500; ++i) {
+      const S x = static_cast<S>(std::ldexp(random.uniform(0.5, 1.0), e));
+      worst = std::max(worst, ulps(atan_of(x), static_cast<S>(std::atan(static_cast<long double>(x)))));
+    }
+  }
+  const S switches[] = {S(0.66),
+                        std::nextafter(S(0.66), S(1)),
+                        S(2.4142135623730950488L),
+                        std::nextafter(S(2.4142135623730950488L), S(3)),
+                        S(1),
+                        std::numeric_limits<S>::max(),
+                        std::numeric_limits<S>::denorm_min()};
+  for (const S x : switches) {
+    worst = std::max(worst, ulps(atan_of(x), static_cast<S>(std::atan(static_cast<long double>(x)))));
+  }
+  CHECK(worst <= 1.0);
+  CHECK(atan_of(S(0)) == S(0));
+  CHECK(atan_of(std::numeric_limits<S>::infinity()) == static_cast<S>(std::atan(static_cast<long double>(INFINITY))));
+  CHECK(std::isnan(atan_of(std::numeric_limits<S>::quiet_NaN())));
 }
 
 TEST_CASE("distortion: models compare, print and cast") {

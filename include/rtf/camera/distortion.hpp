@@ -212,7 +212,8 @@ struct Fisheye {
   }
 
   /// The distorted point, in the order of operations detail::fisheye_distort documents (the
-  /// batched projection's; its atan is detail::atan_of_nonnegative, within 2 ulp of std::atan).
+  /// batched projection's; its atan is detail::atan_of_nonnegative, within 1 ulp of the
+  /// correctly rounded atan).
   Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const {
     Eigen::Matrix<Scalar, 2, 1> out;
     detail::fisheye_distort<detail::ScalarLane<Scalar>, Scalar>(k1, k2, k3, k4, p.x(), p.y(), out.x(), out.y());

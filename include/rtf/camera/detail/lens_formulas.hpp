@@ -31,9 +31,10 @@ inline void radial_tangential_distort(T k1, T k2, T p1, T p2, T k3, T x, T y, T&
 /// atan.c): the argument reduced to [0, 0.66] by atan(x) = pi/2 + atan(-1/x) above tan(3 pi/8)
 /// and pi/4 + atan((x - 1)/(x + 1)) above 0.66, then x + x z P(z)/Q(z) with z = x^2 and the
 /// minimax rational function of degrees 4/5, and the low bits of pi/2 (or pi/4) added last.
-/// Within 2 ulp of atan in double (its coefficients are double's; a float lane gets them
-/// rounded, within a few float ulp). Every lane computes every branch and selects, so that
-/// one point and a vector of points give the same bits.
+/// Within 1 ulp of the correctly rounded atan in double and in float (the coefficients
+/// rounded to float), measured over 2^-40 .. 2^41 and at the switches by
+/// tests/unit/distortion.cpp. Every lane computes every branch and selects, so that one point
+/// and a vector of points give the same bits.
 template <class L, class S, class T>
 inline T atan_of_nonnegative(T x) noexcept {
   const T one = L::set1(S(1));
