@@ -273,29 +273,44 @@ void eigen_one_liner(benchmark::State& state) {
 }
 
 #if RTF_BENCH_HAVE_OPENCV
+// The scene's camera as OpenCV takes it: rvec, tvec, K and the lens' distCoeffs (empty
+// without a lens, as cv::noArray()).
+struct OpenCvCamera {
+  cv::Mat rvec, tvec, k, distortion;
+};
+template <class S, class Lens>
+OpenCvCamera opencv_camera(const rtf::Camera<Cam, World, S, Lens>& camera) {
+  const Eigen::Matrix<double, 3, 1> r = camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
+  const Eigen::Matrix<double, 3, 1> t = camera.extrinsics().translation().eigen().template cast<double>();
+  const Eigen::Matrix3d k = camera.intrinsics().matrix().template cast<double>();
+  OpenCvCamera cv_camera{(cv::Mat_<double>(3, 1) << r.x(), r.y(), r.z()),
+                         (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z()), cv::Mat(3, 3, CV_64F), cv::Mat()};
+  for (int row = 0; row < 3; ++row)
+    for (int c = 0; c < 3; ++c) cv_camera.k.at<double>(row, c) = k(row, c);
+  const Lens& d = camera.distortion();
+  if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
+    cv_camera.distortion = (cv::Mat_<double>(1, 5) << d.k1, d.k2, d.p1, d.p2, d.k3);
+  } else if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
+    cv_camera.distortion = (cv::Mat_<double>(1, 4) << d.k1, d.k2, d.k3, d.k4);
+  }
+  return cv_camera;
+}
+
+// cv::projectPoints, or cv::fisheye::projectPoints for the fisheye lens, of the scene.
 template <class S, class Lens = rtf::NoDistortion<S>>
 void opencv_project_points(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   Scene<S, Lens> s(n);
   constexpr int type = sizeof(S) == 8 ? CV_64FC3 : CV_32FC3;
   const cv::Mat points(static_cast<int>(n), 1, type, s.xyz.data());
-  const Eigen::Matrix<double, 3, 1> rvec_e =
-      s.camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
-  const Eigen::Matrix<double, 3, 1> tvec_e = s.camera.extrinsics().translation().eigen().template cast<double>();
-  const cv::Mat rvec = (cv::Mat_<double>(3, 1) << rvec_e.x(), rvec_e.y(), rvec_e.z());
-  const cv::Mat tvec = (cv::Mat_<double>(3, 1) << tvec_e.x(), tvec_e.y(), tvec_e.z());
-  const Eigen::Matrix3d k_e = s.camera.intrinsics().matrix().template cast<double>();
-  cv::Mat k(3, 3, CV_64F);
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) k.at<double>(r, c) = k_e(r, c);
-  cv::Mat distortion;  // empty: no distortion, as cv::noArray()
-  if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
-    const Lens& d = s.camera.distortion();
-    distortion = (cv::Mat_<double>(1, 5) << d.k1, d.k2, d.p1, d.p2, d.k3);
-  }
+  const OpenCvCamera c = opencv_camera(s.camera);
   cv::Mat out;
   for (auto _ : state) {
-    cv::projectPoints(points, rvec, tvec, k, distortion, out);
+    if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
+      cv::fisheye::projectPoints(points, out, c.rvec, c.tvec, c.k, c.distortion);
+    } else {
+      cv::projectPoints(points, c.rvec, c.tvec, c.k, c.distortion, out);
+    }
     benchmark::DoNotOptimize(out.data);
     benchmark::ClobberMemory();
   }
@@ -309,28 +324,7 @@ void opencv_project_points_radial_tangential(benchmark::State& state) {
 // cv::fisheye::projectPoints with typical_fisheye's coefficients.
 template <class S>
 void opencv_fisheye_project_points(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  Scene<S, rtf::Fisheye<S>> s(n);
-  constexpr int type = sizeof(S) == 8 ? CV_64FC3 : CV_32FC3;
-  const cv::Mat points(static_cast<int>(n), 1, type, s.xyz.data());
-  const Eigen::Matrix<double, 3, 1> rvec_e =
-      s.camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
-  const Eigen::Matrix<double, 3, 1> tvec_e = s.camera.extrinsics().translation().eigen().template cast<double>();
-  const cv::Mat rvec = (cv::Mat_<double>(3, 1) << rvec_e.x(), rvec_e.y(), rvec_e.z());
-  const cv::Mat tvec = (cv::Mat_<double>(3, 1) << tvec_e.x(), tvec_e.y(), tvec_e.z());
-  const Eigen::Matrix3d k_e = s.camera.intrinsics().matrix().template cast<double>();
-  cv::Mat k(3, 3, CV_64F);
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) k.at<double>(r, c) = k_e(r, c);
-  const rtf::Fisheye<S>& d = s.camera.distortion();
-  const cv::Mat distortion = (cv::Mat_<double>(1, 4) << d.k1, d.k2, d.k3, d.k4);
-  cv::Mat out;
-  for (auto _ : state) {
-    cv::fisheye::projectPoints(points, out, rvec, tvec, k, distortion);
-    benchmark::DoNotOptimize(out.data);
-    benchmark::ClobberMemory();
-  }
-  set_counters<S>(state, n);
+  opencv_project_points<S, rtf::Fisheye<S>>(state);
 }
 #endif
 
