@@ -468,25 +468,17 @@ struct vec<float> {
 namespace scalar {
 /// One point at a time, with the vector interface: the kernel for CPUs without a known
 /// vector unit, written so that compilers may still vectorize its fixed-size loops.
+/// Its arithmetic (set1, madd, mul, div, sqrt, less, select) is the single-point lane's.
 template <class Scalar>
-struct vec {
+struct vec : ScalarLane<Scalar> {
+  using ScalarLane<Scalar>::madd;
   static constexpr std::size_t width = 1;
   static constexpr std::size_t registers = 0;  // none: its tiles are left to the compiler
   using type = Scalar;
   using mask = bool;
-  static type set1(Scalar a) { return a; }
   static type load(const Scalar* p) { return *p; }
   static void store(Scalar* p, type a) { *p = a; }
   static void stream(Scalar* p, type a) { *p = a; }
-  static type madd(type a, type b, type c) { return simd::madd(a, b, c); }
-  static type mul(type a, type b) { return a * b; }
-  static type div(type a, type b) { return a / b; }
-  static type sqrt(type a) {
-    using std::sqrt;
-    return sqrt(a);
-  }
-  static mask less(type a, type b) { return a < b; }
-  static type select(mask m, type a, type b) { return m ? a : b; }
   static mask invalid(type inv_z, type u, type v) { return !(madd(v, Scalar(0), u * Scalar(0)) < inv_z); }
   static type nan_where(mask m, type a) { return m ? no_pixel_coordinate<Scalar>() : a; }
   static unsigned bits(mask m) { return m ? 1u : 0u; }
