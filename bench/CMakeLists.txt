@@ -36,6 +36,16 @@ else()
   message(STATUS "rtf: ceres/jet.h not found; rtf_bench runs without the Jacobians against autodiff")
 endif()
 
+# The batched Jacobians are measured against ceres::AutoDiffCostFunction of the same
+# reprojection residual when Ceres is found (Debian/Ubuntu: libceres-dev).
+find_package(Ceres 2.1 QUIET)
+if(Ceres_FOUND)
+  target_link_libraries(rtf_bench PRIVATE Ceres::ceres)
+  target_compile_definitions(rtf_bench PRIVATE RTF_BENCH_HAVE_CERES=1)
+else()
+  message(STATUS "rtf: Ceres not found; rtf_bench runs without the batched Jacobians against AutoDiffCostFunction")
+endif()
+
 # rtf's parallel projection split and the all-core memory floor are measured when OpenMP
 # is found (g++ has it; clang++ needs libomp-dev). Camera::project itself stays serial
 # here: only RTF_ENABLE_OPENMP makes the library split by default.

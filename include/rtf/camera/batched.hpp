@@ -11,7 +11,8 @@ namespace rtf::detail {
 
 /// Camera's batched calls, on the kernel of rtf/camera/detail/project_kernel.hpp (float
 /// and double; the widest instruction set the CPU has, chosen at run time), for a camera's
-/// rows: PinholeRows without a lens, LensRows with OpenCV's radial-tangential or fisheye one.
+/// rows: PinholeRows without a lens, LensRows with OpenCV's radial-tangential or fisheye one;
+/// and with Jacobians, JacobianRows of either.
 template <class Scalar>
 struct batched_kernel {
   static constexpr bool available = true;
@@ -23,6 +24,11 @@ struct batched_kernel {
   static std::size_t soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
                          Scalar* v) noexcept {
     return project_soa(m, x, y, z, n, u, v);
+  }
+  template <class Lens>
+  static std::size_t jacobians(const JacobianRows<Scalar, Lens>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+                               std::size_t n, const JacobianOutputs<Scalar>& out) noexcept {
+    return project_jacobians(m, x, y, z, n, out);
   }
 };
 

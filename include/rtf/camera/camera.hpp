@@ -369,7 +369,9 @@ class Camera {
 
   /// project(p) with its Jacobians (see ProjectionJacobians), by the chain rule
   /// d pixel/d d (K's 2x2) . d distort/d n (the model's) . d n/d p_Cam, with
-  /// d p_Cam / d p_World = R and d p_Cam / d delta = [I, -[p_Cam]x].
+  /// d p_Cam / d p_World = R and d p_Cam / d delta = [I, -[p_Cam]x], in the operations of
+  /// detail::projection_jacobians (rtf/camera/detail/lens_formulas.hpp), which the batched
+  /// project_with_jacobians repeats: the same bits from either.
   ProjectionJacobians<Cam, World, Scalar> project_with_jacobians(const Point<World, Scalar>& p) const {
     ProjectionJacobians<Cam, World, Scalar> out;
     // The steps through the lens (the identity without one), from which the Jacobians follow;
@@ -384,23 +386,64 @@ class Camera {
       return out;
     }
     const Eigen::Matrix<Scalar, 3, 1>& pc = steps.camera;
-    const Scalar inv_z = steps.inv_z;
     const Eigen::Matrix<Scalar, 2, 1>& n = steps.normalized;
     const Eigen::Matrix<Scalar, 2, 1>& d = steps.distorted;
-    Eigen::Matrix<Scalar, 2, 2> j_pixel_d;
-    j_pixel_d << k_.fx(), k_.skew(), Scalar(0), k_.fy();
-    Eigen::Matrix<Scalar, 2, 3> j_n_pc;
-    j_n_pc << inv_z, Scalar(0), -n.x() * inv_z, Scalar(0), inv_z, -n.y() * inv_z;
-    const Eigen::Matrix<Scalar, 2, 3> j_pixel_pc = j_pixel_d * distortion_.jacobian(n) * j_n_pc;
-    out.J_pixel_point = Jacobian<Pixel<Scalar>, Point<World, Scalar>>(
-        Eigen::Matrix<Scalar, 2, 3>(j_pixel_pc * extrinsics_.rotation().matrix()));
-    Eigen::Matrix<Scalar, 3, 6> j_pc_delta;
-    j_pc_delta << Eigen::Matrix<Scalar, 3, 3>::Identity(), -detail::skew(pc);
-    out.J_pixel_pose =
-        Jacobian<Pixel<Scalar>, Twist<Cam, Scalar>>(Eigen::Matrix<Scalar, 2, 6>(j_pixel_pc * j_pc_delta));
+    const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
+    const Eigen::Matrix<Scalar, 2, 2, Eigen::RowMajor> j_lens = distortion_.jacobian(n);
+    Eigen::Matrix<Scalar, 2, 3, Eigen::RowMajor> j_point;
+    Eigen::Matrix<Scalar, 2, 6, Eigen::RowMajor> j_pose;
+    detail::projection_jacobians<has_distortion, detail::ScalarLane<Scalar>>(
+        rt.data(), k_.fx(), k_.fy(), k_.skew(), pc.x(), pc.y(), pc.z(), steps.inv_z, n.x(), n.y(), j_lens.data(),
+        j_point.data(), j_pose.data());
+    out.J_pixel_point = Jacobian<Pixel<Scalar>, Point<World, Scalar>>(Eigen::Matrix<Scalar, 2, 3>(j_point));
+    out.J_pixel_pose = Jacobian<Pixel<Scalar>, Twist<Cam, Scalar>>(Eigen::Matrix<Scalar, 2, 6>(j_pose));
     out.J_pixel_intrinsics << d.x(), Scalar(0), Scalar(1), Scalar(0), d.y(), Scalar(0), d.y(), Scalar(0), Scalar(1),
         Scalar(0);
     return out;
+  }
+
+  /// project_with_jacobians of n points stored interleaved (x0 y0 z0 x1 ...), into caller
+  /// memory in per-point blocks, row-major as Ceres' CostFunction::Evaluate and
+  /// Eigen::Map<const Eigen::Matrix<Scalar, 2, 6, Eigen::RowMajor>>(J_pixel_pose + 12 * i) read
+  /// them: the pixel at uv[2 i], uv[2 i + 1]; the 2x3 J_pixel_point (d pixel / d p_World) at
+  /// J_pixel_point[6 i] onwards; the 2x6 J_pixel_pose (the left perturbation, a Twist<Cam>) at
+  /// J_pixel_pose[12 i]; the 2x5 J_pixel_intrinsics (fx, fy, cx, cy, skew) at
+  /// J_pixel_intrinsics[10 i]. Stacked, the blocks are the 2n x 3, 2n x 6 and 2n x 5 row-major
+  /// Jacobians of all n residuals. Any output pointer may be null: it is not written. Returns how
+  /// many points have a pixel; the others get NaN in every output, as project_with_jacobians.
+  ///
+  /// The kernel of <rtf/camera/batched.hpp>, which the call needs, without a lens and with
+  /// RadialTangential or Fisheye (other lens models loop over project_with_jacobians): the
+  /// single-point operations in vectors (AVX-512F, AVX, SSE2 or plain C++, as for project), the
+  /// same bits for every point. Outputs must not overlap inputs or each other.
+  template <class Kernel = detail::batched_projection<Scalar>>
+  std::size_t project_with_jacobians(const Scalar* xyz, std::size_t n, Scalar* uv, Scalar* J_pixel_point,
+                                     Scalar* J_pixel_pose, Scalar* J_pixel_intrinsics = nullptr) const {
+    static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
+    const detail::JacobianOutputs<Scalar> out{uv, uv ? uv + 1 : uv, J_pixel_point, J_pixel_pose, J_pixel_intrinsics, 0};
+    if constexpr (has_batched_jacobians) {
+      return Kernel::jacobians(jacobian_rows(), xyz, nullptr, nullptr, n, out);
+    } else {
+      return jacobians_point_by_point(
+          n, out, [&](std::size_t i) { return Point<World, Scalar>(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]); });
+    }
+  }
+  /// The same for points stored as separate x, y, z arrays, into planes: u[i], v[i], and
+  /// entry e of each row-major Jacobian block of point i at [e * n + i] (J_pixel_point 6 n
+  /// scalars, J_pixel_pose 12 n, J_pixel_intrinsics 10 n): e.g. d v / d p_World.x of point i,
+  /// entry (1, 0), at J_pixel_point[3 n + i]. Each entry is one vector store: the fastest layout.
+  template <class Kernel = detail::batched_projection<Scalar>>
+  std::size_t project_with_jacobians(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
+                                     Scalar* v, Scalar* J_pixel_point, Scalar* J_pixel_pose,
+                                     Scalar* J_pixel_intrinsics = nullptr) const {
+    static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
+    if (n == 0) return 0;
+    const detail::JacobianOutputs<Scalar> out{u, v, J_pixel_point, J_pixel_pose, J_pixel_intrinsics, n};
+    if constexpr (has_batched_jacobians) {
+      return Kernel::jacobians(jacobian_rows(), x, y, z, n, out);
+    } else {
+      return jacobians_point_by_point(n, out, [&](std::size_t i) { return Point<World, Scalar>(x[i], y[i], z[i]); });
+    }
   }
 
   /// The normalized image coordinates (X^c/Z^c, Y^c/Z^c) seen at `pixel`: K^-1, then the
@@ -456,6 +499,36 @@ class Camera {
   // Lens models the batched kernel runs in vector tiles (the others loop over project).
   static constexpr bool has_batched_lens =
       std::is_same_v<Distortion, RadialTangential<Scalar>> || std::is_same_v<Distortion, Fisheye<Scalar>>;
+  static constexpr bool has_batched_jacobians = has_batched_lens || !has_distortion;
+
+  detail::JacobianRows<Scalar, Distortion> jacobian_rows() const {
+    return {detail::lens_rows(k_, extrinsics_, distortion_), rows_};
+  }
+
+  // project_with_jacobians of point(i) for i < n, written where `out` says; returns the valid.
+  template <class PointAt>
+  std::size_t jacobians_point_by_point(std::size_t n, const detail::JacobianOutputs<Scalar>& out, PointAt point) const {
+    std::size_t valid = 0;
+    const std::size_t pixel_step = out.planes != 0 ? 1 : 2;
+    for (std::size_t i = 0; i < n; ++i) {
+      const ProjectionJacobians<Cam, World, Scalar> j = project_with_jacobians(point(i));
+      valid += j.pixel.is_valid() ? std::size_t{1} : std::size_t{0};
+      if (out.u != nullptr) out.u[pixel_step * i] = j.pixel.u();
+      if (out.v != nullptr) out.v[pixel_step * i] = j.pixel.v();
+      const auto put = [&](Scalar* base, const auto& m) {
+        if (base == nullptr) return;
+        const int cols = static_cast<int>(m.cols());
+        for (int e = 0; e < 2 * cols; ++e) {
+          *detail::JacobianOutputs<Scalar>::entry(base, out.planes, std::size_t(2 * cols), i, std::size_t(e)) =
+              m(e / cols, e % cols);
+        }
+      };
+      put(out.point, j.J_pixel_point.matrix());
+      put(out.pose, j.J_pixel_pose.matrix());
+      put(out.intrinsics, j.J_pixel_intrinsics);
+    }
+    return valid;
+  }
 
   // The projection through the lens model, step by step (rtf/camera/detail/project_point.hpp).
   detail::LensProjection<Scalar> through_lens(const Point<World, Scalar>& p) const {

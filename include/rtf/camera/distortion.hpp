@@ -130,7 +130,7 @@ Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Sca
 }  // namespace detail
 
 namespace detail {
-// radial_tangential_distort and fisheye_distort, for one point (the kernel's tiles include them
+// The lens models' formulas and the projection's Jacobians, for one point (the kernel's tiles include them
 // once per vector unit).
 #define RTF_DETAIL_LENS_FORMULAS 1
 #include "rtf/camera/detail/lens_formulas.hpp"
@@ -160,16 +160,10 @@ struct RadialTangential {
     detail::radial_tangential_distort<detail::ScalarLane<Scalar>>(k1, k2, p1, p2, k3, p.x(), p.y(), out.x(), out.y());
     return out;
   }
-  /// d distort / d (x, y).
+  /// d distort / d (x, y), by detail::radial_tangential_jacobian (the batched projection's).
   Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {
-    const Scalar x = p.x(), y = p.y(), r2 = x * x + y * y;
-    const Scalar radial = Scalar(1) + r2 * (k1 + r2 * (k2 + r2 * k3));
-    const Scalar d_radial_d_r2 = k1 + r2 * (Scalar(2) * k2 + Scalar(3) * k3 * r2);
-    Eigen::Matrix<Scalar, 2, 2> j;
-    j(0, 0) = radial + Scalar(2) * x * x * d_radial_d_r2 + Scalar(2) * p1 * y + Scalar(6) * p2 * x;
-    j(0, 1) = Scalar(2) * x * y * d_radial_d_r2 + Scalar(2) * p1 * x + Scalar(2) * p2 * y;
-    j(1, 0) = Scalar(2) * x * y * d_radial_d_r2 + Scalar(2) * p1 * x + Scalar(2) * p2 * y;
-    j(1, 1) = radial + Scalar(2) * y * y * d_radial_d_r2 + Scalar(6) * p1 * y + Scalar(2) * p2 * x;
+    Eigen::Matrix<Scalar, 2, 2, Eigen::RowMajor> j;
+    detail::radial_tangential_jacobian<detail::ScalarLane<Scalar>>(k1, k2, p1, p2, k3, p.x(), p.y(), j.data());
     return j;
   }
   /// The normalized point whose distortion is `target`: Newton's method on
@@ -220,15 +214,14 @@ struct Fisheye {
     return out;
   }
 
-  /// d distort / d (x, y) = s I + (ds/dr) p p^T / r.
+  /// d distort / d (x, y) = s I + (ds/dr) p p^T / r, by detail::fisheye_jacobian (the batched
+  /// projection's).
   Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {
-    using std::atan;
-    const Scalar r = p.norm();
-    const Scalar s = scale(r);
-    if (r < detail::literal<Scalar>(1e-8L)) return Eigen::Matrix<Scalar, 2, 2>::Identity() * s;
-    const Scalar theta = atan(r);
-    const Scalar ds_dr = (theta_d_derivative(theta) / (Scalar(1) + r * r) - s) / r;
-    return Eigen::Matrix<Scalar, 2, 2>::Identity() * s + (ds_dr / r) * p * p.transpose();
+    Eigen::Matrix<Scalar, 2, 2, Eigen::RowMajor> j;
+    using Lane = detail::ScalarLane<Scalar>;
+    detail::fisheye_jacobian<Lane, Scalar>(k1, k2, k3, k4, p.x(), p.y(),
+                                           detail::fisheye_steps<Lane, Scalar>(k1, k2, k3, k4, p.x(), p.y()), j.data());
+    return j;
   }
 
   /// The normalized point whose distortion is `target`: Newton's method on the scalar

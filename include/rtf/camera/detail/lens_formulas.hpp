@@ -27,6 +27,25 @@ inline void radial_tangential_distort(T k1, T k2, T p1, T p2, T k3, T x, T y, T&
   yd = L::madd(y, radial, L::madd(p2, two_xy, L::mul(p1, L::madd(two_y, y, r2))));
 }
 
+/// d distort / d (x, y) of the radial-tangential model, row-major into j (j[1] = j[2]): with
+/// radial' = d radial / d r^2 = k1 + r^2 (2 k2 + 3 k3 r^2),
+///     j00 = radial + 2 x^2 radial' + 2 p1 y + 6 p2 x,   j01 = j10 = 2 x y radial' + 2 p1 x + 2 p2 y,
+///     j11 = radial + 2 y^2 radial' + 6 p1 y + 2 p2 x,
+/// each sum accumulated onto radial (or onto the product p2 2y) by multiply-adds.
+template <class L, class T>
+inline void radial_tangential_jacobian(T k1, T k2, T p1, T p2, T k3, T x, T y, T* j) noexcept {
+  const T two = L::set1(2);
+  const T r2 = L::madd(y, y, L::mul(x, x));
+  const T radial = L::madd(r2, L::madd(r2, L::madd(r2, k3, k2), k1), L::set1(1));
+  const T d_radial = L::madd(r2, L::madd(L::mul(L::set1(3), k3), r2, L::mul(two, k2)), k1);
+  const T two_x = L::mul(two, x);
+  const T two_y = L::mul(two, y);
+  j[0] = L::madd(L::mul(two_x, x), d_radial, L::madd(p1, two_y, L::madd(p2, L::mul(L::set1(6), x), radial)));
+  j[1] = L::madd(L::mul(two_x, y), d_radial, L::madd(p1, two_x, L::mul(p2, two_y)));
+  j[2] = j[1];
+  j[3] = L::madd(L::mul(two_y, y), d_radial, L::madd(p1, L::mul(L::set1(6), y), L::madd(p2, two_x, radial)));
+}
+
 /// atan(x) for x >= 0, +inf or NaN, in the lanes: Moshier's algorithm (Cephes Math Library,
 /// atan.c): the argument reduced to [0, 0.66] by atan(x) = pi/2 + atan(-1/x) above tan(3 pi/8)
 /// and pi/4 + atan((x - 1)/(x + 1)) above 0.66, then x + x z P(z)/Q(z) with z = x^2 and the
@@ -64,12 +83,17 @@ inline T atan_of_nonnegative(T x) noexcept {
   return L::madd(base, one, L::madd(reduced, one, low_bits));
 }
 
-/// OpenCV's equidistant fisheye model of (x, y): r^2 = y y + x x, r = sqrt(r^2), theta =
-/// atan(r) (atan_of_nonnegative), theta_d = theta (1 + t (k1 + t (k2 + t (k3 + t k4)))) with
-/// t = theta^2, and (x', y') = s (x, y) with s = theta_d / r, or s = 1 + (k1 - 1/3) r^2 (its
-/// series, from r^2 itself) where r < 1e-8.
+/// The steps of OpenCV's equidistant fisheye model at (x, y) that its image and its Jacobian
+/// share: r^2 = y y + x x, r = sqrt(r^2), theta = atan(r) (atan_of_nonnegative), t = theta^2,
+/// and the scale s = theta_d / r with theta_d = theta (1 + t (k1 + t (k2 + t (k3 + t k4)))), or
+/// s = 1 + (k1 - 1/3) r^2 (its series, from r^2 itself) where r < 1e-8 (on_axis).
+template <class T, class Mask>
+struct FisheyeSteps {
+  T r2, t, s;
+  Mask on_axis;
+};
 template <class L, class S, class T>
-inline void fisheye_distort(T k1, T k2, T k3, T k4, T x, T y, T& xd, T& yd) noexcept {
+inline auto fisheye_steps(T k1, T k2, T k3, T k4, T x, T y) noexcept {
   const T one = L::set1(S(1));
   const T r2 = L::madd(y, y, L::mul(x, x));
   const T r = L::sqrt(r2);
@@ -77,9 +101,89 @@ inline void fisheye_distort(T k1, T k2, T k3, T k4, T x, T y, T& xd, T& yd) noex
   const T t = L::mul(theta, theta);
   const T theta_d = L::mul(theta, L::madd(t, L::madd(t, L::madd(t, L::madd(t, k4, k3), k2), k1), one));
   const T near_axis = L::madd(L::madd(k1, one, L::set1(literal<S>(-1.0L / 3.0L))), r2, one);
-  const T s = L::select(L::less(r, L::set1(literal<S>(1e-8L))), near_axis, L::div(theta_d, r));
+  const auto on_axis = L::less(r, L::set1(literal<S>(1e-8L)));
+  const T s = L::select(on_axis, near_axis, L::div(theta_d, r));
+  return FisheyeSteps<T, decltype(on_axis)>{r2, t, s, on_axis};
+}
+
+/// OpenCV's equidistant fisheye model of (x, y): (x', y') = s (x, y) with s of fisheye_steps.
+template <class L, class S, class T>
+inline void fisheye_distort(T k1, T k2, T k3, T k4, T x, T y, T& xd, T& yd) noexcept {
+  const T s = fisheye_steps<L, S>(k1, k2, k3, k4, x, y).s;
   xd = L::mul(s, x);
   yd = L::mul(s, y);
+}
+
+/// d distort / d (x, y) of the fisheye model at (x, y), row-major into j, from its steps: with
+/// theta_d' = d theta_d / d theta = 1 + t (3 k1 + t (5 k2 + t (7 k3 + t 9 k4))) and d theta / d r
+/// = 1 / (1 + r^2), J = s I + c (x, y)^T (x, y) with c = (ds/dr) / r = (theta_d' / (1 + r^2) -
+/// s) / r^2, computed as (theta_d' - s (1 + r^2)) / ((1 + r^2) r^2), one division; on the axis
+/// (r < 1e-8) J = s I (c p p^T is below s's rounding there).
+template <class L, class S, class T, class Mask>
+inline void fisheye_jacobian(T k1, T k2, T k3, T k4, T x, T y, const FisheyeSteps<T, Mask>& steps, T* j) noexcept {
+  const T one = L::set1(S(1));
+  const T t = steps.t;
+  const T d_theta_d =
+      L::madd(t,
+              L::madd(t, L::madd(t, L::madd(t, L::mul(L::set1(9), k4), L::mul(L::set1(7), k3)), L::mul(L::set1(5), k2)),
+                      L::mul(L::set1(3), k1)),
+              one);
+  const T one_plus_r2 = L::madd(steps.r2, one, one);
+  const T slope = L::madd(L::mul(steps.s, L::set1(-1)), one_plus_r2, d_theta_d);
+  const T c = L::select(steps.on_axis, L::set1(S(0)), L::div(slope, L::mul(one_plus_r2, steps.r2)));
+  j[0] = L::madd(L::mul(c, x), x, steps.s);
+  j[1] = L::mul(L::mul(c, x), y);
+  j[2] = j[1];
+  j[3] = L::madd(L::mul(c, y), y, steps.s);
+}
+
+/// The Jacobians of a pixel by the chain rule (Hartley & Zisserman 6.1; Barfoot 7.1.2 for the
+/// pose), from the steps of its projection: X^c = (xc, yc, zc), inv_z = 1 / zc, the normalized
+/// point (nx, ny), and with a lens its Jacobian d (row-major 2x2; WithLens false: d = I, not
+/// read). With A = [fx skew; 0 fy] d, the 2x3 g = d pixel / d X^c = A [inv_z 0 -nx inv_z; 0
+/// inv_z -ny inv_z]; then J_pixel_point = g R (R row-major in rt, the rows of [R | t]) and
+/// J_pixel_pose = [g, g (-[X^c]x)] for the left perturbation exp(delta) [R | t], whose rows are
+/// (g_r, X^c x g_r). Row-major, into point[6] and pose[12].
+template <bool WithLens, class L, class T>
+inline void projection_jacobians(const T* rt, T fx, T fy, T skew, T xc, T yc, T zc, T inv_z, T nx, T ny, const T* d,
+                                 T* point, T* pose) noexcept {
+  const T minus_one = L::set1(-1);
+  T a[4];
+  if constexpr (WithLens) {
+    a[0] = L::madd(fx, d[0], L::mul(skew, d[2]));
+    a[1] = L::madd(fx, d[1], L::mul(skew, d[3]));
+    a[2] = L::mul(fy, d[2]);
+    a[3] = L::mul(fy, d[3]);
+  }
+  const T minus_inv_z = L::mul(inv_z, minus_one);
+  const T qx = L::mul(nx, minus_inv_z);
+  const T qy = L::mul(ny, minus_inv_z);
+  const T minus_x = L::mul(xc, minus_one);
+  const T minus_y = L::mul(yc, minus_one);
+  const T minus_z = L::mul(zc, minus_one);
+  for (int r = 0; r < 2; ++r) {
+    T g0, g1, g2;
+    if constexpr (WithLens) {
+      g0 = L::mul(a[2 * r], inv_z);
+      g1 = L::mul(a[2 * r + 1], inv_z);
+      g2 = L::madd(a[2 * r + 1], qy, L::mul(a[2 * r], qx));
+    } else if (r == 0) {
+      g0 = L::mul(fx, inv_z);
+      g1 = L::mul(skew, inv_z);
+      g2 = L::madd(skew, qy, L::mul(fx, qx));
+    } else {
+      g0 = L::set1(0);
+      g1 = L::mul(fy, inv_z);
+      g2 = L::mul(fy, qy);
+    }
+    for (int c = 0; c < 3; ++c) point[3 * r + c] = L::madd(g2, rt[8 + c], L::madd(g1, rt[4 + c], L::mul(g0, rt[c])));
+    pose[6 * r] = g0;
+    pose[6 * r + 1] = g1;
+    pose[6 * r + 2] = g2;
+    pose[6 * r + 3] = L::madd(yc, g2, L::mul(minus_z, g1));
+    pose[6 * r + 4] = L::madd(zc, g0, L::mul(minus_x, g2));
+    pose[6 * r + 5] = L::madd(xc, g1, L::mul(minus_y, g0));
+  }
 }
 
 #endif  // RTF_DETAIL_LENS_FORMULAS

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "rtf/camera/detail/project_point.hpp"
 #include "rtf/camera/detail/simd.hpp"
@@ -145,6 +146,28 @@ RTF_SIMD_END
 #endif
 #undef RTF_DETAIL_PROJECTION_TILES
 
+/// Calls f with the kernel of `isa` (the scalar one for an instruction set this build has no
+/// kernel for): f(avx512_kernel::Kernel{}) and so on, the one place that picks a kernel.
+template <class F>
+std::size_t on_kernel(simd::Isa isa, F f) noexcept {
+  switch (isa) {
+#if defined(RTF_SIMD_HAVE_AVX512)
+    case simd::Isa::avx512:
+      return f(avx512_kernel::Kernel{});
+#endif
+#if defined(RTF_SIMD_HAVE_AVX)
+    case simd::Isa::avx:
+      return f(avx_kernel::Kernel{});
+#endif
+#if defined(RTF_SIMD_X86)
+    case simd::Isa::sse2:
+      return f(sse2_kernel::Kernel{});
+#endif
+    default:
+      return f(scalar_kernel::Kernel{});
+  }
+}
+
 /// Structure of arrays: x, y, z in, u, v out, following `policy`: the kernel of its
 /// instruction set, split across threads or serial, streamed or not (project_kernel_tiles.hpp). Returns
 /// the number of valid pixels. Inputs and outputs must not overlap.
@@ -153,26 +176,8 @@ std::size_t project_soa(const Rows& m, const Scalar* x, const Scalar* y, const S
                         Scalar* v, const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   const bool parallel = n >= policy.parallel_above_points;
-  switch (policy.isa) {
-#if defined(RTF_SIMD_HAVE_AVX512)
-    case simd::Isa::avx512:
-      return parallel ? avx512_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
-                      : avx512_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-#endif
-#if defined(RTF_SIMD_HAVE_AVX)
-    case simd::Isa::avx:
-      return parallel ? avx_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
-                      : avx_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-#endif
-#if defined(RTF_SIMD_X86)
-    case simd::Isa::sse2:
-      return parallel ? sse2_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
-                      : sse2_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-#endif
-    default:
-      return parallel ? scalar_kernel::soa_parallel(m, x, y, z, n, u, v, stream)
-                      : scalar_kernel::soa_serial(m, x, y, z, n, u, v, stream);
-  }
+  return on_kernel(policy.isa,
+                   [&](auto kernel) { return decltype(kernel)::soa(m, x, y, z, n, u, v, stream, parallel); });
 }
 
 /// Interleaved: x0 y0 z0 x1 ... in, u0 v0 u1 ... out, following `policy`, as project_soa.
@@ -182,26 +187,23 @@ std::size_t project_interleaved(const Rows& m, const Scalar* xyz, std::size_t n,
                                 const ProjectionPolicy& policy = default_projection_policy()) noexcept {
   const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
   const bool parallel = n >= policy.parallel_above_points;
-  switch (policy.isa) {
-#if defined(RTF_SIMD_HAVE_AVX512)
-    case simd::Isa::avx512:
-      return parallel ? avx512_kernel::interleaved_parallel(m, xyz, n, uv, stream)
-                      : avx512_kernel::interleaved_serial(m, xyz, n, uv, stream);
-#endif
-#if defined(RTF_SIMD_HAVE_AVX)
-    case simd::Isa::avx:
-      return parallel ? avx_kernel::interleaved_parallel(m, xyz, n, uv, stream)
-                      : avx_kernel::interleaved_serial(m, xyz, n, uv, stream);
-#endif
-#if defined(RTF_SIMD_X86)
-    case simd::Isa::sse2:
-      return parallel ? sse2_kernel::interleaved_parallel(m, xyz, n, uv, stream)
-                      : sse2_kernel::interleaved_serial(m, xyz, n, uv, stream);
-#endif
-    default:
-      return parallel ? scalar_kernel::interleaved_parallel(m, xyz, n, uv, stream)
-                      : scalar_kernel::interleaved_serial(m, xyz, n, uv, stream);
-  }
+  return on_kernel(policy.isa,
+                   [&](auto kernel) { return decltype(kernel)::interleaved(m, xyz, n, uv, stream, parallel); });
+}
+
+/// Projection with Jacobians (JacobianOutputs): structure-of-arrays x, y, z into planes
+/// (out.planes = n), or interleaved xyz (y and z unused) into per-point blocks (out.planes =
+/// 0), following `policy` (no streaming stores: the outputs are read by the optimizer next).
+/// Returns the number of valid pixels. Inputs and outputs must not overlap.
+template <class Scalar, class Lens>
+std::size_t project_jacobians(const JacobianRows<Scalar, Lens>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+                              std::size_t n, const JacobianOutputs<Scalar>& out,
+                              const ProjectionPolicy& policy = default_projection_policy()) noexcept {
+  const bool parallel = n >= policy.parallel_above_points;
+  return on_kernel(policy.isa, [&](auto kernel) {
+    return out.planes != 0 ? decltype(kernel)::template jacobians<true>(m, x, y, z, n, out, parallel)
+                           : decltype(kernel)::template jacobians<false>(m, x, y, z, n, out, parallel);
+  });
 }
 
 }  // namespace rtf::detail

@@ -69,6 +69,11 @@ struct ModelLanes<Scalar, RadialTangential<Scalar>> {
   RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
     radial_tangential_distort<V>(k1, k2, p1, p2, k3, x, y, xd, yd);
   }
+  /// distort and its Jacobian (row-major into j).
+  RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
+    distort(x, y, xd, yd);
+    radial_tangential_jacobian<V>(k1, k2, p1, p2, k3, x, y, j);
+  }
   T k1, k2, p1, p2, k3;
 };
 template <class Scalar>
@@ -80,7 +85,19 @@ struct ModelLanes<Scalar, Fisheye<Scalar>> {
   RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
     fisheye_distort<V, Scalar>(k1, k2, k3, k4, x, y, xd, yd);
   }
+  /// distort and its Jacobian (row-major into j), from the steps they share.
+  RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
+    const auto steps = fisheye_steps<V, Scalar>(k1, k2, k3, k4, x, y);
+    xd = V::mul(steps.s, x);
+    yd = V::mul(steps.s, y);
+    fisheye_jacobian<V, Scalar>(k1, k2, k3, k4, x, y, steps, j);
+  }
   T k1, k2, k3, k4;
+};
+/// No lens: nothing to broadcast (the Jacobian lanes of a pinhole hold one).
+template <class Scalar>
+struct ModelLanes<Scalar, NoDistortion<Scalar>> {
+  explicit ModelLanes(const NoDistortion<Scalar>&) noexcept {}
 };
 
 /// A camera with a lens (OpenCV's radial-tangential or fisheye model): [R | t], K and the
@@ -265,6 +282,204 @@ std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t co
   const std::uint32_t bits = Tiles<lanes_t<Rows>>(m).template interleaved<false>(txyz, tuv);
   for (std::size_t j = 0; j < 2 * count; ++j) uv[j] = tuv[j];
   return simd::popcount(bits);
+}
+
+/// A camera (with or without a lens) projecting with its Jacobians: project_with_jacobians'
+/// operations lane by lane (the pixel as Camera::project has it: project_point's without a
+/// lens, project_through_lens' with one; then projection_jacobians).
+template <class Scalar, class Lens>
+struct JacobianLanes {
+  using V = vec<Scalar>;
+  using T = typename V::type;
+  static constexpr bool with_lens = !std::is_same_v<Lens, NoDistortion<Scalar>>;
+  /// The values of a point: u, v, the distorted normalized point (dx, dy), J_pixel_point (6),
+  /// J_pixel_pose (12), and the constants 1 and 0 of J_pixel_intrinsics; every one is to be
+  /// written NaN where the point has no pixel (nan_where as it is stored: one "or" each).
+  enum Entry : std::size_t { u, v, dx, dy, point, pose = point + 6, one = pose + 12, zero, entries };
+
+  explicit JacobianLanes(const JacobianRows<Scalar, Lens>& m) noexcept
+      : pinhole(m.pinhole),
+        fx(V::set1(m.camera.fx)),
+        fy(V::set1(m.camera.fy)),
+        cx(V::set1(m.camera.cx)),
+        cy(V::set1(m.camera.cy)),
+        skew(V::set1(m.camera.skew)),
+        model(m.camera.lens) {
+    for (int i = 0; i < 12; ++i) rt[i] = V::set1(m.camera.rt[i]);
+  }
+
+  /// Every Entry of the points (x, y, z) into e (not yet NaN where there is no pixel); returns
+  /// the lanes without a pixel.
+  RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T* e) const noexcept {
+    const T xc = V::madd(rt[2], z, V::madd(rt[1], y, V::madd(rt[0], x, rt[3])));
+    const T yc = V::madd(rt[6], z, V::madd(rt[5], y, V::madd(rt[4], x, rt[7])));
+    const T zc = V::madd(rt[10], z, V::madd(rt[9], y, V::madd(rt[8], x, rt[11])));
+    const T inv_z = V::div(V::set1(Scalar(1)), zc);
+    const T nx = V::mul(xc, inv_z);
+    const T ny = V::mul(yc, inv_z);
+    typename V::mask invalid;
+    T d[4];
+    if constexpr (with_lens) {
+      model.distort_with_jacobian(nx, ny, e[dx], e[dy], d);
+      e[u] = V::madd(fx, e[dx], V::madd(skew, e[dy], cx));
+      e[v] = V::madd(fy, e[dy], cy);
+      invalid = V::invalid(inv_z, e[u], e[v]);
+    } else {
+      invalid = pinhole.back(pinhole.front(x, y, z), e[u], e[v]);
+      e[dx] = nx;
+      e[dy] = ny;
+    }
+    projection_jacobians<with_lens, V>(rt, fx, fy, skew, xc, yc, zc, inv_z, nx, ny, d, e + point, e + pose);
+    e[one] = V::set1(Scalar(1));
+    e[zero] = V::set1(Scalar(0));
+    return invalid;
+  }
+
+  PinholeLanes<Scalar> pinhole;
+  T rt[12];
+  T fx, fy, cx, cy, skew;
+  ModelLanes<Scalar, Lens> model;
+};
+
+/// The batched projection with Jacobians of one thread: whole vectors of points through
+/// JacobianLanes, written to planes (Planes: structure-of-arrays input, each entry one vector
+/// store) or to per-point blocks (interleaved input; the vectors staged and taken apart point
+/// by point); the last partial vector padded with NaN (no pixel, not counted) and written
+/// point by point.
+template <bool Planes, class Scalar, class Lens>
+struct JacobianWalk {
+  using V = vec<Scalar>;
+  using T = typename V::type;
+  using Lanes = JacobianLanes<Scalar, Lens>;
+  static constexpr std::size_t width = V::width;
+  // The entry of JacobianLanes that J_pixel_intrinsics' entry k is: [dx 0 1 0 dy; 0 dy 0 1 0].
+  static constexpr std::size_t intrinsics_entry[10] = {Lanes::dx,   Lanes::zero, Lanes::one,  Lanes::zero, Lanes::dy,
+                                                       Lanes::zero, Lanes::dy,   Lanes::zero, Lanes::one,  Lanes::zero};
+
+  /// The vector of points at `at` (or `width` scalars of a padded copy), projected into e.
+  RTF_ALWAYS_INLINE typename V::mask project(const Scalar* x, const Scalar* y, const Scalar* z, T* e) const noexcept {
+    T xv, yv, zv;
+    if constexpr (Planes) {
+      xv = V::load(x);
+      yv = V::load(y);
+      zv = V::load(z);
+    } else {
+      V::load_xyz(x, xv, yv, zv);
+    }
+    return lanes.project(xv, yv, zv, e);
+  }
+
+  /// The entries into one array each, NaN where there is no pixel.
+  RTF_ALWAYS_INLINE static void stage(typename V::mask invalid, const T* e, Scalar (*values)[width]) noexcept {
+    for (std::size_t k = 0; k < Lanes::entries; ++k) V::store(values[k], V::nan_where(invalid, e[k]));
+  }
+
+  /// Writes the values of `count` points, staged one array per entry, from point `at` on.
+  void write_points(const Scalar (*values)[width], std::size_t count, std::size_t at) const noexcept {
+    constexpr std::size_t pixel_step = Planes ? 1 : 2;
+    const auto put = [&](Scalar* base, std::size_t block, std::size_t k, std::size_t e, Scalar value) {
+      *JacobianOutputs<Scalar>::entry(base, Planes ? out.planes : 0, block, at + k, e) = value;
+    };
+    for (std::size_t k = 0; k < count; ++k) {
+      if (out.u != nullptr) out.u[pixel_step * (at + k)] = values[Lanes::u][k];
+      if (out.v != nullptr) out.v[pixel_step * (at + k)] = values[Lanes::v][k];
+      if (out.point != nullptr) {
+        for (std::size_t e = 0; e < 6; ++e) put(out.point, 6, k, e, values[Lanes::point + e][k]);
+      }
+      if (out.pose != nullptr) {
+        for (std::size_t e = 0; e < 12; ++e) put(out.pose, 12, k, e, values[Lanes::pose + e][k]);
+      }
+      if (out.intrinsics != nullptr) {
+        for (std::size_t e = 0; e < 10; ++e) put(out.intrinsics, 10, k, e, values[intrinsics_entry[e]][k]);
+      }
+    }
+  }
+
+  /// A whole vector of points at `at`; returns those without a pixel.
+  RTF_ALWAYS_INLINE std::size_t vector(const Scalar* x, const Scalar* y, const Scalar* z,
+                                       std::size_t at) const noexcept {
+    T e[Lanes::entries];
+    const typename V::mask invalid = project(x, y, z, e);
+    if constexpr (Planes) {
+      const auto put = [&](Scalar* to, std::size_t entry) { V::store(to, V::nan_where(invalid, e[entry])); };
+      if (out.u != nullptr) put(out.u + at, Lanes::u);
+      if (out.v != nullptr) put(out.v + at, Lanes::v);
+      if (out.point != nullptr) {
+        for (std::size_t k = 0; k < 6; ++k) put(out.point + k * out.planes + at, Lanes::point + k);
+      }
+      if (out.pose != nullptr) {
+        for (std::size_t k = 0; k < 12; ++k) put(out.pose + k * out.planes + at, Lanes::pose + k);
+      }
+      if (out.intrinsics != nullptr) {
+        for (std::size_t k = 0; k < 10; ++k) put(out.intrinsics + k * out.planes + at, intrinsics_entry[k]);
+      }
+    } else {
+      alignas(64) Scalar values[Lanes::entries][width];
+      stage(invalid, e, values);
+      write_points(values, width, at);
+    }
+    return simd::popcount(V::bits(invalid));
+  }
+
+  /// The last count < width points from `at` on, through a copy padded with NaN; returns those
+  /// without a pixel.
+  std::size_t partial(const Scalar* x, const Scalar* y, const Scalar* z, std::size_t at,
+                      std::size_t count) const noexcept {
+    const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+    alignas(64) Scalar padded[3 * width];  // planes: x, y, z; blocks: interleaved
+    for (std::size_t k = 0; k < width; ++k) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        if constexpr (Planes) {
+          padded[c * width + k] = k < count ? (c == 0 ? x : c == 1 ? y : z)[at + k] : nan;
+        } else {
+          padded[3 * k + c] = k < count ? x[3 * (at + k) + c] : nan;
+        }
+      }
+    }
+    T e[Lanes::entries];
+    const typename V::mask invalid = project(padded, padded + width, padded + 2 * width, e);
+    alignas(64) Scalar values[Lanes::entries][width];
+    stage(invalid, e, values);
+    write_points(values, count, at);
+    return simd::popcount(V::bits(invalid)) - (width - count);
+  }
+
+  const Lanes lanes;
+  const JacobianOutputs<Scalar> out;
+};
+
+/// Projects n points with their Jacobians, one thread (JacobianWalk); returns the points with
+/// a pixel.
+template <bool Planes, class Scalar, class Lens>
+std::size_t jacobians_serial(const JacobianRows<Scalar, Lens>& m, const Scalar* RTF_RESTRICT x,
+                             const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z, std::size_t n,
+                             const JacobianOutputs<Scalar>& out) noexcept {
+  constexpr std::size_t width = vec<Scalar>::width;
+  const JacobianWalk<Planes, Scalar, Lens> walk{JacobianLanes<Scalar, Lens>(m), out};
+  std::size_t invalid = 0;
+  std::size_t i = 0;
+  for (; i + width <= n; i += width) {
+    if constexpr (Planes) {
+      invalid += walk.vector(x + i, y + i, z + i, i);
+    } else {
+      invalid += walk.vector(x + 3 * i, nullptr, nullptr, i);
+    }
+  }
+  if (i < n) invalid += walk.partial(x, y, z, i, n - i);
+  return n - invalid;
+}
+
+/// jacobians_serial split across the OpenMP threads.
+template <bool Planes, class Scalar, class Lens>
+std::size_t jacobians_parallel(const JacobianRows<Scalar, Lens>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+                               std::size_t n, const JacobianOutputs<Scalar>& out) noexcept {
+  return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
+    if constexpr (Planes) {
+      return jacobians_serial<true>(m, x + begin, y + begin, z + begin, end - begin, out.from(begin));
+    } else {
+      return jacobians_serial<false>(m, x + 3 * begin, y, z, end - begin, out.from(begin));
+    }
+  });
 }
 
 /// Prefetches the `scalars` consecutive scalars per point of the tile `prefetch_ahead`
@@ -477,6 +692,26 @@ std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n
     return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
   });
 }
+
+/// This instruction set's kernel as one type, for the dispatch (project_kernel.hpp's
+/// on_kernel): each entry point serial or split across threads.
+struct Kernel {
+  template <class Rows, class Scalar>
+  static std::size_t soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
+                         Scalar* v, bool stream, bool parallel) noexcept {
+    return parallel ? soa_parallel(m, x, y, z, n, u, v, stream) : soa_serial(m, x, y, z, n, u, v, stream);
+  }
+  template <class Rows, class Scalar>
+  static std::size_t interleaved(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv, bool stream,
+                                 bool parallel) noexcept {
+    return parallel ? interleaved_parallel(m, xyz, n, uv, stream) : interleaved_serial(m, xyz, n, uv, stream);
+  }
+  template <bool Planes, class Scalar, class Lens>
+  static std::size_t jacobians(const JacobianRows<Scalar, Lens>& m, const Scalar* x, const Scalar* y, const Scalar* z,
+                               std::size_t n, const JacobianOutputs<Scalar>& out, bool parallel) noexcept {
+    return parallel ? jacobians_parallel<Planes>(m, x, y, z, n, out) : jacobians_serial<Planes>(m, x, y, z, n, out);
+  }
+};
 
 #undef RTF_DETAIL_PREFETCH_AHEAD
 

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+
 #include "rtf/camera/detail/lane.hpp"
 #include "rtf/camera/pixel.hpp"
 
@@ -99,6 +101,40 @@ struct LensRows {
   Scalar rt[12];
   Scalar fx, fy, cx, cy, skew;
   Lens lens;
+};
+
+/// What projecting with Jacobians reads, once per call: the camera's LensRows (with
+/// NoDistortion for a camera without a lens, whose Jacobians need [R | t] and K apart) and,
+/// without a lens, its PinholeRows, from which its pixel is computed as project_point does.
+template <class Scalar, class Lens>
+struct JacobianRows {
+  LensRows<Scalar, Lens> camera;
+  PinholeRows<Scalar> pinhole;
+};
+
+/// Where a batched projection with Jacobians writes, for points i = 0, 1, ...: any pointer may
+/// be null (that output is not written). Per-point blocks (planes = 0): u and v at u[2 i] and
+/// v[2 i] (v = u + 1: uv interleaved), and entry e (row-major) of J_pixel_point at point[6 i +
+/// e], of J_pixel_pose at pose[12 i + e], of J_pixel_intrinsics at intrinsics[10 i + e].
+/// Planes (planes = the stride between them): u[i], v[i], and entry e at [e * planes + i].
+template <class Scalar>
+struct JacobianOutputs {
+  Scalar* u;
+  Scalar* v;
+  Scalar* point;
+  Scalar* pose;
+  Scalar* intrinsics;
+  std::size_t planes;
+
+  /// Where a Jacobian's entry e of point i lies, for blocks of `block` entries.
+  static Scalar* entry(Scalar* base, std::size_t planes, std::size_t block, std::size_t i, std::size_t e) noexcept {
+    return planes != 0 ? base + e * planes + i : base + block * i + e;
+  }
+  /// The outputs of the points from `begin` on.
+  JacobianOutputs from(std::size_t begin) const noexcept {
+    const auto shift = [&](Scalar* p, std::size_t block) { return p ? entry(p, planes, block, begin, 0) : p; };
+    return {shift(u, 2), shift(v, 2), shift(point, 6), shift(pose, 12), shift(intrinsics, 10), planes};
+  }
 };
 
 /// The steps of a projection through a lens, which its Jacobians reuse.
