@@ -24,6 +24,7 @@ rtf_add_example(interop EXPECT "interop ok")
 rtf_add_example(lecture_walkthrough EXPECT "lecture walkthrough: all [0-9]+ checks match the lecture")
 rtf_add_example(camera_rig EXPECT "camera rig ok")
 rtf_add_example(perturbations EXPECT "perturbations ok")
+rtf_add_example(pose_refinement EXPECT "pose refinement converged")
 
 # autodiff needs ceres::Jet (header only; Debian/Ubuntu: libceres-dev).
 find_path(RTF_CERES_INCLUDE_DIR ceres/jet.h)
