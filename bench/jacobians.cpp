@@ -10,7 +10,6 @@
 #include <rtf/rtf.hpp>
 
 #include <cstddef>
-#include <random>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -24,64 +23,27 @@
 #include <ceres/rotation.h>
 #endif
 
+#include "projection_scene.hpp"
 #include "ratio_reporter.hpp"
 
 namespace {
 
-RTF_FRAME(World);
-RTF_FRAME(Cam);
+using rtf_bench::Cam;
+using rtf_bench::World;
 
-// The lenses of bench/projection.cpp: a typical wide lens' radial-tangential coefficients and
-// a calibrated fisheye's.
-template <class Lens>
-Lens lens_of() {
-  using S = typename Lens::scalar_type;
-  if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
-    return {S(-0.28), S(0.07), S(1e-3), S(-5e-4), S(0.01)};
-  } else if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
-    return {S(-0.013), S(0.02), S(-0.01), S(0.002)};
-  } else {
-    return Lens();
-  }
-}
-
-// N points in front of the camera (the scene of bench/projection.cpp) and room for the
+// The projection benchmarks' camera and points (bench/projection_scene.hpp), and room for the
 // outputs: blocks (uv 2, J_pixel_point 6, J_pixel_pose 12 per point) and planes.
 template <class S, class Lens>
-struct Scene {
-  rtf::Camera<Cam, World, S, Lens> camera;
-  std::vector<S> xyz, x, y, z, uv, point, pose;
-  explicit Scene(std::size_t n)
-      : camera(rtf::Intrinsics<S>(S(800), S(780), S(320), S(240)),
-               rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.1, -0.2, 0.3),
-                                          rtf::Vector<Cam>(0.1, -0.2, 4.0))
-                   .template cast<S>(),
-               lens_of<Lens>()),
-        xyz(3 * n),
-        x(n),
-        y(n),
-        z(n),
-        uv(2 * n),
-        point(6 * n),
-        pose(12 * n) {
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> d(-2.0, 2.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      xyz[3 * i] = x[i] = S(d(rng));
-      xyz[3 * i + 1] = y[i] = S(d(rng));
-      xyz[3 * i + 2] = z[i] = S(d(rng));
-    }
-  }
+struct Scene : rtf_bench::Points<S> {
+  rtf::Camera<Cam, World, S, Lens> camera = rtf_bench::typical_camera<S, Lens>();
+  std::vector<S> uv, point, pose;
+  explicit Scene(std::size_t n) : rtf_bench::Points<S>(n), uv(2 * n), point(6 * n), pose(12 * n) {}
 };
 
-// Points per second, and the bytes each point reads and writes (3 + 2 + 6 + 12 scalars).
+// 3 scalars read, 2 + 6 + 12 written per point.
 template <class S>
 void set_counters(benchmark::State& state, std::size_t n) {
-  const auto points = static_cast<benchmark::IterationCount>(n);
-  state.SetItemsProcessed(state.iterations() * points);
-  state.SetBytesProcessed(state.iterations() * points * static_cast<benchmark::IterationCount>(23 * sizeof(S)));
-  state.counters["per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
-                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  rtf_bench::set_counters<S>(state, n, 23);
 }
 
 // Interleaved points into per-point blocks (Ceres' row-major layout).

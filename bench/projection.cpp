@@ -30,84 +30,25 @@
 #include <opencv2/core.hpp>
 #endif
 
+#include "projection_scene.hpp"
 #include "ratio_reporter.hpp"
 
 namespace {
 
-RTF_FRAME(World);
-RTF_FRAME(Cam);
-
-// The lens of the distorted benchmarks: OpenCV's radial-tangential model with coefficients of
-// a typical wide lens (barrel distortion; those of OpenCV's calibration sample camera are of
-// this size).
-template <class S>
-rtf::RadialTangential<S> typical_lens() {
-  rtf::RadialTangential<S> lens;
-  lens.k1 = S(-0.28);
-  lens.k2 = S(0.07);
-  lens.p1 = S(1e-3);
-  lens.p2 = S(-5e-4);
-  lens.k3 = S(0.01);
-  return lens;
-}
-// The fisheye lens of the fisheye benchmarks: OpenCV's equidistant model with the small
-// corrections of a typical calibrated fisheye.
-template <class S>
-rtf::Fisheye<S> typical_fisheye() {
-  rtf::Fisheye<S> lens;
-  lens.k1 = S(-0.013);
-  lens.k2 = S(0.02);
-  lens.k3 = S(-0.01);
-  lens.k4 = S(0.002);
-  return lens;
-}
-template <class S, class Lens>
-Lens lens_of() {
-  if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
-    return typical_lens<S>();
-  } else if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
-    return typical_fisheye<S>();
-  } else {
-    return Lens();
-  }
-}
+using rtf_bench::Cam;
+using rtf_bench::World;
 
 template <class S, class Lens = rtf::NoDistortion<S>>
-struct Scene {
-  rtf::Camera<Cam, World, S, Lens> camera;
-  std::vector<S> xyz, x, y, z, uv, u, v;
-  // `scale` multiplies every coordinate: min() / 4 makes them all subnormal.
-  explicit Scene(std::size_t n, S scale = S(1))
-      : camera(rtf::Intrinsics<S>(S(800), S(780), S(320), S(240)),
-               rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.1, -0.2, 0.3),
-                                          rtf::Vector<Cam>(0.1, -0.2, 4.0))
-                   .template cast<S>(),
-               lens_of<S, Lens>()),
-        xyz(3 * n),
-        x(n),
-        y(n),
-        z(n),
-        uv(2 * n),
-        u(n),
-        v(n) {
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> d(-2.0, 2.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      xyz[3 * i] = x[i] = scale * S(d(rng));
-      xyz[3 * i + 1] = y[i] = scale * S(d(rng));
-      xyz[3 * i + 2] = z[i] = scale * S(d(rng));
-    }
-  }
+struct Scene : rtf_bench::Points<S> {
+  rtf::Camera<Cam, World, S, Lens> camera = rtf_bench::typical_camera<S, Lens>();
+  std::vector<S> uv, u, v;
+  explicit Scene(std::size_t n, S scale = S(1)) : rtf_bench::Points<S>(n, scale), uv(2 * n), u(n), v(n) {}
 };
 
+// 3 scalars read and 2 written per point.
 template <class S>
 void set_counters(benchmark::State& state, std::size_t n) {
-  const auto points = static_cast<benchmark::IterationCount>(n);
-  state.SetItemsProcessed(state.iterations() * points);
-  state.SetBytesProcessed(state.iterations() * points * static_cast<benchmark::IterationCount>(5 * sizeof(S)));
-  // Seconds per point, printed with an SI prefix (e.g. "1.2ns").
-  state.counters["per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
-                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  rtf_bench::set_counters<S>(state, n, 5);
 }
 
 template <class S, class Lens = rtf::NoDistortion<S>>
@@ -148,7 +89,7 @@ void rtf_interleaved(benchmark::State& state) {
   set_counters<S>(state, n);
 }
 
-// Through the radial-tangential lens (typical_lens), the batched calls and what a caller
+// Through the radial-tangential lens (rtf_bench::typical), the batched calls and what a caller
 // without them writes: the single-point project in a loop.
 template <class S>
 void rtf_soa_radial_tangential(benchmark::State& state) {
@@ -178,7 +119,7 @@ void per_point_radial_tangential(benchmark::State& state) {
   per_point_through_lens<S, rtf::RadialTangential<S>>(state);
 }
 
-// Through the fisheye lens (typical_fisheye), the same three.
+// Through the fisheye lens (rtf_bench::typical), the same three.
 template <class S>
 void rtf_soa_fisheye(benchmark::State& state) {
   rtf_soa<S, rtf::Fisheye<S>>(state);
@@ -321,7 +262,7 @@ template <class S>
 void opencv_project_points_radial_tangential(benchmark::State& state) {
   opencv_project_points<S, rtf::RadialTangential<S>>(state);
 }
-// cv::fisheye::projectPoints with typical_fisheye's coefficients.
+// cv::fisheye::projectPoints with the same fisheye coefficients (rtf_bench::typical).
 template <class S>
 void opencv_fisheye_project_points(benchmark::State& state) {
   opencv_project_points<S, rtf::Fisheye<S>>(state);

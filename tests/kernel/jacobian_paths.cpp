@@ -131,9 +131,7 @@ void check_every_jacobian_path(Random& random, MakeCamera make_camera) {
       const Scene<S> s = random_scene<S>(n, random);
       const auto camera = make_camera(s.camera);
       const auto reference = single_point_jacobians(camera, s);
-      const rtf::detail::JacobianRows<S, typename decltype(camera)::distortion_type> rows{
-          rtf::detail::lens_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion()),
-          rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics())};
+      const auto rows = rtf::detail::jacobian_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion());
       for (const ProjectionPolicy& policy : policies) {
         for (bool planes : {true, false}) {
           for (unsigned wanted : {15u, 1u, 2u, 4u, 8u, 6u, 0u})
@@ -259,9 +257,7 @@ TEST_CASE("the batched Jacobians agree with cv2.projectPoints' and cv2.fisheye.p
                                                        pose.data(), intrinsics.data(), 0};
         std::vector<double> xyz;
         for (std::size_t i = 0; i < n; ++i) xyz.insert(xyz.end(), {x[i], y[i], z[i]});
-        const rtf::detail::JacobianRows<double, typename std::decay_t<decltype(camera)>::distortion_type> rows{
-            rtf::detail::lens_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion()),
-            rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics())};
+        const auto rows = rtf::detail::jacobian_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion());
         CHECK(rtf::detail::project_jacobians(rows, xyz.data(), static_cast<const double*>(nullptr),
                                              static_cast<const double*>(nullptr), n, out, {never, never, isa}) == n);
         for (std::size_t i = 0; i < n; ++i) {

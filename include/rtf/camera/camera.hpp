@@ -89,6 +89,14 @@ PinholeRows<Scalar> pinhole_rows(const Intrinsics<Scalar>& k, const Transform<Ca
   return pinhole_rows(extrinsics.matrix3x4(), k.fx(), k.fy(), k.cx(), k.cy(), k.skew());
 }
 
+/// What the batched projection with Jacobians reads for a camera: its LensRows (NoDistortion
+/// for a pinhole) and its PinholeRows.
+template <class Cam, class World, class Scalar, class Lens>
+JacobianRows<Scalar, Lens> jacobian_rows(const Intrinsics<Scalar>& k, const Transform<Cam, World, Scalar>& extrinsics,
+                                         const Lens& lens) {
+  return {lens_rows(k, extrinsics, lens), pinhole_rows(k, extrinsics)};
+}
+
 /// K's five parameters, R and t of a decomposed projection matrix.
 template <class Scalar>
 struct CameraParts {
@@ -422,7 +430,7 @@ class Camera {
     static_assert(detail::batched_projection_must_be_included<Kernel::available>::value);
     const detail::JacobianOutputs<Scalar> out{uv, uv ? uv + 1 : uv, J_pixel_point, J_pixel_pose, J_pixel_intrinsics, 0};
     if constexpr (has_batched_jacobians) {
-      return Kernel::jacobians(jacobian_rows(), xyz, nullptr, nullptr, n, out);
+      return Kernel::jacobians(detail::jacobian_rows(k_, extrinsics_, distortion_), xyz, nullptr, nullptr, n, out);
     } else {
       return jacobians_point_by_point(
           n, out, [&](std::size_t i) { return Point<World, Scalar>(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]); });
@@ -440,7 +448,7 @@ class Camera {
     if (n == 0) return 0;
     const detail::JacobianOutputs<Scalar> out{u, v, J_pixel_point, J_pixel_pose, J_pixel_intrinsics, n};
     if constexpr (has_batched_jacobians) {
-      return Kernel::jacobians(jacobian_rows(), x, y, z, n, out);
+      return Kernel::jacobians(detail::jacobian_rows(k_, extrinsics_, distortion_), x, y, z, n, out);
     } else {
       return jacobians_point_by_point(n, out, [&](std::size_t i) { return Point<World, Scalar>(x[i], y[i], z[i]); });
     }
@@ -500,10 +508,6 @@ class Camera {
   static constexpr bool has_batched_lens =
       std::is_same_v<Distortion, RadialTangential<Scalar>> || std::is_same_v<Distortion, Fisheye<Scalar>>;
   static constexpr bool has_batched_jacobians = has_batched_lens || !has_distortion;
-
-  detail::JacobianRows<Scalar, Distortion> jacobian_rows() const {
-    return {detail::lens_rows(k_, extrinsics_, distortion_), rows_};
-  }
 
   // project_with_jacobians of point(i) for i < n, written where `out` says; returns the valid.
   template <class PointAt>

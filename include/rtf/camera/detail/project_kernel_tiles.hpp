@@ -122,17 +122,31 @@ struct LensLanes {
     for (int i = 0; i < 12; ++i) rt[i] = V::set1(m.rt[i]);
   }
 
-  /// project_through_lens on every lane, NaN where there is no pixel; returns those lanes.
-  RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+  /// project_through_lens' steps before the model: X^c = [R | t] (x, y, z, 1), 1 / z^c and the
+  /// normalized point.
+  struct Steps {
+    T xc, yc, zc, inv_z, nx, ny;
+  };
+  RTF_ALWAYS_INLINE Steps steps(T x, T y, T z) const noexcept {
     const T xc = V::madd(rt[2], z, V::madd(rt[1], y, V::madd(rt[0], x, rt[3])));
     const T yc = V::madd(rt[6], z, V::madd(rt[5], y, V::madd(rt[4], x, rt[7])));
     const T zc = V::madd(rt[10], z, V::madd(rt[9], y, V::madd(rt[8], x, rt[11])));
     const T inv_z = V::div(V::set1(Scalar(1)), zc);
-    T xd, yd;
-    model.distort(V::mul(xc, inv_z), V::mul(yc, inv_z), xd, yd);
+    return {xc, yc, zc, inv_z, V::mul(xc, inv_z), V::mul(yc, inv_z)};
+  }
+  /// The pixel K (xd, yd, 1) of the distorted normalized point (normalized_to_pixel).
+  RTF_ALWAYS_INLINE void to_pixel(T xd, T yd, T& u, T& v) const noexcept {
     u = V::madd(fx, xd, V::madd(skew, yd, cx));
     v = V::madd(fy, yd, cy);
-    const typename V::mask invalid = V::invalid(inv_z, u, v);
+  }
+
+  /// project_through_lens on every lane, NaN where there is no pixel; returns those lanes.
+  RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+    const Steps s = steps(x, y, z);
+    T xd, yd;
+    model.distort(s.nx, s.ny, xd, yd);
+    to_pixel(xd, yd, u, v);
+    const typename V::mask invalid = V::invalid(s.inv_z, u, v);
     u = V::nan_where(invalid, u);
     v = V::nan_where(invalid, v);
     return invalid;
@@ -286,9 +300,11 @@ std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t co
 
 /// A camera (with or without a lens) projecting with its Jacobians: project_with_jacobians'
 /// operations lane by lane (the pixel as Camera::project has it: project_point's without a
-/// lens, project_through_lens' with one; then projection_jacobians).
+/// lens, project_through_lens' with one; then projection_jacobians). The lens lanes give the
+/// steps (without a lens, LensLanes<NoDistortion> only for them), the pinhole lanes the pixel
+/// without a lens.
 template <class Scalar, class Lens>
-struct JacobianLanes {
+struct JacobianLanes : LensLanes<Scalar, Lens> {
   using V = vec<Scalar>;
   using T = typename V::type;
   static constexpr bool with_lens = !std::is_same_v<Lens, NoDistortion<Scalar>>;
@@ -298,47 +314,31 @@ struct JacobianLanes {
   enum Entry : std::size_t { u, v, dx, dy, point, pose = point + 6, one = pose + 12, zero, entries };
 
   explicit JacobianLanes(const JacobianRows<Scalar, Lens>& m) noexcept
-      : pinhole(m.pinhole),
-        fx(V::set1(m.camera.fx)),
-        fy(V::set1(m.camera.fy)),
-        cx(V::set1(m.camera.cx)),
-        cy(V::set1(m.camera.cy)),
-        skew(V::set1(m.camera.skew)),
-        model(m.camera.lens) {
-    for (int i = 0; i < 12; ++i) rt[i] = V::set1(m.camera.rt[i]);
-  }
+      : LensLanes<Scalar, Lens>(m.camera), pinhole(m.pinhole) {}
 
   /// Every Entry of the points (x, y, z) into e (not yet NaN where there is no pixel); returns
   /// the lanes without a pixel.
   RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T* e) const noexcept {
-    const T xc = V::madd(rt[2], z, V::madd(rt[1], y, V::madd(rt[0], x, rt[3])));
-    const T yc = V::madd(rt[6], z, V::madd(rt[5], y, V::madd(rt[4], x, rt[7])));
-    const T zc = V::madd(rt[10], z, V::madd(rt[9], y, V::madd(rt[8], x, rt[11])));
-    const T inv_z = V::div(V::set1(Scalar(1)), zc);
-    const T nx = V::mul(xc, inv_z);
-    const T ny = V::mul(yc, inv_z);
+    const typename LensLanes<Scalar, Lens>::Steps s = this->steps(x, y, z);
     typename V::mask invalid;
     T d[4];
     if constexpr (with_lens) {
-      model.distort_with_jacobian(nx, ny, e[dx], e[dy], d);
-      e[u] = V::madd(fx, e[dx], V::madd(skew, e[dy], cx));
-      e[v] = V::madd(fy, e[dy], cy);
-      invalid = V::invalid(inv_z, e[u], e[v]);
+      this->model.distort_with_jacobian(s.nx, s.ny, e[dx], e[dy], d);
+      this->to_pixel(e[dx], e[dy], e[u], e[v]);
+      invalid = V::invalid(s.inv_z, e[u], e[v]);
     } else {
       invalid = pinhole.back(pinhole.front(x, y, z), e[u], e[v]);
-      e[dx] = nx;
-      e[dy] = ny;
+      e[dx] = s.nx;
+      e[dy] = s.ny;
     }
-    projection_jacobians<with_lens, V>(rt, fx, fy, skew, xc, yc, zc, inv_z, nx, ny, d, e + point, e + pose);
+    projection_jacobians<with_lens, V>(this->rt, this->fx, this->fy, this->skew, s.xc, s.yc, s.zc, s.inv_z, s.nx, s.ny,
+                                       d, e + point, e + pose);
     e[one] = V::set1(Scalar(1));
     e[zero] = V::set1(Scalar(0));
     return invalid;
   }
 
   PinholeLanes<Scalar> pinhole;
-  T rt[12];
-  T fx, fy, cx, cy, skew;
-  ModelLanes<Scalar, Lens> model;
 };
 
 /// The batched projection with Jacobians of one thread: whole vectors of points through
