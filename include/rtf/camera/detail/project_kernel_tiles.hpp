@@ -413,12 +413,54 @@ struct JacobianWalk {
       if (out.intrinsics != nullptr) {
         for (std::size_t k = 0; k < 10; ++k) put(out.intrinsics + k * out.planes + at, intrinsics_entry[k]);
       }
+    } else if constexpr (has_row_stores) {
+      write_blocks(invalid, e, at);
     } else {
       alignas(64) Scalar values[Lanes::entries][width];
       stage(invalid, e, values);
       write_points(values, width, at);
     }
     return simd::popcount(V::bits(invalid));
+  }
+
+  /// Whether the vectors store per-point rows (V::store_rows), which write_blocks needs.
+  template <class Vec, class = void>
+  struct row_stores : std::false_type {};
+  template <class Vec>
+  struct row_stores<Vec, decltype(Vec::store_rows(nullptr, 0, T(), T()))> : std::true_type {};
+  static constexpr bool has_row_stores = row_stores<V>::value;
+
+  /// The per-point blocks of a whole vector by row stores: entries in groups of four (then
+  /// two), each group a transpose into the points' rows.
+  RTF_ALWAYS_INLINE void write_blocks(typename V::mask invalid, const T* e, std::size_t at) const noexcept {
+    const auto at_nan = [&](std::size_t entry) { return V::nan_where(invalid, e[entry]); };
+    if (out.u != nullptr && out.v == out.u + 1) {
+      V::store_rows(out.u + 2 * at, 2, at_nan(Lanes::u), at_nan(Lanes::v));
+    } else {
+      alignas(64) Scalar values[Lanes::entries][width];
+      stage(invalid, e, values);
+      const JacobianWalk pixels_only{lanes, {out.u, out.v, nullptr, nullptr, nullptr, 0}};
+      pixels_only.write_points(values, width, at);
+    }
+    if (out.point != nullptr) {
+      Scalar* const p = out.point + 6 * at;
+      V::store_rows(p, 6, at_nan(Lanes::point), at_nan(Lanes::point + 1), at_nan(Lanes::point + 2),
+                    at_nan(Lanes::point + 3));
+      V::store_rows(p + 4, 6, at_nan(Lanes::point + 4), at_nan(Lanes::point + 5));
+    }
+    if (out.pose != nullptr) {
+      for (std::size_t g = 0; g < 12; g += 4) {
+        V::store_rows(out.pose + 12 * at + g, 12, at_nan(Lanes::pose + g), at_nan(Lanes::pose + g + 1),
+                      at_nan(Lanes::pose + g + 2), at_nan(Lanes::pose + g + 3));
+      }
+    }
+    if (out.intrinsics != nullptr) {
+      Scalar* const p = out.intrinsics + 10 * at;
+      const T one = at_nan(Lanes::one), zero = at_nan(Lanes::zero), dx = at_nan(Lanes::dx), dy = at_nan(Lanes::dy);
+      V::store_rows(p, 10, dx, zero, one, zero);
+      V::store_rows(p + 4, 10, dy, zero, dy, zero);
+      V::store_rows(p + 8, 10, one, zero);
+    }
   }
 
   /// The last count < width points from `at` on, through a copy padded with NaN; returns those

@@ -73,7 +73,8 @@ namespace rtf::detail::simd {
 //   is set, else b), invalid (the lanes without a pixel, !(v * 0 + u * 0 < 1 / z):
 //   see pixel_exists), nan_where (all bits set, a NaN, in the masked lanes), bits (one
 //   bit per lane), load_xyz (width interleaved points into x, y, z), store/stream,
-//   store_uv/stream_uv (u, v interleaved; stream bypasses the cache). The AVX-512 vectors
+//   store_uv/stream_uv (u, v interleaved; stream bypasses the cache). AVX's vectors also have
+//   store_rows (vectors of entries into per-point blocks, for the Jacobians). The AVX-512 vectors
 //   also have store_nan_where (a store, then a masked store of the NaN), for the in-cache
 //   loop that only the instruction sets with 32 registers run (one_vector_ahead).
 
@@ -294,6 +295,23 @@ struct vec<double> {
     stream(p, _mm256_permute2f128_pd(low, high, 0x20));
     stream(p + 4, _mm256_permute2f128_pd(low, high, 0x31));
   }
+  // Lane k of a, b, c, d to p + k stride, four consecutive scalars (a 4x4 transpose), and
+  // of a, b to p + k stride, two: per-point blocks from vectors of entries.
+  static void store_rows(double* p, std::size_t stride, type a, type b, type c, type d) {
+    const type ab_low = _mm256_unpacklo_pd(a, b), ab_high = _mm256_unpackhi_pd(a, b);  // a0 b0 a2 b2, a1 b1 a3 b3
+    const type cd_low = _mm256_unpacklo_pd(c, d), cd_high = _mm256_unpackhi_pd(c, d);
+    store(p, _mm256_permute2f128_pd(ab_low, cd_low, 0x20));
+    store(p + stride, _mm256_permute2f128_pd(ab_high, cd_high, 0x20));
+    store(p + 2 * stride, _mm256_permute2f128_pd(ab_low, cd_low, 0x31));
+    store(p + 3 * stride, _mm256_permute2f128_pd(ab_high, cd_high, 0x31));
+  }
+  static void store_rows(double* p, std::size_t stride, type a, type b) {
+    const type low = _mm256_unpacklo_pd(a, b), high = _mm256_unpackhi_pd(a, b);
+    _mm_storeu_pd(p, _mm256_castpd256_pd128(low));
+    _mm_storeu_pd(p + stride, _mm256_castpd256_pd128(high));
+    _mm_storeu_pd(p + 2 * stride, _mm256_extractf128_pd(low, 1));
+    _mm_storeu_pd(p + 3 * stride, _mm256_extractf128_pd(high, 1));
+  }
 };
 template <>
 struct vec<float> {
@@ -350,6 +368,30 @@ struct vec<float> {
     const type low = _mm256_unpacklo_ps(u, v), high = _mm256_unpackhi_ps(u, v);
     stream(p, _mm256_permute2f128_ps(low, high, 0x20));
     stream(p + 8, _mm256_permute2f128_ps(low, high, 0x31));
+  }
+  // As vec<double>'s: lane k of a, b, c, d (of a, b) to p + k stride. The unpacks pair lanes
+  // k, k + 1 of two inputs within each 128-bit half; the shuffles join the pairs into rows.
+  static void store_rows(float* p, std::size_t stride, type a, type b, type c, type d) {
+    const type ab_low = _mm256_unpacklo_ps(a, b), ab_high = _mm256_unpackhi_ps(a, b);  // a0 b0 a1 b1 | a4 b4 a5 b5, ...
+    const type cd_low = _mm256_unpacklo_ps(c, d), cd_high = _mm256_unpackhi_ps(c, d);
+    const type rows[4] = {_mm256_shuffle_ps(ab_low, cd_low, _MM_SHUFFLE(1, 0, 1, 0)),     // rows 0 | 4
+                          _mm256_shuffle_ps(ab_low, cd_low, _MM_SHUFFLE(3, 2, 3, 2)),     // rows 1 | 5
+                          _mm256_shuffle_ps(ab_high, cd_high, _MM_SHUFFLE(1, 0, 1, 0)),   // rows 2 | 6
+                          _mm256_shuffle_ps(ab_high, cd_high, _MM_SHUFFLE(3, 2, 3, 2))};  // rows 3 | 7
+    for (std::size_t k = 0; k < 4; ++k) {
+      _mm_storeu_ps(p + k * stride, _mm256_castps256_ps128(rows[k]));
+      _mm_storeu_ps(p + (k + 4) * stride, _mm256_extractf128_ps(rows[k], 1));
+    }
+  }
+  static void store_rows(float* p, std::size_t stride, type a, type b) {
+    const type pairs[2] = {_mm256_unpacklo_ps(a, b), _mm256_unpackhi_ps(a, b)};  // rows 0 1 | 4 5, rows 2 3 | 6 7
+    for (std::size_t k = 0; k < 2; ++k) {
+      const __m128 low = _mm256_castps256_ps128(pairs[k]), high = _mm256_extractf128_ps(pairs[k], 1);
+      _mm_storel_pi(reinterpret_cast<__m64*>(p + 2 * k * stride), low);
+      _mm_storeh_pi(reinterpret_cast<__m64*>(p + (2 * k + 1) * stride), low);
+      _mm_storel_pi(reinterpret_cast<__m64*>(p + (2 * k + 4) * stride), high);
+      _mm_storeh_pi(reinterpret_cast<__m64*>(p + (2 * k + 5) * stride), high);
+    }
   }
 };
 }  // namespace avx
