@@ -3,7 +3,8 @@
 // layouts (per-point blocks from interleaved points, planes from structure of arrays) against
 // the single-point project_with_jacobians in a loop, cv::projectPoints with its jacobian output
 // (when OpenCV is found), ceres::AutoDiffCostFunction of the same reprojection residual (when
-// Ceres is found), and rtf's own projection without Jacobians.
+// Ceres is found), and rtf's own projection without Jacobians (bench/projection.cpp's
+// rtf_interleaved, at the same N).
 #include <benchmark/benchmark.h>
 
 #include <rtf/camera/batched.hpp>
@@ -87,18 +88,6 @@ void per_point_jacobians(benchmark::State& state) {
       Eigen::Map<Eigen::Matrix<S, 2, 6, Eigen::RowMajor>>(s.pose.data() + 12 * i) = j.J_pixel_pose.matrix();
     }
     benchmark::DoNotOptimize(s.uv.data());
-    benchmark::ClobberMemory();
-  }
-  set_counters<S>(state, n);
-}
-
-// rtf's batched projection alone (interleaved), what the Jacobians add to.
-template <class S, class Lens = rtf::NoDistortion<S>>
-void rtf_pixels_only(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  Scene<S, Lens> s(n);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(s.camera.project(s.xyz.data(), n, s.uv.data()));
     benchmark::ClobberMemory();
   }
   set_counters<S>(state, n);
@@ -196,10 +185,6 @@ void per_point_jacobians_radial_tangential(benchmark::State& state) {
   per_point_jacobians<S, rtf::RadialTangential<S>>(state);
 }
 template <class S>
-void rtf_pixels_only_radial_tangential(benchmark::State& state) {
-  rtf_pixels_only<S, rtf::RadialTangential<S>>(state);
-}
-template <class S>
 void rtf_jacobian_blocks_fisheye(benchmark::State& state) {
   rtf_jacobian_blocks<S, rtf::Fisheye<S>>(state);
 }
@@ -210,10 +195,6 @@ void rtf_jacobian_planes_fisheye(benchmark::State& state) {
 template <class S>
 void per_point_jacobians_fisheye(benchmark::State& state) {
   per_point_jacobians<S, rtf::Fisheye<S>>(state);
-}
-template <class S>
-void rtf_pixels_only_fisheye(benchmark::State& state) {
-  rtf_pixels_only<S, rtf::Fisheye<S>>(state);
 }
 #if RTF_BENCH_HAVE_OPENCV
 void opencv_project_points_jacobian_radial_tangential(benchmark::State& state) {
@@ -243,19 +224,15 @@ void jacobian_sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK_TEMPLATE(rtf_jacobian_blocks, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(rtf_jacobian_planes, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(per_point_jacobians, double)->Apply(jacobian_sizes);
-BENCHMARK_TEMPLATE(rtf_pixels_only, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(rtf_jacobian_blocks, float)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(rtf_jacobian_planes, float)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(per_point_jacobians, float)->Apply(jacobian_sizes);
-BENCHMARK_TEMPLATE(rtf_pixels_only, float)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(rtf_jacobian_blocks_radial_tangential, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(rtf_jacobian_planes_radial_tangential, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(per_point_jacobians_radial_tangential, double)->Apply(jacobian_sizes);
-BENCHMARK_TEMPLATE(rtf_pixels_only_radial_tangential, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(rtf_jacobian_blocks_fisheye, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(rtf_jacobian_planes_fisheye, double)->Apply(jacobian_sizes);
 BENCHMARK_TEMPLATE(per_point_jacobians_fisheye, double)->Apply(jacobian_sizes);
-BENCHMARK_TEMPLATE(rtf_pixels_only_fisheye, double)->Apply(jacobian_sizes);
 #if RTF_BENCH_HAVE_OPENCV
 BENCHMARK(opencv_project_points_jacobian)->Apply(jacobian_sizes);
 BENCHMARK(opencv_project_points_jacobian_radial_tangential)->Apply(jacobian_sizes);
@@ -286,10 +263,10 @@ const bool registered = [] {
         rtf_bench::compare(name(layout + lens, "double"), name("ceres_autodiff_jacobians" + lens, ""));
 #endif
         rtf_bench::compare(name(layout + lens, "double"), name("per_point_jacobians" + lens, "double"));
-        rtf_bench::compare(name(layout + lens, "double"), name("rtf_pixels_only" + lens, "double"));
+        rtf_bench::compare(name(layout + lens, "double"), name("rtf_interleaved" + lens, "double"));
         if (lens.empty()) {
           rtf_bench::compare(name(layout, "float"), name("per_point_jacobians", "float"));
-          rtf_bench::compare(name(layout, "float"), name("rtf_pixels_only", "float"));
+          rtf_bench::compare(name(layout, "float"), name("rtf_interleaved", "float"));
         }
       }
     }
