@@ -12,6 +12,7 @@
 #include <string>
 
 #include "rtf/camera/detail/lane.hpp"
+#include "rtf/detail/attributes.hpp"
 #include "rtf/detail/literal.hpp"
 #include "rtf/error.hpp"
 

@@ -1,14 +1,15 @@
 // rtf/camera/detail/lens_formulas.hpp: the lens models' formulas, written once against a lane
 // interface L (set1 of a small integer, mul, madd: rtf/camera/detail/lane.hpp's ScalarLane for
-// one point, a vec of rtf/camera/detail/simd.hpp for several), so that the single-point and
-// the batched projections through a lens evaluate the same operations in the same order and
-// give the same bits.
+// one point, a vec of rtf/camera/detail/simd.hpp or a group of them for several), so that the
+// single-point and the batched projections through a lens evaluate the same operations in the
+// same order and give the same bits. Each is forced inline: on a group of four vectors they
+// outgrow g++'s inlining limits, and called out of line their vectors would pass through memory.
 //
 // No include guard, and no includes: it is included inside a namespace, with
 // RTF_DETAIL_LENS_FORMULAS defined, once by rtf/camera/distortion.hpp (rtf::detail, for one
-// point, after rtf/detail/literal.hpp) and once per instruction set by the kernel's tiles
-// (project_kernel_tiles.hpp), inside that set's target region, so that each copy is compiled
-// for the vectors it takes. Included any other way it is empty.
+// point, after rtf/detail/literal.hpp and rtf/detail/attributes.hpp) and once per instruction
+// set by the kernel's tiles (project_kernel_tiles.hpp), inside that set's target region, so
+// that each copy is compiled for the vectors it takes. Included any other way it is empty.
 #if defined(RTF_DETAIL_LENS_FORMULAS)
 
 /// OpenCV's radial-tangential model of (x, y): r^2 = y y + x x, radial = 1 + r^2 (k1 + r^2
@@ -16,7 +17,7 @@
 /// y' = y radial + (p2 (2 x y) + p1 (2 y y + r^2)), each "a b + c" one madd (rounded once
 /// where the build fuses multiply-add).
 template <class L, class T>
-inline void radial_tangential_distort(T k1, T k2, T p1, T p2, T k3, T x, T y, T& xd, T& yd) noexcept {
+RTF_ALWAYS_INLINE void radial_tangential_distort(T k1, T k2, T p1, T p2, T k3, T x, T y, T& xd, T& yd) noexcept {
   const T two = L::set1(2);
   const T r2 = L::madd(y, y, L::mul(x, x));
   const T radial = L::madd(r2, L::madd(r2, L::madd(r2, k3, k2), k1), L::set1(1));
@@ -33,7 +34,7 @@ inline void radial_tangential_distort(T k1, T k2, T p1, T p2, T k3, T x, T y, T&
 ///     j11 = radial + 2 y^2 radial' + 6 p1 y + 2 p2 x,
 /// each sum accumulated onto radial (or onto the product p2 2y) by multiply-adds.
 template <class L, class T>
-inline void radial_tangential_jacobian(T k1, T k2, T p1, T p2, T k3, T x, T y, T* j) noexcept {
+RTF_ALWAYS_INLINE void radial_tangential_jacobian(T k1, T k2, T p1, T p2, T k3, T x, T y, T* j) noexcept {
   const T two = L::set1(2);
   const T r2 = L::madd(y, y, L::mul(x, x));
   const T radial = L::madd(r2, L::madd(r2, L::madd(r2, k3, k2), k1), L::set1(1));
@@ -55,7 +56,7 @@ inline void radial_tangential_jacobian(T k1, T k2, T p1, T p2, T k3, T x, T y, T
 /// tests/unit/distortion.cpp. Every lane computes every branch and selects, so that one point
 /// and a vector of points give the same bits.
 template <class L, class S, class T>
-inline T atan_of_nonnegative(T x) noexcept {
+RTF_ALWAYS_INLINE T atan_of_nonnegative(T x) noexcept {
   const T one = L::set1(S(1));
   const auto big = L::less(L::set1(literal<S>(2.41421356237309504880168872420969808L)), x);
   const auto mid = L::less(L::set1(literal<S>(0.66L)), x);
@@ -93,7 +94,7 @@ struct FisheyeSteps {
   Mask on_axis;
 };
 template <class L, class S, class T>
-inline auto fisheye_steps(T k1, T k2, T k3, T k4, T x, T y) noexcept {
+RTF_ALWAYS_INLINE auto fisheye_steps(T k1, T k2, T k3, T k4, T x, T y) noexcept {
   const T one = L::set1(S(1));
   const T r2 = L::madd(y, y, L::mul(x, x));
   const T r = L::sqrt(r2);
@@ -108,7 +109,7 @@ inline auto fisheye_steps(T k1, T k2, T k3, T k4, T x, T y) noexcept {
 
 /// OpenCV's equidistant fisheye model of (x, y): (x', y') = s (x, y) with s of fisheye_steps.
 template <class L, class S, class T>
-inline void fisheye_distort(T k1, T k2, T k3, T k4, T x, T y, T& xd, T& yd) noexcept {
+RTF_ALWAYS_INLINE void fisheye_distort(T k1, T k2, T k3, T k4, T x, T y, T& xd, T& yd) noexcept {
   const T s = fisheye_steps<L, S>(k1, k2, k3, k4, x, y).s;
   xd = L::mul(s, x);
   yd = L::mul(s, y);
@@ -120,7 +121,8 @@ inline void fisheye_distort(T k1, T k2, T k3, T k4, T x, T y, T& xd, T& yd) noex
 /// s) / r^2, computed as (theta_d' - s (1 + r^2)) / ((1 + r^2) r^2), one division; on the axis
 /// (r < 1e-8) J = s I (c p p^T is below s's rounding there).
 template <class L, class S, class T, class Mask>
-inline void fisheye_jacobian(T k1, T k2, T k3, T k4, T x, T y, const FisheyeSteps<T, Mask>& steps, T* j) noexcept {
+RTF_ALWAYS_INLINE void fisheye_jacobian(T k1, T k2, T k3, T k4, T x, T y, const FisheyeSteps<T, Mask>& steps,
+                                        T* j) noexcept {
   const T one = L::set1(S(1));
   const T t = steps.t;
   const T d_theta_d =
@@ -145,8 +147,8 @@ inline void fisheye_jacobian(T k1, T k2, T k3, T k4, T x, T y, const FisheyeStep
 /// J_pixel_pose = [g, g (-[X^c]x)] for the left perturbation exp(delta) [R | t], whose rows are
 /// (g_r, X^c x g_r). Row-major, into point[6] and pose[12].
 template <bool WithLens, class L, class T>
-inline void projection_jacobians(const T* rt, T fx, T fy, T skew, T xc, T yc, T zc, T inv_z, T nx, T ny, const T* d,
-                                 T* point, T* pose) noexcept {
+RTF_ALWAYS_INLINE void projection_jacobians(const T* rt, T fx, T fy, T skew, T xc, T yc, T zc, T inv_z, T nx, T ny,
+                                            const T* d, T* point, T* pose) noexcept {
   const T minus_one = L::set1(-1);
   T a[4];
   if constexpr (WithLens) {

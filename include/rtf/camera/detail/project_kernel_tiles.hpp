@@ -13,6 +13,109 @@
 #include "rtf/camera/detail/lens_formulas.hpp"
 #undef RTF_DETAIL_LENS_FORMULAS
 
+template <class W, class Scalar>
+struct LanePair;
+template <class V>
+struct is_lane_pair : std::false_type {};
+template <class W, class Scalar>
+struct is_lane_pair<LanePair<W, Scalar>> : std::true_type {};
+
+/// The constant c, one vector, as the lanes V: itself, or a group of vectors that all read it.
+template <class V, class C>
+RTF_ALWAYS_INLINE typename V::type as_lanes(const C& c) noexcept {
+  if constexpr (is_lane_pair<V>::value) {
+    return V::lift(c);
+  } else {
+    return c;
+  }
+}
+
+/// Two vectors of a lane type W as one lane type: every operation applied to the first, then
+/// to the second. A lens model is a long chain of dependent operations (the lens rows, 1 / z, a
+/// square root, an arctangent's two divisions for the fisheye: about 170 cycles of latency per
+/// vector on AVX2), longer than the out-of-order window can overlap with the next vector's;
+/// evaluated on a pair (or a pair of pairs), the independent chains are interleaved
+/// instruction by instruction. Each vector gets the operations it would get alone: the same
+/// bits.
+template <class W, class Scalar>
+struct LanePair {
+  static constexpr std::size_t width = 2 * W::width;
+  struct type {
+    typename W::type a, b;
+  };
+  struct mask {
+    typename W::mask a, b;
+  };
+  RTF_ALWAYS_INLINE static type set1(Scalar c) {
+    const typename W::type w = W::set1(c);
+    return {w, w};
+  }
+  RTF_ALWAYS_INLINE static type set1(int c) { return set1(static_cast<Scalar>(c)); }
+  /// A constant broadcast once into one vector, used by every vector of the pair.
+  RTF_ALWAYS_INLINE static type lift(const typename vec<Scalar>::type& c) { return {as_lanes<W>(c), as_lanes<W>(c)}; }
+  RTF_ALWAYS_INLINE static type mul(type x, type y) { return {W::mul(x.a, y.a), W::mul(x.b, y.b)}; }
+  RTF_ALWAYS_INLINE static type madd(type x, type y, type z) {
+    return {W::madd(x.a, y.a, z.a), W::madd(x.b, y.b, z.b)};
+  }
+  RTF_ALWAYS_INLINE static type div(type x, type y) { return {W::div(x.a, y.a), W::div(x.b, y.b)}; }
+  RTF_ALWAYS_INLINE static type sqrt(type x) { return {W::sqrt(x.a), W::sqrt(x.b)}; }
+  RTF_ALWAYS_INLINE static mask less(type x, type y) { return {W::less(x.a, y.a), W::less(x.b, y.b)}; }
+  RTF_ALWAYS_INLINE static type select(mask m, type x, type y) {
+    return {W::select(m.a, x.a, y.a), W::select(m.b, x.b, y.b)};
+  }
+  RTF_ALWAYS_INLINE static mask invalid(type inv_z, type u, type v) {
+    return {W::invalid(inv_z.a, u.a, v.a), W::invalid(inv_z.b, u.b, v.b)};
+  }
+  RTF_ALWAYS_INLINE static type nan_where(mask m, type x) { return {W::nan_where(m.a, x.a), W::nan_where(m.b, x.b)}; }
+  RTF_ALWAYS_INLINE static unsigned bits(mask m) { return W::bits(m.a) | (W::bits(m.b) << W::width); }
+  RTF_ALWAYS_INLINE static type load(const Scalar* p) { return {W::load(p), W::load(p + W::width)}; }
+  RTF_ALWAYS_INLINE static void store(Scalar* p, type x) {
+    W::store(p, x.a);
+    W::store(p + W::width, x.b);
+  }
+  RTF_ALWAYS_INLINE static void stream(Scalar* p, type x) {
+    W::stream(p, x.a);
+    W::stream(p + W::width, x.b);
+  }
+  RTF_ALWAYS_INLINE static void load_xyz(const Scalar* p, type& x, type& y, type& z) {
+    W::load_xyz(p, x.a, y.a, z.a);
+    W::load_xyz(p + 3 * W::width, x.b, y.b, z.b);
+  }
+  RTF_ALWAYS_INLINE static void store_uv(Scalar* p, type u, type v) {
+    W::store_uv(p, u.a, v.a);
+    W::store_uv(p + 2 * W::width, u.b, v.b);
+  }
+  RTF_ALWAYS_INLINE static void stream_uv(Scalar* p, type u, type v) {
+    W::stream_uv(p, u.a, v.a);
+    W::stream_uv(p + 2 * W::width, u.b, v.b);
+  }
+};
+
+/// vec<Scalar>'s vectors taken `Vectors` (1, 2 or 4) at a time.
+template <class Scalar, std::size_t Vectors>
+struct VectorGroup {
+  static_assert(Vectors == 2 || Vectors == 4, "rtf: a vector group is 1, 2 or 4 vectors");
+  using type = LanePair<typename VectorGroup<Scalar, Vectors / 2>::type, Scalar>;
+};
+template <class Scalar>
+struct VectorGroup<Scalar, 1> {
+  using type = vec<Scalar>;
+};
+
+/// How many vectors a lens camera's tiles project at once: the fisheye's chain (an arctangent
+/// after a square root after 1 / z) overlaps best four ways, the radial-tangential model's
+/// shorter one two ways (more vectors at once spill its 22 constants and measured slower).
+template <class Lens>
+inline constexpr std::size_t vectors_at_once = 2;
+template <class Scalar>
+inline constexpr std::size_t vectors_at_once<Fisheye<Scalar>> = 4;
+
+/// The lanes a lens camera's tiles run on: vectors_at_once vectors, or as many as a tile holds.
+template <class Scalar, class Lens>
+using lens_vectors = typename VectorGroup<Scalar, (projection_tile / vec<Scalar>::width < vectors_at_once<Lens>
+                                                       ? projection_tile / vec<Scalar>::width
+                                                       : vectors_at_once<Lens>)>::type;
+
 /// A camera without a lens: its rows and principal point broadcast once, and project_point's
 /// operations lane by lane.
 template <class Scalar>
@@ -57,33 +160,42 @@ struct PinholeLanes {
   T cx, cy;
 };
 
-/// A lens model's coefficients broadcast once, and its distort lane by lane (lens_formulas.hpp).
-template <class Scalar, class Lens>
+/// A lens model's coefficients broadcast once, and its distort lane by lane (lens_formulas.hpp),
+/// on the lanes V (vec<Scalar>, or a group of its vectors).
+template <class Scalar, class Lens, class V = vec<Scalar>>
 struct ModelLanes;
-template <class Scalar>
-struct ModelLanes<Scalar, RadialTangential<Scalar>> {
-  using V = vec<Scalar>;
+template <class Scalar, class V>
+struct ModelLanes<Scalar, RadialTangential<Scalar>, V> {
   using T = typename V::type;
+  using C = typename vec<Scalar>::type;
   explicit ModelLanes(const RadialTangential<Scalar>& m) noexcept
-      : k1(V::set1(m.k1)), k2(V::set1(m.k2)), p1(V::set1(m.p1)), p2(V::set1(m.p2)), k3(V::set1(m.k3)) {}
+      : k1(vec<Scalar>::set1(m.k1)),
+        k2(vec<Scalar>::set1(m.k2)),
+        p1(vec<Scalar>::set1(m.p1)),
+        p2(vec<Scalar>::set1(m.p2)),
+        k3(vec<Scalar>::set1(m.k3)) {}
   RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
-    radial_tangential_distort<V>(k1, k2, p1, p2, k3, x, y, xd, yd);
+    radial_tangential_distort<V>(as_lanes<V>(k1), as_lanes<V>(k2), as_lanes<V>(p1), as_lanes<V>(p2), as_lanes<V>(k3), x,
+                                 y, xd, yd);
   }
   /// distort and its Jacobian (row-major into j).
   RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
     distort(x, y, xd, yd);
     radial_tangential_jacobian<V>(k1, k2, p1, p2, k3, x, y, j);
   }
-  T k1, k2, p1, p2, k3;
+  C k1, k2, p1, p2, k3;  // one vector each, read by every vector of V
 };
-template <class Scalar>
-struct ModelLanes<Scalar, Fisheye<Scalar>> {
-  using V = vec<Scalar>;
+template <class Scalar, class V>
+struct ModelLanes<Scalar, Fisheye<Scalar>, V> {
   using T = typename V::type;
+  using C = typename vec<Scalar>::type;
   explicit ModelLanes(const Fisheye<Scalar>& m) noexcept
-      : k1(V::set1(m.k1)), k2(V::set1(m.k2)), k3(V::set1(m.k3)), k4(V::set1(m.k4)) {}
+      : k1(vec<Scalar>::set1(m.k1)),
+        k2(vec<Scalar>::set1(m.k2)),
+        k3(vec<Scalar>::set1(m.k3)),
+        k4(vec<Scalar>::set1(m.k4)) {}
   RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
-    fisheye_distort<V, Scalar>(k1, k2, k3, k4, x, y, xd, yd);
+    fisheye_distort<V, Scalar>(as_lanes<V>(k1), as_lanes<V>(k2), as_lanes<V>(k3), as_lanes<V>(k4), x, y, xd, yd);
   }
   /// distort and its Jacobian (row-major into j), from the steps they share.
   RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
@@ -92,11 +204,11 @@ struct ModelLanes<Scalar, Fisheye<Scalar>> {
     yd = V::mul(steps.s, y);
     fisheye_jacobian<V, Scalar>(k1, k2, k3, k4, x, y, steps, j);
   }
-  T k1, k2, k3, k4;
+  C k1, k2, k3, k4;  // one vector each, read by every vector of V
 };
 /// No lens: nothing to broadcast (the Jacobian lanes of a pinhole hold one).
-template <class Scalar>
-struct ModelLanes<Scalar, NoDistortion<Scalar>> {
+template <class Scalar, class V>
+struct ModelLanes<Scalar, NoDistortion<Scalar>, V> {
   explicit ModelLanes(const NoDistortion<Scalar>&) noexcept {}
 };
 
@@ -104,22 +216,25 @@ struct ModelLanes<Scalar, NoDistortion<Scalar>> {
 /// model broadcast once, and project_through_lens with the model's distort lane by lane (the
 /// same operations: the rows, one reciprocal, the normalized point by two products, the
 /// model, then K). The model is computed for points behind the camera too, which the
-/// single-point call skips: their pixel does not exist either way.
-template <class Scalar, class Lens>
+/// single-point call skips: their pixel does not exist either way. The lanes V are vec<Scalar>
+/// or, for the projection tiles, a group of its vectors (lens_vectors).
+template <class Scalar, class Lens, class Lanes = vec<Scalar>>
 struct LensLanes {
   using scalar_type = Scalar;
-  using V = vec<Scalar>;
+  using V = Lanes;
   using T = typename V::type;
   static constexpr bool splits_at_division = false;
 
+  using C = typename vec<Scalar>::type;
+
   explicit LensLanes(const LensRows<Scalar, Lens>& m) noexcept
-      : fx(V::set1(m.fx)),
-        fy(V::set1(m.fy)),
-        cx(V::set1(m.cx)),
-        cy(V::set1(m.cy)),
-        skew(V::set1(m.skew)),
+      : fx(vec<Scalar>::set1(m.fx)),
+        fy(vec<Scalar>::set1(m.fy)),
+        cx(vec<Scalar>::set1(m.cx)),
+        cy(vec<Scalar>::set1(m.cy)),
+        skew(vec<Scalar>::set1(m.skew)),
         model(m.lens) {
-    for (int i = 0; i < 12; ++i) rt[i] = V::set1(m.rt[i]);
+    for (int i = 0; i < 12; ++i) rt[i] = vec<Scalar>::set1(m.rt[i]);
   }
 
   /// project_through_lens' steps before the model: X^c = [R | t] (x, y, z, 1), 1 / z^c and the
@@ -128,16 +243,18 @@ struct LensLanes {
     T xc, yc, zc, inv_z, nx, ny;
   };
   RTF_ALWAYS_INLINE Steps steps(T x, T y, T z) const noexcept {
-    const T xc = V::madd(rt[2], z, V::madd(rt[1], y, V::madd(rt[0], x, rt[3])));
-    const T yc = V::madd(rt[6], z, V::madd(rt[5], y, V::madd(rt[4], x, rt[7])));
-    const T zc = V::madd(rt[10], z, V::madd(rt[9], y, V::madd(rt[8], x, rt[11])));
+    T r[12];
+    for (int i = 0; i < 12; ++i) r[i] = as_lanes<V>(rt[i]);
+    const T xc = V::madd(r[2], z, V::madd(r[1], y, V::madd(r[0], x, r[3])));
+    const T yc = V::madd(r[6], z, V::madd(r[5], y, V::madd(r[4], x, r[7])));
+    const T zc = V::madd(r[10], z, V::madd(r[9], y, V::madd(r[8], x, r[11])));
     const T inv_z = V::div(V::set1(Scalar(1)), zc);
     return {xc, yc, zc, inv_z, V::mul(xc, inv_z), V::mul(yc, inv_z)};
   }
   /// The pixel K (xd, yd, 1) of the distorted normalized point (normalized_to_pixel).
   RTF_ALWAYS_INLINE void to_pixel(T xd, T yd, T& u, T& v) const noexcept {
-    u = V::madd(fx, xd, V::madd(skew, yd, cx));
-    v = V::madd(fy, yd, cy);
+    u = V::madd(as_lanes<V>(fx), xd, V::madd(as_lanes<V>(skew), yd, as_lanes<V>(cx)));
+    v = V::madd(as_lanes<V>(fy), yd, as_lanes<V>(cy));
   }
 
   /// project_through_lens on every lane, NaN where there is no pixel; returns those lanes.
@@ -152,9 +269,9 @@ struct LensLanes {
     return invalid;
   }
 
-  T rt[12];
-  T fx, fy, cx, cy, skew;
-  ModelLanes<Scalar, Lens> model;
+  C rt[12];  // one vector each, read by every vector of V
+  C fx, fy, cx, cy, skew;
+  ModelLanes<Scalar, Lens, V> model;
 };
 
 /// The lanes that project with a camera's rows.
@@ -166,7 +283,7 @@ struct lanes_for<PinholeRows<Scalar>> {
 };
 template <class Scalar, class Lens>
 struct lanes_for<LensRows<Scalar, Lens>> {
-  using type = LensLanes<Scalar, Lens>;
+  using type = LensLanes<Scalar, Lens, lens_vectors<Scalar, Lens>>;
 };
 
 template <class Rows>
