@@ -89,6 +89,19 @@ struct LanePair {
     W::stream_uv(p, u.a, v.a);
     W::stream_uv(p + 2 * W::width, u.b, v.b);
   }
+  /// Per-point rows, where W has them (the first vector's points, then the second's).
+  template <class Half = W>
+  RTF_ALWAYS_INLINE static auto store_rows(Scalar* p, std::size_t stride, type a, type b, type c, type d)
+      -> decltype(Half::store_rows(p, stride, a.a, b.a, c.a, d.a)) {
+    W::store_rows(p, stride, a.a, b.a, c.a, d.a);
+    W::store_rows(p + W::width * stride, stride, a.b, b.b, c.b, d.b);
+  }
+  template <class Half = W>
+  RTF_ALWAYS_INLINE static auto store_rows(Scalar* p, std::size_t stride, type a, type b)
+      -> decltype(Half::store_rows(p, stride, a.a, b.a)) {
+    W::store_rows(p, stride, a.a, b.a);
+    W::store_rows(p + W::width * stride, stride, a.b, b.b);
+  }
 };
 
 /// vec<Scalar>'s vectors taken `Vectors` (1, 2 or 4) at a time.
@@ -115,6 +128,12 @@ template <class Scalar, class Lens>
 using lens_vectors = typename VectorGroup<Scalar, (projection_tile / vec<Scalar>::width < vectors_at_once<Lens>
                                                        ? projection_tile / vec<Scalar>::width
                                                        : vectors_at_once<Lens>)>::type;
+
+/// The lanes a camera's Jacobian walk runs on: a lens camera's as its projection tiles', the
+/// pinhole's (a short chain) one vector.
+template <class Scalar, class Lens>
+using jacobian_vectors =
+    std::conditional_t<std::is_same_v<Lens, NoDistortion<Scalar>>, vec<Scalar>, lens_vectors<Scalar, Lens>>;
 
 /// A camera without a lens: its rows and principal point broadcast once, and project_point's
 /// operations lane by lane.
@@ -181,7 +200,8 @@ struct ModelLanes<Scalar, RadialTangential<Scalar>, V> {
   /// distort and its Jacobian (row-major into j).
   RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
     distort(x, y, xd, yd);
-    radial_tangential_jacobian<V>(k1, k2, p1, p2, k3, x, y, j);
+    radial_tangential_jacobian<V>(as_lanes<V>(k1), as_lanes<V>(k2), as_lanes<V>(p1), as_lanes<V>(p2), as_lanes<V>(k3),
+                                  x, y, j);
   }
   C k1, k2, p1, p2, k3;  // one vector each, read by every vector of V
 };
@@ -199,10 +219,11 @@ struct ModelLanes<Scalar, Fisheye<Scalar>, V> {
   }
   /// distort and its Jacobian (row-major into j), from the steps they share.
   RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
-    const auto steps = fisheye_steps<V, Scalar>(k1, k2, k3, k4, x, y);
+    const T c1 = as_lanes<V>(k1), c2 = as_lanes<V>(k2), c3 = as_lanes<V>(k3), c4 = as_lanes<V>(k4);
+    const auto steps = fisheye_steps<V, Scalar>(c1, c2, c3, c4, x, y);
     xd = V::mul(steps.s, x);
     yd = V::mul(steps.s, y);
-    fisheye_jacobian<V, Scalar>(k1, k2, k3, k4, x, y, steps, j);
+    fisheye_jacobian<V, Scalar>(c1, c2, c3, c4, x, y, steps, j);
   }
   C k1, k2, k3, k4;  // one vector each, read by every vector of V
 };
@@ -420,23 +441,24 @@ std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t co
 /// lens, project_through_lens' with one; then projection_jacobians). The lens lanes give the
 /// steps (without a lens, LensLanes<NoDistortion> only for them), the pinhole lanes the pixel
 /// without a lens.
-template <class Scalar, class Lens>
-struct JacobianLanes : LensLanes<Scalar, Lens> {
-  using V = vec<Scalar>;
+template <class Scalar, class Lens, class Lanes = vec<Scalar>>
+struct JacobianLanes : LensLanes<Scalar, Lens, Lanes> {
+  using V = Lanes;
   using T = typename V::type;
   static constexpr bool with_lens = !std::is_same_v<Lens, NoDistortion<Scalar>>;
+  static_assert(with_lens || !is_lane_pair<Lanes>::value, "rtf: the pinhole's Jacobian lanes are one vector");
   /// The values of a point: u, v, the distorted normalized point (dx, dy), J_pixel_point (6),
   /// J_pixel_pose (12), and the constants 1 and 0 of J_pixel_intrinsics; every one is to be
   /// written NaN where the point has no pixel (nan_where as it is stored: one "or" each).
   enum Entry : std::size_t { u, v, dx, dy, point, pose = point + 6, one = pose + 12, zero, entries };
 
   explicit JacobianLanes(const JacobianRows<Scalar, Lens>& m) noexcept
-      : LensLanes<Scalar, Lens>(m.camera), pinhole(m.pinhole) {}
+      : LensLanes<Scalar, Lens, Lanes>(m.camera), pinhole(m.pinhole) {}
 
   /// Every Entry of the points (x, y, z) into e (not yet NaN where there is no pixel); returns
   /// the lanes without a pixel.
   RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T* e) const noexcept {
-    const typename LensLanes<Scalar, Lens>::Steps s = this->steps(x, y, z);
+    const typename LensLanes<Scalar, Lens, Lanes>::Steps s = this->steps(x, y, z);
     typename V::mask invalid;
     T d[4];
     if constexpr (with_lens) {
@@ -448,8 +470,10 @@ struct JacobianLanes : LensLanes<Scalar, Lens> {
       e[dx] = s.nx;
       e[dy] = s.ny;
     }
-    projection_jacobians<with_lens, V>(this->rt, this->fx, this->fy, this->skew, s.xc, s.yc, s.zc, s.inv_z, s.nx, s.ny,
-                                       d, e + point, e + pose);
+    T rows[12];
+    for (int i = 0; i < 12; ++i) rows[i] = as_lanes<V>(this->rt[i]);
+    projection_jacobians<with_lens, V>(rows, as_lanes<V>(this->fx), as_lanes<V>(this->fy), as_lanes<V>(this->skew),
+                                       s.xc, s.yc, s.zc, s.inv_z, s.nx, s.ny, d, e + point, e + pose);
     e[one] = V::set1(Scalar(1));
     e[zero] = V::set1(Scalar(0));
     return invalid;
@@ -465,9 +489,9 @@ struct JacobianLanes : LensLanes<Scalar, Lens> {
 /// point by point.
 template <bool Planes, class Scalar, class Lens>
 struct JacobianWalk {
-  using V = vec<Scalar>;
+  using Lanes = JacobianLanes<Scalar, Lens, jacobian_vectors<Scalar, Lens>>;
+  using V = typename Lanes::V;
   using T = typename V::type;
-  using Lanes = JacobianLanes<Scalar, Lens>;
   static constexpr std::size_t width = V::width;
   // The entry of JacobianLanes that J_pixel_intrinsics' entry k is: [dx 0 1 0 dy; 0 dy 0 1 0].
   static constexpr std::size_t intrinsics_entry[10] = {Lanes::dx,   Lanes::zero, Lanes::one,  Lanes::zero, Lanes::dy,
@@ -544,7 +568,7 @@ struct JacobianWalk {
   template <class Vec, class = void>
   struct row_stores : std::false_type {};
   template <class Vec>
-  struct row_stores<Vec, decltype(Vec::store_rows(nullptr, 0, T(), T()))> : std::true_type {};
+  struct row_stores<Vec, decltype(Vec::store_rows(static_cast<Scalar*>(nullptr), 0, T(), T()))> : std::true_type {};
   static constexpr bool has_row_stores = row_stores<V>::value;
 
   /// The per-point blocks of a whole vector by row stores: entries in groups of four (then
@@ -613,8 +637,9 @@ template <bool Planes, class Scalar, class Lens>
 std::size_t jacobians_serial(const JacobianRows<Scalar, Lens>& m, const Scalar* RTF_RESTRICT x,
                              const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z, std::size_t n,
                              const JacobianOutputs<Scalar>& out) noexcept {
-  constexpr std::size_t width = vec<Scalar>::width;
-  const JacobianWalk<Planes, Scalar, Lens> walk{JacobianLanes<Scalar, Lens>(m), out};
+  using Walk = JacobianWalk<Planes, Scalar, Lens>;
+  constexpr std::size_t width = Walk::width;
+  const Walk walk{typename Walk::Lanes(m), out};
   std::size_t invalid = 0;
   std::size_t i = 0;
   for (; i + width <= n; i += width) {
