@@ -1,4 +1,4 @@
-// expect: rtf: Camera's batched project() runs the projection kernel of <rtf/camera/batched.hpp>
+// expect: rtf: Camera's batched project() and project_with_jacobians() run the projection kernel
 // expect: #include <rtf/camera/batched.hpp> before the call
 // The batched kernel is not in <rtf/rtf.hpp>: calling it without its header says which to include.
 #include <rtf/rtf.hpp>

@@ -169,7 +169,8 @@ Verdict<CameraParts<Scalar>> decompose_projection(Eigen::Matrix<Scalar, 3, 4> p)
 template <bool Available>
 struct batched_projection_must_be_included {
   static_assert(Available,
-                "rtf: Camera's batched project() runs the projection kernel of <rtf/camera/batched.hpp>; "
+                "rtf: Camera's batched project() and project_with_jacobians() run the projection kernel of "
+                "<rtf/camera/batched.hpp>; "
                 "#include <rtf/camera/batched.hpp> before the call (it is kept out of <rtf/rtf.hpp>, "
                 "which it would make slower to compile)");
   static constexpr bool value = Available;
@@ -384,7 +385,8 @@ class Camera {
     ProjectionJacobians<Cam, World, Scalar> out;
     // The steps through the lens (the identity without one), from which the Jacobians follow;
     // the pixel and its existence as project has them (without a lens, from the rows).
-    const detail::LensProjection<Scalar> steps = through_lens(p);
+    const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
+    const detail::LensProjection<Scalar> steps = through_lens(p, rt.data());
     out.pixel = has_distortion ? Pixel<Scalar>(steps.u, steps.v) : project(p);
     if (!out.pixel.is_valid()) {
       const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
@@ -396,7 +398,6 @@ class Camera {
     const Eigen::Matrix<Scalar, 3, 1>& pc = steps.camera;
     const Eigen::Matrix<Scalar, 2, 1>& n = steps.normalized;
     const Eigen::Matrix<Scalar, 2, 1>& d = steps.distorted;
-    const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
     const Eigen::Matrix<Scalar, 2, 2, Eigen::RowMajor> j_lens = distortion_.jacobian(n);
     Eigen::Matrix<Scalar, 2, 3, Eigen::RowMajor> j_point;
     Eigen::Matrix<Scalar, 2, 6, Eigen::RowMajor> j_pose;
@@ -534,12 +535,16 @@ class Camera {
     return valid;
   }
 
-  // The projection through the lens model, step by step (rtf/camera/detail/project_point.hpp).
+  // The projection through the lens model, step by step (rtf/camera/detail/project_point.hpp),
+  // with rt the extrinsics' [R | t] row-major.
+  detail::LensProjection<Scalar> through_lens(const Point<World, Scalar>& p, const Scalar* rt) const {
+    return detail::project_through_lens(
+        rt, k_.fx(), k_.fy(), k_.cx(), k_.cy(), k_.skew(),
+        [this](const Eigen::Matrix<Scalar, 2, 1>& n) { return distortion_.distort(n); }, p.x(), p.y(), p.z());
+  }
   detail::LensProjection<Scalar> through_lens(const Point<World, Scalar>& p) const {
     const Eigen::Matrix<Scalar, 3, 4, Eigen::RowMajor> rt = extrinsics_.matrix3x4();
-    return detail::project_through_lens(
-        rt.data(), k_.fx(), k_.fy(), k_.cx(), k_.cy(), k_.skew(),
-        [this](const Eigen::Matrix<Scalar, 2, 1>& n) { return distortion_.distort(n); }, p.x(), p.y(), p.z());
+    return through_lens(p, rt.data());
   }
 
   Intrinsics<Scalar> k_;
