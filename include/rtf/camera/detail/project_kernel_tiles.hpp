@@ -402,38 +402,70 @@ struct ShiftedStream {
   alignas(64) Scalar stage[2 * tile];  // the previous tile's values, then this tile's
 };
 
-/// Fewer than a tile of points (a prologue or a tail): copied into a tile padded with NaN
-/// (which has no pixel and is not counted), projected by the same code, copied back.
+/// Fewer than a tile of points (a prologue or a tail): the whole vectors among them projected
+/// in place, the last count % width points through one vector padded with NaN (which has no
+/// pixel and is not counted), by the same code, copied back.
 /// They build their own Tiles: the callers' stays private to their loops, so that the
 /// compiler keeps the camera's rows in registers there (a store to u or v could otherwise
 /// overwrite an object whose address has escaped, as far as it knows).
 template <class Rows, class Scalar>
 std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t count, Scalar* u,
                         Scalar* v) noexcept {
-  constexpr std::size_t tile = projection_tile;
-  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-  alignas(64) Scalar tx[tile], ty[tile], tz[tile], tu[tile], tv[tile];
-  for (std::size_t j = 0; j < tile; ++j) {
-    tx[j] = j < count ? x[j] : nan;
-    ty[j] = j < count ? y[j] : nan;
-    tz[j] = j < count ? z[j] : nan;
+  using Lanes = lanes_t<Rows>;
+  using V = typename Lanes::V;
+  constexpr std::size_t width = V::width;
+  static_assert(width <= projection_tile, "rtf: a vector of points fits in a tile");
+  const Lanes lanes(m);
+  const auto project = [&](const Scalar* px, const Scalar* py, const Scalar* pz, Scalar* pu, Scalar* pv) {
+    typename V::type a, b;
+    const auto invalid = lanes.project(V::load(px), V::load(py), V::load(pz), a, b);
+    V::store(pu, a);
+    V::store(pv, b);
+    return simd::popcount(~V::bits(invalid) & ((std::uint32_t{1} << width) - 1));
+  };
+  std::size_t valid = 0;
+  std::size_t i = 0;
+  for (; i + width <= count; i += width) valid += project(x + i, y + i, z + i, u + i, v + i);
+  if (i < count) {
+    const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+    alignas(64) Scalar tx[width], ty[width], tz[width], tu[width], tv[width];
+    for (std::size_t j = 0; j < width; ++j) {
+      tx[j] = i + j < count ? x[i + j] : nan;
+      ty[j] = i + j < count ? y[i + j] : nan;
+      tz[j] = i + j < count ? z[i + j] : nan;
+    }
+    valid += project(tx, ty, tz, tu, tv);
+    for (std::size_t j = 0; i + j < count; ++j) {
+      u[i + j] = tu[j];
+      v[i + j] = tv[j];
+    }
   }
-  const std::uint32_t bits = Tiles<lanes_t<Rows>>(m).template soa<false, false>(tx, ty, tz, tu, tv);
-  for (std::size_t j = 0; j < count; ++j) {
-    u[j] = tu[j];
-    v[j] = tv[j];
-  }
-  return simd::popcount(bits);
+  return valid;
 }
 template <class Rows, class Scalar>
 std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t count, Scalar* uv) noexcept {
-  constexpr std::size_t tile = projection_tile;
-  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-  alignas(64) Scalar txyz[3 * tile], tuv[2 * tile];
-  for (std::size_t j = 0; j < 3 * tile; ++j) txyz[j] = j < 3 * count ? xyz[j] : nan;
-  const std::uint32_t bits = Tiles<lanes_t<Rows>>(m).template interleaved<false>(txyz, tuv);
-  for (std::size_t j = 0; j < 2 * count; ++j) uv[j] = tuv[j];
-  return simd::popcount(bits);
+  using Lanes = lanes_t<Rows>;
+  using V = typename Lanes::V;
+  constexpr std::size_t width = V::width;
+  const Lanes lanes(m);
+  const auto project = [&](const Scalar* p, Scalar* q) {
+    typename V::type x, y, z, a, b;
+    V::load_xyz(p, x, y, z);
+    const auto invalid = lanes.project(x, y, z, a, b);
+    V::store_uv(q, a, b);
+    return simd::popcount(~V::bits(invalid) & ((std::uint32_t{1} << width) - 1));
+  };
+  std::size_t valid = 0;
+  std::size_t i = 0;
+  for (; i + width <= count; i += width) valid += project(xyz + 3 * i, uv + 2 * i);
+  if (i < count) {
+    const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+    alignas(64) Scalar txyz[3 * width], tuv[2 * width];
+    for (std::size_t j = 0; j < 3 * width; ++j) txyz[j] = 3 * i + j < 3 * count ? xyz[3 * i + j] : nan;
+    valid += project(txyz, tuv);
+    for (std::size_t j = 0; j < 2 * (count - i); ++j) uv[2 * i + j] = tuv[j];
+  }
+  return valid;
 }
 
 /// A camera (with or without a lens) projecting with its Jacobians: project_with_jacobians'
