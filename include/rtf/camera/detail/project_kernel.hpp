@@ -1,12 +1,13 @@
-// rtf/camera/detail/project_kernel.hpp: the batched pinhole projection kernels behind
-// Camera::project, for structure-of-arrays and interleaved buffers, in fixed-size tiles,
-// with cache-bypassing stores for large outputs and an optional OpenMP split; one kernel
-// per instruction set (project_kernel_tiles.hpp), the widest the CPU has chosen at run time.
+// rtf/camera/detail/project_kernel.hpp: the batched projection kernels behind Camera::project
+// and project_with_jacobians (pinhole, radial-tangential and fisheye cameras), for
+// structure-of-arrays and interleaved buffers, in fixed-size tiles, with cache-bypassing
+// stores for large outputs and an optional OpenMP split; one kernel per instruction set
+// (project_kernel_tiles.hpp), the widest the CPU has chosen at run time.
 //
-// Every path (any instruction set, the padded tile used for prologues and tails, streaming
-// or not, serial or parallel, either layout) evaluates each point with the same operations
-// in the same order as project_point, so one build gives the same bits whichever path a
-// point takes, on whichever CPU it runs.
+// Every path (any instruction set, the vectors and the padded last vector of prologues and
+// tails, streaming or not, serial or parallel, either layout) evaluates each point with the
+// same operations in the same order as the single-point call, so one build gives the same
+// bits whichever path a point takes, on whichever CPU it runs.
 #pragma once
 
 #include <cstddef>
