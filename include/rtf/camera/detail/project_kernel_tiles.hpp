@@ -319,37 +319,50 @@ struct Tiles : Lanes {
   template <class Rows>
   explicit Tiles(const Rows& m) noexcept : Lanes(m) {}
 
-  // One tile of structure-of-arrays points, u and v each written with streaming or with
-  // normal stores; returns one bit per point with a pixel.
+  // One vector of structure-of-arrays points, u and v each written with streaming or with
+  // normal stores; returns one bit per point without a pixel.
+  template <bool StreamU, bool StreamV>
+  RTF_ALWAYS_INLINE unsigned soa_vector(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
+                                        const Scalar* RTF_RESTRICT z, Scalar* RTF_RESTRICT u,
+                                        Scalar* RTF_RESTRICT v) const noexcept {
+    T pu, pv;
+    const auto invalid = this->project(V::load(x), V::load(y), V::load(z), pu, pv);
+    put<StreamU>(u, pu);
+    put<StreamV>(v, pv);
+    return V::bits(invalid);
+  }
+  // One tile of them; returns one bit per point with a pixel.
   template <bool StreamU, bool StreamV>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
     std::uint32_t invalid_bits = 0;
     for (std::size_t i = 0; i < projection_tile; i += V::width) {
-      T pu, pv;
-      const auto invalid = this->project(V::load(x + i), V::load(y + i), V::load(z + i), pu, pv);
-      put<StreamU>(u + i, pu);
-      put<StreamV>(v + i, pv);
-      invalid_bits |= V::bits(invalid) << i;
+      invalid_bits |= soa_vector<StreamU, StreamV>(x + i, y + i, z + i, u + i, v + i) << i;
     }
     return ~invalid_bits & full_tile;
   }
 
-  // One tile of interleaved points: each vector of points is split into x, y, z by
-  // shuffles in registers, and u, v are joined the same way.
+  // One vector of interleaved points: split into x, y, z by shuffles in registers, and u, v
+  // joined the same way; returns one bit per point without a pixel.
+  template <bool Stream>
+  RTF_ALWAYS_INLINE unsigned interleaved_vector(const Scalar* RTF_RESTRICT xyz,
+                                                Scalar* RTF_RESTRICT uv) const noexcept {
+    T x, y, z, pu, pv;
+    V::load_xyz(xyz, x, y, z);
+    const auto invalid = this->project(x, y, z, pu, pv);
+    if constexpr (Stream) {
+      V::stream_uv(uv, pu, pv);
+    } else {
+      V::store_uv(uv, pu, pv);
+    }
+    return V::bits(invalid);
+  }
+  // One tile of them; returns one bit per point with a pixel.
   template <bool Stream>
   std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
     std::uint32_t invalid_bits = 0;
     for (std::size_t i = 0; i < projection_tile; i += V::width) {
-      T x, y, z, pu, pv;
-      V::load_xyz(xyz + 3 * i, x, y, z);
-      const auto invalid = this->project(x, y, z, pu, pv);
-      if constexpr (Stream) {
-        V::stream_uv(uv + 2 * i, pu, pv);
-      } else {
-        V::store_uv(uv + 2 * i, pu, pv);
-      }
-      invalid_bits |= V::bits(invalid) << i;
+      invalid_bits |= interleaved_vector<Stream>(xyz + 3 * i, uv + 2 * i) << i;
     }
     return ~invalid_bits & full_tile;
   }
@@ -411,17 +424,11 @@ struct ShiftedStream {
 template <class Rows, class Scalar>
 std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t count, Scalar* u,
                         Scalar* v) noexcept {
-  using Lanes = lanes_t<Rows>;
-  using V = typename Lanes::V;
-  constexpr std::size_t width = V::width;
+  constexpr std::size_t width = Tiles<lanes_t<Rows>>::V::width;
   static_assert(width <= projection_tile, "rtf: a vector of points fits in a tile");
-  const Lanes lanes(m);
+  const Tiles<lanes_t<Rows>> tiles(m);
   const auto project = [&](const Scalar* px, const Scalar* py, const Scalar* pz, Scalar* pu, Scalar* pv) {
-    typename V::type a, b;
-    const auto invalid = lanes.project(V::load(px), V::load(py), V::load(pz), a, b);
-    V::store(pu, a);
-    V::store(pv, b);
-    return simd::popcount(~V::bits(invalid) & ((std::uint32_t{1} << width) - 1));
+    return width - simd::popcount(tiles.template soa_vector<false, false>(px, py, pz, pu, pv));
   };
   std::size_t valid = 0;
   std::size_t i = 0;
@@ -444,16 +451,10 @@ std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const S
 }
 template <class Rows, class Scalar>
 std::size_t partial_interleaved(const Rows& m, const Scalar* xyz, std::size_t count, Scalar* uv) noexcept {
-  using Lanes = lanes_t<Rows>;
-  using V = typename Lanes::V;
-  constexpr std::size_t width = V::width;
-  const Lanes lanes(m);
+  constexpr std::size_t width = Tiles<lanes_t<Rows>>::V::width;
+  const Tiles<lanes_t<Rows>> tiles(m);
   const auto project = [&](const Scalar* p, Scalar* q) {
-    typename V::type x, y, z, a, b;
-    V::load_xyz(p, x, y, z);
-    const auto invalid = lanes.project(x, y, z, a, b);
-    V::store_uv(q, a, b);
-    return simd::popcount(~V::bits(invalid) & ((std::uint32_t{1} << width) - 1));
+    return width - simd::popcount(tiles.template interleaved_vector<false>(p, q));
   };
   std::size_t valid = 0;
   std::size_t i = 0;
