@@ -55,6 +55,7 @@ target_link_libraries(rtf_catch_session PRIVATE rtf_test_common)
 add_subdirectory(kernel)
 add_subdirectory(rotation_product)
 add_subdirectory(ceres)
+add_subdirectory(peers)
 add_subdirectory(layering)
 add_subdirectory(readme)
 # The compile-fail snippets are compiled without the build's flags (only the compiler and the

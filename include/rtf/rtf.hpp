@@ -19,8 +19,9 @@
 #include "rtf/transform.hpp"
 #include "rtf/transform2.hpp"
 
-// Operations: basic motions, textbook sequences, interpolation.
+// Operations: basic motions, textbook sequences, Denavit-Hartenberg links, interpolation.
 #include "rtf/compose.hpp"
+#include "rtf/dh.hpp"
 #include "rtf/interpolation.hpp"
 #include "rtf/lie/jacobian.hpp"
 #include "rtf/lie/jacobians.hpp"
@@ -30,6 +31,9 @@
 #include "rtf/lie/so2.hpp"
 #include "rtf/lie/so3.hpp"
 #include "rtf/motion.hpp"
+
+// Frame trees: the transform between any two frames of a declared tree.
+#include "rtf/tree/frame_tree.hpp"
 
 // Projective geometry: homogeneous points, lines, affine and projective maps.
 #include "rtf/projective/affine.hpp"

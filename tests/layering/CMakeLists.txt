@@ -10,7 +10,7 @@ function(rtf_add_layering_harness name expected)
     COMMAND ${CMAKE_COMMAND} "-DINCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/harness/${name}" -P "${_check}")
   set_tests_properties("layering: harness ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
 endfunction()
-rtf_add_layering_harness(upward_include "rtf/point.hpp \\(layer 1\\) includes rtf/camera/camera.hpp \\(layer 5\\)")
+rtf_add_layering_harness(upward_include "rtf/point.hpp \\(layer 1\\) includes rtf/camera/camera.hpp \\(layer 6\\)")
 rtf_add_layering_harness(plane_includes_space "rtf/rotation2.hpp is of the plane and includes rtf/rotation.hpp")
 rtf_add_layering_harness(unplaced_header "rtf/gadget.hpp belongs to no layer")
 rtf_add_layering_harness(kernel_outside_batched

@@ -3,11 +3,12 @@
 #   0 foundation  version, error, tolerance, frame, euler, and rtf/detail's math
 #   1 values      point, tangent, tangent2, rotation, rotation2, transform, transform2 and their
 #                 detail bases
-#   2 operations  motion, compose, interpolation
+#   2 operations  motion, compose, interpolation, dh (Denavit-Hartenberg links)
 #   3 lie         rtf/lie/: Jacobians, plus and minus, the calculus of each group
-#   4 projective  rtf/projective/
-#   5 camera      rtf/camera/ (its detail/ is the batched kernel), and the optional rtf/ceres.hpp
-#   6 umbrella    rtf.hpp
+#   4 tree        rtf/tree/: frame trees
+#   5 projective  rtf/projective/
+#   6 camera      rtf/camera/ (its detail/ is the batched kernel), and the optional rtf/ceres.hpp
+#   7 umbrella    rtf.hpp
 # and fails when a header includes one of a higher layer, when a plane header (rotation2,
 # transform2, tangent2, lie/so2, lie/se2) includes a space one (rotation, transform, tangent, lie/so3,
 # lie/se3), when a header other than
@@ -25,16 +26,18 @@ function(layer_of header out)
   elseif(header MATCHES "^rtf/(point|tangent|tangent2|rotation|rotation2|transform|transform2)\\.hpp$"
          OR header MATCHES "^rtf/detail/(rigid_map|rotation_base|transform_base|tangent_base)\\.hpp$")
     set(_layer 1)
-  elseif(header MATCHES "^rtf/(motion|compose|interpolation)\\.hpp$")
+  elseif(header MATCHES "^rtf/(motion|compose|interpolation|dh)\\.hpp$")
     set(_layer 2)
   elseif(header MATCHES "^rtf/lie/[a-z0-9_]+\\.hpp$")
     set(_layer 3)
-  elseif(header MATCHES "^rtf/projective/[a-z0-9_]+\\.hpp$")
+  elseif(header MATCHES "^rtf/tree/([a-z0-9_]+|detail/[a-z0-9_]+)\\.hpp$")
     set(_layer 4)
-  elseif(header MATCHES "^rtf/camera/([a-z0-9_]+|detail/[a-z0-9_]+)\\.hpp$" OR header STREQUAL "rtf/ceres.hpp")
+  elseif(header MATCHES "^rtf/projective/[a-z0-9_]+\\.hpp$")
     set(_layer 5)
-  elseif(header STREQUAL "rtf/rtf.hpp")
+  elseif(header MATCHES "^rtf/camera/([a-z0-9_]+|detail/[a-z0-9_]+)\\.hpp$" OR header STREQUAL "rtf/ceres.hpp")
     set(_layer 6)
+  elseif(header STREQUAL "rtf/rtf.hpp")
+    set(_layer 7)
   endif()
   set(${out} ${_layer} PARENT_SCOPE)
 endfunction()

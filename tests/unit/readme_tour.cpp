@@ -10,6 +10,8 @@ namespace readme {
 RTF_FRAME(World);
 RTF_FRAME(Base);
 RTF_FRAME(Tool);
+RTF_FRAME(Link1);
+RTF_FRAME(Camera);
 }  // namespace readme
 
 TEST_CASE("README tour: the code compiles and gives the values the text implies") {
@@ -78,4 +80,25 @@ TEST_CASE("README tour: the code compiles and gives the values the text implies"
     const Eigen::Vector2d column = (moved(1) - moved(-1)) / 2e-6;
     CHECK((J_pixel_pose.matrix().col(k) - column).cwiseAbs().maxCoeff() < 1e-5);
   }
+
+  // --- begin README frame tree ---
+  using Robot =
+      rtf::FrameTree<rtf::Edge<World, Base>, rtf::Edge<Base, Link1>, rtf::Edge<Link1, Tool>, rtf::Edge<Base, Camera>>;
+  Robot robot;  // every edge the identity until set
+  robot.set(T_world_base);
+  robot.set(rtf::dh<Base, Link1>(0.4, 0.089159, 0.0, 1.5707963267948966));  // theta, d, a, alpha (Spong)
+  robot.set(rtf::modified_dh<Link1, Tool>(0.0, -0.425, -0.2, 0.0));         // alpha, a, theta, d (Craig)
+  robot.set(rtf::Transform<Camera, Base>(rtf::Rotation<Camera, Base>::identity(), rtf::Vector<Camera>(0, 0, -0.1)));
+
+  rtf::Transform<Camera, Tool> T_camera_tool = robot.get<Camera, Tool>();  // Tool -> Link1 -> Base -> Camera
+  // robot.get<Camera, Lidar>() does not compile: the error names Lidar and lists the tree's frames.
+  // --- end README frame tree ---
+
+  // The lookup is the chain composed by hand, the camera edge inverted.
+  const rtf::Transform<Camera, Tool> by_hand = robot.get<Base, Camera>().inverse() *
+                                               rtf::dh<Base, Link1>(0.4, 0.089159, 0.0, 1.5707963267948966) *
+                                               rtf::modified_dh<Link1, Tool>(0.0, -0.425, -0.2, 0.0);
+  CHECK(T_camera_tool.is_approx(by_hand, 1e-15));
+  CHECK(robot.get<Base, Camera>().translation().is_approx(rtf::Vector<Base>(0, 0, 0.1), 1e-15));
+  CHECK(robot.get<World, Base>() == T_world_base);
 }

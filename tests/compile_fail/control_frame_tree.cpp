@@ -1,0 +1,25 @@
+// expect: compiles
+// The frame tree's and the DH links' accepted uses, beside the compile-fail tests of their rules.
+#include <rtf/rtf.hpp>
+RTF_FRAME(World);
+RTF_FRAME(Base);
+RTF_FRAME(Link1);
+RTF_FRAME(Link2);
+RTF_FRAME(Camera);
+int main() {
+  rtf::FrameTree<rtf::Edge<World, Base>, rtf::Edge<Base, Link1>, rtf::Edge<Link1, Link2>, rtf::Edge<Base, Camera>> tree;
+  tree.set(rtf::dh<Base, Link1>(0.3, 0.1, 0.2, 0.4));
+  tree.set(rtf::modified_dh<Link1, Link2>(0.3, 0.1, 0.2, 0.4).inverse());
+  tree.set<World, Base>(rtf::Transform<World, Base>());
+  const rtf::Transform<Camera, Link2> a = tree.get<Camera, Link2>();
+  const rtf::Transform<World, Link2> b = tree.get<World, Link2>();
+  const rtf::Transform<Link2, World> c = tree.get<Link2, World>();
+  const rtf::Transform<Base, Base> d = tree.get<Base, Base>();
+  const rtf::Transform<Base, Link2> chain =
+      rtf::dh<Base, Link1>(0.1, 0.0, 0.4, 0.0) * rtf::dh<Link1, Link2>(0.2, 0.0, 0.3, 0.0);
+  (void)a;
+  (void)b;
+  (void)c;
+  (void)d;
+  (void)chain;
+}

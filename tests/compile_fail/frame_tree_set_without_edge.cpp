@@ -1,0 +1,11 @@
+// expect: rtf: FrameTree: no edge joins these two frames
+// expect: frames_must_be_joined_by_an_edge<World, Camera, false>
+// World and Camera are both in the tree, two edges apart: set() updates one edge.
+#include <rtf/rtf.hpp>
+RTF_FRAME(World);
+RTF_FRAME(Base);
+RTF_FRAME(Camera);
+int main() {
+  rtf::FrameTree<rtf::Edge<World, Base>, rtf::Edge<Base, Camera>> tree;
+  tree.set(rtf::Transform<World, Camera>());
+}

@@ -1,0 +1,170 @@
+// Tests for rtf/dh.hpp: each convention's closed form against the product of the four basic
+// motions it stands for, the published arms at their zero pose against the hand-derived
+// poses, and a frame tree of DH links against the chain composed by hand.
+#include <rtf/dh.hpp>
+#include <rtf/motion.hpp>
+#include <rtf/tree/frame_tree.hpp>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "catch.hpp"
+#include "robots.hpp"
+#include "rtf_test.hpp"
+
+using namespace rtf_test;
+
+namespace {
+
+RTF_FRAME(L0);
+RTF_FRAME(L1);
+RTF_FRAME(L2);
+RTF_FRAME(L3);
+RTF_FRAME(L4);
+RTF_FRAME(L5);
+RTF_FRAME(L6);
+
+using Joints = std::array<double, 6>;
+
+rtf::Transform<L0, L6> standard_chain(const std::array<DhRow, 6>& t, const Joints& q) {
+  return rtf::dh<L0, L1>(q[0] + t[0].theta_offset, t[0].d, t[0].a, t[0].alpha) *
+         rtf::dh<L1, L2>(q[1] + t[1].theta_offset, t[1].d, t[1].a, t[1].alpha) *
+         rtf::dh<L2, L3>(q[2] + t[2].theta_offset, t[2].d, t[2].a, t[2].alpha) *
+         rtf::dh<L3, L4>(q[3] + t[3].theta_offset, t[3].d, t[3].a, t[3].alpha) *
+         rtf::dh<L4, L5>(q[4] + t[4].theta_offset, t[4].d, t[4].a, t[4].alpha) *
+         rtf::dh<L5, L6>(q[5] + t[5].theta_offset, t[5].d, t[5].a, t[5].alpha);
+}
+
+rtf::Transform<L0, L6> modified_chain(const std::array<ModifiedDhRow, 6>& t, const Joints& q) {
+  return rtf::modified_dh<L0, L1>(t[0].alpha, t[0].a, q[0] + t[0].theta_offset, t[0].d) *
+         rtf::modified_dh<L1, L2>(t[1].alpha, t[1].a, q[1] + t[1].theta_offset, t[1].d) *
+         rtf::modified_dh<L2, L3>(t[2].alpha, t[2].a, q[2] + t[2].theta_offset, t[2].d) *
+         rtf::modified_dh<L3, L4>(t[3].alpha, t[3].a, q[3] + t[3].theta_offset, t[3].d) *
+         rtf::modified_dh<L4, L5>(t[4].alpha, t[4].a, q[4] + t[4].theta_offset, t[4].d) *
+         rtf::modified_dh<L5, L6>(t[5].alpha, t[5].a, q[5] + t[5].theta_offset, t[5].d);
+}
+
+/// The same link as four basic motions of one frame, in the convention's order.
+Eigen::Matrix4d standard_by_motions(double theta, double d, double a, double alpha) {
+  return (rtf::rot_z<L0>(theta) * rtf::trans_z<L0>(d) * rtf::trans_x<L0>(a) * rtf::rot_x<L0>(alpha)).matrix();
+}
+Eigen::Matrix4d modified_by_motions(double alpha, double a, double theta, double d) {
+  return (rtf::rot_x<L0>(alpha) * rtf::trans_x<L0>(a) * rtf::rot_z<L0>(theta) * rtf::trans_z<L0>(d)).matrix();
+}
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+}  // namespace
+
+TEST_CASE("dh: the standard link is Rot_z,theta Trans_z,d Trans_x,a Rot_x,alpha") {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> angle(-pi, pi), length(-2.0, 2.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double theta = angle(rng), d = length(rng), a = length(rng), alpha = angle(rng);
+    const rtf::Transform<L0, L1> link = rtf::dh<L0, L1>(theta, d, a, alpha);
+    CHECK(max_abs_diff(link.matrix(), standard_by_motions(theta, d, a, alpha)) < 16 * eps);
+  }
+}
+
+TEST_CASE("dh: the modified link is Rot_x,alpha Trans_x,a Rot_z,theta Trans_z,d") {
+  std::mt19937_64 rng(32);
+  std::uniform_real_distribution<double> angle(-pi, pi), length(-2.0, 2.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double alpha = angle(rng), a = length(rng), theta = angle(rng), d = length(rng);
+    const rtf::Transform<L0, L1> link = rtf::modified_dh<L0, L1>(alpha, a, theta, d);
+    CHECK(max_abs_diff(link.matrix(), modified_by_motions(alpha, a, theta, d)) < 16 * eps);
+  }
+}
+
+TEST_CASE("dh: a quarter turn with offsets, by hand") {
+  // theta = 90 degrees: x_1 is y_0, so a = 2 along x_1 is (0, 2) and d = 1 is along z_0.
+  const rtf::Transform<L0, L1> link = rtf::dh<L0, L1>(half_pi, 1.0, 2.0, 0.0);
+  Eigen::Matrix4d expected;
+  expected << 0, -1, 0, 0,  //
+      1, 0, 0, 2,           //
+      0, 0, 1, 1,           //
+      0, 0, 0, 1;
+  CHECK(max_abs_diff(link.matrix(), expected) < 4 * eps);
+  // Craig: alpha = 90 degrees turns z_1 onto -y_0, where d = 1 then points.
+  const rtf::Transform<L0, L1> craig = rtf::modified_dh<L0, L1>(half_pi, 2.0, 0.0, 1.0);
+  expected << 1, 0, 0, 2,  //
+      0, 0, -1, -1,        //
+      0, 1, 0, 0,          //
+      0, 0, 0, 1;
+  CHECK(max_abs_diff(craig.matrix(), expected) < 4 * eps);
+}
+
+TEST_CASE("dh: UR5 at its zero pose, by hand") {
+  // Links 2 and 3 lie along x_0, links 4 and 6 along -y_0, link 5 along -z_0; the tool's
+  // axes are the base's turned a quarter about x.
+  const rtf::Transform<L0, L6> tool = standard_chain(ur5, Joints{});
+  const Eigen::Vector3d p(-0.425 - 0.39225, -(0.10915 + 0.0823), 0.089159 - 0.09465);
+  Eigen::Matrix3d r;
+  r << 1, 0, 0,  //
+      0, 0, -1,  //
+      0, 1, 0;
+  CHECK(max_abs_diff(tool.translation().eigen(), p) < 1e-15);
+  CHECK(max_abs_diff(tool.rotation().matrix(), r) < 1e-15);
+}
+
+TEST_CASE("dh: PUMA 560 at its zero pose, by hand, in both conventions") {
+  // Standard (Corke's p560): the wrist centre at (a2 + a3, -d3, d4), the tool's axes the base's.
+  const rtf::Transform<L0, L6> standard = standard_chain(puma560, Joints{});
+  CHECK(max_abs_diff(standard.translation().eigen(), Eigen::Vector3d(0.4318 + 0.0203, -0.15005, 0.4318)) < 1e-15);
+  CHECK(max_abs_diff(standard.rotation().matrix(), Eigen::Matrix3d::Identity()) < 1e-15);
+  // Modified (Craig's table): the shoulder offset d2 + d3 along +y_0, the forearm d4 up.
+  const rtf::Transform<L0, L6> modified = modified_chain(puma560_modified, Joints{});
+  CHECK(max_abs_diff(modified.translation().eigen(), Eigen::Vector3d(0.4318 - 0.0203, 0.2435 - 0.0934, 0.4331)) <
+        1e-15);
+  CHECK(max_abs_diff(modified.rotation().matrix(), Eigen::Matrix3d::Identity()) < 1e-15);
+}
+
+TEST_CASE("dh: a chain of links equals the chain of their basic motions") {
+  std::mt19937_64 rng(33);
+  std::uniform_real_distribution<double> joint(-pi, pi);
+  for (int i = 0; i < 100; ++i) {
+    Joints q;
+    for (double& x : q) x = joint(rng);
+    Eigen::Matrix4d by_motions = Eigen::Matrix4d::Identity();
+    for (std::size_t k = 0; k < 6; ++k) {
+      by_motions = by_motions * standard_by_motions(q[k] + ur5[k].theta_offset, ur5[k].d, ur5[k].a, ur5[k].alpha);
+    }
+    CHECK(max_abs_diff(standard_chain(ur5, q).matrix(), by_motions) < 1e-14);
+    Eigen::Matrix4d craig = Eigen::Matrix4d::Identity();
+    for (std::size_t k = 0; k < 6; ++k) {
+      const ModifiedDhRow& l = puma560_modified[k];
+      craig = craig * modified_by_motions(l.alpha, l.a, q[k] + l.theta_offset, l.d);
+    }
+    CHECK(max_abs_diff(modified_chain(puma560_modified, q).matrix(), craig) < 1e-14);
+  }
+}
+
+TEST_CASE("dh: float links, and NaN parameters give a NaN transform") {
+  const rtf::Transform<L0, L1, float> f = rtf::dh<L0, L1>(0.7f, 0.1f, 0.4f, -1.1f);
+  const rtf::Transform<L0, L1> d = rtf::dh<L0, L1>(0.7, 0.1, 0.4, -1.1);
+  CHECK(max_abs_diff(f.matrix().cast<double>(), d.matrix()) < 1e-6);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(rtf::dh<L0, L1>(nan, 0.1, 0.4, -1.1).matrix().hasNaN());
+  CHECK(rtf::modified_dh<L0, L1>(0.3, 0.1, nan, 0.2).matrix().hasNaN());
+  CHECK(rtf::dh<L0, L1>(0.3, nan, 0.4, -1.1).translation().eigen().hasNaN());
+}
+
+TEST_CASE("dh: a frame tree of DH links, updated from a joint vector, gives the chain") {
+  using Arm = rtf::FrameTree<rtf::Edge<L0, L1>, rtf::Edge<L1, L2>, rtf::Edge<L2, L3>, rtf::Edge<L3, L4>,
+                             rtf::Edge<L4, L5>, rtf::Edge<L5, L6>>;
+  Arm arm;
+  const Joints q = {0.1, -1.2, 0.8, -0.4, 1.3, 2.0};
+  arm.set(rtf::dh<L0, L1>(q[0], ur5[0].d, ur5[0].a, ur5[0].alpha));
+  arm.set(rtf::dh<L1, L2>(q[1], ur5[1].d, ur5[1].a, ur5[1].alpha));
+  arm.set(rtf::dh<L2, L3>(q[2], ur5[2].d, ur5[2].a, ur5[2].alpha));
+  arm.set(rtf::dh<L3, L4>(q[3], ur5[3].d, ur5[3].a, ur5[3].alpha));
+  arm.set(rtf::dh<L4, L5>(q[4], ur5[4].d, ur5[4].a, ur5[4].alpha));
+  arm.set(rtf::dh<L5, L6>(q[5], ur5[5].d, ur5[5].a, ur5[5].alpha));
+  const rtf::Transform<L0, L6> chain = standard_chain(ur5, q);
+  CHECK(max_abs_diff(arm.get<L0, L6>().matrix(), chain.matrix()) < 1e-15);
+  CHECK(max_abs_diff(arm.get<L6, L0>().matrix(), chain.inverse().matrix()) < 1e-15);
+  CHECK(max_abs_diff(arm.get<L2, L5>().matrix(), (arm.get<L2, L3>() * arm.get<L3, L4>() * arm.get<L4, L5>()).matrix()) <
+        1e-15);
+}
