@@ -16,8 +16,8 @@
 //
 // The SO(3) product of doubles has vector forms for the instruction sets Eigen itself
 // vectorizes with (so no header is added): AVX2 with FMA, and SSE2 (every x86-64 CPU). With
-// the check they take about the instructions of Eigen's plain 3x3 product (BENCH.md,
-// "Instructions per composition").
+// the check they take 1.0-1.2x the instructions of Eigen's plain 3x3 product inlined, and the AVX2
+// form takes less time than Eigen's in a chain of products (BENCH.md, "Instructions per composition").
 #pragma once
 
 #include <Eigen/Core>
@@ -108,10 +108,16 @@ inline constexpr const char* so3_product_double_form = "AVX2 with FMA";
 
 /// SO(3) of doubles with AVX2 and FMA: each column in one register, lane 3 zero.
 RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const double* b) noexcept {
-  const __m256i first_three = _mm256_set_epi64x(0, -1, -1, -1);
-  const __m256d a0 = _mm256_maskload_pd(a, first_three);
-  const __m256d a1 = _mm256_maskload_pd(a + 3, first_three);
-  const __m256d a2 = _mm256_maskload_pd(a + 6, first_three);
+  // A column is loaded as the two loads (two doubles, then one) its store below is made of:
+  // in a chain x = x * y the product reads what the last one wrote, and a four-wide load
+  // spanning two stores cannot take their data from the store buffer (a masked four-wide
+  // load took 26 ns per chained composition against 12 ns; BENCH.md).
+  const auto load3 = [](const double* p) {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p + 2), 1);
+  };
+  const __m256d a0 = load3(a);
+  const __m256d a1 = load3(a + 3);
+  const __m256d a2 = load3(a + 6);
   __m256d c0 =
       _mm256_fmadd_pd(a2, _mm256_broadcast_sd(b + 2),
                       _mm256_fmadd_pd(a1, _mm256_broadcast_sd(b + 1), _mm256_mul_pd(a0, _mm256_broadcast_sd(b))));
@@ -136,14 +142,15 @@ RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const doub
   if (!_mm256_testz_pd(drifted, drifted)) {
     double repaired[9];
     reorthonormalized_product(a, b, repaired);
-    c0 = _mm256_maskload_pd(repaired, first_three);
-    c1 = _mm256_maskload_pd(repaired + 3, first_three);
-    c2 = _mm256_maskload_pd(repaired + 6, first_three);
+    c0 = load3(repaired);
+    c1 = load3(repaired + 3);
+    c2 = load3(repaired + 6);
   }
   Eigen::Matrix3d r;
   double* out = r.data();
-  // Three doubles a column, as two stores: four-wide stores that overlap the next column
-  // count fewer instructions but measured twice the time per composition (BENCH.md).
+  // Three doubles a column, as two stores (the loads above match them): four-wide stores that
+  // overlap the next column count fewer instructions but measured twice the time per
+  // composition (BENCH.md).
   const auto store3 = [](double* p, __m256d v) {
     _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
     _mm_store_sd(p + 2, _mm256_extractf128_pd(v, 1));
