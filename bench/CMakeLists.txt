@@ -36,6 +36,30 @@ else()
   message(STATUS "rtf: ceres/jet.h not found; rtf_bench runs without the Jacobians against autodiff")
 endif()
 
+# The frame trees are measured against tf2::BufferCore (Debian/Ubuntu: libtf2-dev), the DH
+# links against KDL's forward kinematics (liborocos-kdl-dev), when they are found.
+find_path(RTF_BENCH_TF2_INCLUDE_DIR tf2/buffer_core.h)
+find_library(RTF_BENCH_TF2_LIBRARY NAMES tf2)
+find_library(RTF_BENCH_ROSTIME_LIBRARY NAMES rostime)
+find_library(RTF_BENCH_CONSOLE_BRIDGE_LIBRARY NAMES console_bridge)
+if(RTF_BENCH_TF2_INCLUDE_DIR AND RTF_BENCH_TF2_LIBRARY AND RTF_BENCH_ROSTIME_LIBRARY AND RTF_BENCH_CONSOLE_BRIDGE_LIBRARY)
+  target_include_directories(rtf_bench SYSTEM PRIVATE "${RTF_BENCH_TF2_INCLUDE_DIR}")
+  target_link_libraries(rtf_bench PRIVATE "${RTF_BENCH_TF2_LIBRARY}" "${RTF_BENCH_ROSTIME_LIBRARY}"
+    "${RTF_BENCH_CONSOLE_BRIDGE_LIBRARY}")
+  target_compile_definitions(rtf_bench PRIVATE RTF_BENCH_HAVE_TF2=1)
+else()
+  message(STATUS "rtf: tf2 not found; rtf_bench runs without the frame trees against tf2::BufferCore")
+endif()
+find_path(RTF_BENCH_KDL_INCLUDE_DIR kdl/chainfksolverpos_recursive.hpp)
+find_library(RTF_BENCH_KDL_LIBRARY NAMES orocos-kdl)
+if(RTF_BENCH_KDL_INCLUDE_DIR AND RTF_BENCH_KDL_LIBRARY)
+  target_include_directories(rtf_bench SYSTEM PRIVATE "${RTF_BENCH_KDL_INCLUDE_DIR}")
+  target_link_libraries(rtf_bench PRIVATE "${RTF_BENCH_KDL_LIBRARY}")
+  target_compile_definitions(rtf_bench PRIVATE RTF_BENCH_HAVE_KDL=1)
+else()
+  message(STATUS "rtf: KDL not found; rtf_bench runs without the DH chain against KDL")
+endif()
+
 # The batched Jacobians are measured against ceres::AutoDiffCostFunction of the same
 # reprojection residual when Ceres is found (Debian/Ubuntu: libceres-dev).
 find_package(Ceres 2.1 QUIET)

@@ -34,6 +34,12 @@ endif()
 add_library(rtf_test_support INTERFACE)
 target_link_libraries(rtf_test_support INTERFACE rtf_test_common Catch2::Catch2WithMain)
 
+add_subdirectory(concurrency)
+option(RTF_ONLY_CONCURRENCY_TESTS "Build only the tests of tests/concurrency (the ThreadSanitizer preset)" OFF)
+if(RTF_ONLY_CONCURRENCY_TESTS)
+  return()
+endif()
+
 # One executable per folder; each test case becomes its own ctest test.
 foreach(_kind unit property)
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*.cpp")

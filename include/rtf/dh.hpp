@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "rtf/transform.hpp"
 
@@ -23,6 +24,28 @@ template <class Scalar>
 constexpr void check_dh_scalar() {
   static_assert(!std::is_integral_v<Scalar>,
                 "rtf: Denavit-Hartenberg parameters are floating-point (or autodiff) scalars; write 0.0, not 0");
+}
+
+/// The standard link from the cosines and sines of theta and alpha (Spong et al., 3.10).
+template <class Parent, class Child, class Scalar>
+Transform<Parent, Child, Scalar> standard_dh_link(const Scalar& ct, const Scalar& st, const Scalar& ca,
+                                                  const Scalar& sa, const Scalar& d, const Scalar& a) {
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << ct, -st * ca, st * sa,  //
+      st, ct * ca, -ct * sa,   //
+      Scalar(0), sa, ca;
+  return Transform<Parent, Child, Scalar>(trusted, r, Eigen::Matrix<Scalar, 3, 1>(a * ct, a * st, d));
+}
+
+/// The modified link from the cosines and sines of theta and alpha (Craig, 3.6).
+template <class Parent, class Child, class Scalar>
+Transform<Parent, Child, Scalar> modified_dh_link(const Scalar& ct, const Scalar& st, const Scalar& ca,
+                                                  const Scalar& sa, const Scalar& a, const Scalar& d) {
+  Eigen::Matrix<Scalar, 3, 3> r;
+  r << ct, -st, Scalar(0),    //
+      st * ca, ct * ca, -sa,  //
+      st * sa, ct * sa, ca;
+  return Transform<Parent, Child, Scalar>(trusted, r, Eigen::Matrix<Scalar, 3, 1>(a, -sa * d, ca * d));
 }
 }  // namespace detail
 
@@ -39,12 +62,7 @@ Transform<Parent, Child, Scalar> dh(Scalar theta, typename Transform<Parent, Chi
   detail::check_dh_scalar<Scalar>();
   using std::cos;
   using std::sin;
-  const Scalar ct = cos(theta), st = sin(theta), ca = cos(alpha), sa = sin(alpha);
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << ct, -st * ca, st * sa,  //
-      st, ct * ca, -ct * sa,   //
-      Scalar(0), sa, ca;
-  return Transform<Parent, Child, Scalar>(detail::trusted, r, Eigen::Matrix<Scalar, 3, 1>(a * ct, a * st, d));
+  return detail::standard_dh_link<Parent, Child, Scalar>(cos(theta), sin(theta), cos(alpha), sin(alpha), d, a);
 }
 
 /// Modified (Craig's) DH: Rot_x,alpha Trans_x,a Rot_z,theta Trans_z,d (Craig, 3.6):
@@ -60,12 +78,37 @@ Transform<Parent, Child, Scalar> modified_dh(typename Transform<Parent, Child, S
   detail::check_dh_scalar<Scalar>();
   using std::cos;
   using std::sin;
-  const Scalar ct = cos(theta), st = sin(theta), ca = cos(alpha), sa = sin(alpha);
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << ct, -st, Scalar(0),    //
-      st * ca, ct * ca, -sa,  //
-      st * sa, ct * sa, ca;
-  return Transform<Parent, Child, Scalar>(detail::trusted, r, Eigen::Matrix<Scalar, 3, 1>(a, -sa * d, ca * d));
+  return detail::modified_dh_link<Parent, Child, Scalar>(cos(theta), sin(theta), cos(alpha), sin(alpha), a, d);
 }
+
+/// How a DhLink reads its parameters: standard (dh) or modified (modified_dh).
+enum class DhConvention { standard, modified };
+
+/// A revolute link of a chain, its fixed parameters given once: link(q) is the link at joint
+/// angle q, the same bits as dh<Parent, Child>(q + theta_offset, d, a, alpha) (or, for
+/// DhConvention::modified, modified_dh<Parent, Child>(alpha, a, q + theta_offset, d)), with
+/// the cosine and sine of alpha computed once instead of on every call.
+template <class Parent, class Child, class Scalar = double, DhConvention Convention = DhConvention::standard>
+class DhLink {
+  static_assert(!std::is_integral_v<Scalar>, "rtf: a DhLink's parameters are floating-point scalars");
+
+ public:
+  DhLink(Scalar d, Scalar a, Scalar alpha, Scalar theta_offset = Scalar(0))
+      : d_(d), a_(a), cos_alpha_(std::cos(alpha)), sin_alpha_(std::sin(alpha)), theta_offset_(theta_offset) {}
+
+  /// The link's transform at joint angle q.
+  Transform<Parent, Child, Scalar> operator()(Scalar q) const {
+    const Scalar theta = q + theta_offset_;
+    const Scalar ct = std::cos(theta), st = std::sin(theta);
+    if constexpr (Convention == DhConvention::standard) {
+      return detail::standard_dh_link<Parent, Child, Scalar>(ct, st, cos_alpha_, sin_alpha_, d_, a_);
+    } else {
+      return detail::modified_dh_link<Parent, Child, Scalar>(ct, st, cos_alpha_, sin_alpha_, a_, d_);
+    }
+  }
+
+ private:
+  Scalar d_, a_, cos_alpha_, sin_alpha_, theta_offset_;
+};
 
 }  // namespace rtf

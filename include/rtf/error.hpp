@@ -34,6 +34,15 @@ class InvalidArgument : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// Thrown by a FrameTree lookup at a stamp that an edge on the path cannot give: the edge
+/// holds no transform yet, or the stamp is outside its history. The message names the edge,
+/// the stamp and the history's range. An InvalidArgument, so that one catch takes every
+/// error of rtf; each lookup has a try_ twin returning std::optional instead.
+class LookupError : public InvalidArgument {
+ public:
+  using InvalidArgument::InvalidArgument;
+};
+
 /// What a failed check calls when exceptions are disabled: it receives the message the
 /// exception would have carried. It must not return (abort, exit, longjmp out of rtf's code);
 /// if it does, rtf aborts. With exceptions enabled rtf throws InvalidArgument instead and
@@ -72,6 +81,17 @@ namespace detail {
 [[noreturn]] RTF_COLD inline void fail(const std::string& message) {
 #if RTF_EXCEPTIONS
   throw InvalidArgument(message);
+#else
+  error_handler()(message.c_str());
+  std::abort();
+#endif
+}
+
+/// A failed lookup of a FrameTree: throws rtf::LookupError with `message`, or, with
+/// exceptions disabled, calls the error handler (and aborts if the handler returns).
+[[noreturn]] RTF_COLD inline void fail_lookup(const std::string& message) {
+#if RTF_EXCEPTIONS
+  throw LookupError(message);
 #else
   error_handler()(message.c_str());
   std::abort();

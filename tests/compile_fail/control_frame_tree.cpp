@@ -17,6 +17,14 @@ int main() {
   const rtf::Transform<Base, Base> d = tree.get<Base, Base>();
   const rtf::Transform<Base, Link2> chain =
       rtf::dh<Base, Link1>(0.1, 0.0, 0.4, 0.0) * rtf::dh<Link1, Link2>(0.2, 0.0, 0.3, 0.0);
+  rtf::FrameTree<rtf::Edge<World, Base>, rtf::DynamicEdge<Base, Link1>> moving(
+      rtf::History{64, std::chrono::seconds(2)});
+  const bool inserted = moving.set(rtf::dh<Base, Link1>(0.3, 0.1, 0.2, 0.4), rtf::TimePoint(std::chrono::seconds(1)));
+  const rtf::Transform<World, Link1> e = moving.get<World, Link1>(rtf::TimePoint(std::chrono::seconds(1)));
+  const std::optional<rtf::Transform<Link1, World>> f = moving.try_get<Link1, World>();
+  (void)inserted;
+  (void)e;
+  (void)f;
   (void)a;
   (void)b;
   (void)c;

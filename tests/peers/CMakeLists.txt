@@ -1,6 +1,7 @@
 # rtf against the peer libraries its users come from, on the same inputs, when they are
 # installed: KDL (Debian/Ubuntu: liborocos-kdl-dev) for the Denavit-Hartenberg links and
-# chains. Without the peer its check is not built, and configuring says so.
+# chains, tf2 (libtf2-dev) for the frame trees. Without the peer its check is not built, and
+# configuring says so.
 find_package(orocos_kdl CONFIG QUIET)
 find_path(RTF_KDL_INCLUDE_DIR kdl/chainfksolverpos_recursive.hpp HINTS ${orocos_kdl_INCLUDE_DIRS})
 find_library(RTF_KDL_LIBRARY NAMES orocos-kdl)
@@ -8,7 +9,23 @@ if(orocos_kdl_FOUND AND RTF_KDL_INCLUDE_DIR AND RTF_KDL_LIBRARY)
   add_executable(rtf_kdl_tests kdl.cpp)
   target_include_directories(rtf_kdl_tests SYSTEM PRIVATE "${RTF_KDL_INCLUDE_DIR}")
   target_link_libraries(rtf_kdl_tests PRIVATE rtf_test_support "${RTF_KDL_LIBRARY}")
-  catch_discover_tests(rtf_kdl_tests TEST_PREFIX "kdl: ")
+  catch_discover_tests(rtf_kdl_tests)
 else()
   message(STATUS "rtf: KDL not found (liborocos-kdl-dev); the cross-check of rtf/dh.hpp against KDL is skipped")
+endif()
+
+find_path(RTF_TF2_INCLUDE_DIR tf2/buffer_core.h)
+find_library(RTF_TF2_LIBRARY NAMES tf2)
+find_library(RTF_ROSTIME_LIBRARY NAMES rostime)
+find_library(RTF_CONSOLE_BRIDGE_LIBRARY NAMES console_bridge)
+if(RTF_TF2_INCLUDE_DIR AND RTF_TF2_LIBRARY AND RTF_ROSTIME_LIBRARY AND RTF_CONSOLE_BRIDGE_LIBRARY)
+  add_executable(rtf_tf2_tests tf2.cpp)
+  # ROS 1's message headers (geometry_msgs) use std::allocator<void>::rebind, gone in C++20.
+  set_target_properties(rtf_tf2_tests PROPERTIES CXX_STANDARD 17)
+  target_include_directories(rtf_tf2_tests SYSTEM PRIVATE "${RTF_TF2_INCLUDE_DIR}")
+  target_link_libraries(rtf_tf2_tests PRIVATE rtf_test_support "${RTF_TF2_LIBRARY}" "${RTF_ROSTIME_LIBRARY}"
+    "${RTF_CONSOLE_BRIDGE_LIBRARY}")
+  catch_discover_tests(rtf_tf2_tests)
+else()
+  message(STATUS "rtf: tf2 not found (libtf2-dev); the cross-check of rtf/tree/frame_tree.hpp against tf2 is skipped")
 endif()

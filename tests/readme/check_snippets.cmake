@@ -62,7 +62,8 @@ function(_tour_region marker out)
 endfunction()
 
 set(_failed FALSE)
-foreach(pair "## A tour|tour" "### Perturbations and Jacobians|perturbations" "### Frame trees and kinematic chains|frame tree")
+foreach(pair "## A tour|tour" "### Perturbations and Jacobians|perturbations" "### Frame trees and kinematic chains|frame tree"
+    "### Transforms over time|tree over time")
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 heading)
   list(GET pair 1 marker)

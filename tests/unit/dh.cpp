@@ -168,3 +168,24 @@ TEST_CASE("dh: a frame tree of DH links, updated from a joint vector, gives the 
   CHECK(max_abs_diff(arm.get<L2, L5>().matrix(), (arm.get<L2, L3>() * arm.get<L3, L4>() * arm.get<L4, L5>()).matrix()) <
         1e-15);
 }
+
+TEST_CASE("dh: a DhLink gives the same bits as dh and modified_dh") {
+  std::mt19937_64 rng(34);
+  std::uniform_real_distribution<double> angle(-pi, pi), length(-2.0, 2.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double d = length(rng), a = length(rng), alpha = angle(rng), offset = angle(rng), q = angle(rng);
+    const rtf::DhLink<L0, L1> standard(d, a, alpha, offset);
+    CHECK(standard(q) == rtf::dh<L0, L1>(q + offset, d, a, alpha));
+    const rtf::DhLink<L0, L1, double, rtf::DhConvention::modified> craig(d, a, alpha, offset);
+    CHECK(craig(q) == rtf::modified_dh<L0, L1>(alpha, a, q + offset, d));
+  }
+  // The UR5 at a pose, link by link.
+  const Joints q = {0.3, -1.1, 0.7, 0.2, -0.5, 1.9};
+  const rtf::DhLink<L0, L1> l1(ur5[0].d, ur5[0].a, ur5[0].alpha);
+  const rtf::DhLink<L1, L2> l2(ur5[1].d, ur5[1].a, ur5[1].alpha);
+  const rtf::DhLink<L2, L3> l3(ur5[2].d, ur5[2].a, ur5[2].alpha);
+  const rtf::DhLink<L3, L4> l4(ur5[3].d, ur5[3].a, ur5[3].alpha);
+  const rtf::DhLink<L4, L5> l5(ur5[4].d, ur5[4].a, ur5[4].alpha);
+  const rtf::DhLink<L5, L6> l6(ur5[5].d, ur5[5].a, ur5[5].alpha);
+  CHECK(l1(q[0]) * l2(q[1]) * l3(q[2]) * l4(q[3]) * l5(q[4]) * l6(q[5]) == standard_chain(ur5, q));
+}

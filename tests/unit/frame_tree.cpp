@@ -6,8 +6,12 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -204,4 +208,190 @@ TEST_CASE("frame tree: a tree declared in any edge order has the same lookups") 
   s.set(f.tree.get<Lidar, Imu>());
   CHECK(max_abs_diff(s.get<Camera, Imu>().matrix(), f.expected(camera, imu)) < lookup_tolerance);
   CHECK(max_abs_diff(s.get<World, Tool>().matrix(), f.expected(world, tool)) < lookup_tolerance);
+}
+
+// ---------------------------------------------------------------------------------------
+// Dynamic edges: stamped histories, interpolation, errors.
+
+namespace {
+
+using namespace std::chrono_literals;
+using Moving = rtf::FrameTree<rtf::Edge<World, Odom>, rtf::DynamicEdge<Odom, Base>, rtf::Edge<Base, Camera>,
+                              rtf::DynamicEdge<Base, Arm1>>;
+
+rtf::TimePoint at_seconds(double s) {
+  return rtf::TimePoint(std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(s * 1e9))));
+}
+
+/// The reference of an interpolated edge: Eigen's quaternion slerp and a linear translation.
+Eigen::Matrix4d eigen_interpolation(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  out.translation() = a.translation() + t * (b.translation() - a.translation());
+  return out.matrix();
+}
+
+static_assert(!std::is_copy_constructible_v<Moving> && std::is_move_constructible_v<Moving>);
+static_assert(noexcept(std::declval<const Moving&>().get<Camera, Base>()));
+static_assert(!noexcept(std::declval<const Moving&>().get<Camera, World>()));
+
+}  // namespace
+
+TEST_CASE("frame tree: a dynamic edge returns a transform at the stamp it was set") {
+  Moving tree;
+  std::mt19937_64 rng(50);
+  std::array<Eigen::Isometry3d, 5> poses;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    poses[i] = random_isometry(rng);
+    CHECK(tree.set(rtf::Transform<Odom, Base>(poses[i]), at_seconds(10.0 + 0.1 * double(i))));
+  }
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    CHECK(max_abs_diff(tree.get<Odom, Base>(at_seconds(10.0 + 0.1 * double(i))).matrix(), poses[i].matrix()) < 1e-15);
+  }
+}
+
+TEST_CASE("frame tree: between two stamps a dynamic edge is slerped and linearly interpolated") {
+  Moving tree;
+  std::mt19937_64 rng(51);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Isometry3d a = random_isometry(rng), b = random_isometry(rng);
+    const double t0 = 100.0 + trial, t1 = t0 + 0.5;
+    tree.set(rtf::Transform<Odom, Base>(a), at_seconds(t0));
+    tree.set(rtf::Transform<Odom, Base>(b), at_seconds(t1));
+    for (double f : {0.0, 0.1, 0.25, 0.5, 0.9, 1.0}) {
+      CHECK(max_abs_diff(tree.get<Odom, Base>(at_seconds(t0 + 0.5 * f)).matrix(), eigen_interpolation(a, b, f)) <
+            1e-14);
+    }
+  }
+}
+
+TEST_CASE("frame tree: nearly equal rotations interpolate to full precision") {
+  // acos of the quaternions' dot product loses half the digits here; the atan2 form does not.
+  Moving tree;
+  const Eigen::Isometry3d a(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  const Eigen::Isometry3d b(Eigen::AngleAxisd(0.3 + 1e-9, Eigen::Vector3d::UnitZ()));
+  tree.set(rtf::Transform<Odom, Base>(a), at_seconds(1.0));
+  tree.set(rtf::Transform<Odom, Base>(b), at_seconds(2.0));
+  const Eigen::Matrix4d expected =
+      Eigen::Isometry3d(Eigen::AngleAxisd(0.3 + 0.25e-9, Eigen::Vector3d::UnitZ())).matrix();
+  CHECK(max_abs_diff(tree.get<Odom, Base>(at_seconds(1.25)).matrix(), expected) < 4e-16);
+}
+
+TEST_CASE("frame tree: out-of-order inserts, and a second insert at a stamp replaces the first") {
+  std::mt19937_64 rng(52);
+  std::array<Eigen::Isometry3d, 4> poses;
+  for (auto& p : poses) p = random_isometry(rng);
+  Moving in_order, shuffled;
+  for (std::size_t i = 0; i < 4; ++i) in_order.set(rtf::Transform<Odom, Base>(poses[i]), at_seconds(double(i)));
+  for (std::size_t i : {2u, 0u, 3u, 1u}) shuffled.set(rtf::Transform<Odom, Base>(poses[i]), at_seconds(double(i)));
+  for (double s : {0.0, 0.4, 1.0, 1.7, 2.5, 3.0}) {
+    CHECK(max_abs_diff(in_order.get<Odom, Base>(at_seconds(s)).matrix(),
+                       shuffled.get<Odom, Base>(at_seconds(s)).matrix()) == 0.0);
+  }
+  shuffled.set(rtf::Transform<Odom, Base>(poses[0]), at_seconds(2.0));
+  CHECK(max_abs_diff(shuffled.get<Odom, Base>(at_seconds(2.0)).matrix(), poses[0].matrix()) < 1e-15);
+}
+
+TEST_CASE("frame tree: a dynamic edge keeps its capacity and its duration, no more") {
+  Moving by_count(rtf::History{4, std::chrono::nanoseconds(0)});
+  for (int i = 0; i < 6; ++i) by_count.set(rtf::Transform<Odom, Base>(), at_seconds(i));
+  CHECK_FALSE(by_count.try_get<Odom, Base>(at_seconds(1.5)));
+  CHECK(by_count.try_get<Odom, Base>(at_seconds(2.0)));
+  CHECK_FALSE(by_count.set(rtf::Transform<Odom, Base>(), at_seconds(0.5)));  // older than all it keeps
+  CHECK(by_count.set(rtf::Transform<Odom, Base>(), at_seconds(2.5)));        // replaces the oldest
+  CHECK_FALSE(by_count.try_get<Odom, Base>(at_seconds(2.0)));
+  CHECK(by_count.try_get<Odom, Base>(at_seconds(2.7)));
+
+  Moving by_time(rtf::History{100, 1s});
+  for (double s : {0.0, 0.5, 1.0, 1.6}) by_time.set(rtf::Transform<Odom, Base>(), at_seconds(s));
+  // 0 and 0.5 are more than 1 s before 1.6 and dropped; 1.0 is kept.
+  CHECK_FALSE(by_time.try_get<Odom, Base>(at_seconds(0.8)));
+  CHECK(by_time.try_get<Odom, Base>(at_seconds(1.2)));
+  CHECK_FALSE(by_time.set(rtf::Transform<Odom, Base>(), at_seconds(0.5)));  // more than 1 s before the newest
+  CHECK(by_time.set(rtf::Transform<Odom, Base>(), at_seconds(0.7)));        // within 1 s: inserted first
+  CHECK(by_time.try_get<Odom, Base>(at_seconds(0.8)));
+}
+
+TEST_CASE("frame tree: a lookup outside a dynamic edge's history names the edge, the stamp and the range") {
+  Moving tree;
+  const auto camera_in_world = [&](double s) { return message_of([&] { tree.get<Camera, World>(at_seconds(s)); }); };
+  CHECK(camera_in_world(1.0) ==
+        "rtf::FrameTree::get: no transform Camera <- World at 1.000000000 s: the edge Odom -> Base holds no transform "
+        "yet");
+  tree.set(rtf::Transform<Odom, Base>(), at_seconds(10.0));
+  tree.set(rtf::Transform<Odom, Base>(), at_seconds(12.5));
+  CHECK(
+      camera_in_world(13.0) ==
+      "rtf::FrameTree::get: no transform Camera <- World at 13.000000000 s: the edge Odom -> Base holds 10.000000000 s "
+      "to 12.500000000 s");
+  CHECK(
+      camera_in_world(9.999999999) ==
+      "rtf::FrameTree::get: no transform Camera <- World at 9.999999999 s: the edge Odom -> Base holds 10.000000000 s "
+      "to 12.500000000 s");
+  bool thrown_as_lookup_error = false;
+  try {
+    (void)tree.get<Base, Odom>(at_seconds(20.0));
+  } catch (const rtf::LookupError&) {
+    thrown_as_lookup_error = true;
+  }
+  CHECK(thrown_as_lookup_error);
+  CHECK_FALSE(tree.try_get<Camera, World>(at_seconds(13.0)));
+  CHECK(tree.try_get<Camera, World>(at_seconds(12.0)));
+  // The static part of the tree needs no stamp and ignores one.
+  CHECK(tree.get<Camera, Base>(at_seconds(-5.0)) == tree.get<Camera, Base>());
+}
+
+TEST_CASE("frame tree: get() without a stamp takes the latest time every dynamic edge of the path has") {
+  Moving tree;
+  std::mt19937_64 rng(53);
+  const Eigen::Isometry3d b0 = random_isometry(rng), b1 = random_isometry(rng), a0 = random_isometry(rng),
+                          a1 = random_isometry(rng), camera_edge = random_isometry(rng);
+  tree.set(rtf::Transform<Base, Camera>(camera_edge));
+  tree.set(rtf::Transform<Odom, Base>(b0), at_seconds(1.0));
+  tree.set(rtf::Transform<Odom, Base>(b1), at_seconds(3.0));
+  tree.set(rtf::Transform<Base, Arm1>(a0), at_seconds(0.5));
+  tree.set(rtf::Transform<Base, Arm1>(a1), at_seconds(2.0));
+  REQUIRE(tree.latest_common_time<World, Arm1>() == at_seconds(2.0));
+  REQUIRE(tree.latest_common_time<World, Base>() == at_seconds(3.0));
+  CHECK_FALSE(tree.latest_common_time<World, Odom>());  // no dynamic edge on that path
+  CHECK(tree.get<World, Arm1>() == tree.get<World, Arm1>(at_seconds(2.0)));
+  CHECK(tree.get<Camera, Arm1>() == tree.get<Camera, Arm1>(at_seconds(2.0)));
+  // Across a static and a dynamic edge: Camera <- Base <- Arm1 at 2 s.
+  CHECK(max_abs_diff(tree.get<Camera, Arm1>().matrix(), (camera_edge.inverse() * a1).matrix()) < 1e-14);
+  // Odom <- Base at 2 s: halfway between its two entries.
+  CHECK(max_abs_diff(tree.get<Odom, Arm1>(at_seconds(2.0)).matrix(), eigen_interpolation(b0, b1, 0.5) * a1.matrix()) <
+        1e-14);
+  const Moving empty;
+  CHECK(message_of([&] { empty.get<World, Arm1>(); }) ==
+        "rtf::FrameTree::get: no transform World <- Arm1 at the latest common time: the edge Base -> Arm1 holds no "
+        "transform yet");
+  CHECK_FALSE(empty.try_get<World, Arm1>());
+}
+
+TEST_CASE("frame tree: the slerp weights' series is within a few ulp of the sines, up to its limit") {
+  // sin(t theta) / sin(theta) in long double against the series at y = cos(theta) - 1, on a
+  // grid of theta up to the switch-over (y = -0.17, theta = 0.5917) and of t in [0, 1].
+  const long double theta_limit = std::acos(1.0L + static_cast<long double>(rtf::detail::slerp_series_limit));
+  double worst = 0;
+  for (int k = 1; k <= 200; ++k) {
+    const long double theta = theta_limit * k / 200;
+    const double y = static_cast<double>(std::cos(theta) - 1.0L);
+    for (int j = 0; j <= 20; ++j) {
+      const long double t = j / 20.0L;
+      const long double reference = std::sin(t * theta) / std::sin(theta);
+      const double series = rtf::detail::slerp_weight_series(static_cast<double>(t), y);
+      worst = std::max(worst, static_cast<double>(std::abs(series - reference)));
+    }
+  }
+  CHECK(worst < 4 * std::numeric_limits<double>::epsilon());
+  // Across the switch-over the two formulas meet: the same interpolation on either side.
+  for (double y : {rtf::detail::slerp_series_limit + 1e-12, rtf::detail::slerp_series_limit - 1e-12}) {
+    const double theta = std::acos(1.0 + y);
+    rtf::detail::StampedPose<double> a, b;
+    b.q[0] = std::cos(theta);
+    b.q[3] = std::sin(theta);
+    const auto mid = rtf::detail::interpolate_poses(a, b, 0.3, 0);
+    CHECK(std::abs(mid.q[0] - std::cos(0.3 * theta)) < 4e-16);
+    CHECK(std::abs(mid.q[3] - std::sin(0.3 * theta)) < 4e-16);
+  }
 }

@@ -2,6 +2,9 @@
 // checked. (Its two compiler errors are tests/compile_fail snippets.)
 #include <rtf/rtf.hpp>
 
+#include <chrono>
+#include <optional>
+#include <string>
 #include <type_traits>
 
 #include "catch.hpp"
@@ -12,6 +15,7 @@ RTF_FRAME(Base);
 RTF_FRAME(Tool);
 RTF_FRAME(Link1);
 RTF_FRAME(Camera);
+RTF_FRAME(Odom);
 }  // namespace readme
 
 TEST_CASE("README tour: the code compiles and gives the values the text implies") {
@@ -101,4 +105,30 @@ TEST_CASE("README tour: the code compiles and gives the values the text implies"
   CHECK(T_camera_tool.is_approx(by_hand, 1e-15));
   CHECK(robot.get<Base, Camera>().translation().is_approx(rtf::Vector<Base>(0, 0, 0.1), 1e-15));
   CHECK(robot.get<World, Base>() == T_world_base);
+
+  // --- begin README tree over time ---
+  using Vehicle = rtf::FrameTree<rtf::Edge<World, Odom>, rtf::DynamicEdge<Odom, Base>, rtf::Edge<Base, Camera>>;
+  Vehicle vehicle;
+  const rtf::TimePoint t0(std::chrono::seconds(100));
+  vehicle.set(rtf::Transform<Odom, Base>(rtf::Rotation<Odom, Base>::identity(), rtf::Vector<Odom>(0, 0, 0)), t0);
+  vehicle.set(rtf::Transform<Odom, Base>(rtf::Rotation<Odom, Base>::identity(), rtf::Vector<Odom>(1, 0, 0)),
+              t0 + std::chrono::milliseconds(100));  // inserts may come in any order
+
+  auto T_world_camera = vehicle.get<World, Camera>(t0 + std::chrono::milliseconds(25));  // Base a quarter of the way
+  auto latest = vehicle.get<World, Camera>();  // at the latest time every dynamic edge of the path has (tf2's time 0)
+  std::optional<rtf::Transform<World, Camera>> none = vehicle.try_get<World, Camera>(t0 - std::chrono::seconds(1));
+  // --- end README tree over time ---
+
+  CHECK(T_world_camera.translation().is_approx(rtf::Vector<World>(0.25, 0, 0), 1e-15));
+  CHECK(latest.translation().is_approx(rtf::Vector<World>(1, 0, 0), 1e-15));
+  CHECK_FALSE(none);
+  bool named = false;
+  try {
+    (void)vehicle.get<World, Camera>(t0 - std::chrono::seconds(1));
+  } catch (const rtf::LookupError& e) {
+    named = std::string(e.what()) ==
+            "rtf::FrameTree::get: no transform World <- Camera at 99.000000000 s: the edge Odom -> Base holds "
+            "100.000000000 s to 100.100000000 s";
+  }
+  CHECK(named);
 }

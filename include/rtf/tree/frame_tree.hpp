@@ -13,15 +13,28 @@
 // its edges and nothing else: no strings, no search, no allocation. A declaration that is not
 // one tree (a cycle, a frame with two parents, a repeated edge, two separate trees) and a
 // frame that is not in the tree are compile errors naming the frames.
+//
+// An edge that moves is a DynamicEdge: it keeps a history of stamped transforms
+// (rtf/tree/history.hpp), set(T, stamp) inserts, and get<To, From>(stamp) interpolates each
+// dynamic edge of the path at the stamp, as tf2 does (slerp and linear translation).
 #pragma once
 
+#include <chrono>
 #include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 
+#include "rtf/detail/quaternion.hpp"
+#include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/transform.hpp"
 #include "rtf/tree/detail/topology.hpp"
+#include "rtf/tree/history.hpp"
 
 namespace rtf {
 
@@ -33,6 +46,21 @@ struct Edge {
   using child = Child;
   using scalar_type = Scalar;
   using transform_type = Transform<Parent, Child, Scalar>;
+  using storage_type = transform_type;
+  static constexpr bool is_dynamic = false;
+};
+
+/// An edge whose transform changes over time: it keeps the transforms set with their stamps
+/// (a History: how many, how old), and a lookup at a stamp interpolates between the two
+/// around it. Float or double.
+template <class Parent, class Child, class Scalar = double>
+struct DynamicEdge {
+  using parent = Parent;
+  using child = Child;
+  using scalar_type = Scalar;
+  using transform_type = Transform<Parent, Child, Scalar>;
+  using storage_type = detail::TransformHistory<Scalar>;
+  static constexpr bool is_dynamic = true;
 };
 
 namespace detail {
@@ -40,12 +68,68 @@ template <class E>
 struct is_edge : std::false_type {};
 template <class Parent, class Child, class Scalar>
 struct is_edge<Edge<Parent, Child, Scalar>> : std::true_type {};
+template <class Parent, class Child, class Scalar>
+struct is_edge<DynamicEdge<Parent, Child, Scalar>> : std::true_type {};
+
+/// A static edge is set without a stamp, a dynamic one with one.
+template <class Parent, class Child, bool Ok>
+struct static_edge_takes_no_stamp {
+  static_assert(Ok,
+                "rtf: FrameTree: this edge is a static Edge<Parent, Child>: set(T) without a stamp (declare it "
+                "a DynamicEdge<Parent, Child> to keep stamped transforms)");
+};
+template <class Parent, class Child, bool Ok>
+struct dynamic_edge_needs_a_stamp {
+  static_assert(Ok,
+                "rtf: FrameTree: this edge is a DynamicEdge<Parent, Child>: set(T, stamp) with the "
+                "transform's stamp");
+};
+
+/// The first edge of a stamped lookup that could not give a transform, and why.
+struct TreeMiss {
+  bool missed = false;
+  bool empty = false;
+  std::string_view parent, child;
+  std::int64_t oldest = 0, newest = 0;
+};
+
+/// Nanoseconds since the epoch as seconds with nine decimals.
+inline std::string seconds_text(std::int64_t ns) {
+  const bool negative = ns < 0;
+  const std::uint64_t magnitude =
+      negative ? std::uint64_t(0) - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
+  char text[40];
+  std::snprintf(text, sizeof text, "%s%llu.%09llu s", negative ? "-" : "",
+                static_cast<unsigned long long>(magnitude / 1000000000u),
+                static_cast<unsigned long long>(magnitude % 1000000000u));
+  return text;
+}
+
+/// The message of a failed lookup of To <- From at `stamp`.
+inline std::string tree_miss_message(std::string_view to, std::string_view from, const TreeMiss& miss,
+                                     std::optional<std::int64_t> stamp) {
+  std::string message = "rtf::FrameTree::get: no transform " + std::string(to) + " <- " + std::string(from);
+  message += stamp ? " at " + seconds_text(*stamp) : std::string(" at the latest common time");
+  message += ": the edge " + std::string(miss.parent) + " -> " + std::string(miss.child);
+  if (miss.empty) {
+    message += " holds no transform yet";
+  } else {
+    message += " holds " + seconds_text(miss.oldest) + " to " + seconds_text(miss.newest);
+  }
+  return message;
+}
 }  // namespace detail
 
 /// A tree of frames with one Transform<Parent, Child> per Edge<Parent, Child>, each the
-/// identity until set. FrameTree is a value, like the transforms it holds: copyable, no
-/// heap, sizeof the sum of its edges'. Concurrent get() calls are safe; a set() concurrent
-/// with any other call on the same tree is a data race, as for any object.
+/// identity until set, and a history of stamped transforms per DynamicEdge<Parent, Child>,
+/// empty until set. With static edges only, FrameTree is a value like the transforms it
+/// holds: copyable, no heap, sizeof the sum of its edges'. A dynamic edge allocates its
+/// history once, when the tree is built; such a tree moves but does not copy.
+///
+/// Threads: any number may call get() and try_get() at once. A dynamic edge may be set by
+/// one thread while others read the tree (each history is a seqlock: readers never block and
+/// never see a half-written transform); two threads must not set the same edge at once. A
+/// static edge is not synchronized: set it before the tree is shared.
 template <class... Edges>
 class FrameTree {
   static_assert(sizeof...(Edges) > 0, "rtf: FrameTree: declare at least one Edge<Parent, Child>");
@@ -108,8 +192,9 @@ class FrameTree {
   template <class F>
   using parent_of = typename topology::template parent_of<F>;
 
-  /// Every edge the identity.
-  FrameTree() = default;
+  /// Every static edge the identity, every dynamic edge empty, keeping `history`.
+  FrameTree() : FrameTree(History{}) {}
+  explicit FrameTree(History history) : edges_(storage<Edges>(history)...) {}
 
   /// Sets the edge between A and B: an Edge<A, B> holds t, an Edge<B, A> holds t.inverse().
   /// The type of t says which way it maps, so either is unambiguous; give the transform in
@@ -117,40 +202,94 @@ class FrameTree {
   /// Transform<A, B> (a transform of other frames does not convert).
   template <class A, class B>
   void set(const Transform<A, B, scalar_type>& t) noexcept {
-    report_unknown<A, B>();
-    if constexpr (contains<A> && contains<B>) {
-      constexpr std::size_t a = index<A>, b = index<B>;
-      (void)detail::frames_must_be_joined_by_an_edge<A, B, shape.joined(a, b)>{};
-      if constexpr (shape.joined(a, b)) {
-        if constexpr (parents[b] == a) {
-          std::get<edge_of[b]>(edges_) = t;
-        } else {
-          std::get<edge_of[a]>(edges_) = t.inverse();
-        }
+    report_unjoined<A, B>();
+    if constexpr (joined<A, B>) {
+      using E = edge_between<A, B>;
+      (void)detail::dynamic_edge_needs_a_stamp<typename E::parent, typename E::child, !E::is_dynamic>{};
+      if constexpr (!E::is_dynamic) std::get<edge_index<A, B>()>(edges_) = oriented<typename E::parent>(t);
+    }
+  }
+
+  /// Inserts the transform of a dynamic edge at `stamp`, in stamp order (out-of-order inserts
+  /// are allowed; one of the same stamp is replaced), either way round as set(t) does.
+  /// Returns false, and keeps nothing, when the stamp is older than the edge's history keeps.
+  template <class A, class B>
+  bool set(const Transform<A, B, scalar_type>& t, TimePoint stamp) noexcept {
+    report_unjoined<A, B>();
+    if constexpr (joined<A, B>) {
+      using E = edge_between<A, B>;
+      (void)detail::static_edge_takes_no_stamp<typename E::parent, typename E::child, E::is_dynamic>{};
+      if constexpr (E::is_dynamic) {
+        const auto edge = oriented<typename E::parent>(t);
+        return std::get<edge_index<A, B>()>(edges_).insert(detail::to_stamped_pose(
+            edge.rotation().matrix(), edge.translation().eigen(), stamp.time_since_epoch().count()));
       }
     }
+    return false;
   }
 
   /// Transform<To, From>: maps coordinates in From to coordinates in To, the composition of
   /// the edges on the path From -> nearest common ancestor -> To (the identity for To = From).
+  /// A dynamic edge on the path is taken at the latest time all of the path's dynamic edges
+  /// have (tf2's time 0); throws rtf::LookupError when there is none.
   template <class To, class From>
-  Transform<To, From, scalar_type> get() const noexcept {
-    report_unknown<To, From>();
-    if constexpr (contains<To> && contains<From>) {
-      constexpr std::size_t to = index<To>, from = index<From>;
-      constexpr std::size_t ancestor = shape.common_ancestor(to, from);
-      if constexpr (to == from) {
-        return Transform<To, From, scalar_type>();
-      } else if constexpr (ancestor == to) {
-        return down<to, from>();
-      } else if constexpr (ancestor == from) {
-        return down<from, to>().inverse();
-      } else {
-        return down<ancestor, to>().inverse() * down<ancestor, from>();
-      }
+  Transform<To, From, scalar_type> get() const noexcept(path_is_static<To, From>()) {
+    if constexpr (path_is_static<To, From>()) {
+      return resolve<To, From>(nullptr, nullptr);
     } else {
-      return Transform<To, From, scalar_type>();
+      detail::TreeMiss miss;
+      const std::optional<std::int64_t> stamp = latest_common<To, From>(miss);
+      if (!miss.missed) {
+        const Transform<To, From, scalar_type> t = resolve<To, From>(&*stamp, &miss);
+        if (!miss.missed) return t;
+      }
+      detail::fail_lookup(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, std::nullopt));
     }
+  }
+
+  /// Transform<To, From> at `stamp`: each dynamic edge of the path interpolated at the stamp
+  /// (slerp of the rotation, linear translation; an entry of that stamp as it was set), the
+  /// static ones as they are. Throws rtf::LookupError, naming the edge, the stamp and the
+  /// edge's history, when a dynamic edge of the path holds nothing at the stamp: never an
+  /// extrapolated or stale value.
+  template <class To, class From>
+  Transform<To, From, scalar_type> get(TimePoint stamp) const {
+    detail::TreeMiss miss;
+    const std::int64_t ns = stamp.time_since_epoch().count();
+    const Transform<To, From, scalar_type> t = resolve<To, From>(&ns, &miss);
+    if (miss.missed) detail::fail_lookup(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, ns));
+    return t;
+  }
+
+  /// get<To, From>(stamp), or nullopt where it throws.
+  template <class To, class From>
+  std::optional<Transform<To, From, scalar_type>> try_get(TimePoint stamp) const noexcept {
+    detail::TreeMiss miss;
+    const std::int64_t ns = stamp.time_since_epoch().count();
+    const Transform<To, From, scalar_type> t = resolve<To, From>(&ns, &miss);
+    if (miss.missed) return std::nullopt;
+    return t;
+  }
+
+  /// get<To, From>(), or nullopt where it throws.
+  template <class To, class From>
+  std::optional<Transform<To, From, scalar_type>> try_get() const noexcept {
+    detail::TreeMiss miss;
+    const std::optional<std::int64_t> stamp = latest_common<To, From>(miss);
+    if (miss.missed) return std::nullopt;
+    const Transform<To, From, scalar_type> t = resolve<To, From>(stamp ? &*stamp : nullptr, &miss);
+    if (miss.missed) return std::nullopt;
+    return t;
+  }
+
+  /// The latest stamp that every dynamic edge on the path between To and From has reached
+  /// (tf2's time 0): nullopt when one of them is empty or the path has none.
+  template <class To, class From>
+  std::optional<TimePoint> latest_common_time() const noexcept {
+    detail::TreeMiss miss;
+    const std::optional<std::int64_t> stamp = latest_common<To, From>(miss);
+    if (miss.missed || !stamp) return std::nullopt;
+    return TimePoint(std::chrono::nanoseconds(*stamp));
   }
 
  private:
@@ -162,19 +301,165 @@ class FrameTree {
     (void)detail::frame_must_be_in_tree<B, frames, contains<B>>{};
   }
 
-  /// Transform<frame Ancestor, frame F> along the edges from the ancestor down to F.
-  template <std::size_t Ancestor, std::size_t F>
-  Transform<frame_at<Ancestor>, frame_at<F>, scalar_type> down() const noexcept {
-    constexpr std::size_t parent = parents[F];
-    const auto& edge = std::get<edge_of[F]>(edges_);
-    if constexpr (parent == Ancestor) {
-      return edge;
-    } else {
-      return down<Ancestor, parent>() * edge;
+  /// Whether A and B are frames of the tree joined by an edge.
+  template <class A, class B>
+  static constexpr bool joined = contains<A>&& contains<B>&& shape.joined(index<A>, index<B>);
+
+  /// Reports a frame of A, B not in the tree, or that no edge joins them (the callers branch
+  /// on joined, not on these diagnostics).
+  template <class A, class B>
+  static constexpr void report_unjoined() noexcept {
+    report_unknown<A, B>();
+    if constexpr (contains<A> && contains<B>) {
+      (void)detail::frames_must_be_joined_by_an_edge<A, B, joined<A, B>>{};
     }
   }
 
-  std::tuple<typename Edges::transform_type...> edges_;
+  /// The edge joining A and B (joined<A, B>), and its index.
+  template <class A, class B>
+  static constexpr std::size_t edge_index() noexcept {
+    return parents[index<B>] == index<A> ? edge_of[index<B>] : edge_of[index<A>];
+  }
+  template <class A, class B>
+  using edge_between = edge_at<edge_index<A, B>()>;
+
+  /// t as the transform its edge holds, Parent first.
+  template <class Parent, class A, class B>
+  static auto oriented(const Transform<A, B, scalar_type>& t) noexcept {
+    if constexpr (std::is_same_v<Parent, A>) {
+      return t;
+    } else {
+      return t.inverse();
+    }
+  }
+
+  template <class E>
+  static typename E::storage_type storage(const History& history) {
+    if constexpr (E::is_dynamic) {
+      return typename E::storage_type(history);
+    } else {
+      return typename E::storage_type();
+    }
+  }
+
+  /// Whether every edge on the path between frames a and b is static.
+  static constexpr bool static_path(std::size_t a, std::size_t b) noexcept {
+    constexpr bool dynamic[] = {Edges::is_dynamic...};
+    const std::size_t ancestor = shape.common_ancestor(a, b);
+    for (std::size_t f : {a, b}) {
+      for (; f != ancestor; f = parents[f]) {
+        if (dynamic[edge_of[f]]) return false;
+      }
+    }
+    return true;
+  }
+  template <class To, class From>
+  static constexpr bool path_is_static() noexcept {
+    if constexpr (contains<To> && contains<From>) {
+      return static_path(index<To>, index<From>);
+    } else {
+      return true;
+    }
+  }
+
+  /// The lookup of To <- From, each dynamic edge taken at *stamp (static paths: stamp may be
+  /// null). A dynamic edge that cannot give a transform is recorded in *miss (the first one)
+  /// and stands in as the identity.
+  template <class To, class From>
+  Transform<To, From, scalar_type> resolve(const std::int64_t* stamp, detail::TreeMiss* miss) const noexcept {
+    report_unknown<To, From>();
+    if constexpr (contains<To> && contains<From>) {
+      constexpr std::size_t to = index<To>, from = index<From>;
+      constexpr std::size_t ancestor = shape.common_ancestor(to, from);
+      if constexpr (to == from) {
+        return Transform<To, From, scalar_type>();
+      } else if constexpr (ancestor == to) {
+        return down<to, from>(stamp, miss);
+      } else if constexpr (ancestor == from) {
+        return down<from, to>(stamp, miss).inverse();
+      } else {
+        return down<ancestor, to>(stamp, miss).inverse() * down<ancestor, from>(stamp, miss);
+      }
+    } else {
+      return Transform<To, From, scalar_type>();
+    }
+  }
+
+  /// Transform<frame Ancestor, frame F> along the edges from the ancestor down to F.
+  template <std::size_t Ancestor, std::size_t F>
+  Transform<frame_at<Ancestor>, frame_at<F>, scalar_type> down(const std::int64_t* stamp,
+                                                               detail::TreeMiss* miss) const noexcept {
+    constexpr std::size_t parent = parents[F];
+    if constexpr (parent == Ancestor) {
+      return edge_value<F>(stamp, miss);
+    } else {
+      return down<Ancestor, parent>(stamp, miss) * edge_value<F>(stamp, miss);
+    }
+  }
+
+  /// The transform of the edge into frame F, at *stamp for a dynamic edge.
+  template <std::size_t F>
+  Transform<frame_at<parents[F]>, frame_at<F>, scalar_type> edge_value(const std::int64_t* stamp,
+                                                                       detail::TreeMiss* miss) const noexcept {
+    constexpr std::size_t e = edge_of[F];
+    using E = edge_at<e>;
+    if constexpr (!E::is_dynamic) {
+      return std::get<e>(edges_);
+    } else {
+      const auto found = std::get<e>(edges_).at(*stamp);
+      using Miss = typename detail::HistoryLookup<scalar_type>::Miss;
+      if (found.miss != Miss::none) {
+        if (!miss->missed) {
+          *miss = {true,
+                   found.miss == Miss::empty,
+                   frame_name<typename E::parent>(),
+                   frame_name<typename E::child>(),
+                   found.oldest,
+                   found.newest};
+        }
+        return typename E::transform_type();
+      }
+      const auto& p = found.pose;
+      const Eigen::Quaternion<scalar_type> q(p.q[0], p.q[1], p.q[2], p.q[3]);
+      return typename E::transform_type(detail::trusted, detail::matrix_from_unit_quaternion(q),
+                                        Eigen::Matrix<scalar_type, 3, 1>(p.d[0], p.d[1], p.d[2]));
+    }
+  }
+
+  /// The latest stamp every dynamic edge on the path between To and From has (nullopt: none
+  /// on the path); an empty one is recorded in miss.
+  template <class To, class From>
+  std::optional<std::int64_t> latest_common(detail::TreeMiss& miss) const noexcept {
+    report_unknown<To, From>();
+    std::optional<std::int64_t> latest;
+    if constexpr (contains<To> && contains<From>) {
+      constexpr std::size_t ancestor = shape.common_ancestor(index<To>, index<From>);
+      newest_up<ancestor, index<To>>(latest, miss);
+      newest_up<ancestor, index<From>>(latest, miss);
+    }
+    return latest;
+  }
+
+  template <std::size_t Ancestor, std::size_t F>
+  void newest_up(std::optional<std::int64_t>& latest, detail::TreeMiss& miss) const noexcept {
+    if constexpr (F != Ancestor) {
+      constexpr std::size_t e = edge_of[F];
+      using E = edge_at<e>;
+      if constexpr (E::is_dynamic) {
+        std::int64_t newest = 0;
+        if (!std::get<e>(edges_).newest(newest)) {
+          if (!miss.missed) {
+            miss = {true, true, frame_name<typename E::parent>(), frame_name<typename E::child>(), 0, 0};
+          }
+        } else if (!latest || newest < *latest) {
+          latest = newest;
+        }
+      }
+      newest_up<Ancestor, parents[F]>(latest, miss);
+    }
+  }
+
+  std::tuple<typename Edges::storage_type...> edges_;
 };
 
 }  // namespace rtf

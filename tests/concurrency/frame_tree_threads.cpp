@@ -1,0 +1,91 @@
+// FrameTree's concurrency rule, exercised: one thread sets a dynamic edge 1e5 times while two
+// threads look it up, and every lookup must be a transform that was set or the interpolation
+// of two that were (the edge turns and moves at constant rates, so both are known exactly).
+// Built also with ThreadSanitizer (the ci-thread preset), where any data race fails it.
+#include <rtf/motion.hpp>
+#include <rtf/tree/frame_tree.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+#include "catch.hpp"
+
+namespace {
+
+RTF_FRAME(World);
+RTF_FRAME(Odom);
+RTF_FRAME(Base);
+
+using Tree = rtf::FrameTree<rtf::Edge<World, Odom>, rtf::DynamicEdge<Odom, Base>>;
+
+constexpr int updates = 100000;
+constexpr std::int64_t step_ns = 1000000;  // stamps 1 ms apart
+constexpr double speed = 0.5;              // m/s along x of Odom
+constexpr double turn_rate = 0.1;          // rad/s about z of Odom
+
+/// The edge at `ns` nanoseconds: translation speed * t, rotation turn_rate * t about z.
+rtf::Transform<Odom, Base> edge_at(std::int64_t ns) {
+  const double t = static_cast<double>(ns) * 1e-9;
+  return (rtf::trans_x<Odom>(speed * t) * rtf::rot_z<Odom>(turn_rate * t)).relabel<Odom, Base>();
+}
+
+struct Reads {
+  long found = 0;
+  long evicted = 0;  // the stamp left the history before the lookup (a miss the rule allows)
+  long wrong = 0;
+};
+
+}  // namespace
+
+TEST_CASE("frame tree: readers of a dynamic edge set by another thread see only set or interpolated transforms") {
+  Tree tree(rtf::History{512, std::chrono::seconds(10)});
+  tree.set((rtf::trans_z<World>(1.0) * rtf::rot_x<World>(0.2)).relabel<World, Odom>());
+  tree.set(edge_at(0), rtf::TimePoint(std::chrono::nanoseconds(0)));
+  std::atomic<bool> done{false};
+  const rtf::Transform<World, Odom> world_odom = tree.get<World, Odom>();
+
+  const auto reader = [&](Reads& reads, std::int64_t offset_ns) {
+    while (!done.load(std::memory_order_relaxed)) {
+      const auto latest = tree.latest_common_time<World, Base>();
+      if (!latest) continue;
+      // Half a step before the newest entries: an interpolation between two of them.
+      const std::int64_t stamp = latest->time_since_epoch().count() - offset_ns;
+      const auto t = tree.try_get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(stamp)));
+      if (!t) {
+        ++reads.evicted;
+        continue;
+      }
+      const rtf::Transform<World, Base> expected = world_odom * edge_at(stamp);
+      if (t->is_approx(expected, 1e-12)) {
+        ++reads.found;
+      } else {
+        ++reads.wrong;
+      }
+    }
+  };
+  Reads first, second;
+  std::thread a(reader, std::ref(first), step_ns / 2);
+  std::thread b(reader, std::ref(second), 7 * step_ns + step_ns / 4);
+  for (int i = 1; i <= updates; ++i) {
+    const std::int64_t ns = std::int64_t(i) * step_ns;
+    // Every tenth update is out of order: the one after it first.
+    if (i % 10 == 1 && i < updates) {
+      CHECK(tree.set(edge_at(ns + step_ns), rtf::TimePoint(std::chrono::nanoseconds(ns + step_ns))));
+    }
+    if (i % 10 != 2) CHECK(tree.set(edge_at(ns), rtf::TimePoint(std::chrono::nanoseconds(ns))));
+  }
+  done = true;
+  a.join();
+  b.join();
+  CHECK(first.wrong == 0);
+  CHECK(second.wrong == 0);
+  // The readers ran alongside the writer, not after it.
+  CHECK(first.found + second.found > 100);
+  // After the writer: the last half second, from the tree as it was left.
+  const auto last = tree.get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(updates * step_ns - step_ns / 2)));
+  CHECK(last.is_approx(world_odom * edge_at(updates * step_ns - step_ns / 2), 1e-12));
+}
