@@ -23,6 +23,7 @@ rtf_add_example(interop EXPECT "interop ok")
 
 rtf_add_example(lecture_walkthrough EXPECT "lecture walkthrough: all [0-9]+ checks match the lecture")
 rtf_add_example(camera_rig EXPECT "camera rig ok")
+rtf_add_example(sensor_rig EXPECT "sensor rig ok")
 rtf_add_example(perturbations EXPECT "perturbations ok")
 rtf_add_example(pose_refinement EXPECT "pose refinement converged")
 

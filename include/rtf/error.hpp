@@ -76,22 +76,13 @@ inline ErrorHandler error_handler() noexcept { return detail::error_handler_slot
 
 namespace detail {
 
-/// Every failed check of rtf ends here: it throws rtf::InvalidArgument with `message`, or,
-/// with exceptions disabled, calls the error handler (and aborts if the handler returns).
-[[noreturn]] RTF_COLD inline void fail(const std::string& message) {
+/// Every failed check of rtf ends here: it throws Exception (rtf::InvalidArgument, or
+/// rtf::LookupError for a FrameTree lookup) with `message`, or, with exceptions disabled, calls
+/// the error handler (and aborts if the handler returns).
+template <class Exception = InvalidArgument>
+[[noreturn]] RTF_COLD void fail(const std::string& message) {
 #if RTF_EXCEPTIONS
-  throw InvalidArgument(message);
-#else
-  error_handler()(message.c_str());
-  std::abort();
-#endif
-}
-
-/// A failed lookup of a FrameTree: throws rtf::LookupError with `message`, or, with
-/// exceptions disabled, calls the error handler (and aborts if the handler returns).
-[[noreturn]] RTF_COLD inline void fail_lookup(const std::string& message) {
-#if RTF_EXCEPTIONS
-  throw LookupError(message);
+  throw Exception(message);
 #else
   error_handler()(message.c_str());
   std::abort();

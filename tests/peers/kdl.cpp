@@ -20,16 +20,6 @@ using namespace rtf_test;
 
 namespace {
 
-RTF_FRAME(L0);
-RTF_FRAME(L1);
-RTF_FRAME(L2);
-RTF_FRAME(L3);
-RTF_FRAME(L4);
-RTF_FRAME(L5);
-RTF_FRAME(L6);
-
-using Joints = std::array<double, 6>;
-
 Eigen::Matrix4d matrix_of(const KDL::Frame& f) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   for (int i = 0; i < 3; ++i) {
@@ -46,15 +36,6 @@ KDL::Chain kdl_chain(const std::array<DhRow, 6>& table) {
     chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(l.a, l.alpha, l.d, l.theta_offset)));
   }
   return chain;
-}
-
-rtf::Transform<L0, L6> rtf_chain(const std::array<DhRow, 6>& t, const Joints& q) {
-  return rtf::dh<L0, L1>(q[0] + t[0].theta_offset, t[0].d, t[0].a, t[0].alpha) *
-         rtf::dh<L1, L2>(q[1] + t[1].theta_offset, t[1].d, t[1].a, t[1].alpha) *
-         rtf::dh<L2, L3>(q[2] + t[2].theta_offset, t[2].d, t[2].a, t[2].alpha) *
-         rtf::dh<L3, L4>(q[3] + t[3].theta_offset, t[3].d, t[3].a, t[3].alpha) *
-         rtf::dh<L4, L5>(q[4] + t[4].theta_offset, t[4].d, t[4].a, t[4].alpha) *
-         rtf::dh<L5, L6>(q[5] + t[5].theta_offset, t[5].d, t[5].a, t[5].alpha);
 }
 
 Eigen::Matrix4d kdl_forward(const std::array<DhRow, 6>& table, const Joints& q) {
@@ -87,8 +68,8 @@ TEST_CASE("UR5 and PUMA 560 forward kinematics equal KDL's ChainFkSolverPos_recu
   for (int i = 0; i < 200; ++i) {
     Joints q;
     for (double& x : q) x = joint(rng);
-    CHECK(max_abs_diff(rtf_chain(ur5, q).matrix(), kdl_forward(ur5, q)) < 1e-12);
-    CHECK(max_abs_diff(rtf_chain(puma560, q).matrix(), kdl_forward(puma560, q)) < 1e-12);
+    CHECK(max_abs_diff(standard_chain(ur5, q).matrix(), kdl_forward(ur5, q)) < 1e-12);
+    CHECK(max_abs_diff(standard_chain(puma560, q).matrix(), kdl_forward(puma560, q)) < 1e-12);
   }
 }
 
@@ -103,14 +84,7 @@ TEST_CASE("PUMA 560 in Craig's convention equals the product of KDL's DH_Craig19
       const ModifiedDhRow& l = puma560_modified[k];
       kdl = kdl * KDL::Frame::DH_Craig1989(l.a, l.alpha, l.d, q[k] + l.theta_offset);
     }
-    const auto& t = puma560_modified;
-    const rtf::Transform<L0, L6> chain =
-        rtf::modified_dh<L0, L1>(t[0].alpha, t[0].a, q[0] + t[0].theta_offset, t[0].d) *
-        rtf::modified_dh<L1, L2>(t[1].alpha, t[1].a, q[1] + t[1].theta_offset, t[1].d) *
-        rtf::modified_dh<L2, L3>(t[2].alpha, t[2].a, q[2] + t[2].theta_offset, t[2].d) *
-        rtf::modified_dh<L3, L4>(t[3].alpha, t[3].a, q[3] + t[3].theta_offset, t[3].d) *
-        rtf::modified_dh<L4, L5>(t[4].alpha, t[4].a, q[4] + t[4].theta_offset, t[4].d) *
-        rtf::modified_dh<L5, L6>(t[5].alpha, t[5].a, q[5] + t[5].theta_offset, t[5].d);
+    const rtf::Transform<L0, L6> chain = modified_chain(puma560_modified, q);
     CHECK(max_abs_diff(chain.matrix(), matrix_of(kdl)) < 1e-12);
   }
 }

@@ -30,14 +30,6 @@ RTF_FRAME(Arm2);
 using Tree = rtf::FrameTree<rtf::Edge<World, Odom>, rtf::DynamicEdge<Odom, Base>, rtf::Edge<Base, Camera>,
                             rtf::DynamicEdge<Base, Arm1>, rtf::DynamicEdge<Arm1, Arm2>>;
 
-Eigen::Isometry3d random_isometry(std::mt19937_64& rng) {
-  std::normal_distribution<double> normal;
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
-  t.translation() = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
-  return t;
-}
-
 ros::Time ros_time(std::int64_t ns) {
   return ros::Time(static_cast<std::uint32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <rtf/error.hpp>
 #include <rtf/frame.hpp>
 
@@ -56,6 +57,16 @@ Mat3<S> lecture_rz(S t) {
 
 /// |a - b| as angles: the distance on the circle, in [0, pi].
 inline double wrapped_difference(double a, double b) { return std::abs(std::remainder(a - b, 2 * pi)); }
+
+/// A rigid motion with a uniformly random rotation (a normalized Gaussian quaternion) and a
+/// Gaussian translation.
+inline Eigen::Isometry3d random_isometry(std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+  return t;
+}
 
 /// The message of the rtf::InvalidArgument that f throws, or "(no exception)".
 template <class F>

@@ -18,34 +18,6 @@ using namespace rtf_test;
 
 namespace {
 
-RTF_FRAME(L0);
-RTF_FRAME(L1);
-RTF_FRAME(L2);
-RTF_FRAME(L3);
-RTF_FRAME(L4);
-RTF_FRAME(L5);
-RTF_FRAME(L6);
-
-using Joints = std::array<double, 6>;
-
-rtf::Transform<L0, L6> standard_chain(const std::array<DhRow, 6>& t, const Joints& q) {
-  return rtf::dh<L0, L1>(q[0] + t[0].theta_offset, t[0].d, t[0].a, t[0].alpha) *
-         rtf::dh<L1, L2>(q[1] + t[1].theta_offset, t[1].d, t[1].a, t[1].alpha) *
-         rtf::dh<L2, L3>(q[2] + t[2].theta_offset, t[2].d, t[2].a, t[2].alpha) *
-         rtf::dh<L3, L4>(q[3] + t[3].theta_offset, t[3].d, t[3].a, t[3].alpha) *
-         rtf::dh<L4, L5>(q[4] + t[4].theta_offset, t[4].d, t[4].a, t[4].alpha) *
-         rtf::dh<L5, L6>(q[5] + t[5].theta_offset, t[5].d, t[5].a, t[5].alpha);
-}
-
-rtf::Transform<L0, L6> modified_chain(const std::array<ModifiedDhRow, 6>& t, const Joints& q) {
-  return rtf::modified_dh<L0, L1>(t[0].alpha, t[0].a, q[0] + t[0].theta_offset, t[0].d) *
-         rtf::modified_dh<L1, L2>(t[1].alpha, t[1].a, q[1] + t[1].theta_offset, t[1].d) *
-         rtf::modified_dh<L2, L3>(t[2].alpha, t[2].a, q[2] + t[2].theta_offset, t[2].d) *
-         rtf::modified_dh<L3, L4>(t[3].alpha, t[3].a, q[3] + t[3].theta_offset, t[3].d) *
-         rtf::modified_dh<L4, L5>(t[4].alpha, t[4].a, q[4] + t[4].theta_offset, t[4].d) *
-         rtf::modified_dh<L5, L6>(t[5].alpha, t[5].a, q[5] + t[5].theta_offset, t[5].d);
-}
-
 /// The same link as four basic motions of one frame, in the convention's order.
 Eigen::Matrix4d standard_by_motions(double theta, double d, double a, double alpha) {
   return (rtf::rot_z<L0>(theta) * rtf::trans_z<L0>(d) * rtf::trans_x<L0>(a) * rtf::rot_x<L0>(alpha)).matrix();

@@ -53,14 +53,6 @@ static_assert(sizeof(Robot) == 8 * sizeof(rtf::Transform<World, Odom>));
 static_assert(std::is_same_v<decltype(std::declval<const Robot&>().get<Camera, Tool>()), rtf::Transform<Camera, Tool>>);
 static_assert(noexcept(std::declval<const Robot&>().get<Camera, Tool>()));
 
-Eigen::Isometry3d random_isometry(std::mt19937_64& rng) {
-  std::normal_distribution<double> normal;
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
-  t.translation() = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
-  return t;
-}
-
 /// The robot with random edges, and each frame's pose in the world composed at run time.
 struct Fixture {
   Robot tree;
@@ -387,9 +379,8 @@ TEST_CASE("frame tree: the slerp weights' series is within a few ulp of the sine
   // Across the switch-over the two formulas meet: the same interpolation on either side.
   for (double y : {rtf::detail::slerp_series_limit + 1e-12, rtf::detail::slerp_series_limit - 1e-12}) {
     const double theta = std::acos(1.0 + y);
-    rtf::detail::StampedPose<double> a, b;
-    b.q[0] = std::cos(theta);
-    b.q[3] = std::sin(theta);
+    const rtf::detail::StampedPose<double> a{0, {1, 0, 0, 0}, {0, 0, 0}};
+    const rtf::detail::StampedPose<double> b{0, {std::cos(theta), 0, 0, std::sin(theta)}, {0, 0, 0}};
     const auto mid = rtf::detail::interpolate_poses(a, b, 0.3, 0);
     CHECK(std::abs(mid.q[0] - std::cos(0.3 * theta)) < 4e-16);
     CHECK(std::abs(mid.q[3] - std::sin(0.3 * theta)) < 4e-16);

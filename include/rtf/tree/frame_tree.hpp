@@ -38,15 +38,22 @@
 
 namespace rtf {
 
-/// An edge of a FrameTree, from Parent to Child: it holds Transform<Parent, Child, Scalar>,
-/// the pose of Child in Parent (p_Parent = R p_Child + d).
-template <class Parent, class Child, class Scalar = double>
-struct Edge {
+namespace detail {
+/// What every edge declares: its frames, scalar and transform.
+template <class Parent, class Child, class Scalar>
+struct EdgeFrames {
   using parent = Parent;
   using child = Child;
   using scalar_type = Scalar;
   using transform_type = Transform<Parent, Child, Scalar>;
-  using storage_type = transform_type;
+};
+}  // namespace detail
+
+/// An edge of a FrameTree, from Parent to Child: it holds Transform<Parent, Child, Scalar>,
+/// the pose of Child in Parent (p_Parent = R p_Child + d).
+template <class Parent, class Child, class Scalar = double>
+struct Edge : detail::EdgeFrames<Parent, Child, Scalar> {
+  using storage_type = Transform<Parent, Child, Scalar>;
   static constexpr bool is_dynamic = false;
 };
 
@@ -54,11 +61,7 @@ struct Edge {
 /// (a History: how many, how old), and a lookup at a stamp interpolates between the two
 /// around it. Float or double.
 template <class Parent, class Child, class Scalar = double>
-struct DynamicEdge {
-  using parent = Parent;
-  using child = Child;
-  using scalar_type = Scalar;
-  using transform_type = Transform<Parent, Child, Scalar>;
+struct DynamicEdge : detail::EdgeFrames<Parent, Child, Scalar> {
   using storage_type = detail::TransformHistory<Scalar>;
   static constexpr bool is_dynamic = true;
 };
@@ -243,7 +246,7 @@ class FrameTree {
         const Transform<To, From, scalar_type> t = resolve<To, From>(&*stamp, &miss);
         if (!miss.missed) return t;
       }
-      detail::fail_lookup(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, std::nullopt));
+      detail::fail<LookupError>(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, std::nullopt));
     }
   }
 
@@ -257,7 +260,8 @@ class FrameTree {
     detail::TreeMiss miss;
     const std::int64_t ns = stamp.time_since_epoch().count();
     const Transform<To, From, scalar_type> t = resolve<To, From>(&ns, &miss);
-    if (miss.missed) detail::fail_lookup(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, ns));
+    if (miss.missed)
+      detail::fail<LookupError>(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, ns));
     return t;
   }
 
