@@ -187,48 +187,27 @@ class TransformHistory {
     HistoryLookup<Scalar> result;
     StampedPose<Scalar> before, after;
     bool exact = false;
-    for (;;) {
-      const std::uint64_t sequence = state_->sequence.load(std::memory_order_acquire);
-      if ((sequence & 1) == 0) {
-        const std::size_t size = state_->size.load(std::memory_order_acquire);
-        const std::size_t begin = state_->begin.load(std::memory_order_acquire);
-        result.miss = HistoryLookup<Scalar>::Miss::none;
-        if (size == 0 || size > state_->capacity || begin >= state_->capacity) {
-          result.miss = HistoryLookup<Scalar>::Miss::empty;
-        } else {
-          result.oldest = state_->slots[begin].stamp.load(std::memory_order_acquire);
-          result.newest = state_->slots[index(begin, size - 1)].stamp.load(std::memory_order_acquire);
-          if (stamp < result.oldest) {
-            result.miss = HistoryLookup<Scalar>::Miss::before;
-          } else if (stamp > result.newest) {
-            result.miss = HistoryLookup<Scalar>::Miss::after;
-          } else {
-            // The last entry stamped at or before `stamp`: by bisection of the offsets [0, size),
-            // after a look at the two newest, where most lookups fall.
-            std::size_t i = size - 1;
-            if (state_->slots[index(begin, i)].stamp.load(std::memory_order_acquire) > stamp) {
-              std::size_t low = 0, high = i;  // stamp(low) <= stamp < stamp(high)
-              if (i > 0 && state_->slots[index(begin, i - 1)].stamp.load(std::memory_order_acquire) <= stamp) {
-                low = i - 1;
-              }
-              while (high - low > 1) {
-                const std::size_t middle = low + (high - low) / 2;
-                if (state_->slots[index(begin, middle)].stamp.load(std::memory_order_acquire) <= stamp) {
-                  low = middle;
-                } else {
-                  high = middle;
-                }
-              }
-              i = low;
-            }
-            before = load(state_->slots[index(begin, i)]);
-            exact = before.stamp == stamp || i + 1 == size;
-            if (!exact) after = load(state_->slots[index(begin, i + 1)]);
-          }
-        }
-        if (state_->sequence.load(std::memory_order_relaxed) == sequence) break;
+    read_consistently([&] {
+      const std::size_t size = state_->size.load(std::memory_order_acquire);
+      const std::size_t begin = state_->begin.load(std::memory_order_acquire);
+      result.miss = HistoryLookup<Scalar>::Miss::none;
+      if (!valid_range(begin, size)) {
+        result.miss = HistoryLookup<Scalar>::Miss::empty;
+        return;
       }
-    }
+      result.oldest = stamp_of(begin, 0);
+      result.newest = stamp_of(begin, size - 1);
+      if (stamp < result.oldest) {
+        result.miss = HistoryLookup<Scalar>::Miss::before;
+      } else if (stamp > result.newest) {
+        result.miss = HistoryLookup<Scalar>::Miss::after;
+      } else {
+        const std::size_t i = last_at_or_before(begin, size, stamp);
+        before = load(state_->slots[index(begin, i)]);
+        exact = before.stamp == stamp || i + 1 == size;
+        if (!exact) after = load(state_->slots[index(begin, i + 1)]);
+      }
+    });
     if (result.miss == HistoryLookup<Scalar>::Miss::none) {
       if (exact || after.stamp <= before.stamp) {
         result.pose = before;
@@ -242,18 +221,53 @@ class TransformHistory {
 
   /// The newest stamp, if any entry.
   bool newest(std::int64_t& stamp) const noexcept {
-    for (;;) {
-      const std::uint64_t sequence = state_->sequence.load(std::memory_order_acquire);
-      if ((sequence & 1) != 0) continue;
+    bool any = false;
+    read_consistently([&] {
       const std::size_t size = state_->size.load(std::memory_order_acquire);
       const std::size_t begin = state_->begin.load(std::memory_order_acquire);
-      const bool any = size > 0 && size <= state_->capacity && begin < state_->capacity;
-      if (any) stamp = state_->slots[index(begin, size - 1)].stamp.load(std::memory_order_acquire);
-      if (state_->sequence.load(std::memory_order_relaxed) == sequence) return any;
-    }
+      any = valid_range(begin, size);
+      if (any) stamp = stamp_of(begin, size - 1);
+    });
+    return any;
   }
 
  private:
+  /// The reader's side of the seqlock: runs `read` (loads only) until it ran while no write
+  /// was in progress and none began.
+  template <class Read>
+  void read_consistently(Read&& read) const noexcept {
+    for (;;) {
+      const std::uint64_t sequence = state_->sequence.load(std::memory_order_acquire);
+      if ((sequence & 1) != 0) continue;
+      read();
+      if (state_->sequence.load(std::memory_order_relaxed) == sequence) return;
+    }
+  }
+
+  /// Whether (begin, size), read while a write may have been under way, describe entries.
+  bool valid_range(std::size_t begin, std::size_t size) const noexcept {
+    return size > 0 && size <= state_->capacity && begin < state_->capacity;
+  }
+
+  /// The stamp of the entry `offset` after the oldest, as a reader loads it.
+  std::int64_t stamp_of(std::size_t begin, std::size_t offset) const noexcept {
+    return state_->slots[index(begin, offset)].stamp.load(std::memory_order_acquire);
+  }
+
+  /// The offset of the last entry stamped at or before `stamp` (stamp_of(begin, 0) <= stamp):
+  /// the newest two first, where most lookups fall, else by bisection.
+  std::size_t last_at_or_before(std::size_t begin, std::size_t size, std::int64_t stamp) const noexcept {
+    std::size_t high = size - 1;
+    if (stamp_of(begin, high) <= stamp) return high;
+    std::size_t low =
+        high > 0 && stamp_of(begin, high - 1) <= stamp ? high - 1 : 0;  // stamp(low) <= stamp < stamp(high)
+    while (high - low > 1) {
+      const std::size_t middle = low + (high - low) / 2;
+      (stamp_of(begin, middle) <= stamp ? low : high) = middle;
+    }
+    return low;
+  }
+
   struct Slot {
     std::atomic<std::int64_t> stamp{0};
     std::atomic<Scalar> value[7] = {};
