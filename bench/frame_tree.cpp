@@ -202,7 +202,7 @@ BENCHMARK(tree_insert_tf2);
 #endif
 
 // A UR5 (Universal Robots' DH table) at changing joint angles: its six links set in a
-// FrameTree and the tool's pose looked up, against KDL's recursive solver.
+// FrameTree in one call and the tool's pose looked up, against KDL's recursive solver.
 RTF_FRAME(L0);
 RTF_FRAME(L1);
 RTF_FRAME(L2);
@@ -237,12 +237,7 @@ void dh_forward_kinematics_rtf(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& j = q[i++ & 63];
-    arm.set(l1(j[0]));
-    arm.set(l2(j[1]));
-    arm.set(l3(j[2]));
-    arm.set(l4(j[3]));
-    arm.set(l5(j[4]));
-    arm.set(l6(j[5]));
+    arm.set(l1(j[0]), l2(j[1]), l3(j[2]), l4(j[3]), l5(j[4]), l6(j[5]));
     auto tool = arm.get<L0, L6>();
     benchmark::DoNotOptimize(tool);
   }

@@ -11,6 +11,8 @@ int main() {
   tree.set(rtf::dh<Base, Link1>(0.3, 0.1, 0.2, 0.4));
   tree.set(rtf::modified_dh<Link1, Link2>(0.3, 0.1, 0.2, 0.4).inverse());
   tree.set<World, Base>(rtf::Transform<World, Base>());
+  tree.set(rtf::Transform<World, Base>(), rtf::dh<Base, Link1>(0.3, 0.1, 0.2, 0.4).inverse(),
+           rtf::Transform<Base, Camera>());
   const rtf::Transform<Camera, Link2> a = tree.get<Camera, Link2>();
   const rtf::Transform<World, Link2> b = tree.get<World, Link2>();
   const rtf::Transform<Link2, World> c = tree.get<Link2, World>();

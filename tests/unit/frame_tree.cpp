@@ -48,8 +48,9 @@ static_assert(std::is_same_v<Robot::parent_of<Tool>, Arm2>);
 static_assert(std::is_same_v<Robot::parent_of<Imu>, Lidar>);
 static_assert(std::is_same_v<Robot::parent_of<Odom>, World>);
 static_assert(Robot::contains<Camera> && !Robot::contains<Body>);
-// Tags cost nothing: the tree is its transforms.
-static_assert(sizeof(Robot) == 8 * sizeof(rtf::Transform<World, Odom>));
+// Tags cost nothing: the tree is its transforms, the eight edges' and the poses in the world
+// of the seven frames two or more edges below it (every frame but World and Odom).
+static_assert(sizeof(Robot) == (8 + 7) * sizeof(rtf::Transform<World, Odom>));
 static_assert(std::is_same_v<decltype(std::declval<const Robot&>().get<Camera, Tool>()), rtf::Transform<Camera, Tool>>);
 static_assert(noexcept(std::declval<const Robot&>().get<Camera, Tool>()));
 
@@ -200,6 +201,53 @@ TEST_CASE("frame tree: a tree declared in any edge order has the same lookups") 
   s.set(f.tree.get<Lidar, Imu>());
   CHECK(max_abs_diff(s.get<Camera, Imu>().matrix(), f.expected(camera, imu)) < lookup_tolerance);
   CHECK(max_abs_diff(s.get<World, Tool>().matrix(), f.expected(world, tool)) < lookup_tolerance);
+}
+
+TEST_CASE("frame tree: a precomposed lookup is the composition of the path's edges, to the bit") {
+  // World <- Tool and Tool <- World read the poses set() precomposed; they are the same
+  // products in the same order as composing the edges by hand.
+  Fixture f(8);
+  const auto fold = [&] {
+    return f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Arm1>() *
+           f.tree.get<Arm1, Arm2>() * f.tree.get<Arm2, Tool>();
+  };
+  CHECK(f.tree.get<World, Tool>() == fold());
+  CHECK(f.tree.get<Tool, World>() == fold().inverse());
+  // Two frames that meet at the root: (World <- Camera)^-1 (World <- Imu).
+  const auto camera_pose = f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Camera>();
+  const auto imu_pose = f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Lidar>() *
+                   f.tree.get<Lidar, Imu>();
+  CHECK(max_abs_diff(f.tree.get<Camera, Imu>().matrix(), (camera_pose.inverse() * imu_pose).matrix()) < lookup_tolerance);
+  // An edge set high in the tree moves every frame below it, and none beside it.
+  const rtf::Transform<Odom, Base> moved = f.tree.get<Odom, Base>() * rtf::rot_x<Base>(0.7);
+  const auto odom_before = f.tree.get<World, Odom>();
+  f.tree.set(moved);
+  CHECK(f.tree.get<World, Tool>() == fold());
+  CHECK(f.tree.get<World, Odom>() == odom_before);
+  CHECK(max_abs_diff(f.tree.get<World, Imu>().matrix(),
+                     (f.edge[odom] * Eigen::Isometry3d(moved.matrix()) * f.edge[lidar] * f.edge[imu]).matrix()) <
+        lookup_tolerance);
+  // And a copy keeps its precomposed poses.
+  const Robot copy = f.tree;
+  CHECK(copy.get<World, Tool>() == f.tree.get<World, Tool>());
+}
+
+TEST_CASE("frame tree: set(t1, t2, ...) sets several edges, each either way round") {
+  Fixture f(9);
+  Robot one_by_one, at_once;
+  const rtf::Transform<Arm1, Base> arm1_inverse = f.tree.get<Arm1, Base>();
+  one_by_one.set(f.tree.get<Arm2, Tool>());
+  one_by_one.set(f.tree.get<Arm1, Arm2>());
+  one_by_one.set(arm1_inverse);
+  one_by_one.set(f.tree.get<World, Odom>());
+  at_once.set(f.tree.get<Arm2, Tool>(), f.tree.get<Arm1, Arm2>(), arm1_inverse, f.tree.get<World, Odom>());
+  CHECK(at_once.get<World, Tool>() == one_by_one.get<World, Tool>());
+  CHECK(at_once.get<Base, Tool>() == one_by_one.get<Base, Tool>());
+  CHECK(at_once.get<Arm1, Base>() == arm1_inverse.inverse().inverse());
+  CHECK(max_abs_diff(at_once.get<Base, Arm1>().matrix(), f.edge[arm1].matrix()) < 1e-15);
+  // The edges not given keep their transforms (here the identity).
+  CHECK(at_once.get<Odom, Base>().matrix() == Eigen::Matrix4d::Identity());
+  CHECK(at_once.get<Base, Imu>().matrix() == Eigen::Matrix4d::Identity());
 }
 
 // ---------------------------------------------------------------------------------------
@@ -385,4 +433,29 @@ TEST_CASE("frame tree: the slerp weights' series is within a few ulp of the sine
     CHECK(std::abs(mid.q[0] - std::cos(0.3 * theta)) < 4e-16);
     CHECK(std::abs(mid.q[3] - std::sin(0.3 * theta)) < 4e-16);
   }
+}
+
+TEST_CASE("frame tree: static runs below a dynamic edge are precomposed from that edge's child") {
+  // World -> Odom (static), Odom -> Base (dynamic), Base -> Arm1 -> Arm2 -> Tool (static).
+  using Arm = rtf::FrameTree<rtf::Edge<World, Odom>, rtf::DynamicEdge<Odom, Base>, rtf::Edge<Base, Arm1>,
+                             rtf::Edge<Arm1, Arm2>, rtf::Edge<Arm2, Tool>>;
+  std::mt19937_64 rng(54);
+  const rtf::Transform<World, Odom> odom(random_isometry(rng));
+  const rtf::Transform<Base, Arm1> arm1(random_isometry(rng));
+  const rtf::Transform<Arm1, Arm2> arm2(random_isometry(rng));
+  const rtf::Transform<Arm2, Tool> tool(random_isometry(rng));
+  const Eigen::Isometry3d b0 = random_isometry(rng), b1 = random_isometry(rng);
+  Arm arm;
+  arm.set(odom, arm1, arm2, tool);
+  arm.set(rtf::Transform<Odom, Base>(b0), rtf::TimePoint(std::chrono::seconds(1)));
+  arm.set(rtf::Transform<Odom, Base>(b1), rtf::TimePoint(std::chrono::seconds(2)));
+  const rtf::TimePoint mid(std::chrono::milliseconds(1250));
+  const rtf::Transform<Odom, Base> base = arm.get<Odom, Base>(mid);
+  CHECK(max_abs_diff(base.matrix(), eigen_interpolation(b0, b1, 0.25)) < 1e-14);
+  CHECK(arm.get<Base, Tool>() == arm1 * arm2 * tool);
+  CHECK(arm.get<World, Tool>(mid) == odom * base * (arm1 * arm2 * tool));
+  CHECK(arm.get<Tool, World>(mid) == (odom * base * (arm1 * arm2 * tool)).inverse());
+  // Below the run's top the path is composed edge by edge: Arm1 <- Tool is its two edges.
+  CHECK(arm.get<Arm1, Tool>() == arm2 * tool);
+  CHECK(arm.get<Arm2, Tool>() == tool);
 }

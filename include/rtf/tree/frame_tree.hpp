@@ -28,6 +28,7 @@
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "rtf/detail/quaternion.hpp"
 #include "rtf/error.hpp"
@@ -88,6 +89,11 @@ struct dynamic_edge_needs_a_stamp {
                 "transform's stamp");
 };
 
+template <class T, class Scalar>
+struct is_transform_of : std::false_type {};
+template <class To, class From, class Scalar>
+struct is_transform_of<Transform<To, From, Scalar>, Scalar> : std::true_type {};
+
 /// The first edge of a stamped lookup that could not give a transform, and why.
 struct TreeMiss {
   bool missed = false;
@@ -126,8 +132,17 @@ inline std::string tree_miss_message(std::string_view to, std::string_view from,
 /// A tree of frames with one Transform<Parent, Child> per Edge<Parent, Child>, each the
 /// identity until set, and a history of stamped transforms per DynamicEdge<Parent, Child>,
 /// empty until set. With static edges only, FrameTree is a value like the transforms it
-/// holds: copyable, no heap, sizeof the sum of its edges'. A dynamic edge allocates its
-/// history once, when the tree is built; such a tree moves but does not copy.
+/// holds: copyable, no heap. A dynamic edge allocates its history once, when the tree is
+/// built; such a tree moves but does not copy.
+///
+/// Static edges are precomposed: a run of them hangs from a top frame (the root, or the child
+/// of a dynamic edge), and each frame two or more static edges below its top keeps its pose
+/// in the top, recomposed by set() along the path from the top, edge by edge. A lookup that
+/// meets at a top (the root into a sensor, a sensor into the root, two frames through it)
+/// reads those poses instead of composing the run; the result is the same composition in
+/// the same order, so it is the value the path's edges give, to the bit. Setting an edge
+/// recomposes the frames below it in its run; to set several edges, give them to one
+/// set(t1, t2, ...), which recomposes each frame once.
 ///
 /// Threads: any number may call get() and try_get() at once. A dynamic edge may be set by
 /// one thread while others read the tree (each history is a seqlock: readers never block and
@@ -182,6 +197,22 @@ class FrameTree {
 
   static constexpr auto parents = topology::parents;
   static constexpr auto edge_of = topology::edge_of;
+  static constexpr auto run_top = topology::run_top;
+
+  /// Whether frame F keeps its pose in its run's top: two or more static edges below it.
+  static constexpr bool precomposed(std::size_t f) noexcept { return run_top[f] != f && run_top[f] != parents[f]; }
+  template <std::size_t F>
+  struct not_precomposed {};
+  template <std::size_t F>
+  using precomposed_slot = std::conditional_t<(run_top[F] != F && run_top[F] != parents[F]),
+                                              Transform<frame_at<run_top[F]>, frame_at<F>, scalar_type>,
+                                              not_precomposed<F>>;
+  template <class Indices>
+  struct precomposed_poses;
+  template <std::size_t... F>
+  struct precomposed_poses<std::index_sequence<F...>> {
+    using type = std::tuple<precomposed_slot<F>...>;
+  };
 
  public:
   /// The frame without a parent.
@@ -205,11 +236,33 @@ class FrameTree {
   /// Transform<A, B> (a transform of other frames does not convert).
   template <class A, class B>
   void set(const Transform<A, B, scalar_type>& t) noexcept {
-    report_unjoined<A, B>();
-    if constexpr (joined<A, B>) {
-      using E = edge_between<A, B>;
-      (void)detail::dynamic_edge_needs_a_stamp<typename E::parent, typename E::child, !E::is_dynamic>{};
-      if constexpr (!E::is_dynamic) std::get<edge_index<A, B>()>(edges_) = oriented<typename E::parent>(t);
+    report_unless_static_edge<A, B>();
+    if constexpr (static_edge<A, B>) {
+      store(t);
+      recompose<child_index<A, B>>(std::make_index_sequence<frame_count>{});
+    }
+  }
+
+  /// Sets several static edges, each as set(t) does, and recomposes each frame below them
+  /// once: the way to update a kinematic chain from its joints.
+  template <class A1, class B1, class A2, class B2, class... Rest>
+  void set(const Transform<A1, B1, scalar_type>& t1, const Transform<A2, B2, scalar_type>& t2,
+           const Rest&... rest) noexcept {
+    static_assert((detail::is_transform_of<Rest, scalar_type>::value && ...),
+                  "rtf: FrameTree::set(t1, t2, ...) takes the edges' transforms: Transform<A, B> of the tree's scalar");
+    if constexpr ((detail::is_transform_of<Rest, scalar_type>::value && ...)) {
+      report_unless_static_edge<A1, B1>();
+      report_unless_static_edge<A2, B2>();
+      (report_unless_static_edge<typename Rest::to_frame, typename Rest::from_frame>(), ...);
+      if constexpr (static_edge<A1, B1> && static_edge<A2, B2> &&
+                    (static_edge<typename Rest::to_frame, typename Rest::from_frame> && ...)) {
+        store(t1);
+        store(t2);
+        (store(rest), ...);
+        recompose<child_index<A1, B1>, child_index<A2, B2>,
+                  child_index<typename Rest::to_frame, typename Rest::from_frame>...>(
+            std::make_index_sequence<frame_count>{});
+      }
     }
   }
 
@@ -326,6 +379,61 @@ class FrameTree {
   }
   template <class A, class B>
   using edge_between = edge_at<edge_index<A, B>()>;
+  template <class A, class B>
+  static constexpr std::size_t child_index = index<typename edge_between<A, B>::child>;
+
+  /// Reports a frame of A, B not in the tree, frames no edge joins, and a dynamic edge (which
+  /// is set with a stamp). The callers branch on static_edge, not on these diagnostics.
+  template <class A, class B>
+  static constexpr void report_unless_static_edge() noexcept {
+    report_unjoined<A, B>();
+    if constexpr (joined<A, B>) {
+      using E = edge_between<A, B>;
+      (void)detail::dynamic_edge_needs_a_stamp<typename E::parent, typename E::child, !E::is_dynamic>{};
+    }
+  }
+
+  /// Whether a static edge joins A and B.
+  template <class A, class B>
+  static constexpr bool static_edge_joins() noexcept {
+    if constexpr (joined<A, B>) {
+      return !edge_between<A, B>::is_dynamic;
+    } else {
+      return false;
+    }
+  }
+  template <class A, class B>
+  static constexpr bool static_edge = static_edge_joins<A, B>();
+
+  /// Stores t as the static edge between its frames, oriented as the edge is.
+  template <class A, class B>
+  void store(const Transform<A, B, scalar_type>& t) noexcept {
+    std::get<edge_index<A, B>()>(edges_) = oriented<typename edge_between<A, B>::parent>(t);
+  }
+
+  /// Recomposes the pose in its run's top of every precomposed frame whose walk up to that top
+  /// passes a frame of Changed (the children of edges just set), parents before children: the
+  /// pose of the frame's parent (its edge, when the parent is the top's child) times its edge.
+  template <std::size_t... Changed, std::size_t... I>
+  void recompose(std::index_sequence<I...>) noexcept {
+    (recompose_frame<topology::parents_first[I], Changed...>(), ...);
+  }
+  template <std::size_t F, std::size_t... Changed>
+  void recompose_frame() noexcept {
+    if constexpr (precomposed(F) && (shape.run_passes(F, Changed, run_top[F]) || ...)) {
+      std::get<F>(precomposed_) = from_run_top<parents[F]>() * std::get<edge_of[F]>(edges_);
+    }
+  }
+
+  /// The pose of frame F, a frame of a static run, in its run's top.
+  template <std::size_t F>
+  const Transform<frame_at<run_top[F]>, frame_at<F>, scalar_type>& from_run_top() const noexcept {
+    if constexpr (precomposed(F)) {
+      return std::get<F>(precomposed_);
+    } else {
+      return std::get<edge_of[F]>(edges_);
+    }
+  }
 
   /// t as the transform its edge holds, Parent first.
   template <class Parent, class A, class B>
@@ -390,11 +498,19 @@ class FrameTree {
   }
 
   /// Transform<frame Ancestor, frame F> along the edges from the ancestor down to F.
+  /// A static run of the path that starts at or below the ancestor is read precomposed.
   template <std::size_t Ancestor, std::size_t F>
   Transform<frame_at<Ancestor>, frame_at<F>, scalar_type> down(const std::int64_t* stamp,
                                                                detail::TreeMiss* miss) const noexcept {
     constexpr std::size_t parent = parents[F];
-    if constexpr (parent == Ancestor) {
+    constexpr std::size_t top = run_top[F];
+    if constexpr (top != F && shape.depth(top) >= shape.depth(Ancestor)) {
+      if constexpr (top == Ancestor) {
+        return from_run_top<F>();
+      } else {
+        return down<Ancestor, top>(stamp, miss) * from_run_top<F>();
+      }
+    } else if constexpr (parent == Ancestor) {
       return edge_value<F>(stamp, miss);
     } else {
       return down<Ancestor, parent>(stamp, miss) * edge_value<F>(stamp, miss);
@@ -464,6 +580,7 @@ class FrameTree {
   }
 
   std::tuple<typename Edges::storage_type...> edges_;
+  typename precomposed_poses<std::make_index_sequence<frame_count>>::type precomposed_;
 };
 
 }  // namespace rtf

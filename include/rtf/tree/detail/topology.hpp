@@ -153,6 +153,54 @@ struct tree_shape {
     return a;
   }
 
+  /// The top of each frame's static run: walking up from f while the edge into the frame is
+  /// static (not dynamic[e]), the frame where the walk stops (f itself when its own edge is
+  /// dynamic, the root in a tree of static edges). At most FrameCount steps, so that a cycle
+  /// is left to its diagnostic.
+  constexpr std::array<std::size_t, FrameCount> run_tops(const std::array<bool, EdgeCount>& dynamic) const noexcept {
+    const auto parents = parent_of_frames();
+    const auto edge = edge_of_frames();
+    std::array<std::size_t, FrameCount> top{};
+    for (std::size_t f = 0; f < FrameCount; ++f) {
+      std::size_t g = f;
+      for (std::size_t step = 0; step < FrameCount && parents[g] != no_index && !dynamic[edge[g]]; ++step) {
+        g = parents[g];
+      }
+      top[f] = g;
+    }
+    return top;
+  }
+
+  /// Whether the walk up from d to the top of its static run (top) passes frame c (d included,
+  /// the top not).
+  constexpr bool run_passes(std::size_t d, std::size_t c, std::size_t top) const noexcept {
+    const auto parents = parent_of_frames();
+    for (std::size_t step = 0; step < FrameCount && d != top && d != no_index; ++step, d = parents[d]) {
+      if (d == c) return true;
+    }
+    return false;
+  }
+
+  /// Every frame once, each after its parent (frames on a cycle, of an invalid tree, last).
+  constexpr std::array<std::size_t, FrameCount> parents_first() const noexcept {
+    const auto parents = parent_of_frames();
+    std::array<std::size_t, FrameCount> order{};
+    std::array<bool, FrameCount> placed{};
+    std::size_t n = 0;
+    for (std::size_t round = 0; round < FrameCount; ++round) {
+      for (std::size_t f = 0; f < FrameCount; ++f) {
+        if (!placed[f] && (parents[f] == no_index || placed[parents[f]])) {
+          placed[f] = true;
+          order[n++] = f;
+        }
+      }
+    }
+    for (std::size_t f = 0; f < FrameCount; ++f) {
+      if (!placed[f]) order[n++] = f;
+    }
+    return order;
+  }
+
   /// Whether an edge joins a and b, either way.
   constexpr bool joined(std::size_t a, std::size_t b) const noexcept {
     for (std::size_t e = 0; e < EdgeCount; ++e) {
@@ -190,6 +238,9 @@ struct tree_topology {
   static constexpr typename shape_type::finding finding = shape.diagnose();
   static constexpr auto parents = shape.parent_of_frames();
   static constexpr auto edge_of = shape.edge_of_frames();
+  /// Each frame's static run top (tree_shape::run_tops), and the frames parents first.
+  static constexpr auto run_top = shape.run_tops({Edges::is_dynamic...});
+  static constexpr auto parents_first = shape.parents_first();
 
   using root = frame_at_t<shape.root(), frames>;
   template <class F>
