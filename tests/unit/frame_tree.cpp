@@ -418,18 +418,21 @@ TEST_CASE("frame tree: the slerp weights' series is within a few ulp of the sine
     const double y = static_cast<double>(std::cos(theta) - 1.0L);
     for (int j = 0; j <= 20; ++j) {
       const long double t = j / 20.0L;
-      const long double reference = std::sin(t * theta) / std::sin(theta);
-      const double series = rtf::detail::slerp_weight_series(static_cast<double>(t), y);
-      worst = std::max(worst, static_cast<double>(std::abs(series - reference)));
+      const long double near_reference = std::sin((1 - t) * theta) / std::sin(theta);
+      const long double far_reference = std::sin(t * theta) / std::sin(theta);
+      double near_weight = 0, far_weight = 0;
+      rtf::detail::slerp_weights_series(static_cast<double>(t), y, near_weight, far_weight);
+      worst = std::max({worst, static_cast<double>(std::abs(near_weight - near_reference)),
+                        static_cast<double>(std::abs(far_weight - far_reference))});
     }
   }
   CHECK(worst < 4 * std::numeric_limits<double>::epsilon());
   // Across the switch-over the two formulas meet: the same interpolation on either side.
   for (double y : {rtf::detail::slerp_series_limit + 1e-12, rtf::detail::slerp_series_limit - 1e-12}) {
     const double theta = std::acos(1.0 + y);
-    const rtf::detail::StampedPose<double> a{0, {1, 0, 0, 0}, {0, 0, 0}};
-    const rtf::detail::StampedPose<double> b{0, {std::cos(theta), 0, 0, std::sin(theta)}, {0, 0, 0}};
-    const auto mid = rtf::detail::interpolate_poses(a, b, 0.3, 0);
+    const rtf::detail::Pose<double> a{{1, 0, 0, 0}, {0, 0, 0}};
+    const rtf::detail::Pose<double> b{{std::cos(theta), 0, 0, std::sin(theta)}, {0, 0, 0}};
+    const auto mid = rtf::detail::interpolate_poses(a, b, 0.3);
     CHECK(std::abs(mid.q[0] - std::cos(0.3 * theta)) < 4e-16);
     CHECK(std::abs(mid.q[3] - std::sin(0.3 * theta)) < 4e-16);
   }
@@ -458,4 +461,36 @@ TEST_CASE("frame tree: static runs below a dynamic edge are precomposed from tha
   // Below the run's top the path is composed edge by edge: Arm1 <- Tool is its two edges.
   CHECK(arm.get<Arm1, Tool>() == arm2 * tool);
   CHECK(arm.get<Arm2, Tool>() == tool);
+}
+
+TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes them") {
+  // World -> Odom -> Base -> Arm1, every edge dynamic, each with its own stamps.
+  using Chain = rtf::FrameTree<rtf::DynamicEdge<World, Odom>, rtf::DynamicEdge<Odom, Base>,
+                               rtf::DynamicEdge<Base, Arm1>, rtf::Edge<Arm1, Tool>>;
+  std::mt19937_64 rng(55);
+  Chain chain;
+  std::array<std::array<Eigen::Isometry3d, 2>, 3> poses;
+  for (auto& edge : poses) edge = {random_isometry(rng), random_isometry(rng)};
+  const std::array<double, 3> starts = {1.0, 1.2, 0.9};  // each edge from start to start + 1 s
+  for (int k = 0; k < 2; ++k) {
+    chain.set(rtf::Transform<World, Odom>(poses[0][std::size_t(k)]), at_seconds(starts[0] + k));
+    chain.set(rtf::Transform<Odom, Base>(poses[1][std::size_t(k)]), at_seconds(starts[1] + k));
+    chain.set(rtf::Transform<Base, Arm1>(poses[2][std::size_t(k)]), at_seconds(starts[2] + k));
+  }
+  const rtf::Transform<Arm1, Tool> tool(random_isometry(rng));
+  chain.set(tool);
+  for (double s : {1.2, 1.5, 1.9}) {
+    Eigen::Matrix4d expected = Eigen::Matrix4d::Identity();
+    for (std::size_t e = 0; e < 3; ++e) expected = expected * eigen_interpolation(poses[e][0], poses[e][1], s - starts[e]);
+    CHECK(max_abs_diff(chain.get<World, Arm1>(at_seconds(s)).matrix(), expected) < 1e-14);
+    CHECK(max_abs_diff(chain.get<Odom, Arm1>(at_seconds(s)).matrix(),
+                       eigen_interpolation(poses[1][0], poses[1][1], s - starts[1]) *
+                           eigen_interpolation(poses[2][0], poses[2][1], s - starts[2])) < 1e-14);
+    CHECK(max_abs_diff(chain.get<Tool, World>(at_seconds(s)).matrix(), (expected * tool.matrix()).inverse()) < 1e-14);
+    // The rotation of a composed chain is a rotation to rounding.
+    const Eigen::Matrix3d r = chain.get<World, Tool>(at_seconds(s)).rotation().matrix();
+    CHECK(max_abs_diff(r.transpose() * r, Eigen::Matrix3d::Identity()) < 8 * std::numeric_limits<double>::epsilon());
+  }
+  CHECK_FALSE(chain.try_get<World, Arm1>(at_seconds(1.1)));  // before Odom -> Base's history
+  CHECK(chain.latest_common_time<World, Tool>() == at_seconds(1.9));
 }

@@ -510,6 +510,13 @@ class FrameTree {
       } else {
         return down<Ancestor, top>(stamp, miss) * from_run_top<F>();
       }
+    } else if constexpr (edge_at<edge_of[F]>::is_dynamic) {
+      constexpr std::size_t run = dynamic_run_top(F, Ancestor);
+      if constexpr (run == Ancestor) {
+        return dynamic_run<Ancestor, F>(stamp, miss);
+      } else {
+        return down<Ancestor, run>(stamp, miss) * dynamic_run<run, F>(stamp, miss);
+      }
     } else if constexpr (parent == Ancestor) {
       return edge_value<F>(stamp, miss);
     } else {
@@ -517,33 +524,63 @@ class FrameTree {
     }
   }
 
-  /// The transform of the edge into frame F, at *stamp for a dynamic edge.
+  /// The transform of the edge into frame F, a static one.
   template <std::size_t F>
-  Transform<frame_at<parents[F]>, frame_at<F>, scalar_type> edge_value(const std::int64_t* stamp,
-                                                                       detail::TreeMiss* miss) const noexcept {
+  const Transform<frame_at<parents[F]>, frame_at<F>, scalar_type>& edge_value(const std::int64_t*,
+                                                                              detail::TreeMiss*) const noexcept {
+    return std::get<edge_of[F]>(edges_);
+  }
+
+  /// The highest frame reached from F up over dynamic edges, stopping at the ancestor.
+  static constexpr std::size_t dynamic_run_top(std::size_t f, std::size_t ancestor) noexcept {
+    constexpr bool dynamic[] = {Edges::is_dynamic...};
+    while (f != ancestor && dynamic[edge_of[f]]) f = parents[f];
+    return f;
+  }
+
+  /// The pose of frame F in frame G at *stamp, every edge between them dynamic, composed as
+  /// quaternions (as tf2 does) and made a matrix once.
+  template <std::size_t G, std::size_t F>
+  Transform<frame_at<G>, frame_at<F>, scalar_type> dynamic_run(const std::int64_t* stamp,
+                                                              detail::TreeMiss* miss) const noexcept {
+    detail::Pose<scalar_type> pose = dynamic_pose<G, F>(stamp, miss);
+    if constexpr (parents[F] != G) {
+      using std::sqrt;
+      const scalar_type norm = sqrt(pose.q[0] * pose.q[0] + pose.q[1] * pose.q[1] + pose.q[2] * pose.q[2] +
+                                    pose.q[3] * pose.q[3]);
+      for (scalar_type& c : pose.q) c /= norm;
+    }
+    const Eigen::Quaternion<scalar_type> q(pose.q[0], pose.q[1], pose.q[2], pose.q[3]);
+    return Transform<frame_at<G>, frame_at<F>, scalar_type>(
+        detail::trusted, detail::matrix_from_unit_quaternion(q),
+        Eigen::Matrix<scalar_type, 3, 1>(pose.d[0], pose.d[1], pose.d[2]));
+  }
+  template <std::size_t G, std::size_t F>
+  detail::Pose<scalar_type> dynamic_pose(const std::int64_t* stamp, detail::TreeMiss* miss) const noexcept {
+    if constexpr (parents[F] == G) {
+      return edge_pose<F>(stamp, miss);
+    } else {
+      return detail::compose_poses(dynamic_pose<G, parents[F]>(stamp, miss), edge_pose<F>(stamp, miss));
+    }
+  }
+
+  /// The pose of the dynamic edge into frame F at *stamp; a miss is recorded in *miss (the
+  /// first one) and the edge stands in as the identity.
+  template <std::size_t F>
+  detail::Pose<scalar_type> edge_pose(const std::int64_t* stamp, detail::TreeMiss* miss) const noexcept {
     constexpr std::size_t e = edge_of[F];
     using E = edge_at<e>;
-    if constexpr (!E::is_dynamic) {
-      return std::get<e>(edges_);
-    } else {
-      const auto found = std::get<e>(edges_).at(*stamp);
-      using Miss = typename detail::HistoryLookup<scalar_type>::Miss;
-      if (found.miss != Miss::none) {
-        if (!miss->missed) {
-          *miss = {true,
-                   found.miss == Miss::empty,
-                   frame_name<typename E::parent>(),
-                   frame_name<typename E::child>(),
-                   found.oldest,
-                   found.newest};
-        }
-        return typename E::transform_type();
-      }
-      const auto& p = found.pose;
-      const Eigen::Quaternion<scalar_type> q(p.q[0], p.q[1], p.q[2], p.q[3]);
-      return typename E::transform_type(detail::trusted, detail::matrix_from_unit_quaternion(q),
-                                        Eigen::Matrix<scalar_type, 3, 1>(p.d[0], p.d[1], p.d[2]));
+    detail::Pose<scalar_type> pose{{1, 0, 0, 0}, {0, 0, 0}};
+    const detail::HistoryMiss found = std::get<e>(edges_).at(*stamp, pose);
+    if (found.reason != detail::HistoryMiss::Reason::none && !miss->missed) {
+      *miss = {true,
+               found.reason == detail::HistoryMiss::Reason::empty,
+               frame_name<typename E::parent>(),
+               frame_name<typename E::child>(),
+               found.oldest,
+               found.newest};
     }
+    return pose;
   }
 
   /// The latest stamp every dynamic edge on the path between To and From has (nullopt: none

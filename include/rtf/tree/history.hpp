@@ -34,46 +34,82 @@ struct History {
 
 namespace detail {
 
-/// A stamped rigid motion as a history stores it: the unit quaternion (w, x, y, z) of the
-/// rotation and the translation.
+/// A rigid motion as a unit quaternion (w, x, y, z) of the rotation and a translation.
 template <class Scalar>
-struct StampedPose {
-  std::int64_t stamp = 0;  // nanoseconds since the epoch
-  Scalar q[4] = {Scalar(1), Scalar(0), Scalar(0), Scalar(0)};
-  Scalar d[3] = {Scalar(0), Scalar(0), Scalar(0)};
+struct Pose {
+  Scalar q[4];
+  Scalar d[3];
 };
 
-/// The pose at a stamp, or why there is none: the history is empty, or the stamp is before
-/// its oldest entry or after its newest (whose stamps are then given).
+/// A stamped rigid motion as a history stores it.
 template <class Scalar>
-struct HistoryLookup {
-  enum class Miss { none, empty, before, after };
-  Miss miss = Miss::none;
-  StampedPose<Scalar> pose;
+struct StampedPose {
+  std::int64_t stamp;  // nanoseconds since the epoch
+  Pose<Scalar> pose;
+};
+
+/// Why a history has no pose at a stamp: it is empty, or the stamp is before its oldest
+/// entry or after its newest (whose stamps are then given).
+struct HistoryMiss {
+  enum class Reason { none, empty, before, after };
+  Reason reason = Reason::none;
   std::int64_t oldest = 0;
   std::int64_t newest = 0;
 };
 
-/// The weight of the far end in a spherical linear interpolation, sin(t theta) / sin(theta),
-/// from y = cos(theta) - 1 by Eberly's series (A Fast and Accurate Algorithm for Computing
-/// SLERP, Journal of Graphics, GPU, and Game Tools 15(3), 2011): the sum of a_i y^i with
-/// a_0 = t and a_i = a_(i-1) (t^2 - i^2) / (i (2 i + 1)). For theta <= 0.59 (y >= -0.17),
+/// a b: the motion b, then a (q = qa qb, d = da + qa db qa*), as tf2 accumulates a path. The
+/// product is left unnormalized: a chain normalizes once, at its end.
+template <class Scalar>
+Pose<Scalar> compose_poses(const Pose<Scalar>& a, const Pose<Scalar>& b) noexcept {
+  const Scalar w = a.q[0], x = a.q[1], y = a.q[2], z = a.q[3];
+  Pose<Scalar> out;
+  out.q[0] = w * b.q[0] - x * b.q[1] - y * b.q[2] - z * b.q[3];
+  out.q[1] = w * b.q[1] + x * b.q[0] + y * b.q[3] - z * b.q[2];
+  out.q[2] = w * b.q[2] - x * b.q[3] + y * b.q[0] + z * b.q[1];
+  out.q[3] = w * b.q[3] + x * b.q[2] - y * b.q[1] + z * b.q[0];
+  // qa v qa* = v + w c + (x, y, z) x c with c = 2 (x, y, z) x v, for unit qa.
+  const Scalar cx = Scalar(2) * (y * b.d[2] - z * b.d[1]);
+  const Scalar cy = Scalar(2) * (z * b.d[0] - x * b.d[2]);
+  const Scalar cz = Scalar(2) * (x * b.d[1] - y * b.d[0]);
+  out.d[0] = a.d[0] + b.d[0] + w * cx + (y * cz - z * cy);
+  out.d[1] = a.d[1] + b.d[1] + w * cy + (z * cx - x * cz);
+  out.d[2] = a.d[2] + b.d[2] + w * cz + (x * cy - y * cx);
+  return out;
+}
+
+/// The weights of the two ends in a spherical linear interpolation at fraction t in [0, 1],
+/// sin((1 - t) theta) / sin(theta) and sin(t theta) / sin(theta), from y = cos(theta) - 1 by
+/// Eberly's series (A Fast and Accurate Algorithm for Computing SLERP, Journal of Graphics,
+/// GPU, and Game Tools 15(3), 2011): sin(u theta) / sin(theta) is the sum of a_i y^i with
+/// a_0 = u and a_i = a_(i-1) (u^2 - i^2) / (i (2 i + 1)). For theta <= 0.59 (y >= -0.17),
 /// fourteen terms are within a few ulp of the sines (tests/unit/frame_tree.cpp checks them
-/// against long double), at a fraction of their cost.
+/// against long double), at a fraction of their cost. |a_i / a_(i-1)| < 1/2 for u in [0, 1],
+/// so each term is less than |y| / 2 of the one before, and the sums stop once both terms
+/// are below 2^-56 of their sums: the rest is then below 2^-58 of each, beneath its rounding.
+/// Between entries a few milliseconds apart theta is small and three or four terms do.
 inline constexpr double slerp_series_limit = -0.17;
 template <class Scalar>
-Scalar slerp_weight_series(Scalar t, Scalar y) noexcept {
+void slerp_weights_series(Scalar t, Scalar y, Scalar& near_weight, Scalar& far_weight) noexcept {
+  using std::abs;
   // 1 / (i (2 i + 1)) for i = 1..14, rounded once (a multiplication instead of a division per term).
   constexpr double reciprocal[14] = {1.0 / 3,   1.0 / 10,  1.0 / 21,  1.0 / 36,  1.0 / 55,  1.0 / 78,  1.0 / 105,
                                      1.0 / 136, 1.0 / 171, 1.0 / 210, 1.0 / 253, 1.0 / 300, 1.0 / 351, 1.0 / 406};
-  const Scalar t2 = t * t;
-  Scalar a = t, power = Scalar(1), sum = t;
+  const Scalar negligible = std::numeric_limits<Scalar>::epsilon() / Scalar(16);
+  const Scalar s = Scalar(1) - t;
+  const Scalar s2 = s * s, t2 = t * t;
+  Scalar a_near = s, a_far = t, power = Scalar(1);
+  near_weight = s;
+  far_weight = t;
   for (int i = 1; i <= 14; ++i) {
-    a *= (t2 - Scalar(i * i)) * Scalar(reciprocal[i - 1]);
+    const Scalar i2 = Scalar(i * i), r = Scalar(reciprocal[i - 1]);
+    a_near *= (s2 - i2) * r;
+    a_far *= (t2 - i2) * r;
     power *= y;
-    sum += a * power;
+    const Scalar near_term = a_near * power, far_term = a_far * power;
+    near_weight += near_term;
+    far_weight += far_term;
+    if (abs(near_term) <= negligible * abs(near_weight) && abs(far_term) <= negligible * abs(far_weight)) break;
   }
-  return sum;
 }
 
 /// Spherical linear interpolation of unit quaternions along the shorter arc, and linear
@@ -82,8 +118,7 @@ Scalar slerp_weight_series(Scalar t, Scalar y) noexcept {
 /// of their dot product is not: nearly equal rotations, the usual case between consecutive
 /// stamps); up to 0.59 the weights are the series above, beyond it the sines.
 template <class Scalar>
-StampedPose<Scalar> interpolate_poses(const StampedPose<Scalar>& a, const StampedPose<Scalar>& b, double t,
-                                      std::int64_t stamp) noexcept {
+Pose<Scalar> interpolate_poses(const Pose<Scalar>& a, const Pose<Scalar>& b, double t) noexcept {
   using std::atan2;
   using std::sin;
   using std::sqrt;
@@ -97,8 +132,7 @@ StampedPose<Scalar> interpolate_poses(const StampedPose<Scalar>& a, const Stampe
   const Scalar ts = static_cast<Scalar>(t);
   Scalar wa, wb;
   if (y >= Scalar(slerp_series_limit)) {
-    wa = slerp_weight_series(Scalar(1) - ts, y);
-    wb = slerp_weight_series(ts, y);
+    slerp_weights_series(ts, y, wa, wb);
   } else {
     Scalar sum = 0;
     for (int i = 0; i < 4; ++i) sum += (a.q[i] + qb[i]) * (a.q[i] + qb[i]);
@@ -107,8 +141,7 @@ StampedPose<Scalar> interpolate_poses(const StampedPose<Scalar>& a, const Stampe
     wa = sin((Scalar(1) - ts) * theta) / s;
     wb = sin(ts * theta) / s;
   }
-  StampedPose<Scalar> out;
-  out.stamp = stamp;
+  Pose<Scalar> out;
   Scalar norm = 0;
   for (int i = 0; i < 4; ++i) {
     out.q[i] = wa * a.q[i] + wb * qb[i];
@@ -181,42 +214,45 @@ class TransformHistory {
     return true;
   }
 
-  /// The pose at `stamp`: an entry of that stamp, the interpolation between the two entries
-  /// around it, or the reason there is none.
-  HistoryLookup<Scalar> at(std::int64_t stamp) const noexcept {
-    HistoryLookup<Scalar> result;
-    StampedPose<Scalar> before, after;
+  /// The pose at `stamp` into `pose`: an entry of that stamp, or the interpolation between
+  /// the two entries around it. Otherwise `pose` is left as it is and the miss says why.
+  HistoryMiss at(std::int64_t stamp, Pose<Scalar>& pose) const noexcept {
+    HistoryMiss miss;
+    StampedPose<Scalar> before{}, after{};
     bool exact = false;
     read_consistently([&] {
       const std::size_t size = state_->size.load(std::memory_order_acquire);
       const std::size_t begin = state_->begin.load(std::memory_order_acquire);
-      result.miss = HistoryLookup<Scalar>::Miss::none;
+      miss.reason = HistoryMiss::Reason::none;
       if (!valid_range(begin, size)) {
-        result.miss = HistoryLookup<Scalar>::Miss::empty;
+        miss.reason = HistoryMiss::Reason::empty;
         return;
       }
-      result.oldest = stamp_of(begin, 0);
-      result.newest = stamp_of(begin, size - 1);
-      if (stamp < result.oldest) {
-        result.miss = HistoryLookup<Scalar>::Miss::before;
-      } else if (stamp > result.newest) {
-        result.miss = HistoryLookup<Scalar>::Miss::after;
+      miss.oldest = stamp_of(begin, 0);
+      miss.newest = stamp_of(begin, size - 1);
+      if (stamp < miss.oldest) {
+        miss.reason = HistoryMiss::Reason::before;
+      } else if (stamp > miss.newest) {
+        miss.reason = HistoryMiss::Reason::after;
       } else {
-        const std::size_t i = last_at_or_before(begin, size, stamp);
+        const std::size_t i = last_at_or_before(begin, size, stamp, miss.oldest, miss.newest);
         before = load(state_->slots[index(begin, i)]);
         exact = before.stamp == stamp || i + 1 == size;
         if (!exact) after = load(state_->slots[index(begin, i + 1)]);
       }
     });
-    if (result.miss == HistoryLookup<Scalar>::Miss::none) {
+    if (miss.reason == HistoryMiss::Reason::none) {
       if (exact || after.stamp <= before.stamp) {
-        result.pose = before;
+        pose = before.pose;
       } else {
-        const double t = static_cast<double>(stamp - before.stamp) / static_cast<double>(after.stamp - before.stamp);
-        result.pose = interpolate_poses(before, after, t, stamp);
+        // The offsets from `before` are taken unsigned: exact for any two stamps in order.
+        const double t = static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(before.stamp)) /
+                         static_cast<double>(static_cast<std::uint64_t>(after.stamp) -
+                                             static_cast<std::uint64_t>(before.stamp));
+        pose = interpolate_poses(before.pose, after.pose, t);
       }
     }
-    return result;
+    return miss;
   }
 
   /// The newest stamp, if any entry.
@@ -254,16 +290,36 @@ class TransformHistory {
     return state_->slots[index(begin, offset)].stamp.load(std::memory_order_acquire);
   }
 
-  /// The offset of the last entry stamped at or before `stamp` (stamp_of(begin, 0) <= stamp):
-  /// the newest two first, where most lookups fall, else by bisection.
-  std::size_t last_at_or_before(std::size_t begin, std::size_t size, std::int64_t stamp) const noexcept {
+  /// The offset of the last entry stamped at or before `stamp`, between the oldest entry's
+  /// stamp and the newest's. Entries mostly come at a steady rate, so the offset is first
+  /// guessed in proportion to the time (an interpolation search: one or two loads); a wrong
+  /// guess still narrows the bisection that follows. Values read while a write was under way
+  /// give some offset in range, and the seqlock has the read done again.
+  std::size_t last_at_or_before(std::size_t begin, std::size_t size, std::int64_t stamp, std::int64_t oldest,
+                                std::int64_t newest) const noexcept {
     std::size_t high = size - 1;
-    if (stamp_of(begin, high) <= stamp) return high;
-    std::size_t low =
-        high > 0 && stamp_of(begin, high - 1) <= stamp ? high - 1 : 0;  // stamp(low) <= stamp < stamp(high)
+    if (stamp >= newest) return high;
+    // size >= 2 here, and oldest <= stamp < newest. Unsigned offsets: exact for stamps in order.
+    const double fraction = static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(oldest)) /
+                            static_cast<double>(static_cast<std::uint64_t>(newest) - static_cast<std::uint64_t>(oldest));
+    const double scaled = fraction * static_cast<double>(high);
+    // !(scaled >= 0) also catches the NaN of a torn read; the guess stays below high.
+    const std::size_t guess = !(scaled >= 0.0) ? 0 : scaled >= static_cast<double>(high - 1) ? high - 1 : static_cast<std::size_t>(scaled);
+    std::size_t low = 0;  // stamp_of(low) <= stamp < stamp_of(high)
+    if (stamp_of(begin, guess) <= stamp) {
+      if (stamp_of(begin, guess + 1) > stamp) return guess;
+      low = guess + 1;
+    } else if (guess > 0) {
+      if (stamp_of(begin, guess - 1) <= stamp) return guess - 1;
+      high = guess - 1;
+    }
     while (high - low > 1) {
       const std::size_t middle = low + (high - low) / 2;
-      (stamp_of(begin, middle) <= stamp ? low : high) = middle;
+      if (stamp_of(begin, middle) <= stamp) {
+        low = middle;
+      } else {
+        high = middle;
+      }
     }
     return low;
   }
@@ -288,14 +344,14 @@ class TransformHistory {
 
   static void store(Slot& slot, const StampedPose<Scalar>& p) noexcept {
     slot.stamp.store(p.stamp, std::memory_order_release);
-    for (int i = 0; i < 4; ++i) slot.value[i].store(p.q[i], std::memory_order_release);
-    for (int i = 0; i < 3; ++i) slot.value[4 + i].store(p.d[i], std::memory_order_release);
+    for (int i = 0; i < 4; ++i) slot.value[i].store(p.pose.q[i], std::memory_order_release);
+    for (int i = 0; i < 3; ++i) slot.value[4 + i].store(p.pose.d[i], std::memory_order_release);
   }
   static StampedPose<Scalar> load(const Slot& slot) noexcept {
     StampedPose<Scalar> p;
     p.stamp = slot.stamp.load(std::memory_order_acquire);
-    for (int i = 0; i < 4; ++i) p.q[i] = slot.value[i].load(std::memory_order_acquire);
-    for (int i = 0; i < 3; ++i) p.d[i] = slot.value[4 + i].load(std::memory_order_acquire);
+    for (int i = 0; i < 4; ++i) p.pose.q[i] = slot.value[i].load(std::memory_order_acquire);
+    for (int i = 0; i < 3; ++i) p.pose.d[i] = slot.value[4 + i].load(std::memory_order_acquire);
     return p;
   }
   static void copy(const Slot& from, Slot& to) noexcept { store(to, load(from)); }
@@ -317,18 +373,18 @@ class TransformHistory {
   std::unique_ptr<State> state_;
 };
 
-/// A rotation matrix and translation as a stamped pose, and back.
+/// A rotation matrix and translation as a stamped pose.
 template <class Scalar>
 StampedPose<Scalar> to_stamped_pose(const Eigen::Matrix<Scalar, 3, 3>& r, const Eigen::Matrix<Scalar, 3, 1>& d,
                                     std::int64_t stamp) {
   const Eigen::Quaternion<Scalar> q = quaternion_from_matrix(r);
   StampedPose<Scalar> p;
   p.stamp = stamp;
-  p.q[0] = q.w();
-  p.q[1] = q.x();
-  p.q[2] = q.y();
-  p.q[3] = q.z();
-  for (int i = 0; i < 3; ++i) p.d[i] = d(i);
+  p.pose.q[0] = q.w();
+  p.pose.q[1] = q.x();
+  p.pose.q[2] = q.y();
+  p.pose.q[3] = q.z();
+  for (int i = 0; i < 3; ++i) p.pose.d[i] = d(i);
   return p;
 }
 
