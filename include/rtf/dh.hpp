@@ -94,12 +94,12 @@ class DhLink {
 
  public:
   DhLink(Scalar d, Scalar a, Scalar alpha, Scalar theta_offset = Scalar(0))
-      : d_(d), a_(a), cos_alpha_(std::cos(alpha)), sin_alpha_(std::sin(alpha)), theta_offset_(theta_offset) {}
+      : d_(d), a_(a), cos_alpha_(cosine(alpha)), sin_alpha_(sine(alpha)), theta_offset_(theta_offset) {}
 
   /// The link's transform at joint angle q.
   Transform<Parent, Child, Scalar> operator()(Scalar q) const {
     const Scalar theta = q + theta_offset_;
-    const Scalar ct = std::cos(theta), st = std::sin(theta);
+    const Scalar ct = cosine(theta), st = sine(theta);
     if constexpr (Convention == DhConvention::standard) {
       return detail::standard_dh_link<Parent, Child, Scalar>(ct, st, cos_alpha_, sin_alpha_, d_, a_);
     } else {
@@ -108,6 +108,16 @@ class DhLink {
   }
 
  private:
+  // By argument-dependent lookup, so that autodiff scalars (ceres::Jet) find their own.
+  static Scalar cosine(const Scalar& x) {
+    using std::cos;
+    return cos(x);
+  }
+  static Scalar sine(const Scalar& x) {
+    using std::sin;
+    return sin(x);
+  }
+
   Scalar d_, a_, cos_alpha_, sin_alpha_, theta_offset_;
 };
 

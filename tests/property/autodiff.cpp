@@ -44,6 +44,21 @@ Eigen::Vector3d finite_difference(const double (&x)[4], int i) {
 
 const double parameters[][4] = {{0.3, 1.5, -0.7, 0.25}, {-2.0, 0.0, 1.9, -1.0}, {3.0, -4.0, 0.01, 2.0}};
 
+// The tool point of a three-link arm at joint angles q, its links set in a FrameTree: the DH
+// links, the tree's precomposed lookup and the point's application, in scalar S.
+RTF_FRAME(Shoulder);
+RTF_FRAME(Elbow);
+RTF_FRAME(Wrist);
+template <class S>
+rtf::Point<Base, S> arm_tool(const S& q0, const S& q1, const S& q2) {
+  using Arm = rtf::FrameTree<rtf::Edge<Base, Shoulder, S>, rtf::Edge<Shoulder, Elbow, S>, rtf::Edge<Elbow, Wrist, S>>;
+  const rtf::DhLink<Base, Shoulder, S> shoulder(S(0.089), S(0.0), S(1.5707963267948966));
+  const rtf::DhLink<Shoulder, Elbow, S> elbow(S(0.0), S(-0.425), S(0.0), S(0.1));
+  Arm arm;
+  arm.set(shoulder(q0), elbow(q1), rtf::dh<Elbow, Wrist>(q2, S(0.109), S(-0.392), S(-1.5707963267948966)));
+  return arm.template get<Base, Wrist>() * rtf::Point<Wrist, S>(S(0.05), S(0.0), S(0.1));
+}
+
 }  // namespace
 
 TEST_CASE("autodiff: a dual number flows through composition, inverse and application") {
@@ -69,6 +84,24 @@ TEST_CASE("autodiff: checked factories accept autodiff scalars") {
   CHECK(r.normalized().matrix()(2, 1).b == Approx(std::cos(0.4)));
 }
 
+TEST_CASE("autodiff: a DH chain in a frame tree differentiates through its joint angles") {
+  for (const auto& x : parameters) {
+    for (int i = 0; i < 3; ++i) {
+      Dual q[3] = {Dual(x[0]), Dual(x[1]), Dual(x[2])};
+      q[i].b = 1;
+      const auto out = arm_tool(q[0], q[1], q[2]);
+      const double h = 1e-6;
+      double hi[3] = {x[0], x[1], x[2]}, lo[3] = {x[0], x[1], x[2]};
+      hi[i] += h;
+      lo[i] -= h;
+      const Eigen::Vector3d expected =
+          (arm_tool(hi[0], hi[1], hi[2]).eigen() - arm_tool(lo[0], lo[1], lo[2]).eigen()) / (2 * h);
+      CHECK(max_abs_diff(Eigen::Vector3d(out.x().b, out.y().b, out.z().b), expected) < 1e-8);
+      CHECK(out.x().a == Approx(arm_tool(x[0], x[1], x[2]).x()).epsilon(1e-14));
+    }
+  }
+}
+
 #if RTF_HAVE_CERES_JET
 TEST_CASE("autodiff: ceres::Jet flows through composition, inverse and application") {
   using Jet = ceres::Jet<double, 4>;
@@ -80,6 +113,22 @@ TEST_CASE("autodiff: ceres::Jet flows through composition, inverse and applicati
       CHECK(max_abs_diff(derivative, finite_difference(x, i)) < 1e-7);
     }
     CHECK(out.x().a == Approx(composed_output(x[0], x[1], x[2], x[3]).x()).epsilon(1e-14));
+  }
+}
+
+TEST_CASE("autodiff: ceres::Jet differentiates a DH chain in a frame tree") {
+  using Jet = ceres::Jet<double, 3>;
+  for (const auto& x : parameters) {
+    const auto out = arm_tool(Jet(x[0], 0), Jet(x[1], 1), Jet(x[2], 2));
+    const auto dual = [&](int i) {
+      Dual q[3] = {Dual(x[0]), Dual(x[1]), Dual(x[2])};
+      q[i].b = 1;
+      const auto p = arm_tool(q[0], q[1], q[2]);
+      return Eigen::Vector3d(p.x().b, p.y().b, p.z().b);
+    };
+    for (int i = 0; i < 3; ++i) {
+      CHECK(max_abs_diff(Eigen::Vector3d(out.x().v[i], out.y().v[i], out.z().v[i]), dual(i)) < 1e-13);
+    }
   }
 }
 #endif
