@@ -294,11 +294,7 @@ class FrameTree {
       return resolve<To, From>(nullptr, nullptr);
     } else {
       detail::TreeMiss miss;
-      const std::optional<std::int64_t> stamp = latest_common<To, From>(miss);
-      if (!miss.missed) {
-        const Transform<To, From, scalar_type> t = resolve<To, From>(&*stamp, &miss);
-        if (!miss.missed) return t;
-      }
+      if (const auto t = lookup<To, From>(nullptr, miss)) return *t;
       detail::fail<LookupError>(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, std::nullopt));
     }
   }
@@ -312,10 +308,8 @@ class FrameTree {
   Transform<To, From, scalar_type> get(TimePoint stamp) const {
     detail::TreeMiss miss;
     const std::int64_t ns = stamp.time_since_epoch().count();
-    const Transform<To, From, scalar_type> t = resolve<To, From>(&ns, &miss);
-    if (miss.missed)
-      detail::fail<LookupError>(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, ns));
-    return t;
+    if (const auto t = lookup<To, From>(&ns, miss)) return *t;
+    detail::fail<LookupError>(detail::tree_miss_message(frame_name<To>(), frame_name<From>(), miss, ns));
   }
 
   /// get<To, From>(stamp), or nullopt where it throws.
@@ -323,20 +317,14 @@ class FrameTree {
   std::optional<Transform<To, From, scalar_type>> try_get(TimePoint stamp) const noexcept {
     detail::TreeMiss miss;
     const std::int64_t ns = stamp.time_since_epoch().count();
-    const Transform<To, From, scalar_type> t = resolve<To, From>(&ns, &miss);
-    if (miss.missed) return std::nullopt;
-    return t;
+    return lookup<To, From>(&ns, miss);
   }
 
   /// get<To, From>(), or nullopt where it throws.
   template <class To, class From>
   std::optional<Transform<To, From, scalar_type>> try_get() const noexcept {
     detail::TreeMiss miss;
-    const std::optional<std::int64_t> stamp = latest_common<To, From>(miss);
-    if (miss.missed) return std::nullopt;
-    const Transform<To, From, scalar_type> t = resolve<To, From>(stamp ? &*stamp : nullptr, &miss);
-    if (miss.missed) return std::nullopt;
-    return t;
+    return lookup<To, From>(nullptr, miss);
   }
 
   /// The latest stamp that every dynamic edge on the path between To and From has reached
@@ -472,6 +460,23 @@ class FrameTree {
     } else {
       return true;
     }
+  }
+
+  /// The lookup of To <- From at *stamp, or at the latest common time of the path's dynamic
+  /// edges when stamp is null; nullopt, with the first edge that had no transform in miss,
+  /// when there is none.
+  template <class To, class From>
+  std::optional<Transform<To, From, scalar_type>> lookup(const std::int64_t* stamp,
+                                                         detail::TreeMiss& miss) const noexcept {
+    std::optional<std::int64_t> latest;
+    if (stamp == nullptr) {
+      latest = latest_common<To, From>(miss);
+      if (latest) stamp = &*latest;
+    }
+    if (miss.missed) return std::nullopt;
+    const Transform<To, From, scalar_type> t = resolve<To, From>(stamp, &miss);
+    if (miss.missed) return std::nullopt;
+    return t;
   }
 
   /// The lookup of To <- From, each dynamic edge taken at *stamp (static paths: stamp may be
