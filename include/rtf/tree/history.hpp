@@ -220,25 +220,23 @@ class TransformHistory {
     HistoryMiss miss;
     StampedPose<Scalar> before{}, after{};
     bool exact = false;
-    read_consistently([&] {
-      const std::size_t size = state_->size.load(std::memory_order_acquire);
-      const std::size_t begin = state_->begin.load(std::memory_order_acquire);
+    read_consistently([&](const Window& entries, std::size_t size) {
       miss.reason = HistoryMiss::Reason::none;
-      if (!valid_range(begin, size)) {
+      if (size == 0) {
         miss.reason = HistoryMiss::Reason::empty;
         return;
       }
-      miss.oldest = stamp_of(begin, 0);
-      miss.newest = stamp_of(begin, size - 1);
+      miss.oldest = entries.stamp(0);
+      miss.newest = entries.stamp(size - 1);
       if (stamp < miss.oldest) {
         miss.reason = HistoryMiss::Reason::before;
       } else if (stamp > miss.newest) {
         miss.reason = HistoryMiss::Reason::after;
       } else {
-        const std::size_t i = last_at_or_before(begin, size, stamp, miss.oldest, miss.newest);
-        before = load(state_->slots[index(begin, i)]);
+        const std::size_t i = last_at_or_before(entries, size, stamp, miss.oldest, miss.newest);
+        before = load(entries[i]);
         exact = before.stamp == stamp || i + 1 == size;
-        if (!exact) after = load(state_->slots[index(begin, i + 1)]);
+        if (!exact) after = load(entries[i + 1]);
       }
     });
     if (miss.reason == HistoryMiss::Reason::none) {
@@ -258,36 +256,51 @@ class TransformHistory {
   /// The newest stamp, if any entry.
   bool newest(std::int64_t& stamp) const noexcept {
     bool any = false;
-    read_consistently([&] {
-      const std::size_t size = state_->size.load(std::memory_order_acquire);
-      const std::size_t begin = state_->begin.load(std::memory_order_acquire);
-      any = valid_range(begin, size);
-      if (any) stamp = stamp_of(begin, size - 1);
+    read_consistently([&](const Window& entries, std::size_t size) {
+      any = size > 0;
+      if (any) stamp = entries.stamp(size - 1);
     });
     return any;
   }
 
  private:
-  /// The reader's side of the seqlock: runs `read` (loads only) until it ran while no write
-  /// was in progress and none began.
+  struct Slot {
+    std::atomic<std::int64_t> stamp{0};
+    std::atomic<Scalar> value[7] = {};
+  };
+
+  /// The entries as one read sees them: the ring's slots from the oldest entry's, `begin`.
+  struct Window {
+    const Slot* slots;
+    std::size_t capacity;
+    std::size_t begin;
+    /// The entry `offset` after the oldest (without a division: both are below the capacity).
+    const Slot& operator[](std::size_t offset) const noexcept {
+      const std::size_t i = begin + offset;
+      return slots[i >= capacity ? i - capacity : i];
+    }
+    std::int64_t stamp(std::size_t offset) const noexcept {
+      return (*this)[offset].stamp.load(std::memory_order_acquire);
+    }
+  };
+
+  /// The reader's side of the seqlock: runs read(entries, size) (loads only) until it ran
+  /// while no write was in progress and none began. A (begin, size) read while a write was
+  /// under way that does not describe entries is passed as size 0 (the read is then done
+  /// again).
   template <class Read>
   void read_consistently(Read&& read) const noexcept {
+    const Slot* const slots = state_->slots.get();
+    const std::size_t capacity = state_->capacity;
     for (;;) {
       const std::uint64_t sequence = state_->sequence.load(std::memory_order_acquire);
       if ((sequence & 1) != 0) continue;
-      read();
+      const std::size_t size = state_->size.load(std::memory_order_acquire);
+      const std::size_t begin = state_->begin.load(std::memory_order_acquire);
+      const bool valid = size <= capacity && begin < capacity;
+      read(Window{slots, capacity, valid ? begin : 0}, valid ? size : 0);
       if (state_->sequence.load(std::memory_order_relaxed) == sequence) return;
     }
-  }
-
-  /// Whether (begin, size), read while a write may have been under way, describe entries.
-  bool valid_range(std::size_t begin, std::size_t size) const noexcept {
-    return size > 0 && size <= state_->capacity && begin < state_->capacity;
-  }
-
-  /// The stamp of the entry `offset` after the oldest, as a reader loads it.
-  std::int64_t stamp_of(std::size_t begin, std::size_t offset) const noexcept {
-    return state_->slots[index(begin, offset)].stamp.load(std::memory_order_acquire);
   }
 
   /// The offset of the last entry stamped at or before `stamp`, between the oldest entry's
@@ -295,8 +308,8 @@ class TransformHistory {
   /// guessed in proportion to the time (an interpolation search: one or two loads); a wrong
   /// guess still narrows the bisection that follows. Values read while a write was under way
   /// give some offset in range, and the seqlock has the read done again.
-  std::size_t last_at_or_before(std::size_t begin, std::size_t size, std::int64_t stamp, std::int64_t oldest,
-                                std::int64_t newest) const noexcept {
+  static std::size_t last_at_or_before(const Window& entries, std::size_t size, std::int64_t stamp,
+                                       std::int64_t oldest, std::int64_t newest) noexcept {
     std::size_t high = size - 1;
     if (stamp >= newest) return high;
     // size >= 2 here, and oldest <= stamp < newest. Unsigned offsets: exact for stamps in order.
@@ -305,17 +318,17 @@ class TransformHistory {
     const double scaled = fraction * static_cast<double>(high);
     // !(scaled >= 0) also catches the NaN of a torn read; the guess stays below high.
     const std::size_t guess = !(scaled >= 0.0) ? 0 : scaled >= static_cast<double>(high - 1) ? high - 1 : static_cast<std::size_t>(scaled);
-    std::size_t low = 0;  // stamp_of(low) <= stamp < stamp_of(high)
-    if (stamp_of(begin, guess) <= stamp) {
-      if (stamp_of(begin, guess + 1) > stamp) return guess;
+    std::size_t low = 0;  // entries.stamp(low) <= stamp < entries.stamp(high)
+    if (entries.stamp(guess) <= stamp) {
+      if (entries.stamp(guess + 1) > stamp) return guess;
       low = guess + 1;
     } else if (guess > 0) {
-      if (stamp_of(begin, guess - 1) <= stamp) return guess - 1;
+      if (entries.stamp(guess - 1) <= stamp) return guess - 1;
       high = guess - 1;
     }
     while (high - low > 1) {
       const std::size_t middle = low + (high - low) / 2;
-      if (stamp_of(begin, middle) <= stamp) {
+      if (entries.stamp(middle) <= stamp) {
         low = middle;
       } else {
         high = middle;
@@ -323,11 +336,6 @@ class TransformHistory {
     }
     return low;
   }
-
-  struct Slot {
-    std::atomic<std::int64_t> stamp{0};
-    std::atomic<Scalar> value[7] = {};
-  };
 
   /// The slot `offset` entries after slot `first` (both below the capacity), without a division.
   std::size_t index(std::size_t first, std::size_t offset) const noexcept {
