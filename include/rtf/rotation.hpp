@@ -305,9 +305,20 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   static std::optional<Rotation> try_from_xyzw(Scalar x, Scalar y, Scalar z, Scalar w) {
     return try_from_quaternion(Eigen::Quaternion<Scalar>(w, x, y, z));
   }
-  /// The unit quaternion, canonical w >= 0, by Shepperd's method (stable in all four
-  /// branches; see detail::quaternion_from_matrix).
+  /// The unit quaternion by Shepperd's method (stable in all four branches; see
+  /// detail::quaternion_from_matrix), in scipy's canonical form: w >= 0, and for a half turn
+  /// (w = 0) the first non-zero of (x, y, z) positive.
   Eigen::Quaternion<Scalar> to_quaternion() const { return detail::quaternion_from_matrix(this->r_); }
+  /// to_quaternion() as {w, x, y, z}, scalar first.
+  std::array<Scalar, 4> to_wxyz() const {
+    const Eigen::Quaternion<Scalar> q = to_quaternion();
+    return {q.w(), q.x(), q.y(), q.z()};
+  }
+  /// to_quaternion() as {x, y, z, w}, scalar last, as ROS messages, scipy and Eigen's coeffs() store it.
+  std::array<Scalar, 4> to_xyzw() const {
+    const Eigen::Quaternion<Scalar> q = to_quaternion();
+    return {q.x(), q.y(), q.z(), q.w()};
+  }
 
   // -- Euler angles (Spong et al., 2.5.1 and 2.5.2; all 12 sequences) -------------------
 
@@ -346,7 +357,7 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   Vector<To, Scalar> y_axis() const { return Vector<To, Scalar>(this->r_.col(1)); }
   Vector<To, Scalar> z_axis() const { return Vector<To, Scalar>(this->r_.col(2)); }
 
-  /// Eigen's quaternion of this rotation (to_quaternion: Hamilton, w >= 0).
+  /// Eigen's quaternion of this rotation (to_quaternion: Hamilton, canonical sign).
   explicit operator Eigen::Quaternion<Scalar>() const { return to_quaternion(); }
   /// Eigen's angle-axis of this rotation (to_axis_angle: angle in [0, pi]).
   explicit operator Eigen::AngleAxis<Scalar>() const {

@@ -1,6 +1,6 @@
 # The include graph of include/rtf follows the layers of the architecture (README,
 # "Layout"). Each header belongs to one layer, by its path:
-#   0 foundation  version, error, tolerance, frame, euler, and rtf/detail's math
+#   0 foundation  version, error, tolerance, frame, euler, time, and rtf/detail's math
 #   1 values      point, tangent, tangent2, rotation, rotation2, transform, transform2 and their
 #                 detail bases
 #   2 operations  motion, compose, interpolation, dh (Denavit-Hartenberg links)
@@ -20,7 +20,7 @@ endif()
 
 function(layer_of header out)
   set(_layer -1)
-  if(header MATCHES "^rtf/(version|error|tolerance|frame|euler)\\.hpp$"
+  if(header MATCHES "^rtf/(version|error|tolerance|frame|euler|time)\\.hpp$"
      OR header MATCHES "^rtf/detail/(attributes|literal|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible|lie_coefficients)\\.hpp$")
     set(_layer 0)
   elseif(header MATCHES "^rtf/(point|tangent|tangent2|rotation|rotation2|transform|transform2)\\.hpp$"

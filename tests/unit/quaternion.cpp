@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -93,11 +94,30 @@ TEST_CASE("quaternion: every Shepperd branch is exact, and so are ties") {
   CHECK(q.z() == Approx(0.5));
 }
 
-TEST_CASE("quaternion: at w = 0 the largest vector component is positive") {
-  const Eigen::Quaterniond q = R::from_xyzw(0.6, -0.8, 0, 0).to_quaternion();
-  CHECK(q.w() == 0.0);
-  CHECK(q.y() == Approx(0.8));
-  CHECK(q.x() == Approx(-0.6));
+TEST_CASE("quaternion: the sign is scipy's canonical one, the first non-zero of (x, y, z) positive at w = 0") {
+  // tests/data/quaternion_sign.csv: half turns about axes with zeros and signs in every
+  // position, and rotations given with w < 0, each with Rotation.as_quat(canonical=True).
+  const auto rows = read_csv("quaternion_sign.csv");
+  REQUIRE(rows.size() == 42);
+  int half_turns = 0;
+  for (const auto& row : rows) {
+    CAPTURE(row[0]);
+    const auto number = [&](std::size_t i) { return std::stod(row[i]); };
+    const R r = R::from_xyzw(number(1), number(2), number(3), number(4));
+    const std::array<double, 4> xyzw = r.to_xyzw();
+    const std::array<double, 4> wxyz = r.to_wxyz();
+    for (std::size_t i = 0; i < 4; ++i) {
+      CHECK(std::abs(xyzw[i] - number(5 + i)) < 1e-15);
+      CHECK(wxyz[(i + 1) % 4] == xyzw[i]);
+    }
+    if (number(4) == 0.0) ++half_turns;
+  }
+  CHECK(half_turns == 34);
+  // The case a largest-component rule gets wrong: x = -0.6 is the first non-zero.
+  const std::array<double, 4> q = R::from_xyzw(-0.6, 0.8, 0, 0).to_xyzw();
+  CHECK(q[0] == Approx(0.6));
+  CHECK(q[1] == Approx(-0.8));
+  CHECK(q[3] == 0.0);
 }
 
 TEST_CASE("quaternion: round trips near 0 and pi and about special axes") {

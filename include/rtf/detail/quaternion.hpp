@@ -24,8 +24,8 @@ Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<
   return m;
 }
 
-/// The unit quaternion of a rotation matrix, canonical w >= 0 (at w = 0, a 180 degree
-/// rotation, the largest-magnitude component of (x, y, z) is made positive).
+/// The unit quaternion of a rotation matrix in scipy's canonical form: w >= 0, and at w = 0
+/// (a half turn) the first non-zero of (x, y, z) positive.
 ///
 /// Shepperd's method (J. Guidance and Control 1(3), 1978): of 4w^2 = 1 + tr R,
 /// 4x^2 = 1 + 2 R00 - tr R, 4y^2 = 1 + 2 R11 - tr R, 4z^2 = 1 + 2 R22 - tr R, take the
@@ -35,7 +35,6 @@ Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<
 /// towards the trace; any tied branch is exact.
 template <class Scalar>
 Eigen::Quaternion<Scalar> quaternion_from_matrix(const Eigen::Matrix<Scalar, 3, 3>& r) {
-  using std::abs;
   using std::sqrt;
   const Scalar trace = r.trace();
   const Scalar quarter(0.25), one(1), two(2);
@@ -67,12 +66,7 @@ Eigen::Quaternion<Scalar> quaternion_from_matrix(const Eigen::Matrix<Scalar, 3, 
   }
   Eigen::Quaternion<Scalar> q(w, x, y, z);
   bool flip = w < Scalar(0);
-  if (!(w != Scalar(0))) {
-    Scalar largest = x;
-    if (abs(y) > abs(largest)) largest = y;
-    if (abs(z) > abs(largest)) largest = z;
-    flip = largest < Scalar(0);
-  }
+  if (!(w != Scalar(0))) flip = x != Scalar(0) ? x < Scalar(0) : y != Scalar(0) ? y < Scalar(0) : z < Scalar(0);
   // For R in SO(3) to rounding, |q| = 1 to rounding: no renormalization is needed.
   if (flip) q.coeffs() = -q.coeffs();
   return q;

@@ -17,12 +17,9 @@
 #include <type_traits>
 
 #include "rtf/detail/quaternion.hpp"
+#include "rtf/time.hpp"
 
 namespace rtf {
-
-/// The stamp of a transform: nanoseconds of the system clock since its epoch, the type of
-/// tf2::TimePoint (ROS 2) and the resolution of ROS's time stamps.
-using TimePoint = std::chrono::time_point<std::chrono::system_clock, std::chrono::nanoseconds>;
 
 /// What a dynamic edge keeps: at most `capacity` transforms, and none stamped more than
 /// `duration` before its newest one (tf2 keeps 10 s by default; a zero or negative duration
