@@ -303,3 +303,10 @@ inline constexpr bool composable_v = detail::composable_maps<std::decay_t<X>, st
   struct Name {                                                                     \
     static constexpr ::std::string_view rtf_frame_name() noexcept { return #Name; } \
   }
+
+/// RTF_NAMED_FRAME(Name, "name"): the frame tag `struct Name` named "name" in messages,
+/// printing and ROS frame ids: `RTF_NAMED_FRAME(BaseLink, "base_link");`
+#define RTF_NAMED_FRAME(Name, text)                                                \
+  struct Name {                                                                    \
+    static constexpr ::std::string_view rtf_frame_name() noexcept { return text; } \
+  }

@@ -1,7 +1,7 @@
 # rtf against the peer libraries its users come from, on the same inputs, when they are
 # installed: KDL (Debian/Ubuntu: liborocos-kdl-dev) for the Denavit-Hartenberg links and
-# chains, tf2 (libtf2-dev) for the frame trees. Without the peer its check is not built, and
-# configuring says so.
+# chains, tf2 (libtf2-dev) for the frame trees, geometry_msgs (libgeometry-msgs-dev) for the
+# ROS conversions. Without the peer its check is not built, and configuring says so.
 find_package(orocos_kdl CONFIG QUIET)
 find_path(RTF_KDL_INCLUDE_DIR kdl/chainfksolverpos_recursive.hpp HINTS ${orocos_kdl_INCLUDE_DIRS})
 find_library(RTF_KDL_LIBRARY NAMES orocos-kdl)
@@ -28,4 +28,16 @@ if(RTF_TF2_INCLUDE_DIR AND RTF_TF2_LIBRARY AND RTF_ROSTIME_LIBRARY AND RTF_CONSO
   catch_discover_tests(rtf_tf2_tests)
 else()
   message(STATUS "rtf: tf2 not found (libtf2-dev); the cross-check of rtf/tree/frame_tree.hpp against tf2 is skipped")
+endif()
+
+# rtf/interop/ros.hpp with ROS 1's message types (libgeometry-msgs-dev, header-only here).
+find_path(RTF_GEOMETRY_MSGS_INCLUDE_DIR geometry_msgs/TransformStamped.h)
+if(RTF_GEOMETRY_MSGS_INCLUDE_DIR)
+  add_executable(rtf_ros_tests ros.cpp)
+  set_target_properties(rtf_ros_tests PROPERTIES CXX_STANDARD 17)  # ROS 1's headers, as above
+  target_include_directories(rtf_ros_tests SYSTEM PRIVATE "${RTF_GEOMETRY_MSGS_INCLUDE_DIR}")
+  target_link_libraries(rtf_ros_tests PRIVATE rtf_test_support)
+  catch_discover_tests(rtf_ros_tests)
+else()
+  message(STATUS "rtf: geometry_msgs not found (libgeometry-msgs-dev); the tests of rtf/interop/ros.hpp are skipped")
 endif()

@@ -1,9 +1,10 @@
-# The README's code blocks are the code tests/unit/readme_tour.cpp compiles and checks: for each
+# The README's code blocks are the code tests/unit/readme_tour.cpp compiles and checks (or, with
+# -DPAIRS="<heading>|<marker>;...", another test file): for each
 # pair (README heading, test marker), the first ```cpp block under the heading and the lines
 # between "// --- begin README <marker> ---" and "// --- end README <marker> ---" must agree
 # line by line, up to indentation and runs of blanks (clang-format aligns comments in one, a
-# person in the other). The README block's #include and RTF_FRAME lines live outside the test
-# function and are left out.
+# person in the other). The README block's #include, RTF_FRAME and RTF_NAMED_FRAME lines live
+# outside the test function and are left out.
 # Run as: cmake -DREADME=<README.md> -DTOUR=<readme_tour.cpp> -P check_snippets.cmake
 if(NOT README OR NOT TOUR)
   message(FATAL_ERROR "usage: cmake -DREADME=<README.md> -DTOUR=<readme_tour.cpp> -P check_snippets.cmake")
@@ -20,7 +21,7 @@ function(_normalized_lines text out)
   foreach(line IN LISTS lines)
     string(STRIP "${line}" line)
     string(REGEX REPLACE "[ \t]+" " " line "${line}")
-    if(line STREQUAL "" OR line MATCHES "^#include" OR line MATCHES "^RTF_FRAME\\(")
+    if(line STREQUAL "" OR line MATCHES "^#include" OR line MATCHES "^RTF_(NAMED_)?FRAME\\(")
       continue()
     endif()
     list(APPEND result "${line}")
@@ -61,9 +62,12 @@ function(_tour_region marker out)
   set(${out} "${text}" PARENT_SCOPE)
 endfunction()
 
+if(NOT DEFINED PAIRS)
+  set(PAIRS "## A tour|tour" "### Perturbations and Jacobians|perturbations"
+    "### Frame trees and kinematic chains|frame tree" "### Transforms over time|tree over time")
+endif()
 set(_failed FALSE)
-foreach(pair "## A tour|tour" "### Perturbations and Jacobians|perturbations" "### Frame trees and kinematic chains|frame tree"
-    "### Transforms over time|tree over time")
+foreach(pair IN LISTS PAIRS)
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 heading)
   list(GET pair 1 marker)
