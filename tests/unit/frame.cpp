@@ -11,6 +11,7 @@ struct PlainFrame {};
 namespace robot {
 struct Gripper {};
 RTF_FRAME(Wrist);
+RTF_NAMED_FRAME(BaseLink, "base_link");
 }  // namespace robot
 
 using namespace rtf_test;
@@ -18,6 +19,11 @@ using namespace rtf_test;
 TEST_CASE("frame: RTF_FRAME gives the name it was declared with") {
   CHECK(rtf::frame_name<World>() == "World");
   CHECK(rtf::frame_name<robot::Wrist>() == "Wrist");
+}
+
+TEST_CASE("frame: RTF_NAMED_FRAME gives the name it is given, not the type's") {
+  CHECK(rtf::frame_name<robot::BaseLink>() == "base_link");
+  static_assert(std::is_empty_v<robot::BaseLink>);
 }
 
 TEST_CASE("frame: a plain struct is named after its type, namespace included") {
