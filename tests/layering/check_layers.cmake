@@ -9,7 +9,7 @@
 #   5 projective  rtf/projective/
 #   6 camera      rtf/camera/ (its detail/ is the batched kernel), and the optional rtf/ceres.hpp
 #   7 interop     rtf/interop/: the optional conversions to other libraries' types
-#   8 umbrella    rtf.hpp
+#   8 umbrella    rtf.hpp, and the optional rtf/fmt.hpp over it
 # and fails when a header includes one of a higher layer, when a plane header (rotation2,
 # transform2, tangent2, lie/so2, lie/se2) includes a space one (rotation, transform, tangent, lie/so3,
 # lie/se3), when a header other than
@@ -39,7 +39,7 @@ function(layer_of header out)
     set(_layer 6)
   elseif(header MATCHES "^rtf/interop/[a-z0-9_]+\\.hpp$")
     set(_layer 7)
-  elseif(header STREQUAL "rtf/rtf.hpp")
+  elseif(header STREQUAL "rtf/rtf.hpp" OR header STREQUAL "rtf/fmt.hpp")
     set(_layer 8)
   endif()
   set(${out} ${_layer} PARENT_SCOPE)

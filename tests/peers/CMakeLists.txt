@@ -1,7 +1,8 @@
 # rtf against the peer libraries its users come from, on the same inputs, when they are
 # installed: KDL (Debian/Ubuntu: liborocos-kdl-dev) for the Denavit-Hartenberg links and
 # chains, tf2 (libtf2-dev) for the frame trees, geometry_msgs (libgeometry-msgs-dev) for the
-# ROS conversions. Without the peer its check is not built, and configuring says so.
+# ROS conversions, fmt (libfmt-dev) for the formatters. Without the peer its check is not
+# built, and configuring says so.
 find_package(orocos_kdl CONFIG QUIET)
 find_path(RTF_KDL_INCLUDE_DIR kdl/chainfksolverpos_recursive.hpp HINTS ${orocos_kdl_INCLUDE_DIRS})
 find_library(RTF_KDL_LIBRARY NAMES orocos-kdl)
@@ -40,4 +41,14 @@ if(RTF_GEOMETRY_MSGS_INCLUDE_DIR)
   catch_discover_tests(rtf_ros_tests)
 else()
   message(STATUS "rtf: geometry_msgs not found (libgeometry-msgs-dev); the tests of rtf/interop/ros.hpp are skipped")
+endif()
+
+# rtf/fmt.hpp with fmt (libfmt-dev).
+find_package(fmt CONFIG QUIET)
+if(fmt_FOUND)
+  add_executable(rtf_fmt_tests fmt.cpp)
+  target_link_libraries(rtf_fmt_tests PRIVATE rtf_test_support fmt::fmt)
+  catch_discover_tests(rtf_fmt_tests)
+else()
+  message(STATUS "rtf: fmt not found (libfmt-dev); the tests of rtf/fmt.hpp are skipped")
 endif()
