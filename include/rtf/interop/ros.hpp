@@ -40,6 +40,16 @@ inline std::string_view ros_frame_id(std::string_view id) noexcept {
   if (!id.empty() && id.front() == '/') id.remove_prefix(1);
   return id;
 }
+
+/// A message with fields x, y, z (Point, Vector3) of a point's or a vector's coordinates.
+template <class Message, class Coordinates>
+Message xyz_message(const Coordinates& c) {
+  Message m;
+  m.x = static_cast<double>(c.x());
+  m.y = static_cast<double>(c.y());
+  m.z = static_cast<double>(c.z());
+  return m;
+}
 }  // namespace detail
 
 namespace ros {
@@ -55,20 +65,12 @@ struct StampedTransform {
 
 template <class F, class Scalar>
 geometry_msgs::Point to_msg(const Point<F, Scalar>& p) {
-  geometry_msgs::Point m;
-  m.x = static_cast<double>(p.x());
-  m.y = static_cast<double>(p.y());
-  m.z = static_cast<double>(p.z());
-  return m;
+  return rtf::detail::xyz_message<geometry_msgs::Point>(p);
 }
 
 template <class F, class Scalar>
 geometry_msgs::Vector3 to_msg(const Vector<F, Scalar>& v) {
-  geometry_msgs::Vector3 m;
-  m.x = static_cast<double>(v.x());
-  m.y = static_cast<double>(v.y());
-  m.z = static_cast<double>(v.z());
-  return m;
+  return rtf::detail::xyz_message<geometry_msgs::Vector3>(v);
 }
 
 /// The message's point as a point of frame F.

@@ -199,12 +199,11 @@ class FrameTree {
   static constexpr auto edge_of = topology::edge_of;
   static constexpr auto run_top = topology::run_top;
 
-  /// Whether frame F keeps its pose in its run's top: two or more static edges below it.
-  static constexpr bool precomposed(std::size_t f) noexcept { return run_top[f] != f && run_top[f] != parents[f]; }
+  static constexpr bool precomposed(std::size_t f) noexcept { return topology::precomposed(f); }
   template <std::size_t F>
   struct not_precomposed {};
   template <std::size_t F>
-  using precomposed_slot = std::conditional_t<(run_top[F] != F && run_top[F] != parents[F]),
+  using precomposed_slot = std::conditional_t<topology::precomposed(F),
                                               Transform<frame_at<run_top[F]>, frame_at<F>, scalar_type>,
                                               not_precomposed<F>>;
   template <class Indices>

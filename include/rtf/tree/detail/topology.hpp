@@ -241,6 +241,8 @@ struct tree_topology {
   /// Each frame's static run top (tree_shape::run_tops), and the frames parents first.
   static constexpr auto run_top = shape.run_tops({Edges::is_dynamic...});
   static constexpr auto parents_first = shape.parents_first();
+  /// Whether frame f keeps its pose in its run's top: two or more static edges below it.
+  static constexpr bool precomposed(std::size_t f) noexcept { return run_top[f] != f && run_top[f] != parents[f]; }
 
   using root = frame_at_t<shape.root(), frames>;
   template <class F>
