@@ -10,13 +10,15 @@
 //
 // The path from one frame to another runs up to their nearest common ancestor and down
 // again; it is resolved when get<To, From>() is compiled, so a lookup is the compositions of
-// its edges and nothing else: no strings, no search, no allocation. A declaration that is not
+// its edges (those of static runs done ahead, by set) and nothing else: no strings, no search,
+// no allocation. A declaration that is not
 // one tree (a cycle, a frame with two parents, a repeated edge, two separate trees) and a
 // frame that is not in the tree are compile errors naming the frames.
 //
 // An edge that moves is a DynamicEdge: it keeps a history of stamped transforms
 // (rtf/tree/history.hpp), set(T, stamp) inserts, and get<To, From>(stamp) interpolates each
-// dynamic edge of the path at the stamp, as tf2 does (slerp and linear translation).
+// dynamic edge of the path at the stamp, as tf2 does (slerp and linear translation), and
+// composes a run of them as quaternions, as tf2 does.
 #pragma once
 
 #include <chrono>
