@@ -443,24 +443,24 @@ TEST_CASE("frame tree: static runs below a dynamic edge are precomposed from tha
   using Arm = rtf::FrameTree<rtf::Edge<World, Odom>, rtf::DynamicEdge<Odom, Base>, rtf::Edge<Base, Arm1>,
                              rtf::Edge<Arm1, Arm2>, rtf::Edge<Arm2, Tool>>;
   std::mt19937_64 rng(54);
-  const rtf::Transform<World, Odom> odom(random_isometry(rng));
-  const rtf::Transform<Base, Arm1> arm1(random_isometry(rng));
-  const rtf::Transform<Arm1, Arm2> arm2(random_isometry(rng));
-  const rtf::Transform<Arm2, Tool> tool(random_isometry(rng));
+  const rtf::Transform<World, Odom> world_odom(random_isometry(rng));
+  const rtf::Transform<Base, Arm1> base_arm1(random_isometry(rng));
+  const rtf::Transform<Arm1, Arm2> arm1_arm2(random_isometry(rng));
+  const rtf::Transform<Arm2, Tool> arm2_tool(random_isometry(rng));
   const Eigen::Isometry3d b0 = random_isometry(rng), b1 = random_isometry(rng);
   Arm arm;
-  arm.set(odom, arm1, arm2, tool);
+  arm.set(world_odom, base_arm1, arm1_arm2, arm2_tool);
   arm.set(rtf::Transform<Odom, Base>(b0), rtf::TimePoint(std::chrono::seconds(1)));
   arm.set(rtf::Transform<Odom, Base>(b1), rtf::TimePoint(std::chrono::seconds(2)));
   const rtf::TimePoint mid(std::chrono::milliseconds(1250));
-  const rtf::Transform<Odom, Base> base = arm.get<Odom, Base>(mid);
-  CHECK(max_abs_diff(base.matrix(), eigen_interpolation(b0, b1, 0.25)) < 1e-14);
-  CHECK(arm.get<Base, Tool>() == arm1 * arm2 * tool);
-  CHECK(arm.get<World, Tool>(mid) == odom * base * (arm1 * arm2 * tool));
-  CHECK(arm.get<Tool, World>(mid) == (odom * base * (arm1 * arm2 * tool)).inverse());
+  const rtf::Transform<Odom, Base> odom_base = arm.get<Odom, Base>(mid);
+  CHECK(max_abs_diff(odom_base.matrix(), eigen_interpolation(b0, b1, 0.25)) < 1e-14);
+  CHECK(arm.get<Base, Tool>() == base_arm1 * arm1_arm2 * arm2_tool);
+  CHECK(arm.get<World, Tool>(mid) == world_odom * odom_base * (base_arm1 * arm1_arm2 * arm2_tool));
+  CHECK(arm.get<Tool, World>(mid) == (world_odom * odom_base * (base_arm1 * arm1_arm2 * arm2_tool)).inverse());
   // Below the run's top the path is composed edge by edge: Arm1 <- Tool is its two edges.
-  CHECK(arm.get<Arm1, Tool>() == arm2 * tool);
-  CHECK(arm.get<Arm2, Tool>() == tool);
+  CHECK(arm.get<Arm1, Tool>() == arm1_arm2 * arm2_tool);
+  CHECK(arm.get<Arm2, Tool>() == arm2_tool);
 }
 
 TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes them") {
@@ -477,8 +477,8 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
     chain.set(rtf::Transform<Odom, Base>(poses[1][std::size_t(k)]), at_seconds(starts[1] + k));
     chain.set(rtf::Transform<Base, Arm1>(poses[2][std::size_t(k)]), at_seconds(starts[2] + k));
   }
-  const rtf::Transform<Arm1, Tool> tool(random_isometry(rng));
-  chain.set(tool);
+  const rtf::Transform<Arm1, Tool> arm1_tool(random_isometry(rng));
+  chain.set(arm1_tool);
   for (double s : {1.2, 1.5, 1.9}) {
     Eigen::Matrix4d expected = Eigen::Matrix4d::Identity();
     for (std::size_t e = 0; e < 3; ++e) expected = expected * eigen_interpolation(poses[e][0], poses[e][1], s - starts[e]);
@@ -486,7 +486,7 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
     CHECK(max_abs_diff(chain.get<Odom, Arm1>(at_seconds(s)).matrix(),
                        eigen_interpolation(poses[1][0], poses[1][1], s - starts[1]) *
                            eigen_interpolation(poses[2][0], poses[2][1], s - starts[2])) < 1e-14);
-    CHECK(max_abs_diff(chain.get<Tool, World>(at_seconds(s)).matrix(), (expected * tool.matrix()).inverse()) < 1e-14);
+    CHECK(max_abs_diff(chain.get<Tool, World>(at_seconds(s)).matrix(), (expected * arm1_tool.matrix()).inverse()) < 1e-14);
     // The rotation of a composed chain is a rotation to rounding.
     const Eigen::Matrix3d r = chain.get<World, Tool>(at_seconds(s)).rotation().matrix();
     CHECK(max_abs_diff(r.transpose() * r, Eigen::Matrix3d::Identity()) < 8 * std::numeric_limits<double>::epsilon());
