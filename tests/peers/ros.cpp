@@ -42,7 +42,7 @@ TEST_CASE("ros: the README's conversions") {
   // --- begin README ros ---
   geometry_msgs::TransformStamped msg = rtf::ros::to_msg(T_odom_base, stamp);  // frame ids "Odom", "base_link"
   rtf::ros::StampedTransform<Odom, BaseLink> s = rtf::ros::from_msg<Odom, BaseLink>(msg);  // checks the ids
-  geometry_msgs::Pose pose = rtf::ros::to_pose_msg(s.transform);                          // Base in Odom
+  geometry_msgs::Pose pose = rtf::ros::to_pose_msg(s.transform);                           // Base in Odom
   rtf::Rotation<Odom, BaseLink> R = rtf::ros::from_msg<Odom, BaseLink>(pose.orientation);
   std::array<double, 4> xyzw = R.to_xyzw();  // ROS's order; w >= 0
   // rtf::ros::from_msg<BaseLink, Odom>(msg) throws: the message is base_link in Odom

@@ -208,16 +208,17 @@ TEST_CASE("frame tree: a precomposed lookup is the composition of the path's edg
   // products in the same order as composing the edges by hand.
   Fixture f(8);
   const auto fold = [&] {
-    return f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Arm1>() *
-           f.tree.get<Arm1, Arm2>() * f.tree.get<Arm2, Tool>();
+    return f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Arm1>() * f.tree.get<Arm1, Arm2>() *
+           f.tree.get<Arm2, Tool>();
   };
   CHECK(f.tree.get<World, Tool>() == fold());
   CHECK(f.tree.get<Tool, World>() == fold().inverse());
   // Two frames that meet at the root: (World <- Camera)^-1 (World <- Imu).
   const auto camera_pose = f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Camera>();
-  const auto imu_pose = f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Lidar>() *
-                   f.tree.get<Lidar, Imu>();
-  CHECK(max_abs_diff(f.tree.get<Camera, Imu>().matrix(), (camera_pose.inverse() * imu_pose).matrix()) < lookup_tolerance);
+  const auto imu_pose =
+      f.tree.get<World, Odom>() * f.tree.get<Odom, Base>() * f.tree.get<Base, Lidar>() * f.tree.get<Lidar, Imu>();
+  CHECK(max_abs_diff(f.tree.get<Camera, Imu>().matrix(), (camera_pose.inverse() * imu_pose).matrix()) <
+        lookup_tolerance);
   // An edge set high in the tree moves every frame below it, and none beside it.
   const rtf::Transform<Odom, Base> moved = f.tree.get<Odom, Base>() * rtf::rot_x<Base>(0.7);
   const auto odom_before = f.tree.get<World, Odom>();
@@ -481,12 +482,14 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
   chain.set(arm1_tool);
   for (double s : {1.2, 1.5, 1.9}) {
     Eigen::Matrix4d expected = Eigen::Matrix4d::Identity();
-    for (std::size_t e = 0; e < 3; ++e) expected = expected * eigen_interpolation(poses[e][0], poses[e][1], s - starts[e]);
+    for (std::size_t e = 0; e < 3; ++e)
+      expected = expected * eigen_interpolation(poses[e][0], poses[e][1], s - starts[e]);
     CHECK(max_abs_diff(chain.get<World, Arm1>(at_seconds(s)).matrix(), expected) < 1e-14);
     CHECK(max_abs_diff(chain.get<Odom, Arm1>(at_seconds(s)).matrix(),
                        eigen_interpolation(poses[1][0], poses[1][1], s - starts[1]) *
                            eigen_interpolation(poses[2][0], poses[2][1], s - starts[2])) < 1e-14);
-    CHECK(max_abs_diff(chain.get<Tool, World>(at_seconds(s)).matrix(), (expected * arm1_tool.matrix()).inverse()) < 1e-14);
+    CHECK(max_abs_diff(chain.get<Tool, World>(at_seconds(s)).matrix(), (expected * arm1_tool.matrix()).inverse()) <
+          1e-14);
     // The rotation of a composed chain is a rotation to rounding.
     const Eigen::Matrix3d r = chain.get<World, Tool>(at_seconds(s)).rotation().matrix();
     CHECK(max_abs_diff(r.transpose() * r, Eigen::Matrix3d::Identity()) < 8 * std::numeric_limits<double>::epsilon());

@@ -149,7 +149,7 @@ inline ::ros::Time to_ros_time(TimePoint stamp) {
   constexpr std::int64_t per_second = 1000000000;
   if (ns < 0 || ns / per_second > std::int64_t(std::numeric_limits<std::uint32_t>::max())) {
     rtf::detail::fail("rtf::ros::to_ros_time: " + std::to_string(ns) +
-                 " ns since the epoch is outside ROS 1's time (0 to 2^32 s, unsigned)");
+                      " ns since the epoch is outside ROS 1's time (0 to 2^32 s, unsigned)");
   }
   ::ros::Time t;
   t.sec = static_cast<std::uint32_t>(ns / per_second);

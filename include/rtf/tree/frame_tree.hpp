@@ -205,9 +205,9 @@ class FrameTree {
   template <std::size_t F>
   struct not_precomposed {};
   template <std::size_t F>
-  using precomposed_slot = std::conditional_t<topology::precomposed(F),
-                                              Transform<frame_at<run_top[F]>, frame_at<F>, scalar_type>,
-                                              not_precomposed<F>>;
+  using precomposed_slot =
+      std::conditional_t<topology::precomposed(F), Transform<frame_at<run_top[F]>, frame_at<F>, scalar_type>,
+                         not_precomposed<F>>;
   template <class Indices>
   struct precomposed_poses;
   template <std::size_t... F>
@@ -548,12 +548,12 @@ class FrameTree {
   /// quaternions (as tf2 does) and made a matrix once.
   template <std::size_t G, std::size_t F>
   Transform<frame_at<G>, frame_at<F>, scalar_type> dynamic_run(const std::int64_t* stamp,
-                                                              detail::TreeMiss* miss) const noexcept {
+                                                               detail::TreeMiss* miss) const noexcept {
     detail::Pose<scalar_type> pose = dynamic_pose<G, F>(stamp, miss);
     if constexpr (parents[F] != G) {
       using std::sqrt;
-      const scalar_type norm = sqrt(pose.q[0] * pose.q[0] + pose.q[1] * pose.q[1] + pose.q[2] * pose.q[2] +
-                                    pose.q[3] * pose.q[3]);
+      const scalar_type norm =
+          sqrt(pose.q[0] * pose.q[0] + pose.q[1] * pose.q[1] + pose.q[2] * pose.q[2] + pose.q[3] * pose.q[3]);
       for (scalar_type& c : pose.q) c /= norm;
     }
     const Eigen::Quaternion<scalar_type> q(pose.q[0], pose.q[1], pose.q[2], pose.q[3]);

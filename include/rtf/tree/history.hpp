@@ -241,9 +241,9 @@ class TransformHistory {
         pose = before.pose;
       } else {
         // The offsets from `before` are taken unsigned: exact for any two stamps in order.
-        const double t = static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(before.stamp)) /
-                         static_cast<double>(static_cast<std::uint64_t>(after.stamp) -
-                                             static_cast<std::uint64_t>(before.stamp));
+        const double t =
+            static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(before.stamp)) /
+            static_cast<double>(static_cast<std::uint64_t>(after.stamp) - static_cast<std::uint64_t>(before.stamp));
         pose = interpolate_poses(before.pose, after.pose, t);
       }
     }
@@ -305,16 +305,19 @@ class TransformHistory {
   /// guessed in proportion to the time (an interpolation search: one or two loads); a wrong
   /// guess still narrows the bisection that follows. Values read while a write was under way
   /// give some offset in range, and the seqlock has the read done again.
-  static std::size_t last_at_or_before(const Window& entries, std::size_t size, std::int64_t stamp,
-                                       std::int64_t oldest, std::int64_t newest) noexcept {
+  static std::size_t last_at_or_before(const Window& entries, std::size_t size, std::int64_t stamp, std::int64_t oldest,
+                                       std::int64_t newest) noexcept {
     std::size_t high = size - 1;
     if (stamp >= newest) return high;
     // size >= 2 here, and oldest <= stamp < newest. Unsigned offsets: exact for stamps in order.
-    const double fraction = static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(oldest)) /
-                            static_cast<double>(static_cast<std::uint64_t>(newest) - static_cast<std::uint64_t>(oldest));
+    const double fraction =
+        static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(oldest)) /
+        static_cast<double>(static_cast<std::uint64_t>(newest) - static_cast<std::uint64_t>(oldest));
     const double scaled = fraction * static_cast<double>(high);
     // !(scaled >= 0) also catches the NaN of a torn read; the guess stays below high.
-    const std::size_t guess = !(scaled >= 0.0) ? 0 : scaled >= static_cast<double>(high - 1) ? high - 1 : static_cast<std::size_t>(scaled);
+    const std::size_t guess = !(scaled >= 0.0)                          ? 0
+                              : scaled >= static_cast<double>(high - 1) ? high - 1
+                                                                        : static_cast<std::size_t>(scaled);
     std::size_t low = 0;  // entries.stamp(low) <= stamp < entries.stamp(high)
     if (entries.stamp(guess) <= stamp) {
       if (entries.stamp(guess + 1) > stamp) return guess;
