@@ -61,10 +61,11 @@ endif()
 file(GLOB_RECURSE _rtf_headers CONFIGURE_DEPENDS
   RELATIVE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/include/rtf/*.hpp")
 # The optional headers need a library rtf itself does not (rtf/ceres.hpp: Ceres;
-# rtf/interop/ros.hpp: ROS's geometry_msgs; rtf/fmt.hpp: fmt); they are installed with the
-# others but left out of the self-containment check, which their own tests make where the
-# library is found.
-set(_rtf_optional_headers include/rtf/ceres.hpp include/rtf/interop/ros.hpp include/rtf/fmt.hpp)
+# rtf/interop/ros.hpp: ROS's geometry_msgs; rtf/interop/opencv.hpp: OpenCV; rtf/fmt.hpp: fmt);
+# they are installed with the others but left out of the self-containment check, which their
+# own tests make where the library is found.
+set(_rtf_optional_headers include/rtf/ceres.hpp include/rtf/interop/ros.hpp include/rtf/interop/opencv.hpp
+  include/rtf/fmt.hpp)
 list(REMOVE_ITEM _rtf_headers ${_rtf_optional_headers})
 target_sources(rtf INTERFACE
   FILE_SET HEADERS

@@ -1,8 +1,8 @@
 # rtf against the peer libraries its users come from, on the same inputs, when they are
 # installed: KDL (Debian/Ubuntu: liborocos-kdl-dev) for the Denavit-Hartenberg links and
 # chains, tf2 (libtf2-dev) for the frame trees, geometry_msgs (libgeometry-msgs-dev) for the
-# ROS conversions, fmt (libfmt-dev) for the formatters. Without the peer its check is not
-# built, and configuring says so.
+# ROS conversions, fmt (libfmt-dev) for the formatters, OpenCV (libopencv-dev) for its
+# arrays. Without the peer its check is not built, and configuring says so.
 find_package(orocos_kdl CONFIG QUIET)
 find_path(RTF_KDL_INCLUDE_DIR kdl/chainfksolverpos_recursive.hpp HINTS ${orocos_kdl_INCLUDE_DIRS})
 find_library(RTF_KDL_LIBRARY NAMES orocos-kdl)
@@ -51,4 +51,15 @@ if(fmt_FOUND)
   catch_discover_tests(rtf_fmt_tests)
 else()
   message(STATUS "rtf: fmt not found (libfmt-dev); the tests of rtf/fmt.hpp are skipped")
+endif()
+
+# rtf/interop/opencv.hpp against OpenCV's calib3d (libopencv-dev).
+find_package(OpenCV QUIET COMPONENTS core calib3d)
+if(OpenCV_FOUND)
+  add_executable(rtf_opencv_tests opencv.cpp)
+  target_include_directories(rtf_opencv_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(rtf_opencv_tests PRIVATE rtf_test_support ${OpenCV_LIBS})
+  catch_discover_tests(rtf_opencv_tests)
+else()
+  message(STATUS "rtf: OpenCV not found (libopencv-dev); the tests of rtf/interop/opencv.hpp are skipped")
 endif()

@@ -1,0 +1,177 @@
+// rtf/interop/opencv.hpp: rtf's transforms and cameras to and from the arrays OpenCV's calib3d
+// takes and returns: (rvec, tvec) poses and (cameraMatrix, distCoeffs) cameras.
+//
+//   cv::solvePnP(object_points, image_points, K, dist, rvec, tvec);
+//   rtf::Transform<Camera, World> T = rtf::opencv::from_rvec_tvec<Camera, World>(rvec, tvec);
+//   auto camera = rtf::opencv::camera_from<Camera, World>(K, dist, rvec, tvec);  // radial-tangential
+//   cv::projectPoints(points, rtf::opencv::rvec_of(T), rtf::opencv::tvec_of(T),
+//                     rtf::opencv::camera_matrix_of(camera.intrinsics()),
+//                     rtf::opencv::dist_coeffs_of(camera.distortion()), pixels);
+//
+// OpenCV's pose (rvec, tvec) maps world coordinates into the camera's, x_cam = R(rvec) x + tvec:
+// a Transform<Camera, World>, rvec its rotation vector (cv::Rodrigues). Optional: include it only
+// with OpenCV on the include path; rtf.hpp does not.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <string>
+
+#include "rtf/camera/camera.hpp"
+#include "rtf/camera/distortion.hpp"
+#include "rtf/camera/intrinsics.hpp"
+#include "rtf/error.hpp"
+#include "rtf/transform.hpp"
+
+namespace rtf {
+namespace detail {
+/// The three numbers of an OpenCV vector given as a cv::Mat: 3x1 or 1x3, of doubles or floats.
+inline Eigen::Vector3d opencv_vector3(const ::cv::Mat& m, const char* what) {
+  if (m.total() != 3 || (m.rows != 1 && m.cols != 1) || m.channels() != 1 ||
+      (m.depth() != CV_64F && m.depth() != CV_32F)) {
+    fail(std::string("rtf::opencv: ") + what + " must be a 3x1 or 1x3 array of doubles or floats, not " +
+         std::to_string(m.rows) + "x" + std::to_string(m.cols) + " with " + std::to_string(m.channels()) +
+         " channels of depth " + std::to_string(m.depth()));
+  }
+  ::cv::Mat doubles;
+  m.convertTo(doubles, CV_64F);
+  const double* p = doubles.ptr<double>();
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+}  // namespace detail
+
+namespace opencv {
+
+/// OpenCV's pose (rvec, tvec) as Transform<To, From>: x_To = R(rvec) x_From + tvec. For a
+/// camera from solvePnP or calibrateCamera, To is the camera and From the world (or the board).
+template <class To, class From>
+Transform<To, From> from_rvec_tvec(const ::cv::Vec3d& rvec, const ::cv::Vec3d& tvec) {
+  return Transform<To, From>(Rotation<To, From>::from_rotation_vector(Eigen::Vector3d(rvec[0], rvec[1], rvec[2])),
+                             Vector<To>(tvec[0], tvec[1], tvec[2]));
+}
+
+/// The same from cv::Mat, as solvePnP writes them into cv::Mat outputs (3x1 or 1x3, double or float).
+template <class To, class From>
+Transform<To, From> from_rvec_tvec(const ::cv::Mat& rvec, const ::cv::Mat& tvec) {
+  const Eigen::Vector3d r = detail::opencv_vector3(rvec, "rvec"), t = detail::opencv_vector3(tvec, "tvec");
+  return from_rvec_tvec<To, From>(::cv::Vec3d(r.x(), r.y(), r.z()), ::cv::Vec3d(t.x(), t.y(), t.z()));
+}
+
+/// The rotation vector of t's rotation (angle in [0, pi]), OpenCV's rvec.
+template <class To, class From, class Scalar>
+::cv::Vec3d rvec_of(const Transform<To, From, Scalar>& t) {
+  const auto r = t.rotation().to_rotation_vector();
+  return ::cv::Vec3d(static_cast<double>(r.x()), static_cast<double>(r.y()), static_cast<double>(r.z()));
+}
+
+/// t's translation, OpenCV's tvec.
+template <class To, class From, class Scalar>
+::cv::Vec3d tvec_of(const Transform<To, From, Scalar>& t) {
+  const auto& d = t.translation();
+  return ::cv::Vec3d(static_cast<double>(d.x()), static_cast<double>(d.y()), static_cast<double>(d.z()));
+}
+
+/// Intrinsics from OpenCV's cameraMatrix [fx 0 cx; 0 fy cy; 0 0 1] (3x3, double or float). A
+/// non-zero K(0, 1) is refused: OpenCV's projections read fx, fy, cx, cy and ignore it, so a
+/// camera with that skew would not project as cv::projectPoints does.
+inline Intrinsics<double> intrinsics_from(const ::cv::Mat& camera_matrix) {
+  if (camera_matrix.rows != 3 || camera_matrix.cols != 3 || camera_matrix.channels() != 1 ||
+      (camera_matrix.depth() != CV_64F && camera_matrix.depth() != CV_32F)) {
+    detail::fail("rtf::opencv: cameraMatrix must be 3x3 of doubles or floats, not " +
+                 std::to_string(camera_matrix.rows) + "x" + std::to_string(camera_matrix.cols));
+  }
+  ::cv::Mat k;
+  camera_matrix.convertTo(k, CV_64F);
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = k.at<double>(i, j);
+  }
+  if (m(0, 1) != 0.0) {
+    detail::fail(
+        "rtf::opencv: cameraMatrix(0, 1) = " + std::to_string(m(0, 1)) +
+        " is a skew, which OpenCV's projections ignore; give it as 0 (or build rtf::Intrinsics with its skew)");
+  }
+  return Intrinsics<double>::from_matrix(m);
+}
+
+/// OpenCV's cameraMatrix of k (its skew, which OpenCV's projections ignore, in K(0, 1)).
+template <class Scalar>
+::cv::Matx33d camera_matrix_of(const Intrinsics<Scalar>& k) {
+  return ::cv::Matx33d(double(k.fx()), double(k.skew()), double(k.cx()), 0, double(k.fy()), double(k.cy()), 0, 0, 1);
+}
+
+/// The radial-tangential model of OpenCV's distCoeffs (k1, k2, p1, p2[, k3]): 0, 4 or 5 numbers,
+/// as cv::projectPoints reads them. The longer forms (8: the rational model's k4..k6, 12: thin
+/// prism, 14: tilt) hold coefficients this model lacks: rtf::InvalidArgument says so, unless
+/// those are all zero (calibrateCamera writes zeros for what it did not fit).
+inline RadialTangential<double> radial_tangential_from(const ::cv::Mat& dist_coeffs) {
+  ::cv::Mat d;
+  if (!dist_coeffs.empty()) {
+    if ((dist_coeffs.rows != 1 && dist_coeffs.cols != 1) || dist_coeffs.channels() != 1 ||
+        (dist_coeffs.depth() != CV_64F && dist_coeffs.depth() != CV_32F)) {
+      detail::fail("rtf::opencv: distCoeffs must be a row or a column of doubles or floats");
+    }
+    dist_coeffs.convertTo(d, CV_64F);
+  }
+  const std::size_t n = d.total();
+  if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
+    detail::fail("rtf::opencv: distCoeffs has " + std::to_string(n) + " coefficients; OpenCV reads 4, 5, 8, 12 or 14");
+  }
+  const double* c = n > 0 ? d.ptr<double>() : nullptr;
+  for (std::size_t i = 5; i < n; ++i) {
+    if (c[i] != 0.0) {
+      detail::fail("rtf::opencv: distCoeffs has " + std::to_string(n) + " coefficients and coefficient " +
+                   std::to_string(i) +
+                   " (of k4 k5 k6 s1 s2 s3 s4 taux tauy) is not zero: rtf's radial-tangential model is k1 k2 p1 "
+                   "p2 k3");
+    }
+  }
+  RadialTangential<double> model;
+  if (n >= 4) model = {c[0], c[1], c[2], c[3], n >= 5 ? c[4] : 0.0};
+  return model;
+}
+
+/// The fisheye model of cv::fisheye's D (k1, k2, k3, k4): exactly four numbers.
+inline Fisheye<double> fisheye_from(const ::cv::Mat& d) {
+  if (d.total() != 4 || (d.rows != 1 && d.cols != 1) || d.channels() != 1 ||
+      (d.depth() != CV_64F && d.depth() != CV_32F)) {
+    detail::fail("rtf::opencv: cv::fisheye's D must be 4 doubles or floats (k1, k2, k3, k4), not " +
+                 std::to_string(d.total()));
+  }
+  ::cv::Mat c;
+  d.convertTo(c, CV_64F);
+  const double* k = c.ptr<double>();
+  return Fisheye<double>{k[0], k[1], k[2], k[3]};
+}
+
+/// OpenCV's distCoeffs of a radial-tangential model: (k1, k2, p1, p2, k3).
+template <class Scalar>
+::cv::Mat dist_coeffs_of(const RadialTangential<Scalar>& d) {
+  return (::cv::Mat_<double>(1, 5) << double(d.k1), double(d.k2), double(d.p1), double(d.p2), double(d.k3));
+}
+/// cv::fisheye's D of a fisheye model: (k1, k2, k3, k4).
+template <class Scalar>
+::cv::Mat dist_coeffs_of(const Fisheye<Scalar>& d) {
+  return (::cv::Mat_<double>(1, 4) << double(d.k1), double(d.k2), double(d.k3), double(d.k4));
+}
+
+/// The camera of OpenCV's (cameraMatrix, distCoeffs, rvec, tvec), as cv::projectPoints takes
+/// them: Camera<Cam, World> with the radial-tangential model.
+template <class Cam, class World>
+Camera<Cam, World, double, RadialTangential<double>> camera_from(const ::cv::Mat& camera_matrix,
+                                                                 const ::cv::Mat& dist_coeffs, const ::cv::Mat& rvec,
+                                                                 const ::cv::Mat& tvec) {
+  return Camera<Cam, World, double, RadialTangential<double>>(
+      intrinsics_from(camera_matrix), from_rvec_tvec<Cam, World>(rvec, tvec), radial_tangential_from(dist_coeffs));
+}
+
+/// The camera of cv::fisheye's (K, D, rvec, tvec): Camera<Cam, World> with the fisheye model.
+template <class Cam, class World>
+Camera<Cam, World, double, Fisheye<double>> fisheye_camera_from(const ::cv::Mat& camera_matrix, const ::cv::Mat& d,
+                                                                const ::cv::Mat& rvec, const ::cv::Mat& tvec) {
+  return Camera<Cam, World, double, Fisheye<double>>(intrinsics_from(camera_matrix),
+                                                     from_rvec_tvec<Cam, World>(rvec, tvec), fisheye_from(d));
+}
+
+}  // namespace opencv
+}  // namespace rtf
