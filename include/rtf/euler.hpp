@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <ostream>
 
 namespace rtf {
 
@@ -68,5 +69,16 @@ struct EulerAngles {
   bool gimbal_lock;
   EulerLock lock;
 };
+
+/// Prints e.g. "EulerAngles(0.1, 0.2, 0.3 rad)", and in gimbal lock which combination is
+/// determined: "EulerAngles(0.5, 1.5708, 0 rad; gimbal lock: only a1 + a3 determined)".
+template <class Scalar>
+std::ostream& operator<<(std::ostream& os, const EulerAngles<Scalar>& e) {
+  os << "EulerAngles(" << e.angles[0] << ", " << e.angles[1] << ", " << e.angles[2] << " rad";
+  if (e.gimbal_lock) {
+    os << "; gimbal lock: only a1 " << (e.lock == EulerLock::difference ? "-" : "+") << " a3 determined";
+  }
+  return os << ")";
+}
 
 }  // namespace rtf

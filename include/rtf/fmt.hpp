@@ -27,7 +27,11 @@ struct formatter<rtf::Vector2<F, S>> : ostream_formatter {};
 template <class F, class S>
 struct formatter<rtf::Points<F, S>> : ostream_formatter {};
 
-// Rotations, transforms and their tangents.
+// Rotations, their parameters, transforms and their tangents.
+template <class S>
+struct formatter<rtf::AxisAngle<S>> : ostream_formatter {};
+template <class S>
+struct formatter<rtf::EulerAngles<S>> : ostream_formatter {};
 template <class To, class From, class S>
 struct formatter<rtf::Rotation<To, From, S>> : ostream_formatter {};
 template <class To, class From, class S>

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "rtf/detail/space.hpp"
 #include "rtf/frame.hpp"
@@ -294,6 +295,10 @@ class Points {
   /// From a 3xN Eigen matrix whose columns are coordinates in F.
   template <class Derived>
   explicit Points(const Eigen::MatrixBase<Derived>& p) : p_(p) {}
+  /// The points of a vector, in its order.
+  explicit Points(const std::vector<Point<F, Scalar>>& points) : p_(3, static_cast<Eigen::Index>(points.size())) {
+    for (std::size_t i = 0; i < points.size(); ++i) p_.col(static_cast<Eigen::Index>(i)) = points[i].eigen();
+  }
   explicit Points(eigen_type&& p) noexcept : p_(std::move(p)) {}
   template <class OtherF, class OtherScalar>
   Points(const Points<OtherF, OtherScalar>&) {
@@ -450,9 +455,15 @@ template <class F, class S>
 bool operator!=(const Points<F, S>& a, const Points<F, S>& b) {
   return !(a == b);
 }
+/// Prints e.g. "Points<Body>[2]((1, 2, 3), (4, 5, 6))": the count, then every point.
 template <class F, class S>
 std::ostream& operator<<(std::ostream& os, const Points<F, S>& p) {
-  return os << "Points<" << frame_name<F>() << ">[" << p.size() << "]";
+  os << "Points<" << frame_name<F>() << ">[" << p.size() << "](";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto c = p.eigen().col(static_cast<Eigen::Index>(i));
+    os << (i > 0 ? ", (" : "(") << c(0) << ", " << c(1) << ", " << c(2) << ")";
+  }
+  return os << ")";
 }
 
 }  // namespace rtf

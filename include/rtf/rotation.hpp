@@ -400,6 +400,13 @@ RotationVector<F, S> log(const Rotation<F, F, S>& r) {
   return r.log();
 }
 
+/// Prints e.g. "AxisAngle(axis (0, 0, 1), 0.5 rad)".
+template <class S>
+std::ostream& operator<<(std::ostream& os, const AxisAngle<S>& a) {
+  return os << "AxisAngle(axis (" << a.axis.x() << ", " << a.axis.y() << ", " << a.axis.z() << "), " << a.angle
+            << " rad)";
+}
+
 /// Prints "Rotation<To, From>" and the matrix.
 template <class To, class From, class S>
 std::ostream& operator<<(std::ostream& os, const Rotation<To, From, S>& r) {

@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "catch.hpp"
 #include "rtf_test.hpp"
@@ -39,6 +40,7 @@ TEST_CASE("fmt: points, vectors and batches print as operator<< prints them") {
   check_format(rtf::Point2<World>(1, 2));
   check_format(rtf::Vector2<World>(3, 4));
   check_format(rtf::Points<Body>(5));
+  check_format(rtf::Points<Body>(std::vector<rtf::Point<Body>>{rtf::Point<Body>(1, 2, 3), rtf::Point<Body>(4, 5, 6)}));
   CHECK(fmt::format("{}", rtf::Point<Camera, float>(0.5f, 1, 2)) == "Point<Camera>(0.5, 1, 2)");
 }
 
@@ -46,6 +48,8 @@ TEST_CASE("fmt: rotations, transforms, tangents and Jacobians print as operator<
   std::mt19937_64 rng(70);
   const Eigen::Isometry3d pose = random_isometry(rng);
   check_format(rtf::Rotation<World, Body>(pose.linear()));
+  check_format(rtf::Rotation<World, Body>(pose.linear()).to_axis_angle());
+  check_format(rtf::Rotation<World, Body>(pose.linear()).to_euler<rtf::rpy>());
   check_format(rtf::Rotation2<World, Body>::exp(0.25));
   check_format(rtf::Transform<World, Body>(pose));
   check_format(rtf::trans<World>(2.0, 0.0));

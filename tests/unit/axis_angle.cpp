@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <vector>
 
 #include "catch.hpp"
@@ -192,4 +193,10 @@ TEST_CASE("axis_angle: bad input to the checked factories is an error, exp propa
   CHECK_THROWS_AS(R::from_axis_angle(Eigen::Vector3d::UnitX(), inf), rtf::InvalidArgument);
   CHECK_THROWS_WITH(R::from_rotation_vector(Eigen::Vector3d(0, inf, 0)), ContainsSubstring("NaN or Inf"));
   CHECK(R::from_rotation_vector_unchecked(Eigen::Vector3d(nan, 0, 0)).matrix().array().isNaN().any());
+}
+
+TEST_CASE("axis_angle: an axis and angle print with their unit") {
+  std::ostringstream os;
+  os << rtf::Rotation<World, Body>::from_axis_angle(Eigen::Vector3d(0, 0, 1), 0.5).to_axis_angle();
+  CHECK(os.str() == "AxisAngle(axis (0, 0, 1), 0.5 rad)");
 }

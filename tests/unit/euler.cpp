@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -276,4 +277,19 @@ TEST_CASE("euler: NaN or Inf angles are rejected") {
   CHECK_THROWS_AS(R::from_euler<rtf::rpy>(nan, 0, 0), rtf::InvalidArgument);
   CHECK_THROWS_AS(R::from_euler<rtf::euler_zyz>(0, std::numeric_limits<double>::infinity(), 0), rtf::InvalidArgument);
   CHECK_THROWS_AS(R::from_euler<rtf::rpy>(std::array<double, 3>{0, 0, nan}), rtf::InvalidArgument);
+}
+
+TEST_CASE("euler: the angles print in their order, with the lock when there is one") {
+  std::ostringstream os;
+  os << R::from_euler<rtf::rpy>(0.1, 0.2, 0.3).to_euler<rtf::rpy>();
+  CHECK(os.str() == "EulerAngles(0.1, 0.2, 0.3 rad)");
+  // Pitch at +pi/2: roll and yaw turn about the same axis, only roll - yaw is determined
+  // (the lock says which).
+  const auto locked = R::from_euler<rtf::rpy>(0.5, pi / 2, 0.0).to_euler<rtf::rpy>();
+  REQUIRE(locked.gimbal_lock);
+  std::ostringstream lock_text;
+  lock_text << locked;
+  CHECK(lock_text.str().find(locked.lock == rtf::EulerLock::difference
+                                 ? "only a1 - a3 determined"
+                                 : "only a1 + a3 determined") != std::string::npos);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <type_traits>
+#include <vector>
 
 #include "catch.hpp"
 #include "rtf_test.hpp"
@@ -99,8 +100,22 @@ TEST_CASE("point: a batch holds its points as the columns of a 3xN matrix") {
 
 TEST_CASE("point: printing names the frame") {
   std::ostringstream os;
-  os << rtf::Point<Camera>(1, 2, 3) << " " << rtf::Vector<World>(0, 0, 1) << " " << rtf::Points<Body>(5);
-  CHECK(os.str() == "Point<Camera>(1, 2, 3) Vector<World>(0, 0, 1) Points<Body>[5]");
+  os << rtf::Point<Camera>(1, 2, 3) << " " << rtf::Vector<World>(0, 0, 1) << " " << rtf::Points<Body>(2) << " "
+     << rtf::Points<Body>();
+  CHECK(os.str() ==
+        "Point<Camera>(1, 2, 3) Vector<World>(0, 0, 1) Points<Body>[2]((0, 0, 0), (0, 0, 0)) Points<Body>[0]()");
+}
+
+TEST_CASE("point: a batch from a vector of points keeps their order, and prints them") {
+  const std::vector<rtf::Point<Camera>> points = {rtf::Point<Camera>(1, 2, 3), rtf::Point<Camera>(4, 5, 6.5)};
+  const rtf::Points<Camera> batch(points);
+  REQUIRE(batch.size() == 2);
+  CHECK(batch[0] == points[0]);
+  CHECK(batch[1] == points[1]);
+  std::ostringstream os;
+  os << batch;
+  CHECK(os.str() == "Points<Camera>[2]((1, 2, 3), (4, 5, 6.5))");
+  CHECK(rtf::Points<Camera>(std::vector<rtf::Point<Camera>>()).empty());
 }
 
 TEST_CASE("point: frame tags cost no storage") {
