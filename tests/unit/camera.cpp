@@ -103,6 +103,23 @@ TEST_CASE("camera: points behind the camera get NaN pixels and are counted inval
   CHECK(camera.project(xyz.data(), 0, uv.data()) == 0);
 }
 
+TEST_CASE("camera: a vector of points projects point by point, in its order, with the same bits") {
+  Random random;
+  const Cam camera = random_camera(random);
+  const rtf::Point<World> behind = camera.pose() * rtf::Point<Camera>(0.1, 0.2, -1.0);
+  const std::vector<rtf::Point<World>> points{point_in_front(random, camera), behind, point_in_front(random, camera)};
+  const std::vector<rtf::Pixel<double>> pixels = camera.project(points);
+  REQUIRE(pixels.size() == 3);
+  for (std::size_t i : {0u, 2u}) {
+    const rtf::Pixel<double> one = camera.project(points[i]);
+    CHECK((pixels[i].u() == one.u() && pixels[i].v() == one.v()));
+  }
+  CHECK_FALSE(pixels[1].is_valid());
+  const rtf::Pixels<double> batch = camera.project(rtf::Points<World>(points));
+  CHECK((batch[0].u() == pixels[0].u() && batch[2].v() == pixels[2].v()));
+  CHECK(camera.project(std::vector<rtf::Point<World>>()).empty());
+}
+
 TEST_CASE("camera: backproject and ray invert the projection") {
   Random random;
   for (int i = 0; i < 200; ++i) {

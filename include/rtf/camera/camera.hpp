@@ -12,6 +12,7 @@
 #include <ostream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "rtf/camera/detail/project_point.hpp"
 #include "rtf/camera/distortion.hpp"
@@ -321,6 +322,14 @@ class Camera {
     const Pixel<Scalar> px = project(p);
     if (!px.is_valid()) return std::nullopt;
     return px;
+  }
+  /// The pixels of a vector of points, in its order (NaN for points without an image), point
+  /// by point: the bits of every other call; a Points batch takes the faster kernel below.
+  std::vector<Pixel<Scalar>> project(const std::vector<Point<World, Scalar>>& points) const {
+    std::vector<Pixel<Scalar>> pixels;
+    pixels.reserve(points.size());
+    for (const Point<World, Scalar>& p : points) pixels.push_back(project(p));
+    return pixels;
   }
   /// The pixels of a batch (NaN for points without an image), by the interleaved kernel
   /// below. Needs <rtf/camera/batched.hpp>.
