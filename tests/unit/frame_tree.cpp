@@ -497,3 +497,33 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
   CHECK_FALSE(chain.try_get<World, Arm1>(at_seconds(1.1)));  // before Odom -> Base's history
   CHECK(chain.latest_common_time<World, Tool>() == at_seconds(1.9));
 }
+
+TEST_CASE("frame tree: the bracket of a stamp is found however irregular the stamps") {
+  // 600 entries with gaps from 1 ns to 10 ms, some bursts, some pauses: the proportional
+  // guess is often wrong and the bisection must finish the search. Entry i is a translation
+  // by i along x, so an interpolated x tells which two entries were used, and where.
+  using Track = rtf::FrameTree<rtf::DynamicEdge<World, Base>>;
+  Track track(rtf::History{1024, std::chrono::seconds(0)});
+  std::mt19937_64 rng(56);
+  std::uniform_int_distribution<std::int64_t> gap(1, 10000000);
+  std::vector<std::int64_t> stamps;
+  std::int64_t ns = 1000;
+  for (int i = 0; i < 600; ++i) {
+    ns += i % 97 < 50 ? gap(rng) / 10000 + 1 : gap(rng);  // bursts of near-equal stamps, then pauses
+    stamps.push_back(ns);
+    REQUIRE(track.set(
+        rtf::Transform<World, Base>(rtf::Rotation<World, Base>::identity(), rtf::Vector<World>(double(i), 0, 0)),
+        rtf::TimePoint(std::chrono::nanoseconds(ns))));
+  }
+  std::uniform_int_distribution<std::size_t> entry(0, stamps.size() - 2);
+  for (int q = 0; q < 5000; ++q) {
+    const std::size_t i = entry(rng);
+    const std::int64_t span = stamps[i + 1] - stamps[i];
+    const std::int64_t at = stamps[i] + std::uniform_int_distribution<std::int64_t>(0, span - 1)(rng);
+    const double x = track.get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(at))).translation().x();
+    CHECK(std::abs(x - (double(i) + double(at - stamps[i]) / double(span))) < 1e-12);
+  }
+  // The newest and the oldest stamps are entries, not interpolations.
+  CHECK(track.get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(stamps.back()))).translation().x() == 599.0);
+  CHECK(track.get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(stamps.front()))).translation().x() == 0.0);
+}
