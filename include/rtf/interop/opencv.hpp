@@ -25,16 +25,27 @@
 
 namespace rtf {
 namespace detail {
+/// Whether m holds plain numbers rtf reads: one channel of doubles or floats.
+inline bool opencv_real(const ::cv::Mat& m) noexcept {
+  return m.channels() == 1 && (m.depth() == CV_64F || m.depth() == CV_32F);
+}
+/// Whether m is a row or a column of such numbers.
+inline bool opencv_real_vector(const ::cv::Mat& m) noexcept { return (m.rows == 1 || m.cols == 1) && opencv_real(m); }
+/// m's numbers as doubles, in order.
+inline ::cv::Mat opencv_doubles(const ::cv::Mat& m) {
+  ::cv::Mat doubles;
+  m.convertTo(doubles, CV_64F);
+  return doubles;
+}
+
 /// The three numbers of an OpenCV vector given as a cv::Mat: 3x1 or 1x3, of doubles or floats.
 inline Eigen::Vector3d opencv_vector3(const ::cv::Mat& m, const char* what) {
-  if (m.total() != 3 || (m.rows != 1 && m.cols != 1) || m.channels() != 1 ||
-      (m.depth() != CV_64F && m.depth() != CV_32F)) {
+  if (m.total() != 3 || !opencv_real_vector(m)) {
     fail(std::string("rtf::opencv: ") + what + " must be a 3x1 or 1x3 array of doubles or floats, not " +
          std::to_string(m.rows) + "x" + std::to_string(m.cols) + " with " + std::to_string(m.channels()) +
          " channels of depth " + std::to_string(m.depth()));
   }
-  ::cv::Mat doubles;
-  m.convertTo(doubles, CV_64F);
+  const ::cv::Mat doubles = opencv_doubles(m);
   const double* p = doubles.ptr<double>();
   return Eigen::Vector3d(p[0], p[1], p[2]);
 }
@@ -75,13 +86,11 @@ template <class To, class From, class Scalar>
 /// non-zero K(0, 1) is refused: OpenCV's projections read fx, fy, cx, cy and ignore it, so a
 /// camera with that skew would not project as cv::projectPoints does.
 inline Intrinsics<double> intrinsics_from(const ::cv::Mat& camera_matrix) {
-  if (camera_matrix.rows != 3 || camera_matrix.cols != 3 || camera_matrix.channels() != 1 ||
-      (camera_matrix.depth() != CV_64F && camera_matrix.depth() != CV_32F)) {
+  if (camera_matrix.rows != 3 || camera_matrix.cols != 3 || !detail::opencv_real(camera_matrix)) {
     detail::fail("rtf::opencv: cameraMatrix must be 3x3 of doubles or floats, not " +
                  std::to_string(camera_matrix.rows) + "x" + std::to_string(camera_matrix.cols));
   }
-  ::cv::Mat k;
-  camera_matrix.convertTo(k, CV_64F);
+  const ::cv::Mat k = detail::opencv_doubles(camera_matrix);
   Eigen::Matrix3d m;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m(i, j) = k.at<double>(i, j);
@@ -107,11 +116,10 @@ template <class Scalar>
 inline RadialTangential<double> radial_tangential_from(const ::cv::Mat& dist_coeffs) {
   ::cv::Mat d;
   if (!dist_coeffs.empty()) {
-    if ((dist_coeffs.rows != 1 && dist_coeffs.cols != 1) || dist_coeffs.channels() != 1 ||
-        (dist_coeffs.depth() != CV_64F && dist_coeffs.depth() != CV_32F)) {
+    if (!detail::opencv_real_vector(dist_coeffs)) {
       detail::fail("rtf::opencv: distCoeffs must be a row or a column of doubles or floats");
     }
-    dist_coeffs.convertTo(d, CV_64F);
+    d = detail::opencv_doubles(dist_coeffs);
   }
   const std::size_t n = d.total();
   if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
@@ -133,13 +141,11 @@ inline RadialTangential<double> radial_tangential_from(const ::cv::Mat& dist_coe
 
 /// The fisheye model of cv::fisheye's D (k1, k2, k3, k4): exactly four numbers.
 inline Fisheye<double> fisheye_from(const ::cv::Mat& d) {
-  if (d.total() != 4 || (d.rows != 1 && d.cols != 1) || d.channels() != 1 ||
-      (d.depth() != CV_64F && d.depth() != CV_32F)) {
+  if (d.total() != 4 || !detail::opencv_real_vector(d)) {
     detail::fail("rtf::opencv: cv::fisheye's D must be 4 doubles or floats (k1, k2, k3, k4), not " +
                  std::to_string(d.total()));
   }
-  ::cv::Mat c;
-  d.convertTo(c, CV_64F);
+  const ::cv::Mat c = detail::opencv_doubles(d);
   const double* k = c.ptr<double>();
   return Fisheye<double>{k[0], k[1], k[2], k[3]};
 }

@@ -201,7 +201,6 @@ class FrameTree {
   static constexpr auto edge_of = topology::edge_of;
   static constexpr auto run_top = topology::run_top;
 
-  static constexpr bool precomposed(std::size_t f) noexcept { return topology::precomposed(f); }
   template <std::size_t F>
   struct not_precomposed {};
   template <std::size_t F>
@@ -409,7 +408,7 @@ class FrameTree {
   }
   template <std::size_t F, std::size_t... Changed>
   void recompose_frame() noexcept {
-    if constexpr (precomposed(F) && (shape.run_passes(F, Changed, run_top[F]) || ...)) {
+    if constexpr (topology::precomposed(F) && (shape.run_passes(F, Changed, run_top[F]) || ...)) {
       std::get<F>(precomposed_) = from_run_top<parents[F]>() * std::get<edge_of[F]>(edges_);
     }
   }
@@ -417,7 +416,7 @@ class FrameTree {
   /// The pose of frame F, a frame of a static run, in its run's top.
   template <std::size_t F>
   const Transform<frame_at<run_top[F]>, frame_at<F>, scalar_type>& from_run_top() const noexcept {
-    if constexpr (precomposed(F)) {
+    if constexpr (topology::precomposed(F)) {
       return std::get<F>(precomposed_);
     } else {
       return std::get<edge_of[F]>(edges_);

@@ -240,10 +240,7 @@ class TransformHistory {
       if (exact || after.stamp <= before.stamp) {
         pose = before.pose;
       } else {
-        // The offsets from `before` are taken unsigned: exact for any two stamps in order.
-        const double t =
-            static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(before.stamp)) /
-            static_cast<double>(static_cast<std::uint64_t>(after.stamp) - static_cast<std::uint64_t>(before.stamp));
+        const double t = elapsed(before.stamp, stamp) / elapsed(before.stamp, after.stamp);
         pose = interpolate_poses(before.pose, after.pose, t);
       }
     }
@@ -300,6 +297,12 @@ class TransformHistory {
     }
   }
 
+  /// The nanoseconds from stamp `from` to a later one, `to`, taken unsigned: exact for any
+  /// two stamps in order, where the signed difference could overflow.
+  static double elapsed(std::int64_t from, std::int64_t to) noexcept {
+    return static_cast<double>(static_cast<std::uint64_t>(to) - static_cast<std::uint64_t>(from));
+  }
+
   /// The offset of the last entry stamped at or before `stamp`, between the oldest entry's
   /// stamp and the newest's. Entries mostly come at a steady rate, so the offset is first
   /// guessed in proportion to the time (an interpolation search: one or two loads); a wrong
@@ -309,10 +312,8 @@ class TransformHistory {
                                        std::int64_t newest) noexcept {
     std::size_t high = size - 1;
     if (stamp >= newest) return high;
-    // size >= 2 here, and oldest <= stamp < newest. Unsigned offsets: exact for stamps in order.
-    const double fraction =
-        static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(oldest)) /
-        static_cast<double>(static_cast<std::uint64_t>(newest) - static_cast<std::uint64_t>(oldest));
+    // size >= 2 here, and oldest <= stamp < newest.
+    const double fraction = elapsed(oldest, stamp) / elapsed(oldest, newest);
     const double scaled = fraction * static_cast<double>(high);
     // !(scaled >= 0) also catches the NaN of a torn read; the guess stays below high.
     const std::size_t guess = !(scaled >= 0.0)                          ? 0
