@@ -36,7 +36,7 @@ using rtf_bench::World;
 // outputs: blocks (uv 2, J_pixel_point 6, J_pixel_pose 12 per point) and planes.
 template <class S, class Lens>
 struct Scene : rtf_bench::Points<S> {
-  rtf::Camera<Cam, World, S, Lens> camera = rtf_bench::typical_camera<S, Lens>();
+  rtf::Camera<Cam, World, rtf::camera_model_t<Lens>> camera = rtf_bench::typical_camera<S, Lens>();
   std::vector<S> uv, point, pose;
   explicit Scene(std::size_t n) : rtf_bench::Points<S>(n), uv(2 * n), point(6 * n), pose(12 * n) {}
 };

@@ -40,7 +40,7 @@ using rtf_bench::World;
 
 template <class S, class Lens = rtf::NoDistortion<S>>
 struct Scene : rtf_bench::Points<S> {
-  rtf::Camera<Cam, World, S, Lens> camera = rtf_bench::typical_camera<S, Lens>();
+  rtf::Camera<Cam, World, rtf::camera_model_t<Lens>> camera = rtf_bench::typical_camera<S, Lens>();
   std::vector<S> uv, u, v;
   explicit Scene(std::size_t n, S scale = S(1)) : rtf_bench::Points<S>(n, scale), uv(2 * n), u(n), v(n) {}
 };
@@ -219,8 +219,10 @@ void eigen_one_liner(benchmark::State& state) {
 struct OpenCvCamera {
   cv::Mat rvec, tvec, k, distortion;
 };
-template <class S, class Lens>
-OpenCvCamera opencv_camera(const rtf::Camera<Cam, World, S, Lens>& camera) {
+template <class Model>
+OpenCvCamera opencv_camera(const rtf::Camera<Cam, World, Model>& camera) {
+  using S = typename rtf::Camera<Cam, World, Model>::scalar_type;
+  using Lens = typename rtf::Camera<Cam, World, Model>::distortion_type;
   const Eigen::Matrix<double, 3, 1> r = camera.extrinsics().rotation().template cast<double>().to_rotation_vector();
   const Eigen::Matrix<double, 3, 1> t = camera.extrinsics().translation().eigen().template cast<double>();
   const Eigen::Matrix3d k = camera.intrinsics().matrix().template cast<double>();

@@ -34,8 +34,8 @@ Lens typical() {
 
 /// The benchmarks' camera: 800 x 780 px focal lengths, 4 m from the origin, slightly turned.
 template <class S, class Lens = rtf::NoDistortion<S>>
-rtf::Camera<Cam, World, S, Lens> typical_camera() {
-  return rtf::Camera<Cam, World, S, Lens>(
+rtf::Camera<Cam, World, rtf::camera_model_t<Lens>> typical_camera() {
+  return rtf::Camera<Cam, World, rtf::camera_model_t<Lens>>(
       rtf::Intrinsics<S>(S(800), S(780), S(320), S(240)),
       rtf::Transform<Cam, World>(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.1, -0.2, 0.3),
                                  rtf::Vector<Cam>(0.1, -0.2, 4.0))

@@ -17,16 +17,11 @@ RTF_FRAME(World);
 RTF_FRAME(Cam);
 
 using Lens = rtf::RadialTangential<double>;
-using LensCamera = rtf::Camera<Cam, World, double, Lens>;
+using LensCamera = rtf::Camera<Cam, World, Lens>;
 
 int main() {
   const rtf::Intrinsics<double> k(820, 810, 330, 250);
-  Lens lens;
-  lens.k1 = -0.28;
-  lens.k2 = 0.07;
-  lens.p1 = 1e-3;
-  lens.p2 = -5e-4;
-  lens.k3 = 0.01;
+  const Lens lens(-0.28, 0.07, 1e-3, -5e-4, 0.01);  // OpenCV's k1 k2 p1 p2 k3
   const rtf::Transform<Cam, World> truth(rtf::Rotation<Cam, World>::from_euler<rtf::rpy>(0.2, -0.1, 0.4),
                                          rtf::Vector<Cam>(0.3, -0.2, 5.0));
   const LensCamera true_camera(k, truth, lens);

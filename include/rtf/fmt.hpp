@@ -70,8 +70,8 @@ template <class S>
 struct formatter<rtf::RadialTangential<S>> : ostream_formatter {};
 template <class S>
 struct formatter<rtf::Fisheye<S>> : ostream_formatter {};
-template <class Cam, class World, class S, class Distortion>
-struct formatter<rtf::Camera<Cam, World, S, Distortion>> : ostream_formatter {};
+template <class Cam, class World, class Model>
+struct formatter<rtf::Camera<Cam, World, Model>> : ostream_formatter {};
 template <class S>
 struct formatter<rtf::Pixel<S>> : ostream_formatter {};
 template <class S>

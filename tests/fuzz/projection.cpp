@@ -24,7 +24,7 @@ bool same_bits(const rtf::Pixel<double>& a, const rtf::Pixel<double>& b) {
 template <class Distortion>
 void every_call_agrees(rtf_fuzz::Input& in, const rtf::Intrinsics<double>& k,
                        const rtf::Transform<Cam, World>& extrinsics, const Distortion& distortion) {
-  const rtf::Camera<Cam, World, double, Distortion> camera(k, extrinsics, distortion);
+  const rtf::Camera<Cam, World, rtf::camera_model_t<Distortion>> camera(k, extrinsics, distortion);
   const std::size_t n = 1 + in.byte() % 40;  // past one tile and into the padded tail
   std::vector<double> xyz(3 * n), x(n), y(n), z(n), uv(2 * n), u(n), v(n);
   Eigen::Matrix<double, 3, Eigen::Dynamic> matrix(3, static_cast<Eigen::Index>(n));

@@ -291,10 +291,9 @@ TEST_CASE("the batched Jacobians agree with cv2.projectPoints' and cv2.fisheye.p
     if (model == 0) {
       check(rtf::Camera<Camera, World>(k, extrinsics));
     } else if (model == 1) {
-      check(rtf::Camera<Camera, World, double, rtf::RadialTangential<double>>(k, extrinsics,
-                                                                              {f[5], f[6], f[7], f[8], f[9]}));
+      check(rtf::Camera<Camera, World, rtf::RadialTangential<double>>(k, extrinsics, {f[5], f[6], f[7], f[8], f[9]}));
     } else {
-      check(rtf::Camera<Camera, World, double, rtf::Fisheye<double>>(k, extrinsics, {f[5], f[6], f[7], f[8]}));
+      check(rtf::Camera<Camera, World, rtf::Fisheye<double>>(k, extrinsics, {f[5], f[6], f[7], f[8]}));
     }
   }
   CHECK(models[0] == 10);

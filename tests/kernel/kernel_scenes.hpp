@@ -73,11 +73,6 @@ Scene<S> random_scene(std::size_t n, Random& random) {
   return s;
 }
 
-template <class S>
-rtf::detail::PinholeRows<S> rows_of(const rtf::Camera<Camera, World, S>& camera) {
-  return rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics());
-}
-
 // The scene's camera with one of OpenCV's lenses, coefficients drawn in the range of real
 // lenses (radial-tangential: barrel and pincushion, some tangential; fisheye: an equidistant
 // lens' small corrections).
@@ -101,15 +96,19 @@ rtf::Fisheye<S> random_lens(Random& random, rtf::Fisheye<S>) {
   return lens;
 }
 template <class Lens, class S>
-rtf::Camera<Camera, World, S, Lens> with_lens(const rtf::Camera<Camera, World, S>& camera, Random& random) {
-  return rtf::Camera<Camera, World, S, Lens>(camera.intrinsics(), camera.extrinsics(), random_lens(random, Lens()));
+rtf::Camera<Camera, World, Lens> with_lens(const rtf::Camera<Camera, World, S>& camera, Random& random) {
+  return rtf::Camera<Camera, World, Lens>(camera.intrinsics(), camera.extrinsics(), random_lens(random, Lens()));
 }
 
 // What the kernel reads for a camera: its PinholeRows without a lens, its LensRows
 // with one (detail::lens_rows, what the public calls give the kernel).
-template <class S, class Lens>
-rtf::detail::LensRows<S, Lens> rows_of(const rtf::Camera<Camera, World, S, Lens>& camera) {
-  return rtf::detail::lens_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion());
+template <class Model>
+auto rows_of(const rtf::Camera<Camera, World, Model>& camera) {
+  if constexpr (rtf::Camera<Camera, World, Model>::has_distortion) {
+    return rtf::detail::lens_rows(camera.intrinsics(), camera.extrinsics(), camera.distortion());
+  } else {
+    return rtf::detail::pinhole_rows(camera.intrinsics(), camera.extrinsics());
+  }
 }
 
 // Every kernel this build has and this CPU runs: the dispatched AVX and AVX-512 ones too.

@@ -33,8 +33,8 @@ struct Reference {
   std::vector<S> u, v;
   std::size_t valid = 0;
 };
-template <class S, class Lens>
-Reference<S> single_point_reference(const rtf::Camera<Camera, World, S, Lens>& camera, const Scene<S>& s) {
+template <class S, class Model>
+Reference<S> single_point_reference(const rtf::Camera<Camera, World, Model>& camera, const Scene<S>& s) {
   Reference<S> r;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const rtf::Pixel<S> px = camera.project(rtf::Point<World, S>(s.x[i], s.y[i], s.z[i]));
@@ -409,12 +409,11 @@ TEST_CASE("batched projection through a lens agrees with cv2.projectPoints on ev
         rtf::Rotation<Camera, World>::from_rotation_vector(Eigen::Vector3d(f[11], f[12], f[13])),
         rtf::Vector<Camera>(f[14], f[15], f[16]));
     if (f[0] == 1.0) {
-      check(name, rtf::Camera<Camera, World, double, rtf::Fisheye<double>>(k, extrinsics, {f[6], f[7], f[8], f[9]}), b);
+      check(name, rtf::Camera<Camera, World, rtf::Fisheye<double>>(k, extrinsics, {f[6], f[7], f[8], f[9]}), b);
       ++fisheye;
     } else {
       check(name,
-            rtf::Camera<Camera, World, double, rtf::RadialTangential<double>>(k, extrinsics,
-                                                                              {f[6], f[7], f[8], f[9], f[10]}),
+            rtf::Camera<Camera, World, rtf::RadialTangential<double>>(k, extrinsics, {f[6], f[7], f[8], f[9], f[10]}),
             b);
     }
   }

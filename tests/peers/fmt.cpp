@@ -77,8 +77,8 @@ TEST_CASE("fmt: cameras, lens models and pixels print as operator<< prints them"
   check_format(rtf::RadialTangential<double>{-0.28, 0.07, 0.001, -0.002, 0.01});
   check_format(rtf::Fisheye<double>{0.1, -0.01, 0.001, 0.0001});
   check_format(rtf::Camera<Camera, World>(k, rtf::Transform<Camera, World>()));
-  check_format(rtf::Camera<Camera, World, double, rtf::Fisheye<double>>(k, rtf::Transform<Camera, World>(),
-                                                                        rtf::Fisheye<double>{0.1, 0, 0, 0}));
+  check_format(rtf::Camera<Camera, World, rtf::Fisheye<double>>(k, rtf::Transform<Camera, World>(),
+                                                                rtf::Fisheye<double>{0.1, 0, 0, 0}));
   check_format(rtf::Pixel<double>(12.5, 7));
   check_format(rtf::Pixels<double>(3));
 }

@@ -154,7 +154,7 @@ TEST_CASE("opencv: solvePnP's pose, read through rtf, is the pose that made the 
   std::mt19937_64 rng(83);
   const std::vector<cv::Point3d> in_camera = scene(rng, 50);
   const rtf::Transform<Camera, World> truth(random_isometry(rng));
-  const auto camera = rtf::Camera<Camera, World, double, rtf::RadialTangential<double>>(
+  const auto camera = rtf::Camera<Camera, World, rtf::RadialTangential<double>>(
       rtf::opencv::intrinsics_from(camera_matrix), truth, rtf::opencv::radial_tangential_from(dist_coeffs));
   std::vector<cv::Point3d> world;
   std::vector<cv::Point2d> pixels;

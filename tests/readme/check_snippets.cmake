@@ -63,7 +63,7 @@ function(_tour_region marker out)
 endfunction()
 
 if(NOT DEFINED PAIRS)
-  set(PAIRS "## A tour|tour" "### Perturbations and Jacobians|perturbations"
+  set(PAIRS "## A tour|tour" "### Cameras with lenses|lens" "### Perturbations and Jacobians|perturbations"
     "### Frame trees and kinematic chains|frame tree" "### Transforms over time|tree over time")
 endif()
 set(_failed FALSE)

@@ -290,11 +290,11 @@ TEST_CASE("camera: Jacobians of projection match first-order perturbations") {
     const Cam plain = random_camera(random, random.uniform(-3, 3));
     const rtf::Point<World> p = point_in_front(random, plain);
     check_jacobians(plain, p);
-    check_jacobians(rtf::Camera<Camera, World, double, rtf::RadialTangential<double>>(
-                        plain.intrinsics(), plain.extrinsics(), {-0.2, 0.05, 1e-3, -1e-3, 0.002}),
+    check_jacobians(rtf::Camera<Camera, World, rtf::RadialTangential<double>>(plain.intrinsics(), plain.extrinsics(),
+                                                                              {-0.2, 0.05, 1e-3, -1e-3, 0.002}),
                     p);
-    check_jacobians(rtf::Camera<Camera, World, double, rtf::Fisheye<double>>(plain.intrinsics(), plain.extrinsics(),
-                                                                             {0.02, -0.01, 0.003, -0.001}),
+    check_jacobians(rtf::Camera<Camera, World, rtf::Fisheye<double>>(plain.intrinsics(), plain.extrinsics(),
+                                                                     {0.02, -0.01, 0.003, -0.001}),
                     p);
   }
   const Cam camera = random_camera(random);

@@ -67,10 +67,9 @@ TEST_CASE("distortion: analytic Jacobians match central differences") {
 
 TEST_CASE("distortion: undistortion inverts distortion within 1e-10 px over the whole image") {
   const rtf::Intrinsics<double> k(900, 880, 640, 360, 1.5);
-  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> radtan(k, rtf::Transform<Camera, World>(),
-                                                                                 sample_radtan());
-  const rtf::Camera<Camera, World, double, rtf::Fisheye<double>> fisheye(k, rtf::Transform<Camera, World>(),
-                                                                         sample_fisheye());
+  const rtf::Camera<Camera, World, rtf::RadialTangential<double>> radtan(k, rtf::Transform<Camera, World>(),
+                                                                         sample_radtan());
+  const rtf::Camera<Camera, World, rtf::Fisheye<double>> fisheye(k, rtf::Transform<Camera, World>(), sample_fisheye());
   double worst_radtan = 0, worst_fisheye = 0;
   for (double u = 0; u <= 1280; u += 40) {
     for (double v = 0; v <= 720; v += 40) {
@@ -104,8 +103,8 @@ TEST_CASE("distortion: when the iteration fails it says so and returns the best 
   const rtf::Fisheye<double> shrinking{-0.3, 0, 0, 0};
   CHECK_FALSE(shrinking.undistort(V2(5.0, 0.0)).converged);
   // Back-projection refuses such a pixel rather than return a wrong point.
-  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
-      rtf::Intrinsics<double>(100, 100, 0, 0), rtf::Transform<Camera, World>(), folded);
+  const rtf::Camera<Camera, World, rtf::RadialTangential<double>> camera(rtf::Intrinsics<double>(100, 100, 0, 0),
+                                                                         rtf::Transform<Camera, World>(), folded);
   CHECK_THROWS_AS(camera.backproject(rtf::Pixel<double>(300, 0), 1.0), rtf::InvalidArgument);
   CHECK_THROWS_AS(camera.ray(rtf::Pixel<double>(300, 0)), rtf::InvalidArgument);
 }
@@ -123,13 +122,20 @@ TEST_CASE("distortion: NaN and Inf never undistort successfully, and meaningless
       CHECK(std::isnan(result.residual));
     }
   }
-  // The centre is a fixed point of every model with finite coefficients, not of one with NaN.
+  // The centre is a fixed point of every model with finite coefficients, not of one with NaN
+  // (which the constructors refuse, naming the coefficient; a member can still be set to it).
   CHECK(fisheye.undistort(V2(0, 0)).converged);
   CHECK(fisheye.undistort(V2(0, 0)).residual == 0);
-  const rtf::Fisheye<double> broken{nan, 0, 0, 0};
+  CHECK_THROWS_WITH((rtf::Fisheye<double>{nan, 0, 0, 0}),
+                    "rtf::Fisheye: k1 is NaN or Inf; every coefficient must be finite");
+  CHECK_THROWS_WITH((rtf::RadialTangential<double>{0, nan, 0, 0, 0}),
+                    "rtf::RadialTangential: k2 is NaN or Inf; every coefficient must be finite");
+  rtf::Fisheye<double> broken;
+  broken.k1 = nan;
   CHECK_FALSE(broken.undistort(V2(0, 0)).converged);
   CHECK_FALSE(broken.undistort(V2(0.1, 0)).converged);
-  const rtf::RadialTangential<double> broken_radtan{0, nan, 0, 0, 0};
+  rtf::RadialTangential<double> broken_radtan;
+  broken_radtan.k2 = nan;
   CHECK_FALSE(broken_radtan.undistort(V2(0.1, 0.2)).converged);
 
   // No residual meets a negative or NaN tolerance, and an infinite one says nothing.
@@ -170,12 +176,12 @@ TEST_CASE("distortion: distorted cameras agree with cv2.projectPoints and its in
     rtf::Pixel<double> px;
     rtf::Undistorted<double> n{};
     if (is_fisheye) {
-      const rtf::Camera<Camera, World, double, rtf::Fisheye<double>> camera(k, extrinsics, {v[6], v[7], v[8], v[9]});
+      const rtf::Camera<Camera, World, rtf::Fisheye<double>> camera(k, extrinsics, {v[6], v[7], v[8], v[9]});
       px = camera.project(point);
       n = camera.undistort(expected);
     } else {
-      const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(k, extrinsics,
-                                                                                     {v[6], v[7], v[8], v[9], v[10]});
+      const rtf::Camera<Camera, World, rtf::RadialTangential<double>> camera(k, extrinsics,
+                                                                             {v[6], v[7], v[8], v[9], v[10]});
       px = camera.project(point);
       n = camera.undistort(expected);
     }
@@ -241,14 +247,59 @@ TEST_CASE("distortion: models compare, print and cast") {
 }
 
 TEST_CASE("camera: cast to float keeps the model and projects alike; equality") {
-  const rtf::Camera<Camera, World, double, rtf::RadialTangential<double>> camera(
+  const rtf::Camera<Camera, World, rtf::RadialTangential<double>> camera(
       rtf::Intrinsics<double>(500, 500, 320, 240), rtf::Transform<Camera, World>(),
       rtf::RadialTangential<double>{-0.1, 0.01, 0, 0, 0});
   const auto small = camera.cast<float>();
-  STATIC_REQUIRE(
-      std::is_same_v<decltype(small), const rtf::Camera<Camera, World, float, rtf::RadialTangential<float>>>);
+  STATIC_REQUIRE(std::is_same_v<decltype(small), const rtf::Camera<Camera, World, rtf::RadialTangential<float>>>);
   const rtf::Pixel<double> px = camera.project(rtf::Point<World>(0.1, 0.2, 2));
   CHECK(small.project(rtf::Point<World, float>(0.1f, 0.2f, 2.f)).cast<double>().is_approx(px, 1e-6));
   CHECK(camera == camera);
   CHECK(small.cast<double>() != camera);  // the coefficients were rounded to float
+}
+
+TEST_CASE("distortion: models are built with parentheses, braces or try_from_coefficients; a camera names its model") {
+  // OpenCV's orders: (k1, k2, p1, p2[, k3]) and cv::fisheye's (k1, k2, k3, k4).
+  const rtf::RadialTangential<double> four(-0.28, 0.07, 1e-3, -2e-4);
+  CHECK(four == rtf::RadialTangential<double>{-0.28, 0.07, 1e-3, -2e-4, 0});
+  CHECK(four.k1 == -0.28);
+  CHECK(four.p2 == -2e-4);
+  const rtf::Fisheye<double> fisheye(0.1, -0.01, 1e-3, -1e-4);
+  CHECK(fisheye.k4 == -1e-4);
+  CHECK(rtf::RadialTangential<double>() == rtf::RadialTangential<double>(0, 0, 0, 0, 0));
+  CHECK(rtf::RadialTangential<double>::try_from_coefficients(-0.28, 0.07, 1e-3, -2e-4) == four);
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK_FALSE(rtf::RadialTangential<double>::try_from_coefficients(0, 0, 0, 0, inf));
+  CHECK_FALSE(rtf::Fisheye<double>::try_from_coefficients(0, 0, -inf, 0));
+  CHECK(rtf::Fisheye<double>::try_from_coefficients(0.1, -0.01, 1e-3, -1e-4) == fisheye);
+  CHECK_THROWS_WITH((rtf::RadialTangential<double>(0, 0, 0, 0, inf)),
+                    "rtf::RadialTangential: k3 is NaN or Inf; every coefficient must be finite");
+  CHECK_THROWS_WITH((rtf::Fisheye<double>(0, 0, 0, -inf)),
+                    "rtf::Fisheye: k4 is NaN or Inf; every coefficient must be finite");
+
+  // Camera<Cam, World, Model>: the scalar comes from the lens, or is the Model without one; the
+  // arguments deduce the type.
+  const rtf::Intrinsics<double> k(500, 500, 320, 240);
+  const rtf::Transform<Camera, World> extrinsics(rtf::Rotation<Camera, World>(), rtf::Vector<Camera>(0, 0, 4));
+  const rtf::Camera camera(k, extrinsics, four);
+  STATIC_REQUIRE(std::is_same_v<decltype(camera), const rtf::Camera<Camera, World, rtf::RadialTangential<double>>>);
+  STATIC_REQUIRE(std::is_same_v<decltype(camera)::scalar_type, double>);
+  STATIC_REQUIRE(std::is_same_v<decltype(camera)::model_type, rtf::RadialTangential<double>>);
+  STATIC_REQUIRE(decltype(camera)::has_distortion);
+  const rtf::Camera pinhole(k.cast<float>(), extrinsics.cast<float>());
+  STATIC_REQUIRE(std::is_same_v<decltype(pinhole), const rtf::Camera<Camera, World, float>>);
+  STATIC_REQUIRE(std::is_same_v<decltype(pinhole)::distortion_type, rtf::NoDistortion<float>>);
+  STATIC_REQUIRE(std::is_same_v<rtf::camera_model_t<rtf::NoDistortion<float>>, float>);
+  STATIC_REQUIRE(std::is_same_v<rtf::camera_model_t<rtf::Fisheye<float>>, rtf::Fisheye<float>>);
+  CHECK(camera.distortion() == four);
+  // The lens is applied: a point off the axis moves inwards under k1 < 0.
+  const rtf::Point<World> p(0.8, 0.6, 0);
+  CHECK(camera.project(p).u() < rtf::Camera(k, extrinsics).project(p).u());
+
+  std::ostringstream os;
+  os << rtf::Camera(k, extrinsics, rtf::Fisheye<double>(0.1, 0, 0, 0)) << "; " << rtf::Camera(k, extrinsics);
+  CHECK(os.str() ==
+        "Camera<Camera, World>(Intrinsics(fx 500, fy 500, cx 320, cy 240, skew 0), Fisheye(k1 0.1, k2 0, k3 0, k4 0), "
+        "centre Point<World>(-0, -0, -4)); "
+        "Camera<Camera, World>(Intrinsics(fx 500, fy 500, cx 320, cy 240, skew 0), centre Point<World>(-0, -0, -4))");
 }

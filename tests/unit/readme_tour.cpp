@@ -46,6 +46,36 @@ TEST_CASE("README tour: the code compiles and gives the values the text implies"
   CHECK(px.v() == Approx(240).margin(1e-9));
   CHECK_FALSE(camera.project(rtf::Point<World>(1, 0, 0)).is_valid());
 
+  // --- begin README lens ---
+  rtf::Intrinsics<double> K(820, 810, 330, 250);
+  rtf::RadialTangential<double> lens(-0.28, 0.07, 1e-3, -2e-4, 0.01);  // OpenCV's k1 k2 p1 p2 k3
+  rtf::Camera<Tool, World, rtf::RadialTangential<double>> wide(K, T_world_tool.inverse(), lens);  // lens in the type
+
+  rtf::Pixel<double> seen = wide.project(rtf::Point<World>(1, 0.5, 2));  // K distort(x/z, y/z), as cv::projectPoints
+  rtf::Undistorted<double> back = wide.undistort(seen);  // the normalized point again: back.point, back.converged
+  rtf::Ray<World> sight = wide.ray(seen);                // from the centre, through the point
+
+  rtf::Fisheye<double> equidistant(0.05, -0.01, 0, 0);          // cv::fisheye's k1..k4
+  rtf::Camera fisheye(K, T_world_tool.inverse(), equidistant);  // deduced: Camera<Tool, World, Fisheye<double>>
+  // --- end README lens ---
+
+  STATIC_REQUIRE(std::is_same_v<decltype(fisheye), rtf::Camera<Tool, World, rtf::Fisheye<double>>>);
+  {
+    // The formula of the radial-tangential model by hand, on the point in the tool's frame.
+    const rtf::Point<Tool> q = T_world_tool.inverse() * rtf::Point<World>(1, 0.5, 2);
+    const double x = q.x() / q.z(), y = q.y() / q.z(), r2 = x * x + y * y;
+    const double radial = 1 - 0.28 * r2 + 0.07 * r2 * r2 + 0.01 * r2 * r2 * r2;
+    const double xd = x * radial + 2 * 1e-3 * x * y + -2e-4 * (r2 + 2 * x * x);
+    const double yd = y * radial + 1e-3 * (r2 + 2 * y * y) + 2 * -2e-4 * x * y;
+    CHECK(seen.u() == Approx(820 * xd + 330).margin(1e-9));
+    CHECK(seen.v() == Approx(810 * yd + 250).margin(1e-9));
+    CHECK(back.converged);
+    CHECK(back.point.isApprox(Eigen::Vector2d(x, y), 1e-12));
+    const rtf::Vector<World> to_point = rtf::Point<World>(1, 0.5, 2) - T_world_tool.origin();
+    CHECK(sight.origin.is_approx(T_world_tool.origin(), 1e-15));
+    CHECK(sight.direction.is_approx(to_point.normalized(), 1e-12));
+  }
+
   // --- begin README perturbations ---
   rtf::Twist<Tool> xi_tool(rtf::Vector<Tool>(0.1, 0, 0), rtf::Vector<Tool>(0, 0, 0.05));  // (rho, omega)
   rtf::Twist<World> xi_world = T_world_tool * xi_tool;  // the adjoint: the same motion, seen from World

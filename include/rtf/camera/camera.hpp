@@ -12,6 +12,7 @@
 #include <ostream>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "rtf/camera/detail/project_point.hpp"
@@ -203,6 +204,43 @@ struct ProjectionJacobians {
   Eigen::Matrix<Scalar, 2, 5> J_pixel_intrinsics;
 };
 
+namespace detail {
+/// Whether T is a lens model: it names its scalar_type and distorts a normalized point.
+template <class T, class = void>
+struct is_lens_model : std::false_type {};
+template <class T>
+struct is_lens_model<
+    T, std::void_t<typename T::scalar_type, decltype(std::declval<const T&>().distort(
+                                                std::declval<const Eigen::Matrix<typename T::scalar_type, 2, 1>&>()))>>
+    : std::true_type {};
+
+/// The scalar and the lens of Camera<Cam, World, Model>: a lens model brings its scalar; any
+/// other Model is the scalar of a camera without a lens.
+template <class Model, bool IsLens = is_lens_model<Model>::value>
+struct camera_parts_of {
+  using scalar = Model;
+  using lens = NoDistortion<Model>;
+};
+template <class Model>
+struct camera_parts_of<Model, true> {
+  using scalar = typename Model::scalar_type;
+  using lens = Model;
+};
+}  // namespace detail
+
+/// The Model argument of the camera whose lens is Lens: S for NoDistortion<S> (the pinhole
+/// Camera<Cam, World, S>), Lens itself otherwise. For code generic over lens models.
+template <class Lens>
+struct camera_model {
+  using type = Lens;
+};
+template <class S>
+struct camera_model<NoDistortion<S>> {
+  using type = S;
+};
+template <class Lens>
+using camera_model_t = typename camera_model<Lens>::type;
+
 /// A pinhole camera: the extrinsics Transform<Cam, World> (Q_c = [R t; 0 1] Q with
 /// t = -R C, C the centre of projection in World) followed by the perspective division
 /// and K: q ~ K [R | t] Q (Hartley & Zisserman, Multiple View Geometry, 6.1).
@@ -212,13 +250,25 @@ struct ProjectionJacobians {
 /// pixel is (NaN, NaN), try_project returns nullopt, and the batched calls count it as
 /// invalid. Pixels follow rtf::Pixel (u right, v down).
 ///
-/// Lens distortion is a model parameter: `Distortion` (NoDistortion, RadialTangential,
-/// Fisheye) acts on the normalized image plane between the perspective division and K,
-/// as in OpenCV: pixel = K distort(X^c / Z^c, Y^c / Z^c).
-template <class Cam, class World, class Scalar = double, class Distortion = NoDistortion<Scalar>>
+/// `Model` is the camera's scalar (double, float, ceres::Jet) for a camera without a lens,
+/// or its lens model, whose scalar the camera takes: Camera<Cam, World, RadialTangential<double>>,
+/// Camera<Cam, World, Fisheye<float>>. The lens acts on the normalized image plane between the
+/// perspective division and K, as in OpenCV: pixel = K distort(X^c / Z^c, Y^c / Z^c).
+template <class Cam, class World, class Model = double>
 class Camera {
+  using Scalar = typename detail::camera_parts_of<Model>::scalar;
+  using Distortion = typename detail::camera_parts_of<Model>::lens;
+  static_assert(!std::is_same_v<Model, NoDistortion<Scalar>>,
+                "rtf: a camera without a lens is Camera<Cam, World, S> (S its scalar, double by default), not "
+                "Camera<Cam, World, NoDistortion<S>>; NoDistortion is what its distortion() returns");
+  static_assert(!std::is_integral_v<Model>,
+                "rtf: Camera<Cam, World, Model>: Model is the scalar of a camera without a lens (double, float, "
+                "ceres::Jet) or its lens model (RadialTangential<S>, Fisheye<S>); an integer is neither");
+
  public:
   using scalar_type = Scalar;
+  /// The third template argument: the scalar without a lens, else the lens model.
+  using model_type = Model;
   using camera_frame = Cam;
   using world_frame = World;
   using extrinsics_type = Transform<Cam, World, Scalar>;
@@ -234,6 +284,20 @@ class Camera {
         extrinsics_(extrinsics),
         distortion_(distortion),
         rows_(detail::pinhole_rows(intrinsics, extrinsics)) {}
+  /// Stops the compilation with the reason when the lens, or the scalar of the intrinsics and
+  /// extrinsics, is not this camera's: a camera's lens model is part of its type.
+  /// (It delegates to a valid camera so that the reason is the only error.)
+  template <class OtherScalar, class OtherLens>
+  Camera(const Intrinsics<OtherScalar>&, const Transform<Cam, World, OtherScalar>&, const OtherLens&)
+      : Camera(Intrinsics<Scalar>(Scalar(1), Scalar(1), Scalar(0), Scalar(0)), extrinsics_type()) {
+    static_assert(std::is_same_v<OtherLens, Distortion>,
+                  "rtf: the lens given to this Camera is not its Model; a camera's lens model is part of its type: "
+                  "with a RadialTangential<double> lens it is Camera<Cam, World, RadialTangential<double>>, without "
+                  "one Camera<Cam, World, double> (or let the arguments deduce it: rtf::Camera camera(K, T, lens))");
+    static_assert(std::is_same_v<OtherScalar, Scalar> || !std::is_same_v<OtherLens, Distortion>,
+                  "rtf: the intrinsics and extrinsics given to this Camera are in another scalar than its Model; "
+                  "cast them (.cast<S>()) or name the camera in theirs");
+  }
 
   /// From the camera's pose in the world, Transform<World, Cam> (its inverse is the extrinsics).
   static Camera from_pose(const Intrinsics<Scalar>& intrinsics, const pose_type& pose,
@@ -284,7 +348,7 @@ class Camera {
   template <class NewScalar>
   auto cast() const {
     using NewDistortion = decltype(distortion_.template cast<NewScalar>());
-    return Camera<Cam, World, NewScalar, NewDistortion>(
+    return Camera<Cam, World, camera_model_t<NewDistortion>>(
         k_.template cast<NewScalar>(), extrinsics_.template cast<NewScalar>(), distortion_.template cast<NewScalar>());
   }
 
@@ -564,20 +628,30 @@ class Camera {
   detail::PinholeRows<Scalar> rows_;
 };
 
+/// A camera's type from its parts, as the constructor takes them: rtf::Camera camera(K, T) is
+/// a Camera<Cam, World, S>, rtf::Camera camera(K, T, lens) a Camera<Cam, World, Lens>.
+template <class Cam, class World, class S>
+Camera(const Intrinsics<S>&, const Transform<Cam, World, S>&) -> Camera<Cam, World, S>;
+template <class Cam, class World, class S, class Lens>
+Camera(const Intrinsics<S>&, const Transform<Cam, World, S>&, const Lens&) -> Camera<Cam, World, camera_model_t<Lens>>;
+
 /// Exact equality of intrinsics, extrinsics and lens model.
-template <class Cam, class World, class S, class D>
-bool operator==(const Camera<Cam, World, S, D>& a, const Camera<Cam, World, S, D>& b) {
+template <class Cam, class World, class Model>
+bool operator==(const Camera<Cam, World, Model>& a, const Camera<Cam, World, Model>& b) {
   return a.intrinsics() == b.intrinsics() && a.extrinsics() == b.extrinsics() && a.distortion() == b.distortion();
 }
-template <class Cam, class World, class S, class D>
-bool operator!=(const Camera<Cam, World, S, D>& a, const Camera<Cam, World, S, D>& b) {
+template <class Cam, class World, class Model>
+bool operator!=(const Camera<Cam, World, Model>& a, const Camera<Cam, World, Model>& b) {
   return !(a == b);
 }
 
-template <class Cam, class World, class S, class D>
-std::ostream& operator<<(std::ostream& os, const Camera<Cam, World, S, D>& c) {
-  return os << "Camera<" << frame_name<Cam>() << ", " << frame_name<World>() << ">(" << c.intrinsics() << ", centre "
-            << c.center() << ")";
+/// Prints e.g. "Camera<Cam, World>(Intrinsics(fx 500, ...), centre Point<World>(0, 0, -4))", with
+/// the lens after the intrinsics when there is one: "..., RadialTangential(k1 -0.28, ...), centre ...".
+template <class Cam, class World, class Model>
+std::ostream& operator<<(std::ostream& os, const Camera<Cam, World, Model>& c) {
+  os << "Camera<" << frame_name<Cam>() << ", " << frame_name<World>() << ">(" << c.intrinsics();
+  if constexpr (Camera<Cam, World, Model>::has_distortion) os << ", " << c.distortion();
+  return os << ", centre " << c.center() << ")";
 }
 
 }  // namespace rtf

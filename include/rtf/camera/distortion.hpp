@@ -6,7 +6,9 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -73,6 +75,25 @@ void check_undistort_options(const UndistortOptions<Scalar>& options, const char
 template <class Scalar>
 Undistorted<Scalar> undistort_non_finite(const Eigen::Matrix<Scalar, 2, 1>& target) {
   return {target, false, 0, std::numeric_limits<Scalar>::quiet_NaN()};
+}
+
+/// The name of the first coefficient that is NaN or Inf, or null if all are finite (a lens
+/// model with one would give NaN pixels everywhere, silently).
+template <class Scalar, std::size_t N>
+const char* non_finite_coefficient(const char* const (&names)[N], const Scalar (&values)[N]) {
+  using std::isfinite;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!isfinite(values[i])) return names[i];
+  }
+  return nullptr;
+}
+
+/// Stops with rtf::InvalidArgument naming `model` and its first coefficient that is not finite.
+template <class Scalar, std::size_t N>
+void check_coefficients(const char* model, const char* const (&names)[N], const Scalar (&values)[N]) {
+  if (const char* name = non_finite_coefficient(names, values)) {
+    fail(std::string(model) + ": " + name + " is NaN or Inf; every coefficient must be finite");
+  }
 }
 }  // namespace detail
 
@@ -148,6 +169,21 @@ struct RadialTangential {
   using scalar_type = Scalar;
   Scalar k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
 
+  /// No distortion: every coefficient 0.
+  RadialTangential() = default;
+  /// The coefficients in OpenCV's distCoeffs order (k1, k2, p1, p2[, k3]); k3 = 0 gives OpenCV's
+  /// four-coefficient model. Throws rtf::InvalidArgument naming a coefficient that is NaN or Inf.
+  RadialTangential(Scalar k1_, Scalar k2_, Scalar p1_, Scalar p2_, Scalar k3_ = Scalar(0))
+      : k1(k1_), k2(k2_), p1(p1_), p2(p2_), k3(k3_) {
+    detail::check_coefficients("rtf::RadialTangential", names, {k1, k2, p1, p2, k3});
+  }
+  /// As the constructor, but std::nullopt where it throws.
+  static std::optional<RadialTangential> try_from_coefficients(Scalar k1_, Scalar k2_, Scalar p1_, Scalar p2_,
+                                                               Scalar k3_ = Scalar(0)) {
+    if (detail::non_finite_coefficient(names, {k1_, k2_, p1_, p2_, k3_})) return std::nullopt;
+    return RadialTangential(k1_, k2_, p1_, p2_, k3_);
+  }
+
   /// The same coefficients in another scalar type.
   template <class NewScalar>
   RadialTangential<NewScalar> cast() const {
@@ -173,6 +209,9 @@ struct RadialTangential {
                                 const UndistortOptions<Scalar>& options = {}) const {
     return detail::newton_undistort(*this, target, options, "rtf::RadialTangential::undistort");
   }
+
+ private:
+  static constexpr const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};
 };
 
 /// OpenCV's equidistant fisheye model (cv::fisheye) with coefficients (k1, k2, k3, k4):
@@ -183,6 +222,19 @@ template <class Scalar = double>
 struct Fisheye {
   using scalar_type = Scalar;
   Scalar k1 = 0, k2 = 0, k3 = 0, k4 = 0;
+
+  /// No distortion beyond the equidistant projection: every coefficient 0.
+  Fisheye() = default;
+  /// The coefficients in cv::fisheye's D order (k1, k2, k3, k4). Throws rtf::InvalidArgument
+  /// naming a coefficient that is NaN or Inf.
+  Fisheye(Scalar k1_, Scalar k2_, Scalar k3_, Scalar k4_) : k1(k1_), k2(k2_), k3(k3_), k4(k4_) {
+    detail::check_coefficients("rtf::Fisheye", names, {k1, k2, k3, k4});
+  }
+  /// As the constructor, but std::nullopt where it throws.
+  static std::optional<Fisheye> try_from_coefficients(Scalar k1_, Scalar k2_, Scalar k3_, Scalar k4_) {
+    if (detail::non_finite_coefficient(names, {k1_, k2_, k3_, k4_})) return std::nullopt;
+    return Fisheye(k1_, k2_, k3_, k4_);
+  }
 
   /// The same coefficients in another scalar type.
   template <class NewScalar>
@@ -259,6 +311,9 @@ struct Fisheye {
     // theta_d must still be increasing there, else the solution is past a fold.
     return {x, residual <= options.tolerance && theta_d_derivative(theta) > Scalar(0), step, residual};
   }
+
+ private:
+  static constexpr const char* names[4] = {"k1", "k2", "k3", "k4"};
 };
 
 /// Exact equality of the models' coefficients.

@@ -162,21 +162,20 @@ template <class Scalar>
 }
 
 /// The camera of OpenCV's (cameraMatrix, distCoeffs, rvec, tvec), as cv::projectPoints takes
-/// them: Camera<Cam, World> with the radial-tangential model.
+/// them: a Camera<Cam, World, RadialTangential<double>>.
 template <class Cam, class World>
-Camera<Cam, World, double, RadialTangential<double>> camera_from(const ::cv::Mat& camera_matrix,
-                                                                 const ::cv::Mat& dist_coeffs, const ::cv::Mat& rvec,
-                                                                 const ::cv::Mat& tvec) {
-  return Camera<Cam, World, double, RadialTangential<double>>(
+Camera<Cam, World, RadialTangential<double>> camera_from(const ::cv::Mat& camera_matrix, const ::cv::Mat& dist_coeffs,
+                                                         const ::cv::Mat& rvec, const ::cv::Mat& tvec) {
+  return Camera<Cam, World, RadialTangential<double>>(
       intrinsics_from(camera_matrix), from_rvec_tvec<Cam, World>(rvec, tvec), radial_tangential_from(dist_coeffs));
 }
 
-/// The camera of cv::fisheye's (K, D, rvec, tvec): Camera<Cam, World> with the fisheye model.
+/// The camera of cv::fisheye's (K, D, rvec, tvec): a Camera<Cam, World, Fisheye<double>>.
 template <class Cam, class World>
-Camera<Cam, World, double, Fisheye<double>> fisheye_camera_from(const ::cv::Mat& camera_matrix, const ::cv::Mat& d,
-                                                                const ::cv::Mat& rvec, const ::cv::Mat& tvec) {
-  return Camera<Cam, World, double, Fisheye<double>>(intrinsics_from(camera_matrix),
-                                                     from_rvec_tvec<Cam, World>(rvec, tvec), fisheye_from(d));
+Camera<Cam, World, Fisheye<double>> fisheye_camera_from(const ::cv::Mat& camera_matrix, const ::cv::Mat& d,
+                                                        const ::cv::Mat& rvec, const ::cv::Mat& tvec) {
+  return Camera<Cam, World, Fisheye<double>>(intrinsics_from(camera_matrix), from_rvec_tvec<Cam, World>(rvec, tvec),
+                                             fisheye_from(d));
 }
 
 }  // namespace opencv
