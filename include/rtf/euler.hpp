@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <ostream>
 
 namespace rtf {
@@ -62,12 +63,52 @@ enum class EulerLock {
 /// determines. Near lock the angles are exact solutions (R is reproduced to rounding)
 /// but a1 and a3 are individually ill-conditioned: R fixes them only to about
 /// epsilon / cos(a2) (Tait-Bryan) or epsilon / sin(a2) (proper).
+///
+/// `to_euler<Seq>()` returns EulerAngles<Scalar, Seq>, which is an EulerAngles<Scalar> that
+/// knows its sequence: for rpy (extrinsic x-y-z, angles (roll, pitch, yaw)) and for
+/// intrinsic<z, y, x> (the same matrix, angles (yaw, pitch, roll)) it names them: roll() about
+/// x, pitch() about y, yaw() about z (REP 103's names; in gimbal lock, of `angles`).
+template <class Scalar, class Sequence = void>
+struct EulerAngles;
+
 template <class Scalar>
-struct EulerAngles {
+struct EulerAngles<Scalar, void> {
   std::array<Scalar, 3> angles;
   std::array<Scalar, 3> alternate;
   bool gimbal_lock;
   EulerLock lock;
+};
+
+namespace detail {
+/// Where a sequence keeps roll (about x), pitch (y) and yaw (z), or -1 if it is not one that
+/// names them: rpy = extrinsic x-y-z and its intrinsic twin z-y-x.
+template <class Sequence>
+inline constexpr std::array<int, 3> roll_pitch_yaw_index{-1, -1, -1};
+template <>
+inline constexpr std::array<int, 3> roll_pitch_yaw_index<extrinsic<Axis::x, Axis::y, Axis::z>>{0, 1, 2};
+template <>
+inline constexpr std::array<int, 3> roll_pitch_yaw_index<intrinsic<Axis::z, Axis::y, Axis::x>>{2, 1, 0};
+}  // namespace detail
+
+template <class Scalar, class Sequence>
+struct EulerAngles : EulerAngles<Scalar, void> {
+  using sequence = Sequence;
+  /// The angle about x, of rpy or intrinsic<z, y, x>.
+  Scalar roll() const { return named<0>(); }
+  /// The angle about y, of rpy or intrinsic<z, y, x>.
+  Scalar pitch() const { return named<1>(); }
+  /// The angle about z, of rpy or intrinsic<z, y, x>.
+  Scalar yaw() const { return named<2>(); }
+
+ private:
+  template <int Which>
+  Scalar named() const {
+    constexpr int index = detail::roll_pitch_yaw_index<Sequence>[Which];
+    static_assert(index >= 0,
+                  "rtf: roll(), pitch() and yaw() name the angles of rtf::rpy (extrinsic x-y-z) and of "
+                  "intrinsic<z, y, x>; for this sequence read angles[0], angles[1], angles[2]");
+    return this->angles[static_cast<std::size_t>(index < 0 ? 0 : index)];
+  }
 };
 
 /// Prints e.g. "EulerAngles(0.1, 0.2, 0.3 rad)", and in gimbal lock which combination is

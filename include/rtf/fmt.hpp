@@ -30,8 +30,8 @@ struct formatter<rtf::Points<F, S>> : ostream_formatter {};
 // Rotations, their parameters, transforms and their tangents.
 template <class S>
 struct formatter<rtf::AxisAngle<S>> : ostream_formatter {};
-template <class S>
-struct formatter<rtf::EulerAngles<S>> : ostream_formatter {};
+template <class S, class Sequence>
+struct formatter<rtf::EulerAngles<S, Sequence>> : ostream_formatter {};
 template <class To, class From, class S>
 struct formatter<rtf::Rotation<To, From, S>> : ostream_formatter {};
 template <class To, class From, class S>

@@ -344,8 +344,8 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   }
   /// Both Euler-angle solutions for the sequence, and gimbal lock (see EulerAngles).
   template <class Seq>
-  EulerAngles<Scalar> to_euler() const {
-    return detail::euler_from_matrix<Seq>(this->r_);
+  EulerAngles<Scalar, Seq> to_euler() const {
+    return {detail::euler_from_matrix<Seq>(this->r_)};
   }
 
   /// The adjoint matrix of SO(3), Ad(R) = R: R exp(w) R^-1 = exp(R w), the rotation vector w

@@ -4,8 +4,7 @@
 struct World {};
 struct Cam {};
 int main() {
-  const rtf::Camera<Cam, World, rtf::Fisheye<float>> camera(rtf::Intrinsics<double>(500, 500, 320, 240),
-                                                            rtf::Transform<Cam, World>(),
-                                                            rtf::Fisheye<float>(0.1f, 0, 0, 0));
+  const rtf::Camera<Cam, World, rtf::Fisheye<float>> camera(
+      rtf::Intrinsics<double>(500, 500, 320, 240), rtf::Transform<Cam, World>(), rtf::Fisheye<float>(0.1f, 0, 0, 0));
   (void)camera;
 }

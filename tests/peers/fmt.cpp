@@ -50,6 +50,7 @@ TEST_CASE("fmt: rotations, transforms, tangents and Jacobians print as operator<
   check_format(rtf::Rotation<World, Body>(pose.linear()));
   check_format(rtf::Rotation<World, Body>(pose.linear()).to_axis_angle());
   check_format(rtf::Rotation<World, Body>(pose.linear()).to_euler<rtf::rpy>());
+  check_format(rtf::EulerAngles<double>(rtf::Rotation<World, Body>(pose.linear()).to_euler<rtf::euler_zyz>()));
   check_format(rtf::Rotation2<World, Body>::exp(0.25));
   check_format(rtf::Transform<World, Body>(pose));
   check_format(rtf::trans<World>(2.0, 0.0));

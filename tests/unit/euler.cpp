@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "catch.hpp"
@@ -292,4 +293,26 @@ TEST_CASE("euler: the angles print in their order, with the lock when there is o
   CHECK(lock_text.str().find(locked.lock == rtf::EulerLock::difference
                                  ? "only a1 - a3 determined"
                                  : "only a1 + a3 determined") != std::string::npos);
+}
+
+TEST_CASE("euler: roll, pitch and yaw by name, for rpy and its intrinsic twin z-y-x") {
+  // REP 103: roll about x, pitch about y, yaw about z; R = Rz(yaw) Ry(pitch) Rx(roll) either way.
+  const double roll = 0.3, pitch = -0.4, yaw = 2.5;
+  const R r = rtf::rot_z<World>(yaw) * rtf::rot_y<World>(pitch) * rtf::rot_x<World>(roll) * R::identity();
+  const auto fixed = r.to_euler<rtf::rpy>();
+  STATIC_REQUIRE(std::is_same_v<decltype(fixed)::sequence, rtf::rpy>);
+  CHECK(fixed.roll() == Approx(roll).margin(1e-15));
+  CHECK(fixed.pitch() == Approx(pitch).margin(1e-15));
+  CHECK(fixed.yaw() == Approx(yaw).margin(1e-15));
+  const auto current = r.to_euler<rtf::intrinsic<Axis::z, Axis::y, Axis::x>>();
+  CHECK(current.angles[0] == Approx(yaw).margin(1e-15));  // in the order of application
+  CHECK(current.roll() == fixed.roll());
+  CHECK(current.pitch() == fixed.pitch());
+  CHECK(current.yaw() == fixed.yaw());
+  // The named result is an EulerAngles<Scalar>, and prints as one.
+  const rtf::EulerAngles<double> plain = fixed;
+  CHECK(plain.angles == fixed.angles);
+  std::ostringstream os;
+  os << fixed;
+  CHECK(os.str() == "EulerAngles(0.3, -0.4, 2.5 rad)");
 }
