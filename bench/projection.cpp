@@ -119,6 +119,17 @@ void per_point_radial_tangential(benchmark::State& state) {
   per_point_through_lens<S, rtf::RadialTangential<S>>(state);
 }
 
+// Through OpenCV's full model with all twelve coefficients (rational and thin prism,
+// rtf_bench::typical), the SoA call and the single-point loop.
+template <class S>
+void rtf_soa_rational_thin_prism(benchmark::State& state) {
+  rtf_soa<S, rtf::RationalThinPrism<S>>(state);
+}
+template <class S>
+void per_point_rational_thin_prism(benchmark::State& state) {
+  per_point_through_lens<S, rtf::RationalThinPrism<S>>(state);
+}
+
 // Through the fisheye lens (rtf_bench::typical), the same three.
 template <class S>
 void rtf_soa_fisheye(benchmark::State& state) {
@@ -233,6 +244,9 @@ OpenCvCamera opencv_camera(const rtf::Camera<Cam, World, Model>& camera) {
   const Lens& d = camera.distortion();
   if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
     cv_camera.distortion = (cv::Mat_<double>(1, 5) << d.k1, d.k2, d.p1, d.p2, d.k3);
+  } else if constexpr (std::is_same_v<Lens, rtf::RationalThinPrism<S>>) {
+    cv_camera.distortion = cv::Mat(1, 12, CV_64F);
+    for (int i = 0; i < 12; ++i) cv_camera.distortion.at<double>(0, i) = double(d.coefficients()[std::size_t(i)]);
   } else if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
     cv_camera.distortion = (cv::Mat_<double>(1, 4) << d.k1, d.k2, d.k3, d.k4);
   }
@@ -263,6 +277,11 @@ void opencv_project_points(benchmark::State& state) {
 template <class S>
 void opencv_project_points_radial_tangential(benchmark::State& state) {
   opencv_project_points<S, rtf::RadialTangential<S>>(state);
+}
+// With the same twelve coefficients as rtf's rational thin-prism benchmarks.
+template <class S>
+void opencv_project_points_rational_thin_prism(benchmark::State& state) {
+  opencv_project_points<S, rtf::RationalThinPrism<S>>(state);
 }
 // cv::fisheye::projectPoints with the same fisheye coefficients (rtf_bench::typical).
 template <class S>
@@ -393,6 +412,8 @@ BENCHMARK_TEMPLATE(opencv_project_points, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points_radial_tangential, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_project_points_radial_tangential, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(opencv_project_points_rational_thin_prism, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(opencv_project_points_rational_thin_prism, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_fisheye_project_points, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(opencv_fisheye_project_points, float)->Apply(sizes);
 #endif
@@ -402,6 +423,10 @@ BENCHMARK_TEMPLATE(per_point_radial_tangential, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_soa_radial_tangential, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved_radial_tangential, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_radial_tangential, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_rational_thin_prism, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(per_point_rational_thin_prism, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_rational_thin_prism, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(per_point_rational_thin_prism, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_soa_fisheye, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved_fisheye, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_fisheye, double)->Apply(sizes);
@@ -451,6 +476,11 @@ const bool registered = [] {
         rtf_bench::compare(name(subject), name("floor_memory_copy"));
       }
       rtf_bench::compare(name("rtf_soa_radial_tangential"), name("rtf_soa"));
+#if RTF_BENCH_HAVE_OPENCV
+      rtf_bench::compare(name("rtf_soa_rational_thin_prism"), name("opencv_project_points_rational_thin_prism"));
+#endif
+      rtf_bench::compare(name("rtf_soa_rational_thin_prism"), name("per_point_rational_thin_prism"));
+      rtf_bench::compare(name("rtf_soa_rational_thin_prism"), name("rtf_soa_radial_tangential"));
       rtf_bench::compare(name("rtf_interleaved_radial_tangential"), name("rtf_interleaved"));
       for (const char* subject : {"rtf_soa_fisheye", "rtf_interleaved_fisheye"}) {
 #if RTF_BENCH_HAVE_OPENCV

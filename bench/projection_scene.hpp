@@ -18,13 +18,17 @@ RTF_FRAME(World);
 RTF_FRAME(Cam);
 
 /// OpenCV's radial-tangential model with the coefficients of a typical wide lens (barrel
-/// distortion; those of OpenCV's calibration sample camera are of this size), its equidistant
-/// fisheye model with the small corrections of a calibrated fisheye, or no lens.
+/// distortion; those of OpenCV's calibration sample camera are of this size), the same lens in
+/// OpenCV's full model with small rational and thin-prism terms, its equidistant fisheye model
+/// with the small corrections of a calibrated fisheye, or no lens.
 template <class Lens>
 Lens typical() {
   using S = typename Lens::scalar_type;
   if constexpr (std::is_same_v<Lens, rtf::RadialTangential<S>>) {
     return {S(-0.28), S(0.07), S(1e-3), S(-5e-4), S(0.01)};
+  } else if constexpr (std::is_same_v<Lens, rtf::RationalThinPrism<S>>) {
+    return {S(-0.28), S(0.07), S(1e-3), S(-5e-4), S(0.01),  S(0.05),
+            S(-0.01), S(2e-3), S(1e-3), S(-2e-4), S(-8e-4), S(1e-4)};
   } else if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
     return {S(-0.013), S(0.02), S(-0.01), S(0.002)};
   } else {

@@ -69,6 +69,8 @@ struct formatter<rtf::NoDistortion<S>> : ostream_formatter {};
 template <class S>
 struct formatter<rtf::RadialTangential<S>> : ostream_formatter {};
 template <class S>
+struct formatter<rtf::RationalThinPrism<S>> : ostream_formatter {};
+template <class S>
 struct formatter<rtf::Fisheye<S>> : ostream_formatter {};
 template <class Cam, class World, class Model>
 struct formatter<rtf::Camera<Cam, World, Model>> : ostream_formatter {};

@@ -77,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                            : Eigen::Vector3d(in.bounded(20), in.bounded(20), in.bounded(20));
   const rtf::Transform<Cam, World> extrinsics(rtf::Rotation<Cam, World>::from_rotation_vector_unchecked(rvec),
                                               rtf::Vector<Cam>(t));
-  switch (model % 3) {
+  switch (model % 4) {
     case 0:
       every_call_agrees(in, *k, extrinsics, rtf::NoDistortion<double>());
       break;
@@ -85,6 +85,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       every_call_agrees(
           in, *k, extrinsics,
           rtf::RadialTangential<double>{in.bounded(1), in.bounded(1), in.bounded(0.1), in.bounded(0.1), in.bounded(1)});
+      break;
+    case 2:
+      every_call_agrees(
+          in, *k, extrinsics,
+          rtf::RationalThinPrism<double>{in.bounded(1), in.bounded(1), in.bounded(0.1), in.bounded(0.1), in.bounded(1),
+                                         in.bounded(1), in.bounded(1), in.bounded(1), in.bounded(0.1), in.bounded(0.1),
+                                         in.bounded(0.1), in.bounded(0.1)});
       break;
     default:
       every_call_agrees(in, *k, extrinsics,

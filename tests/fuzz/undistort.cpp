@@ -38,6 +38,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const rtf::RadialTangential<double> model{in.bounded(2), in.bounded(2), in.bounded(0.1), in.bounded(0.1),
                                               in.bounded(2)};
     check(model, target, options);
+  } else if (mode & 16) {
+    const rtf::RationalThinPrism<double> model{in.bounded(2),   in.bounded(2),   in.bounded(0.1), in.bounded(0.1),
+                                               in.bounded(2),   in.bounded(2),   in.bounded(2),   in.bounded(2),
+                                               in.bounded(0.1), in.bounded(0.1), in.bounded(0.1), in.bounded(0.1)};
+    check(model, target, options);
   } else {
     const rtf::Fisheye<double> model{in.bounded(1), in.bounded(1), in.bounded(1), in.bounded(1)};
     check(model, target, options);

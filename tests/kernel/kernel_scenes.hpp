@@ -87,6 +87,19 @@ rtf::RadialTangential<S> random_lens(Random& random, rtf::RadialTangential<S>) {
   return lens;
 }
 template <class S>
+rtf::RationalThinPrism<S> random_lens(Random& random, rtf::RationalThinPrism<S>) {
+  const rtf::RadialTangential<S> base = random_lens(random, rtf::RadialTangential<S>());
+  rtf::RationalThinPrism<S> lens(base);
+  lens.k4 = S(random.uniform(-0.3, 0.3));
+  lens.k5 = S(random.uniform(-0.05, 0.05));
+  lens.k6 = S(random.uniform(-0.01, 0.01));
+  lens.s1 = S(random.uniform(-2e-3, 2e-3));
+  lens.s2 = S(random.uniform(-2e-3, 2e-3));
+  lens.s3 = S(random.uniform(-2e-3, 2e-3));
+  lens.s4 = S(random.uniform(-2e-3, 2e-3));
+  return lens;
+}
+template <class S>
 rtf::Fisheye<S> random_lens(Random& random, rtf::Fisheye<S>) {
   rtf::Fisheye<S> lens;
   lens.k1 = S(random.uniform(-0.1, 0.1));

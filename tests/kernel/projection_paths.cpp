@@ -143,6 +143,14 @@ TEMPLATE_TEST_CASE("every projection path through a radial-tangential lens gives
   });
 }
 
+TEMPLATE_TEST_CASE("every projection path through a rational thin-prism lens gives the single-point bits", "", float,
+                   double) {
+  Random random(16);
+  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::RationalThinPrism<TestType>>(c, random);
+  });
+}
+
 TEMPLATE_TEST_CASE("every projection path through a fisheye lens gives the single-point bits", "", float, double) {
   Random random(14);
   check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
@@ -189,6 +197,7 @@ TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default
     };
     check(s.camera);
     check(with_lens<rtf::RadialTangential<TestType>>(s.camera, random));
+    check(with_lens<rtf::RationalThinPrism<TestType>>(s.camera, random));
     check(with_lens<rtf::Fisheye<TestType>>(s.camera, random));
   }
 }

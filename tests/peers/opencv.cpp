@@ -116,14 +116,52 @@ TEST_CASE("opencv: a camera from cameraMatrix and distCoeffs projects as cv::pro
   CHECK(cv::norm(rtf::opencv::dist_coeffs_of(camera.distortion()), dist_coeffs, cv::NORM_INF) == 0);
 }
 
+TEST_CASE("opencv: a rational thin-prism camera from 8, 12 or 14 distCoeffs projects as cv::projectPoints") {
+  std::mt19937_64 rng(82);
+  const std::vector<cv::Point3d> points = scene(rng, 200);
+  const rtf::Transform<Camera, World> pose(random_isometry(rng));
+  std::vector<cv::Point3d> world;
+  for (const auto& p : points) {
+    const auto w = pose.inverse() * rtf::Point<Camera>(p.x, p.y, p.z);
+    world.emplace_back(w.x(), w.y(), w.z());
+  }
+  const cv::Mat rvec(rtf::opencv::rvec_of(pose)), tvec(rtf::opencv::tvec_of(pose));
+  const double full[12] = {-0.28, 0.07, 1e-3, -2e-4, 0.01, 0.12, -0.03, 4e-3, 1.5e-3, -2e-4, -1e-3, 3e-4};
+  for (int count : {5, 8, 12, 14}) {
+    CAPTURE(count);
+    cv::Mat d = cv::Mat::zeros(1, count, CV_64F);
+    for (int i = 0; i < std::min(count, 12); ++i) d.at<double>(0, i) = full[i];
+    const auto camera =
+        rtf::opencv::camera_from<Camera, World, rtf::RationalThinPrism<double>>(camera_matrix, d, rvec, tvec);
+    std::vector<cv::Point2d> expected;
+    cv::projectPoints(world, rvec, tvec, camera_matrix, d, expected);
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      const rtf::Pixel<double> px = camera.project(rtf::Point<World>(world[i].x, world[i].y, world[i].z));
+      CHECK(std::abs(px.u() - expected[i].x) < 1e-9);
+      CHECK(std::abs(px.v() - expected[i].y) < 1e-9);
+    }
+    // And back: the 12 coefficients, those past the count zero.
+    const cv::Mat back = rtf::opencv::dist_coeffs_of(camera.distortion());
+    REQUIRE(back.total() == 12);
+    for (int i = 0; i < 12; ++i) CHECK(back.at<double>(0, i) == (i < count ? full[i] : 0.0));
+  }
+}
+
 TEST_CASE("opencv: coefficients rtf's model does not have, and a skew OpenCV ignores, are refused") {
   cv::Mat rational = cv::Mat::zeros(1, 8, CV_64F);
   rational.at<double>(0, 0) = -0.28;
   CHECK(rtf::opencv::radial_tangential_from(rational).k1 == -0.28);
   rational.at<double>(0, 6) = 0.01;  // k5
   CHECK(message_of([&] { rtf::opencv::radial_tangential_from(rational); }) ==
-        "rtf::opencv: distCoeffs has 8 coefficients and coefficient 6 (of k4 k5 k6 s1 s2 s3 s4 taux tauy) is not "
-        "zero: rtf's radial-tangential model is k1 k2 p1 p2 k3");
+        "rtf::opencv: distCoeffs has 8 coefficients and k5 (coefficient 6) is not zero: rtf::RadialTangential is k1 "
+        "k2 p1 p2 k3; read the array as rtf::RationalThinPrism<double> (rational_thin_prism_from, "
+        "camera_from<Camera, World, rtf::RationalThinPrism<double>>)");
+  CHECK(rtf::opencv::rational_thin_prism_from(rational).k5 == 0.01);
+  cv::Mat tilted = cv::Mat::zeros(1, 14, CV_64F);
+  tilted.at<double>(0, 13) = 1e-3;
+  CHECK(message_of([&] { rtf::opencv::rational_thin_prism_from(tilted); }) ==
+        "rtf::opencv: distCoeffs has 14 coefficients and tauy (coefficient 13) is not zero: rtf::RationalThinPrism "
+        "has no tilt (taux, tauy)");
   CHECK(message_of([] { rtf::opencv::radial_tangential_from(cv::Mat::zeros(1, 6, CV_64F)); }) ==
         "rtf::opencv: distCoeffs has 6 coefficients; OpenCV reads 4, 5, 8, 12 or 14");
   const cv::Mat not_upper_triangular = (cv::Mat_<double>(3, 3) << 520, 0, 318, 3, 515, 244, 0, 0, 1);

@@ -293,6 +293,10 @@ TEST_CASE("camera: Jacobians of projection match first-order perturbations") {
     check_jacobians(rtf::Camera<Camera, World, rtf::RadialTangential<double>>(plain.intrinsics(), plain.extrinsics(),
                                                                               {-0.2, 0.05, 1e-3, -1e-3, 0.002}),
                     p);
+    check_jacobians(rtf::Camera<Camera, World, rtf::RationalThinPrism<double>>(
+                        plain.intrinsics(), plain.extrinsics(),
+                        {-0.2, 0.05, 1e-3, -1e-3, 0.002, 0.1, -0.02, 3e-3, 1e-3, -5e-4, 2e-3, 1e-4}),
+                    p);
     check_jacobians(rtf::Camera<Camera, World, rtf::Fisheye<double>>(plain.intrinsics(), plain.extrinsics(),
                                                                      {0.02, -0.01, 0.003, -0.001}),
                     p);

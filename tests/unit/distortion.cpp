@@ -197,6 +197,91 @@ TEST_CASE("distortion: distorted cameras agree with cv2.projectPoints and its in
   CHECK(undistort_checked == 750);
 }
 
+TEST_CASE(
+    "distortion: the rational thin-prism lens agrees with cv2.projectPoints (8, 12, 14 coefficients), its "
+    "Jacobian and cv2.undistortPoints") {
+  const auto rows = read_csv("camera_rational_thin_prism.csv");
+  REQUIRE(rows.size() == 900);
+  int counts[15] = {};
+  for (const auto& row : rows) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < row.size(); ++i) v.push_back(std::stod(row[i]));
+    CAPTURE(row[0], row[1]);
+    ++counts[static_cast<int>(v[1])];
+    const rtf::Intrinsics<double> k(v[2], v[3], v[4], v[5]);
+    const rtf::RationalThinPrism<double> lens(v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13], v[14], v[15], v[16],
+                                              v[17]);
+    const rtf::Transform<Camera, World> extrinsics(
+        rtf::Rotation<Camera, World>::from_rotation_vector(Eigen::Vector3d(v[18], v[19], v[20])),
+        rtf::Vector<Camera>(v[21], v[22], v[23]));
+    const rtf::Camera camera(k, extrinsics, lens);
+    const rtf::Point<World> point(v[24], v[25], v[26]);
+    const rtf::Pixel<double> px = camera.project(point);
+    CHECK(std::abs(px.u() - v[27]) < 1e-9);
+    CHECK(std::abs(px.v() - v[28]) < 1e-9);
+    // OpenCV's d pixel / d tvec is d pixel / d X_cam = J_pixel_point R^T.
+    Eigen::Matrix<double, 2, 3> d_tvec;
+    d_tvec << v[29], v[30], v[31], v[32], v[33], v[34];
+    const Eigen::Matrix<double, 2, 3> ours =
+        camera.project_with_jacobians(point).J_pixel_point.matrix() * extrinsics.rotation().matrix().transpose();
+    CHECK(max_abs_diff(ours, d_tvec) < 1e-9 * d_tvec.cwiseAbs().maxCoeff());
+    const rtf::Undistorted<double> n = camera.undistort(px);
+    REQUIRE(n.converged);
+    CHECK(max_abs_diff(n.point, V2(v[37], v[38])) < 1e-12);
+    CHECK(max_abs_diff(n.point, V2(v[35], v[36])) < 1e-12);
+  }
+  CHECK(counts[8] == 300);
+  CHECK(counts[12] == 300);
+  CHECK(counts[14] == 300);
+}
+
+TEST_CASE("distortion: the rational thin-prism lens without its extra terms is RadialTangential, to the bit") {
+  const rtf::RadialTangential<double> radtan = sample_radtan();
+  const rtf::RationalThinPrism<double> same(radtan);
+  CHECK(same == rtf::RationalThinPrism<double>(-0.28, 0.07, 8e-4, -5e-4, -0.006, 0, 0, 0));
+  for (double x = -0.8; x <= 0.8; x += 0.05) {
+    for (double y = -0.6; y <= 0.6; y += 0.05) {
+      const V2 p(x, y);
+      CHECK(same.distort(p) == radtan.distort(p));
+      CHECK(same.jacobian(p) == radtan.jacobian(p));
+    }
+  }
+}
+
+TEST_CASE("distortion: the rational thin-prism Jacobian is the derivative, and undistort inverts distort on a grid") {
+  const rtf::RationalThinPrism<double> lens(-0.25, 0.08, 8e-4, -5e-4, -0.006, 0.12, -0.03, 0.004, 1.5e-3, -2e-4, -1e-3,
+                                            3e-4);
+  const double h = 1e-6;
+  for (double x = -0.6; x <= 0.6; x += 0.1) {
+    for (double y = -0.45; y <= 0.45; y += 0.09) {
+      const V2 p(x, y);
+      CAPTURE(x, y);
+      Eigen::Matrix2d numeric;
+      for (int c = 0; c < 2; ++c) {
+        const V2 e = V2::Unit(c) * h;
+        numeric.col(c) = (lens.distort(p + e) - lens.distort(p - e)) / (2 * h);
+      }
+      CHECK(max_abs_diff(lens.jacobian(p), numeric) < 1e-8);
+      const rtf::Undistorted<double> back = lens.undistort(lens.distort(p));
+      CHECK(back.converged);
+      CHECK(max_abs_diff(back.point, p) < 1e-13);
+    }
+  }
+  // The prisms make the Jacobian unsymmetric: s1 and s3 differ.
+  const Eigen::Matrix2d j = lens.jacobian(V2(0.3, 0.2));
+  CHECK(std::abs(j(0, 1) - j(1, 0)) > 1e-4);
+  CHECK_THROWS_WITH((rtf::RationalThinPrism<double>(0, 0, 0, 0, 0, 0, std::numeric_limits<double>::quiet_NaN(), 0)),
+                    "rtf::RationalThinPrism: k5 is NaN or Inf; every coefficient must be finite");
+  CHECK_FALSE(rtf::RationalThinPrism<double>::try_from_coefficients(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                                                    std::numeric_limits<double>::infinity()));
+  std::ostringstream os;
+  os << rtf::RationalThinPrism<double>(rtf::RadialTangential<double>(-0.28, 0.07, 0.001, -0.002, 0.01));
+  CHECK(os.str() ==
+        "RationalThinPrism(k1 -0.28, k2 0.07, p1 0.001, p2 -0.002, k3 0.01, k4 0, k5 0, k6 0, s1 0, s2 0, s3 0, s4 0)");
+  CHECK(lens.cast<float>().cast<double>() != lens);
+  CHECK(lens.cast<double>() == lens);
+}
+
 TEMPLATE_TEST_CASE("distortion: the fisheye's atan is within 1 ulp of the correctly rounded atan", "", float, double) {
   // detail::atan_of_nonnegative (Fisheye::distort's, and the batched kernel's): against
   // std::atan in long double rounded to the scalar, over 2^-40 .. 2^41 and at its switches.

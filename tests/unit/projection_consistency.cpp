@@ -185,9 +185,12 @@ TEMPLATE_TEST_CASE("projection: every call gives the same bits and validity on a
   using S = TestType;
   const rtf::RadialTangential<S> radial{S(-0.28), S(0.07), S(1e-3), S(-2e-4), S(0.01)};
   const rtf::Fisheye<S> fisheye{S(0.05), S(-0.01), S(2e-3), S(-1e-4)};
+  const rtf::RationalThinPrism<S> rational{S(-0.28), S(0.07), S(1e-3), S(-2e-4), S(0.01), S(0.1),
+                                           S(-0.02), S(3e-3), S(1e-3), S(-2e-4), S(5e-4), S(1e-4)};
   for (const auto& extrinsics : {rtf::Transform<Camera, World, S>::identity(), rotated_extrinsics<S>()}) {
     check_every_call(rtf::Camera<Camera, World, rtf::RadialTangential<S>>(intrinsics<S>(), extrinsics, radial), 1);
     check_every_call(rtf::Camera<Camera, World, rtf::Fisheye<S>>(intrinsics<S>(), extrinsics, fisheye), 1);
+    check_every_call(rtf::Camera<Camera, World, rtf::RationalThinPrism<S>>(intrinsics<S>(), extrinsics, rational), 1);
   }
 }
 

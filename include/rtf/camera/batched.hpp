@@ -11,8 +11,8 @@ namespace rtf::detail {
 
 /// Camera's batched calls, on the kernel of rtf/camera/detail/project_kernel.hpp (float
 /// and double; the widest instruction set the CPU has, chosen at run time), for a camera's
-/// rows: PinholeRows without a lens, LensRows with OpenCV's radial-tangential or fisheye one;
-/// and with Jacobians, JacobianRows of either.
+/// rows: PinholeRows without a lens, LensRows with one of OpenCV's models (RadialTangential,
+/// RationalThinPrism, Fisheye); and with Jacobians, JacobianRows of any of them.
 template <class Scalar>
 struct batched_kernel {
   static constexpr bool available = true;

@@ -409,7 +409,7 @@ class Camera {
   /// others get (NaN, NaN). xyz and uv must not overlap.
   ///
   /// This is the batched kernel of <rtf/camera/batched.hpp>, which the call needs, without a
-  /// lens and with RadialTangential or Fisheye (any other lens model loops over the
+  /// lens and with RadialTangential, RationalThinPrism or Fisheye (any other lens model loops over the
   /// single-point project): the single-point operations, one reciprocal per point, vector
   /// tiles for the widest unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and
   /// clang++; plain C++ on other CPUs), no allocation. Outputs of
@@ -495,7 +495,7 @@ class Camera {
   /// many points have a pixel; the others get NaN in every output, as project_with_jacobians.
   ///
   /// The kernel of <rtf/camera/batched.hpp>, which the call needs, without a lens and with
-  /// RadialTangential or Fisheye (other lens models loop over project_with_jacobians): the
+  /// RadialTangential, RationalThinPrism or Fisheye (other lens models loop over project_with_jacobians): the
   /// single-point operations in vectors (AVX-512F, AVX, SSE2 or plain C++, as for project), the
   /// same bits for every point. Outputs must not overlap inputs or each other.
   template <class Kernel = detail::batched_projection<Scalar>>
@@ -579,8 +579,9 @@ class Camera {
   }
 
   // Lens models the batched kernel runs in vector tiles (the others loop over project).
-  static constexpr bool has_batched_lens =
-      std::is_same_v<Distortion, RadialTangential<Scalar>> || std::is_same_v<Distortion, Fisheye<Scalar>>;
+  static constexpr bool has_batched_lens = std::is_same_v<Distortion, RadialTangential<Scalar>> ||
+                                           std::is_same_v<Distortion, RationalThinPrism<Scalar>> ||
+                                           std::is_same_v<Distortion, Fisheye<Scalar>>;
   static constexpr bool has_batched_jacobians = has_batched_lens || !has_distortion;
 
   // project_with_jacobians of point(i) for i < n, written where `out` says; returns the valid.

@@ -1,10 +1,12 @@
 // rtf/camera/distortion.hpp: lens distortion models of the normalized image plane (none,
-// OpenCV's radial-tangential, OpenCV's equidistant fisheye) and their iterative inverses.
+// OpenCV's radial-tangential, its rational thin-prism extension, OpenCV's equidistant fisheye)
+// and their iterative inverses.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -80,7 +82,7 @@ Undistorted<Scalar> undistort_non_finite(const Eigen::Matrix<Scalar, 2, 1>& targ
 /// The name of the first coefficient that is NaN or Inf, or null if all are finite (a lens
 /// model with one would give NaN pixels everywhere, silently).
 template <class Scalar, std::size_t N>
-const char* non_finite_coefficient(const char* const (&names)[N], const Scalar (&values)[N]) {
+const char* non_finite_coefficient(const char* const (&names)[N], const std::array<Scalar, N>& values) {
   using std::isfinite;
   for (std::size_t i = 0; i < N; ++i) {
     if (!isfinite(values[i])) return names[i];
@@ -90,7 +92,7 @@ const char* non_finite_coefficient(const char* const (&names)[N], const Scalar (
 
 /// Stops with rtf::InvalidArgument naming `model` and its first coefficient that is not finite.
 template <class Scalar, std::size_t N>
-void check_coefficients(const char* model, const char* const (&names)[N], const Scalar (&values)[N]) {
+void check_coefficients(const char* model, const char* const (&names)[N], const std::array<Scalar, N>& values) {
   if (const char* name = non_finite_coefficient(names, values)) {
     fail(std::string(model) + ": " + name + " is NaN or Inf; every coefficient must be finite");
   }
@@ -175,12 +177,12 @@ struct RadialTangential {
   /// four-coefficient model. Throws rtf::InvalidArgument naming a coefficient that is NaN or Inf.
   RadialTangential(Scalar k1_, Scalar k2_, Scalar p1_, Scalar p2_, Scalar k3_ = Scalar(0))
       : k1(k1_), k2(k2_), p1(p1_), p2(p2_), k3(k3_) {
-    detail::check_coefficients("rtf::RadialTangential", names, {k1, k2, p1, p2, k3});
+    detail::check_coefficients<Scalar>("rtf::RadialTangential", names, {k1, k2, p1, p2, k3});
   }
   /// As the constructor, but std::nullopt where it throws.
   static std::optional<RadialTangential> try_from_coefficients(Scalar k1_, Scalar k2_, Scalar p1_, Scalar p2_,
                                                                Scalar k3_ = Scalar(0)) {
-    if (detail::non_finite_coefficient(names, {k1_, k2_, p1_, p2_, k3_})) return std::nullopt;
+    if (detail::non_finite_coefficient<Scalar>(names, {k1_, k2_, p1_, p2_, k3_})) return std::nullopt;
     return RadialTangential(k1_, k2_, p1_, p2_, k3_);
   }
 
@@ -214,6 +216,76 @@ struct RadialTangential {
   static constexpr const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};
 };
 
+/// OpenCV's full radial-tangential model: the rational radial factor (k4, k5, k6 in its
+/// denominator, CALIB_RATIONAL_MODEL) and the thin prism terms (s1..s4, CALIB_THIN_PRISM_MODEL),
+/// cv::projectPoints with 8 or 12 distCoeffs (and 14 with zero tilt): with r^2 = x^2 + y^2,
+///     radial = (1 + k1 r^2 + k2 r^4 + k3 r^6) / (1 + k4 r^2 + k5 r^4 + k6 r^6),
+///     x' = x radial + 2 p1 x y + p2 (r^2 + 2 x^2) + s1 r^2 + s2 r^4,
+///     y' = y radial + p1 (r^2 + 2 y^2) + 2 p2 x y + s3 r^2 + s4 r^4.
+/// COLMAP's FULL_OPENCV is this model with s1..s4 = 0. With k4..k6 and s1..s4 zero it is
+/// RadialTangential, to the bit.
+template <class Scalar = double>
+struct RationalThinPrism {
+  using scalar_type = Scalar;
+  Scalar k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0, k4 = 0, k5 = 0, k6 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+
+  /// No distortion: every coefficient 0.
+  RationalThinPrism() = default;
+  /// The coefficients in OpenCV's distCoeffs order (k1, k2, p1, p2, k3, k4, k5, k6[, s1, s2, s3,
+  /// s4]). Throws rtf::InvalidArgument naming a coefficient that is NaN or Inf.
+  RationalThinPrism(Scalar k1_, Scalar k2_, Scalar p1_, Scalar p2_, Scalar k3_, Scalar k4_, Scalar k5_, Scalar k6_,
+                    Scalar s1_ = Scalar(0), Scalar s2_ = Scalar(0), Scalar s3_ = Scalar(0), Scalar s4_ = Scalar(0))
+      : k1(k1_), k2(k2_), p1(p1_), p2(p2_), k3(k3_), k4(k4_), k5(k5_), k6(k6_), s1(s1_), s2(s2_), s3(s3_), s4(s4_) {
+    detail::check_coefficients("rtf::RationalThinPrism", names, coefficients());
+  }
+  /// The radial-tangential model r as this one (k4..k6 and s1..s4 zero).
+  explicit RationalThinPrism(const RadialTangential<Scalar>& r)
+      : RationalThinPrism(r.k1, r.k2, r.p1, r.p2, r.k3, Scalar(0), Scalar(0), Scalar(0)) {}
+  /// As the constructor, but std::nullopt where it throws.
+  static std::optional<RationalThinPrism> try_from_coefficients(Scalar k1_, Scalar k2_, Scalar p1_, Scalar p2_,
+                                                                Scalar k3_, Scalar k4_, Scalar k5_, Scalar k6_,
+                                                                Scalar s1_ = Scalar(0), Scalar s2_ = Scalar(0),
+                                                                Scalar s3_ = Scalar(0), Scalar s4_ = Scalar(0)) {
+    if (detail::non_finite_coefficient<Scalar>(names, {k1_, k2_, p1_, p2_, k3_, k4_, k5_, k6_, s1_, s2_, s3_, s4_})) {
+      return std::nullopt;
+    }
+    return RationalThinPrism(k1_, k2_, p1_, p2_, k3_, k4_, k5_, k6_, s1_, s2_, s3_, s4_);
+  }
+
+  /// The twelve coefficients in OpenCV's order, what the formulas read.
+  std::array<Scalar, 12> coefficients() const { return {k1, k2, p1, p2, k3, k4, k5, k6, s1, s2, s3, s4}; }
+
+  /// The same coefficients in another scalar type.
+  template <class NewScalar>
+  RationalThinPrism<NewScalar> cast() const {
+    return {NewScalar(k1), NewScalar(k2), NewScalar(p1), NewScalar(p2), NewScalar(k3), NewScalar(k4),
+            NewScalar(k5), NewScalar(k6), NewScalar(s1), NewScalar(s2), NewScalar(s3), NewScalar(s4)};
+  }
+
+  /// The distorted point, by detail::rational_thin_prism_distort (the batched projection's).
+  Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const {
+    Eigen::Matrix<Scalar, 2, 1> out;
+    detail::rational_thin_prism_distort<detail::ScalarLane<Scalar>>(coefficients().data(), p.x(), p.y(), out.x(),
+                                                                    out.y());
+    return out;
+  }
+  /// d distort / d (x, y), by detail::rational_thin_prism_jacobian (the batched projection's).
+  Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {
+    Eigen::Matrix<Scalar, 2, 2, Eigen::RowMajor> j;
+    detail::rational_thin_prism_jacobian<detail::ScalarLane<Scalar>>(coefficients().data(), p.x(), p.y(), j.data());
+    return j;
+  }
+  /// The normalized point whose distortion is `target`: Newton's method on
+  /// distort(x) - target = 0 from x = target, with the analytic Jacobian; see Undistorted.
+  Undistorted<Scalar> undistort(const Eigen::Matrix<Scalar, 2, 1>& target,
+                                const UndistortOptions<Scalar>& options = {}) const {
+    return detail::newton_undistort(*this, target, options, "rtf::RationalThinPrism::undistort");
+  }
+
+ private:
+  static constexpr const char* names[12] = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6", "s1", "s2", "s3", "s4"};
+};
+
 /// OpenCV's equidistant fisheye model (cv::fisheye) with coefficients (k1, k2, k3, k4):
 /// with r = |(x, y)|, theta = atan(r) and
 /// theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
@@ -228,11 +300,11 @@ struct Fisheye {
   /// The coefficients in cv::fisheye's D order (k1, k2, k3, k4). Throws rtf::InvalidArgument
   /// naming a coefficient that is NaN or Inf.
   Fisheye(Scalar k1_, Scalar k2_, Scalar k3_, Scalar k4_) : k1(k1_), k2(k2_), k3(k3_), k4(k4_) {
-    detail::check_coefficients("rtf::Fisheye", names, {k1, k2, k3, k4});
+    detail::check_coefficients<Scalar>("rtf::Fisheye", names, {k1, k2, k3, k4});
   }
   /// As the constructor, but std::nullopt where it throws.
   static std::optional<Fisheye> try_from_coefficients(Scalar k1_, Scalar k2_, Scalar k3_, Scalar k4_) {
-    if (detail::non_finite_coefficient(names, {k1_, k2_, k3_, k4_})) return std::nullopt;
+    if (detail::non_finite_coefficient<Scalar>(names, {k1_, k2_, k3_, k4_})) return std::nullopt;
     return Fisheye(k1_, k2_, k3_, k4_);
   }
 
@@ -330,6 +402,10 @@ bool operator==(const Fisheye<S>& a, const Fisheye<S>& b) {
   return a.k1 == b.k1 && a.k2 == b.k2 && a.k3 == b.k3 && a.k4 == b.k4;
 }
 template <class S>
+bool operator==(const RationalThinPrism<S>& a, const RationalThinPrism<S>& b) {
+  return a.coefficients() == b.coefficients();
+}
+template <class S>
 bool operator!=(const NoDistortion<S>& a, const NoDistortion<S>& b) {
   return !(a == b);
 }
@@ -339,6 +415,10 @@ bool operator!=(const RadialTangential<S>& a, const RadialTangential<S>& b) {
 }
 template <class S>
 bool operator!=(const Fisheye<S>& a, const Fisheye<S>& b) {
+  return !(a == b);
+}
+template <class S>
+bool operator!=(const RationalThinPrism<S>& a, const RationalThinPrism<S>& b) {
   return !(a == b);
 }
 
@@ -351,6 +431,12 @@ template <class S>
 std::ostream& operator<<(std::ostream& os, const RadialTangential<S>& d) {
   return os << "RadialTangential(k1 " << d.k1 << ", k2 " << d.k2 << ", p1 " << d.p1 << ", p2 " << d.p2 << ", k3 "
             << d.k3 << ")";
+}
+template <class S>
+std::ostream& operator<<(std::ostream& os, const RationalThinPrism<S>& d) {
+  return os << "RationalThinPrism(k1 " << d.k1 << ", k2 " << d.k2 << ", p1 " << d.p1 << ", p2 " << d.p2 << ", k3 "
+            << d.k3 << ", k4 " << d.k4 << ", k5 " << d.k5 << ", k6 " << d.k6 << ", s1 " << d.s1 << ", s2 " << d.s2
+            << ", s3 " << d.s3 << ", s4 " << d.s4 << ")";
 }
 template <class S>
 std::ostream& operator<<(std::ostream& os, const Fisheye<S>& d) {

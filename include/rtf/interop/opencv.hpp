@@ -15,7 +15,10 @@
 
 #include <opencv2/core.hpp>
 
+#include <array>
+#include <cstddef>
 #include <string>
+#include <type_traits>
 
 #include "rtf/camera/camera.hpp"
 #include "rtf/camera/distortion.hpp"
@@ -48,6 +51,32 @@ inline Eigen::Vector3d opencv_vector3(const ::cv::Mat& m, const char* what) {
   const ::cv::Mat doubles = opencv_doubles(m);
   const double* p = doubles.ptr<double>();
   return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+/// OpenCV's distCoeffs as its 14 coefficients (k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4 taux tauy),
+/// zero past the count given: 0, 4, 5, 8, 12 or 14 numbers in a row or a column, as
+/// cv::projectPoints reads them. Stops with rtf::InvalidArgument for another count, or where a
+/// coefficient from `usable` on, which the model reading them lacks, is not zero (`lacks` says
+/// what it is instead).
+inline std::array<double, 14> opencv_dist_coeffs(const ::cv::Mat& dist_coeffs, std::size_t usable, const char* lacks) {
+  static constexpr const char* names[14] = {"k1", "k2", "p1", "p2", "k3", "k4",   "k5",
+                                            "k6", "s1", "s2", "s3", "s4", "taux", "tauy"};
+  std::array<double, 14> c{};
+  if (dist_coeffs.empty()) return c;
+  if (!opencv_real_vector(dist_coeffs)) fail("rtf::opencv: distCoeffs must be a row or a column of doubles or floats");
+  const ::cv::Mat d = opencv_doubles(dist_coeffs);
+  const std::size_t n = d.total();
+  if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
+    fail("rtf::opencv: distCoeffs has " + std::to_string(n) + " coefficients; OpenCV reads 4, 5, 8, 12 or 14");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    c[i] = d.ptr<double>()[i];
+    if (i >= usable && c[i] != 0.0) {
+      fail("rtf::opencv: distCoeffs has " + std::to_string(n) + " coefficients and " + names[i] + " (coefficient " +
+           std::to_string(i) + ") is not zero: " + lacks);
+    }
+  }
+  return c;
 }
 }  // namespace detail
 
@@ -112,31 +141,24 @@ template <class Scalar>
 /// The radial-tangential model of OpenCV's distCoeffs (k1, k2, p1, p2[, k3]): 0, 4 or 5 numbers,
 /// as cv::projectPoints reads them. The longer forms (8: the rational model's k4..k6, 12: thin
 /// prism, 14: tilt) hold coefficients this model lacks: rtf::InvalidArgument says so, unless
-/// those are all zero (calibrateCamera writes zeros for what it did not fit).
+/// those are all zero (calibrateCamera writes zeros for what it did not fit); read those with
+/// rational_thin_prism_from.
 inline RadialTangential<double> radial_tangential_from(const ::cv::Mat& dist_coeffs) {
-  ::cv::Mat d;
-  if (!dist_coeffs.empty()) {
-    if (!detail::opencv_real_vector(dist_coeffs)) {
-      detail::fail("rtf::opencv: distCoeffs must be a row or a column of doubles or floats");
-    }
-    d = detail::opencv_doubles(dist_coeffs);
-  }
-  const std::size_t n = d.total();
-  if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
-    detail::fail("rtf::opencv: distCoeffs has " + std::to_string(n) + " coefficients; OpenCV reads 4, 5, 8, 12 or 14");
-  }
-  const double* c = n > 0 ? d.ptr<double>() : nullptr;
-  for (std::size_t i = 5; i < n; ++i) {
-    if (c[i] != 0.0) {
-      detail::fail("rtf::opencv: distCoeffs has " + std::to_string(n) + " coefficients and coefficient " +
-                   std::to_string(i) +
-                   " (of k4 k5 k6 s1 s2 s3 s4 taux tauy) is not zero: rtf's radial-tangential model is k1 k2 p1 "
-                   "p2 k3");
-    }
-  }
-  RadialTangential<double> model;
-  if (n >= 4) model = {c[0], c[1], c[2], c[3], n >= 5 ? c[4] : 0.0};
-  return model;
+  const std::array<double, 14> c = detail::opencv_dist_coeffs(
+      dist_coeffs, 5,
+      "rtf::RadialTangential is k1 k2 p1 p2 k3; read the array as rtf::RationalThinPrism<double> "
+      "(rational_thin_prism_from, camera_from<Camera, World, rtf::RationalThinPrism<double>>)");
+  return RadialTangential<double>(c[0], c[1], c[2], c[3], c[4]);
+}
+
+/// OpenCV's full radial-tangential model of distCoeffs (k1, k2, p1, p2[, k3[, k4, k5, k6[, s1,
+/// s2, s3, s4[, taux, tauy]]]]): 0, 4, 5, 8, 12 or 14 numbers, as cv::projectPoints reads them.
+/// The tilt of the 14-coefficient form must be zero (rtf::InvalidArgument otherwise): rtf's model
+/// has none.
+inline RationalThinPrism<double> rational_thin_prism_from(const ::cv::Mat& dist_coeffs) {
+  const std::array<double, 14> c =
+      detail::opencv_dist_coeffs(dist_coeffs, 12, "rtf::RationalThinPrism has no tilt (taux, tauy)");
+  return RationalThinPrism<double>(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], c[11]);
 }
 
 /// The fisheye model of cv::fisheye's D (k1, k2, k3, k4): exactly four numbers.
@@ -155,6 +177,14 @@ template <class Scalar>
 ::cv::Mat dist_coeffs_of(const RadialTangential<Scalar>& d) {
   return (::cv::Mat_<double>(1, 5) << double(d.k1), double(d.k2), double(d.p1), double(d.p2), double(d.k3));
 }
+/// OpenCV's distCoeffs of a rational thin-prism model: its 12 coefficients in OpenCV's order.
+template <class Scalar>
+::cv::Mat dist_coeffs_of(const RationalThinPrism<Scalar>& d) {
+  ::cv::Mat out(1, 12, CV_64F);
+  const std::array<Scalar, 12> c = d.coefficients();
+  for (int i = 0; i < 12; ++i) out.at<double>(0, i) = double(c[static_cast<std::size_t>(i)]);
+  return out;
+}
 /// cv::fisheye's D of a fisheye model: (k1, k2, k3, k4).
 template <class Scalar>
 ::cv::Mat dist_coeffs_of(const Fisheye<Scalar>& d) {
@@ -162,12 +192,24 @@ template <class Scalar>
 }
 
 /// The camera of OpenCV's (cameraMatrix, distCoeffs, rvec, tvec), as cv::projectPoints takes
-/// them: a Camera<Cam, World, RadialTangential<double>>.
-template <class Cam, class World>
-Camera<Cam, World, RadialTangential<double>> camera_from(const ::cv::Mat& camera_matrix, const ::cv::Mat& dist_coeffs,
-                                                         const ::cv::Mat& rvec, const ::cv::Mat& tvec) {
-  return Camera<Cam, World, RadialTangential<double>>(
-      intrinsics_from(camera_matrix), from_rvec_tvec<Cam, World>(rvec, tvec), radial_tangential_from(dist_coeffs));
+/// them: a Camera<Cam, World, Lens>, Lens RadialTangential<double> (distCoeffs of 0, 4 or 5, or
+/// longer with zeros past k3) or RationalThinPrism<double> (any of 0, 4, 5, 8, 12, or 14 with
+/// zero tilt). The model is part of the camera's type, so the count cannot choose it: a
+/// coefficient the chosen model lacks is refused by name.
+template <class Cam, class World, class Lens = RadialTangential<double>>
+Camera<Cam, World, Lens> camera_from(const ::cv::Mat& camera_matrix, const ::cv::Mat& dist_coeffs,
+                                     const ::cv::Mat& rvec, const ::cv::Mat& tvec) {
+  static_assert(std::is_same_v<Lens, RadialTangential<double>> || std::is_same_v<Lens, RationalThinPrism<double>>,
+                "rtf::opencv::camera_from reads distCoeffs into RadialTangential<double> or RationalThinPrism<double> "
+                "(cv::fisheye's D: fisheye_camera_from)");
+  const Lens lens = [&] {
+    if constexpr (std::is_same_v<Lens, RadialTangential<double>>) {
+      return radial_tangential_from(dist_coeffs);
+    } else {
+      return rational_thin_prism_from(dist_coeffs);
+    }
+  }();
+  return Camera<Cam, World, Lens>(intrinsics_from(camera_matrix), from_rvec_tvec<Cam, World>(rvec, tvec), lens);
 }
 
 /// The camera of cv::fisheye's (K, D, rvec, tvec): a Camera<Cam, World, Fisheye<double>>.

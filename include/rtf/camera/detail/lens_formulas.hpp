@@ -47,6 +47,62 @@ RTF_ALWAYS_INLINE void radial_tangential_jacobian(T k1, T k2, T p1, T p2, T k3, 
   j[3] = L::madd(L::mul(two_y, y), d_radial, L::madd(p1, L::mul(L::set1(6), y), L::madd(p2, two_x, radial)));
 }
 
+/// OpenCV's rational model with thin prism terms (cv::projectPoints with 8 or 12 distCoeffs)
+/// of (x, y): r^2 as above, radial = (1 + r^2 (k1 + r^2 (k2 + r^2 k3))) / (1 + r^2 (k4 + r^2 (k5
+/// + r^2 k6))), prism_x = r^2 (s1 + r^2 s2), prism_y = r^2 (s3 + r^2 s4), then x' = x radial +
+/// (p1 (2 x y) + (p2 (2 x x + r^2) + prism_x)) and y' likewise. With k4..k6 and s1..s4 zero the
+/// denominator is exactly 1 and the prism terms exactly 0: the bits of radial_tangential_distort.
+template <class L, class T>
+RTF_ALWAYS_INLINE void rational_thin_prism_distort(const T* c, T x, T y, T& xd, T& yd) noexcept {
+  // c: k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4, OpenCV's order.
+  const T two = L::set1(2);
+  const T one = L::set1(1);
+  const T r2 = L::madd(y, y, L::mul(x, x));
+  const T numerator = L::madd(r2, L::madd(r2, L::madd(r2, c[4], c[1]), c[0]), one);
+  const T denominator = L::madd(r2, L::madd(r2, L::madd(r2, c[7], c[6]), c[5]), one);
+  const T radial = L::div(numerator, denominator);
+  const T prism_x = L::mul(r2, L::madd(r2, c[9], c[8]));
+  const T prism_y = L::mul(r2, L::madd(r2, c[11], c[10]));
+  const T two_x = L::mul(two, x);
+  const T two_y = L::mul(two, y);
+  const T two_xy = L::mul(two_x, y);
+  xd = L::madd(x, radial, L::madd(c[2], two_xy, L::madd(c[3], L::madd(two_x, x, r2), prism_x)));
+  yd = L::madd(y, radial, L::madd(c[3], two_xy, L::madd(c[2], L::madd(two_y, y, r2), prism_y)));
+}
+
+/// d distort / d (x, y) of the rational thin-prism model, row-major into j: with N and D the
+/// radial numerator and denominator, radial' = d radial / d r^2 = (N' - radial D') / D,
+/// N' = k1 + r^2 (2 k2 + 3 k3 r^2), D' = k4 + r^2 (2 k5 + 3 k6 r^2), and the prisms'
+/// d prism_x / d r^2 = s1 + 2 s2 r^2 (and s3, s4 for y):
+///     j00 = radial + 2 x^2 radial' + 2 p1 y + 6 p2 x + 2 x prism_x',
+///     j01 = 2 x y radial' + 2 p1 x + 2 p2 y + 2 y prism_x',
+///     j10 = 2 x y radial' + 2 p1 x + 2 p2 y + 2 x prism_y',
+///     j11 = radial + 2 y^2 radial' + 6 p1 y + 2 p2 x + 2 y prism_y'.
+template <class L, class T>
+RTF_ALWAYS_INLINE void rational_thin_prism_jacobian(const T* c, T x, T y, T* j) noexcept {
+  const T two = L::set1(2);
+  const T three = L::set1(3);
+  const T one = L::set1(1);
+  const T r2 = L::madd(y, y, L::mul(x, x));
+  const T numerator = L::madd(r2, L::madd(r2, L::madd(r2, c[4], c[1]), c[0]), one);
+  const T denominator = L::madd(r2, L::madd(r2, L::madd(r2, c[7], c[6]), c[5]), one);
+  const T radial = L::div(numerator, denominator);
+  const T d_numerator = L::madd(r2, L::madd(L::mul(three, c[4]), r2, L::mul(two, c[1])), c[0]);
+  const T d_denominator = L::madd(r2, L::madd(L::mul(three, c[7]), r2, L::mul(two, c[6])), c[5]);
+  const T d_radial = L::div(L::madd(L::mul(L::set1(-1), radial), d_denominator, d_numerator), denominator);
+  const T d_prism_x = L::madd(L::mul(two, c[9]), r2, c[8]);
+  const T d_prism_y = L::madd(L::mul(two, c[11]), r2, c[10]);
+  const T two_x = L::mul(two, x);
+  const T two_y = L::mul(two, y);
+  const T cross = L::madd(L::mul(two_x, y), d_radial, L::madd(c[2], two_x, L::mul(c[3], two_y)));
+  j[0] = L::madd(L::mul(two_x, x), d_radial,
+                 L::madd(c[2], two_y, L::madd(c[3], L::mul(L::set1(6), x), L::madd(two_x, d_prism_x, radial))));
+  j[1] = L::madd(two_y, d_prism_x, cross);
+  j[2] = L::madd(two_x, d_prism_y, cross);
+  j[3] = L::madd(L::mul(two_y, y), d_radial,
+                 L::madd(c[2], L::mul(L::set1(6), y), L::madd(c[3], two_x, L::madd(two_y, d_prism_y, radial))));
+}
+
 /// atan(x) for x >= 0, +inf or NaN, in the lanes: Moshier's algorithm (Cephes Math Library,
 /// atan.c): the argument reduced to [0, 0.66] by atan(x) = pi/2 + atan(-1/x) above tan(3 pi/8)
 /// and pi/4 + atan((x - 1)/(x + 1)) above 0.66, then x + x z P(z)/Q(z) with z = x^2 and the

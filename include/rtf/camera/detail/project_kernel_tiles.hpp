@@ -227,13 +227,35 @@ struct ModelLanes<Scalar, Fisheye<Scalar>, V> {
   }
   C k1, k2, k3, k4;  // one vector each, read by every vector of V
 };
+template <class Scalar, class V>
+struct ModelLanes<Scalar, RationalThinPrism<Scalar>, V> {
+  using T = typename V::type;
+  using C = typename vec<Scalar>::type;
+  explicit ModelLanes(const RationalThinPrism<Scalar>& m) noexcept {
+    const std::array<Scalar, 12> k = m.coefficients();
+    for (std::size_t i = 0; i < 12; ++i) c[i] = vec<Scalar>::set1(k[i]);
+  }
+  RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
+    T k[12];
+    for (int i = 0; i < 12; ++i) k[i] = as_lanes<V>(c[i]);
+    rational_thin_prism_distort<V>(k, x, y, xd, yd);
+  }
+  /// distort and its Jacobian (row-major into j).
+  RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
+    T k[12];
+    for (int i = 0; i < 12; ++i) k[i] = as_lanes<V>(c[i]);
+    rational_thin_prism_distort<V>(k, x, y, xd, yd);
+    rational_thin_prism_jacobian<V>(k, x, y, j);
+  }
+  C c[12];  // k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4, one vector each, read by every vector of V
+};
 /// No lens: nothing to broadcast (the Jacobian lanes of a pinhole hold one).
 template <class Scalar, class V>
 struct ModelLanes<Scalar, NoDistortion<Scalar>, V> {
   explicit ModelLanes(const NoDistortion<Scalar>&) noexcept {}
 };
 
-/// A camera with a lens (OpenCV's radial-tangential or fisheye model): [R | t], K and the
+/// A camera with a lens (one of OpenCV's models): [R | t], K and the
 /// model broadcast once, and project_through_lens with the model's distort lane by lane (the
 /// same operations: the rows, one reciprocal, the normalized point by two products, the
 /// model, then K). The model is computed for points behind the camera too, which the

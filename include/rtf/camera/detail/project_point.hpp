@@ -93,7 +93,7 @@ inline bool project_point(const PinholeRows<Scalar>& m, Scalar x, Scalar y, Scal
 }
 
 /// What projecting through a lens reads, once per call: [R | t] row-major, K's five numbers
-/// and the lens model (RadialTangential or Fisheye, its coefficients). The batched kernel's
+/// and the lens model (RadialTangential, RationalThinPrism or Fisheye, its coefficients). The batched kernel's
 /// input; its single-point form is project_through_lens with the model's distort, whose
 /// operations the kernel repeats lane by lane.
 template <class Scalar, class Lens>
