@@ -130,6 +130,33 @@ void per_point_rational_thin_prism(benchmark::State& state) {
   per_point_through_lens<S, rtf::RationalThinPrism<S>>(state);
 }
 
+// Through the wide-angle models (rtf_bench::typical: parameters of calibrated fisheye lenses),
+// the SoA call and the single-point loop; no peer in the bench has these models.
+template <class S>
+void rtf_soa_unified(benchmark::State& state) {
+  rtf_soa<S, rtf::Unified<S>>(state);
+}
+template <class S>
+void per_point_unified(benchmark::State& state) {
+  per_point_through_lens<S, rtf::Unified<S>>(state);
+}
+template <class S>
+void rtf_soa_extended_unified(benchmark::State& state) {
+  rtf_soa<S, rtf::ExtendedUnified<S>>(state);
+}
+template <class S>
+void per_point_extended_unified(benchmark::State& state) {
+  per_point_through_lens<S, rtf::ExtendedUnified<S>>(state);
+}
+template <class S>
+void rtf_soa_double_sphere(benchmark::State& state) {
+  rtf_soa<S, rtf::DoubleSphere<S>>(state);
+}
+template <class S>
+void per_point_double_sphere(benchmark::State& state) {
+  per_point_through_lens<S, rtf::DoubleSphere<S>>(state);
+}
+
 // Through the fisheye lens (rtf_bench::typical), the same three.
 template <class S>
 void rtf_soa_fisheye(benchmark::State& state) {
@@ -390,6 +417,11 @@ void sizes(benchmark::internal::Benchmark* b) {
   for (long n : {100L, 1'000L, 10'000L, 100'000L, 1'000'000L, 10'000'000L}) b->Arg(n);
   b->Unit(benchmark::kMicrosecond);
 }
+// The wide-angle models' sizes: in cache, past the caches, at the memory floor.
+void wide_angle_sizes(benchmark::internal::Benchmark* b) {
+  for (const int n : {1'000, 100'000, 10'000'000}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
 
 }  // namespace
 
@@ -427,6 +459,18 @@ BENCHMARK_TEMPLATE(rtf_soa_rational_thin_prism, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_rational_thin_prism, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_soa_rational_thin_prism, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_rational_thin_prism, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(rtf_soa_unified, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_unified, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_unified, float)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_unified, float)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_extended_unified, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_extended_unified, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_extended_unified, float)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_extended_unified, float)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_double_sphere, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_double_sphere, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_double_sphere, float)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_double_sphere, float)->Apply(wide_angle_sizes);
 BENCHMARK_TEMPLATE(rtf_soa_fisheye, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved_fisheye, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_fisheye, double)->Apply(sizes);
@@ -481,6 +525,12 @@ const bool registered = [] {
 #endif
       rtf_bench::compare(name("rtf_soa_rational_thin_prism"), name("per_point_rational_thin_prism"));
       rtf_bench::compare(name("rtf_soa_rational_thin_prism"), name("rtf_soa_radial_tangential"));
+      for (const char* model : {"unified", "extended_unified", "double_sphere"}) {
+        const std::string soa = std::string("rtf_soa_") + model, loop = std::string("per_point_") + model;
+        rtf_bench::compare(name(soa.c_str()), name(loop.c_str()));
+        rtf_bench::compare(name(soa.c_str()), name("rtf_soa"));
+        rtf_bench::compare(name(soa.c_str()), name("floor_memory_copy"));
+      }
       rtf_bench::compare(name("rtf_interleaved_radial_tangential"), name("rtf_interleaved"));
       for (const char* subject : {"rtf_soa_fisheye", "rtf_interleaved_fisheye"}) {
 #if RTF_BENCH_HAVE_OPENCV

@@ -31,6 +31,12 @@ Lens typical() {
             S(-0.01), S(2e-3), S(1e-3), S(-2e-4), S(-8e-4), S(1e-4)};
   } else if constexpr (std::is_same_v<Lens, rtf::Fisheye<S>>) {
     return {S(-0.013), S(0.02), S(-0.01), S(0.002)};
+  } else if constexpr (std::is_same_v<Lens, rtf::Unified<S>>) {
+    return Lens(S(0.9));
+  } else if constexpr (std::is_same_v<Lens, rtf::ExtendedUnified<S>>) {
+    return Lens(S(0.6), S(1.1));
+  } else if constexpr (std::is_same_v<Lens, rtf::DoubleSphere<S>>) {
+    return Lens(S(-0.2), S(0.6));
   } else {
     return Lens();
   }

@@ -72,6 +72,12 @@ template <class S>
 struct formatter<rtf::RationalThinPrism<S>> : ostream_formatter {};
 template <class S>
 struct formatter<rtf::Fisheye<S>> : ostream_formatter {};
+template <class S>
+struct formatter<rtf::Unified<S>> : ostream_formatter {};
+template <class S>
+struct formatter<rtf::ExtendedUnified<S>> : ostream_formatter {};
+template <class S>
+struct formatter<rtf::DoubleSphere<S>> : ostream_formatter {};
 template <class Cam, class World, class Model>
 struct formatter<rtf::Camera<Cam, World, Model>> : ostream_formatter {};
 template <class S>

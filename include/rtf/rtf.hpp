@@ -46,3 +46,4 @@
 #include "rtf/camera/distortion.hpp"
 #include "rtf/camera/intrinsics.hpp"
 #include "rtf/camera/pixel.hpp"
+#include "rtf/camera/wide_angle.hpp"

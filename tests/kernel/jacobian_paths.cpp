@@ -166,6 +166,20 @@ TEMPLATE_TEST_CASE("every path of the projection with Jacobians gives the single
   });
 }
 
+TEMPLATE_TEST_CASE("every path of the projection with Jacobians gives the single-point bits, wide-angle", "", float,
+                   double) {
+  Random random(25);
+  check_every_jacobian_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::Unified<TestType>>(c, random);
+  });
+  check_every_jacobian_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::ExtendedUnified<TestType>>(c, random);
+  });
+  check_every_jacobian_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::DoubleSphere<TestType>>(c, random);
+  });
+}
+
 TEMPLATE_TEST_CASE("every path of the projection with Jacobians gives the single-point bits, fisheye", "", float,
                    double) {
   Random random(23);
@@ -219,6 +233,7 @@ TEMPLATE_TEST_CASE("Camera's batched project_with_jacobians is the kernel in bot
   check(s.camera);
   check(with_lens<rtf::RadialTangential<S>>(s.camera, random));
   check(with_lens<rtf::RationalThinPrism<S>>(s.camera, random));
+  check(with_lens<rtf::DoubleSphere<S>>(s.camera, random));
   check(with_lens<rtf::Fisheye<S>>(s.camera, random));
 }
 

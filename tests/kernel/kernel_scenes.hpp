@@ -4,6 +4,7 @@
 #pragma once
 
 #include <rtf/camera/batched.hpp>
+#include <rtf/camera/wide_angle.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -98,6 +99,19 @@ rtf::RationalThinPrism<S> random_lens(Random& random, rtf::RationalThinPrism<S>)
   lens.s3 = S(random.uniform(-2e-3, 2e-3));
   lens.s4 = S(random.uniform(-2e-3, 2e-3));
   return lens;
+}
+// The wide-angle models with parameters of fisheye calibrations (Kalibr's and Basalt's ranges).
+template <class S>
+rtf::Unified<S> random_lens(Random& random, rtf::Unified<S>) {
+  return rtf::Unified<S>(S(random.uniform(0.5, 1.8)));
+}
+template <class S>
+rtf::ExtendedUnified<S> random_lens(Random& random, rtf::ExtendedUnified<S>) {
+  return rtf::ExtendedUnified<S>(S(random.uniform(0.4, 0.8)), S(random.uniform(0.6, 1.8)));
+}
+template <class S>
+rtf::DoubleSphere<S> random_lens(Random& random, rtf::DoubleSphere<S>) {
+  return rtf::DoubleSphere<S>(S(random.uniform(-0.4, 0.4)), S(random.uniform(0.4, 0.75)));
 }
 template <class S>
 rtf::Fisheye<S> random_lens(Random& random, rtf::Fisheye<S>) {

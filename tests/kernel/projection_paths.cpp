@@ -151,6 +151,19 @@ TEMPLATE_TEST_CASE("every projection path through a rational thin-prism lens giv
   });
 }
 
+TEMPLATE_TEST_CASE("every projection path through a wide-angle lens gives the single-point bits", "", float, double) {
+  Random random(17);
+  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::Unified<TestType>>(c, random);
+  });
+  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::ExtendedUnified<TestType>>(c, random);
+  });
+  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::DoubleSphere<TestType>>(c, random);
+  });
+}
+
 TEMPLATE_TEST_CASE("every projection path through a fisheye lens gives the single-point bits", "", float, double) {
   Random random(14);
   check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
@@ -198,6 +211,7 @@ TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default
     check(s.camera);
     check(with_lens<rtf::RadialTangential<TestType>>(s.camera, random));
     check(with_lens<rtf::RationalThinPrism<TestType>>(s.camera, random));
+    check(with_lens<rtf::DoubleSphere<TestType>>(s.camera, random));
     check(with_lens<rtf::Fisheye<TestType>>(s.camera, random));
   }
 }

@@ -34,4 +34,7 @@
   template class rtf::Camera<Cam, A, S>;                         \
   template class rtf::Camera<Cam, A, rtf::RadialTangential<S>>;  \
   template class rtf::Camera<Cam, A, rtf::RationalThinPrism<S>>; \
-  template class rtf::Camera<Cam, A, rtf::Fisheye<S>>;
+  template class rtf::Camera<Cam, A, rtf::Fisheye<S>>;           \
+  template class rtf::Camera<Cam, A, rtf::Unified<S>>;           \
+  template class rtf::Camera<Cam, A, rtf::ExtendedUnified<S>>;   \
+  template class rtf::Camera<Cam, A, rtf::DoubleSphere<S>>;

@@ -214,6 +214,13 @@ struct is_lens_model<
                                                 std::declval<const Eigen::Matrix<typename T::scalar_type, 2, 1>&>()))>>
     : std::true_type {};
 
+/// Whether a lens model is one of the wide-angle models of rtf/camera/wide_angle.hpp, which
+/// name their factor's formula (and so run in the batched kernel's tiles).
+template <class T, class = void>
+struct has_scaled_lens_formula : std::false_type {};
+template <class T>
+struct has_scaled_lens_formula<T, std::void_t<typename T::formula>> : std::true_type {};
+
 /// The scalar and the lens of Camera<Cam, World, Model>: a lens model brings its scalar; any
 /// other Model is the scalar of a camera without a lens.
 template <class Model, bool IsLens = is_lens_model<Model>::value>
@@ -409,11 +416,10 @@ class Camera {
   /// others get (NaN, NaN). xyz and uv must not overlap.
   ///
   /// This is the batched kernel of <rtf/camera/batched.hpp>, which the call needs, without a
-  /// lens and with RadialTangential, RationalThinPrism or Fisheye (any other lens model loops over the
-  /// single-point project): the single-point operations, one reciprocal per point, vector
-  /// tiles for the widest unit the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and
-  /// clang++; plain C++ on other CPUs), no allocation. Outputs of
-  /// RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache; with
+  /// lens and with RadialTangential, RationalThinPrism, Fisheye or a wide-angle model (any other lens model loops over
+  /// the single-point project): the single-point operations, one reciprocal per point, vector tiles for the widest unit
+  /// the CPU has (AVX-512F, AVX, SSE2, chosen at run time with g++ and clang++; plain C++ on other CPUs), no
+  /// allocation. Outputs of RTF_PROJECTION_STREAM_BYTES (1 MiB) or more are written past the cache; with
   /// RTF_ENABLE_OPENMP, batches of RTF_PROJECTION_PARALLEL_POINTS (131072) or more are
   /// split across the OpenMP threads. Every path gives the bits of the single-point project.
   template <class Kernel = detail::batched_projection<Scalar>>
@@ -495,9 +501,9 @@ class Camera {
   /// many points have a pixel; the others get NaN in every output, as project_with_jacobians.
   ///
   /// The kernel of <rtf/camera/batched.hpp>, which the call needs, without a lens and with
-  /// RadialTangential, RationalThinPrism or Fisheye (other lens models loop over project_with_jacobians): the
-  /// single-point operations in vectors (AVX-512F, AVX, SSE2 or plain C++, as for project), the
-  /// same bits for every point. Outputs must not overlap inputs or each other.
+  /// RadialTangential, RationalThinPrism, Fisheye or a wide-angle model (other lens models loop over
+  /// project_with_jacobians): the single-point operations in vectors (AVX-512F, AVX, SSE2 or plain C++, as for
+  /// project), the same bits for every point. Outputs must not overlap inputs or each other.
   template <class Kernel = detail::batched_projection<Scalar>>
   std::size_t project_with_jacobians(const Scalar* xyz, std::size_t n, Scalar* uv, Scalar* J_pixel_point,
                                      Scalar* J_pixel_pose, Scalar* J_pixel_intrinsics = nullptr) const {
@@ -579,9 +585,9 @@ class Camera {
   }
 
   // Lens models the batched kernel runs in vector tiles (the others loop over project).
-  static constexpr bool has_batched_lens = std::is_same_v<Distortion, RadialTangential<Scalar>> ||
-                                           std::is_same_v<Distortion, RationalThinPrism<Scalar>> ||
-                                           std::is_same_v<Distortion, Fisheye<Scalar>>;
+  static constexpr bool has_batched_lens =
+      std::is_same_v<Distortion, RadialTangential<Scalar>> || std::is_same_v<Distortion, RationalThinPrism<Scalar>> ||
+      std::is_same_v<Distortion, Fisheye<Scalar>> || detail::has_scaled_lens_formula<Distortion>::value;
   static constexpr bool has_batched_jacobians = has_batched_lens || !has_distortion;
 
   // project_with_jacobians of point(i) for i < n, written where `out` says; returns the valid.

@@ -14,6 +14,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "rtf/camera/detail/lane.hpp"
 #include "rtf/detail/attributes.hpp"
@@ -154,6 +155,12 @@ Undistorted<Scalar> newton_undistort(const Model& model, const Eigen::Matrix<Sca
 }  // namespace detail
 
 namespace detail {
+/// The wide-angle models' formulas in lens_formulas.hpp, chosen by these tags
+/// (rtf/camera/wide_angle.hpp).
+struct unified_formula {};
+struct extended_unified_formula {};
+struct double_sphere_formula {};
+
 // The lens models' formulas and the projection's Jacobians, for one point (the kernel's tiles include them
 // once per vector unit).
 #define RTF_DETAIL_LENS_FORMULAS 1

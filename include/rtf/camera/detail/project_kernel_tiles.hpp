@@ -180,9 +180,37 @@ struct PinholeLanes {
 };
 
 /// A lens model's coefficients broadcast once, and its distort lane by lane (lens_formulas.hpp),
-/// on the lanes V (vec<Scalar>, or a group of its vectors).
+/// on the lanes V (vec<Scalar>, or a group of its vectors). This one is the wide-angle models'
+/// (rtf/camera/wide_angle.hpp): n' = s(r^2) n with the factor their `formula` names.
 template <class Scalar, class Lens, class V = vec<Scalar>>
-struct ModelLanes;
+struct ModelLanes {
+  using T = typename V::type;
+  using C = typename vec<Scalar>::type;
+  static constexpr std::size_t count = Lens::parameter_count;
+  explicit ModelLanes(const Lens& m) noexcept {
+    const std::array<Scalar, count> k = m.coefficients();
+    for (std::size_t i = 0; i < count; ++i) c[i] = vec<Scalar>::set1(k[i]);
+  }
+  RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
+    T k[count];
+    for (std::size_t i = 0; i < count; ++i) k[i] = as_lanes<V>(c[i]);
+    const T s = scaled_lens_factor<typename Lens::formula, V>(k, V::madd(y, y, V::mul(x, x)));
+    xd = V::mul(s, x);
+    yd = V::mul(s, y);
+  }
+  /// distort and its Jacobian (row-major into j).
+  RTF_ALWAYS_INLINE void distort_with_jacobian(T x, T y, T& xd, T& yd, T* j) const noexcept {
+    T k[count];
+    for (std::size_t i = 0; i < count; ++i) k[i] = as_lanes<V>(c[i]);
+    using Formula = typename Lens::formula;
+    const T r2 = V::madd(y, y, V::mul(x, x));
+    const T s = scaled_lens_factor<Formula, V>(k, r2);
+    xd = V::mul(s, x);
+    yd = V::mul(s, y);
+    scaled_lens_jacobian<V>(s, scaled_lens_factor_derivative<Formula, V>(k, r2, s), x, y, j);
+  }
+  C c[count];  // the model's parameters, one vector each, read by every vector of V
+};
 template <class Scalar, class V>
 struct ModelLanes<Scalar, RadialTangential<Scalar>, V> {
   using T = typename V::type;
