@@ -156,6 +156,14 @@ template <class S>
 void per_point_double_sphere(benchmark::State& state) {
   per_point_through_lens<S, rtf::DoubleSphere<S>>(state);
 }
+template <class S>
+void rtf_soa_field_of_view(benchmark::State& state) {
+  rtf_soa<S, rtf::FieldOfView<S>>(state);
+}
+template <class S>
+void per_point_field_of_view(benchmark::State& state) {
+  per_point_through_lens<S, rtf::FieldOfView<S>>(state);
+}
 
 // Through the fisheye lens (rtf_bench::typical), the same three.
 template <class S>
@@ -471,6 +479,10 @@ BENCHMARK_TEMPLATE(rtf_soa_double_sphere, double)->Apply(wide_angle_sizes);
 BENCHMARK_TEMPLATE(per_point_double_sphere, double)->Apply(wide_angle_sizes);
 BENCHMARK_TEMPLATE(rtf_soa_double_sphere, float)->Apply(wide_angle_sizes);
 BENCHMARK_TEMPLATE(per_point_double_sphere, float)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_field_of_view, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_field_of_view, double)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_field_of_view, float)->Apply(wide_angle_sizes);
+BENCHMARK_TEMPLATE(per_point_field_of_view, float)->Apply(wide_angle_sizes);
 BENCHMARK_TEMPLATE(rtf_soa_fisheye, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved_fisheye, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_fisheye, double)->Apply(sizes);
@@ -525,7 +537,7 @@ const bool registered = [] {
 #endif
       rtf_bench::compare(name("rtf_soa_rational_thin_prism"), name("per_point_rational_thin_prism"));
       rtf_bench::compare(name("rtf_soa_rational_thin_prism"), name("rtf_soa_radial_tangential"));
-      for (const char* model : {"unified", "extended_unified", "double_sphere"}) {
+      for (const char* model : {"unified", "extended_unified", "double_sphere", "field_of_view"}) {
         const std::string soa = std::string("rtf_soa_") + model, loop = std::string("per_point_") + model;
         rtf_bench::compare(name(soa.c_str()), name(loop.c_str()));
         rtf_bench::compare(name(soa.c_str()), name("rtf_soa"));

@@ -37,6 +37,8 @@ Lens typical() {
     return Lens(S(0.6), S(1.1));
   } else if constexpr (std::is_same_v<Lens, rtf::DoubleSphere<S>>) {
     return Lens(S(-0.2), S(0.6));
+  } else if constexpr (std::is_same_v<Lens, rtf::FieldOfView<S>>) {
+    return Lens(S(0.93));
   } else {
     return Lens();
   }

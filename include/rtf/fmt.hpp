@@ -78,6 +78,8 @@ template <class S>
 struct formatter<rtf::ExtendedUnified<S>> : ostream_formatter {};
 template <class S>
 struct formatter<rtf::DoubleSphere<S>> : ostream_formatter {};
+template <class S>
+struct formatter<rtf::FieldOfView<S>> : ostream_formatter {};
 template <class Cam, class World, class Model>
 struct formatter<rtf::Camera<Cam, World, Model>> : ostream_formatter {};
 template <class S>

@@ -8,12 +8,14 @@ projection (not through the normalized point rtf uses), in numpy's double precis
                                          d = sqrt(beta (x^2 + y^2) + z^2)
   double sphere (Usenko et al., 3DV 2018): m = (x, y) / (alpha d2 + (1 - alpha) (xi d1 + z)),
                                          d1 = |X|, d2 = |(x, y, xi d1 + z)|
+  FOV (Devernay & Faugeras 2001, eq. 13): m = (r_d / r_u) (x, y) / z, r_u = |(x, y)| / z,
+                                         r_d = atan(2 r_u tan(omega / 2)) / omega
 and pixel = (fx mx + cx, fy my + cy). Points reach 80 degrees off the axis. Regenerate with:
     python3 tests/data/generate_wide_angle.py   (numpy)
 The tests read the CSV; they never run Python.
 
-camera_wide_angle.csv: camera, model (0 unified, 1 EUCM, 2 double sphere), fx fy cx cy,
-    p0 p1 (xi; alpha beta; xi alpha), x y z (camera frame), u v.
+camera_wide_angle.csv: camera, model (0 unified, 1 EUCM, 2 double sphere, 3 FOV), fx fy cx cy,
+    p0 p1 (xi; alpha beta; xi alpha; omega), x y z (camera frame), u v.
 """
 import csv
 import os
@@ -33,6 +35,11 @@ def project(model, p, X):
         alpha, beta = p
         d = np.sqrt(beta * (x * x + y * y) + z * z)
         denominator = alpha * d + (1 - alpha) * z
+    elif model == 3:
+        omega = p[0]
+        r_u = np.hypot(x, y) / z
+        r_d = np.arctan(2 * r_u * np.tan(omega / 2)) / omega
+        return r_d / r_u * x / z, r_d / r_u * y / z
     else:
         xi, alpha = p
         d1 = np.linalg.norm(X)
@@ -43,16 +50,18 @@ def project(model, p, X):
 
 
 rows = []
-for camera in range(30):
-    model = camera % 3
+for camera in range(40):
+    model = camera % 4
     fx, fy = rng.uniform(200, 600, 2)
     cx, cy = rng.uniform(300, 700, 2)
     if model == 0:
         p = [rng.uniform(0.0, 2.0), 0.0]  # xi past 1: a fisheye through the sphere
     elif model == 1:
         p = [rng.uniform(0.3, 0.9), rng.uniform(0.5, 2.0)]
-    else:
+    elif model == 2:
         p = [rng.uniform(-0.5, 0.5), rng.uniform(0.3, 0.8)]
+    else:
+        p = [rng.uniform(0.3, 2.0), 0.0]  # omega: the field of view the lens images whole
     for _ in range(30):
         theta = rng.uniform(0, np.radians(80))
         phi = rng.uniform(-np.pi, np.pi)

@@ -4,6 +4,7 @@
 // same validity, a pixel is finite or (NaN, NaN), and the batched calls count the valid ones.
 #include <rtf/camera/batched.hpp>
 #include <rtf/camera/camera.hpp>
+#include <rtf/camera/wide_angle.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -77,7 +78,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                            : Eigen::Vector3d(in.bounded(20), in.bounded(20), in.bounded(20));
   const rtf::Transform<Cam, World> extrinsics(rtf::Rotation<Cam, World>::from_rotation_vector_unchecked(rvec),
                                               rtf::Vector<Cam>(t));
-  switch (model % 4) {
+  // The wide-angle models' parameters, from [-4, 4]: those outside a model's range are refused
+  // by try_from_coefficients, and the input ends there.
+  const auto wide_angle_parameter = [&] { return in.bounded(4); };
+  switch (model % 8) {
     case 0:
       every_call_agrees(in, *k, extrinsics, rtf::NoDistortion<double>());
       break;
@@ -93,9 +97,33 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                          in.bounded(1), in.bounded(1), in.bounded(1), in.bounded(0.1), in.bounded(0.1),
                                          in.bounded(0.1), in.bounded(0.1)});
       break;
-    default:
+    case 3:
       every_call_agrees(in, *k, extrinsics,
                         rtf::Fisheye<double>{in.bounded(1), in.bounded(1), in.bounded(1), in.bounded(1)});
+      break;
+    case 4:
+      if (const auto lens = rtf::Unified<double>::try_from_coefficients(wide_angle_parameter())) {
+        every_call_agrees(in, *k, extrinsics, *lens);
+      }
+      break;
+    case 5: {
+      const double alpha = wide_angle_parameter(), beta = wide_angle_parameter();
+      if (const auto lens = rtf::ExtendedUnified<double>::try_from_coefficients(alpha, beta)) {
+        every_call_agrees(in, *k, extrinsics, *lens);
+      }
+      break;
+    }
+    case 6: {
+      const double xi = wide_angle_parameter(), alpha = wide_angle_parameter();
+      if (const auto lens = rtf::DoubleSphere<double>::try_from_coefficients(xi, alpha)) {
+        every_call_agrees(in, *k, extrinsics, *lens);
+      }
+      break;
+    }
+    default:
+      if (const auto lens = rtf::FieldOfView<double>::try_from_coefficients(wide_angle_parameter())) {
+        every_call_agrees(in, *k, extrinsics, *lens);
+      }
       break;
   }
   return 0;

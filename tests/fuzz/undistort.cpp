@@ -1,7 +1,9 @@
-// Fuzzes undistortion: for any lens coefficients, target and options it terminates; it
-// never reports success for a NaN or Inf target; when it reports success the point is finite
-// and its distortion is the target within the reported residual, itself within the tolerance.
+// Fuzzes undistortion: for any lens coefficients (the wide-angle models' within their ranges),
+// target and options it terminates; it never reports success for a NaN or Inf target; when it
+// reports success the point is finite and its distortion is the target within the reported
+// residual, itself within the tolerance.
 #include <rtf/camera/distortion.hpp>
+#include <rtf/camera/wide_angle.hpp>
 
 #include <cmath>
 
@@ -43,6 +45,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                in.bounded(2),   in.bounded(2),   in.bounded(2),   in.bounded(2),
                                                in.bounded(0.1), in.bounded(0.1), in.bounded(0.1), in.bounded(0.1)};
     check(model, target, options);
+  } else if (mode & 32) {
+    // A wide-angle model (mode's two high bits), its parameters within its range or refused.
+    const double p0 = in.bounded(4), p1 = in.bounded(4);
+    switch (mode >> 6) {
+      case 0:
+        if (const auto model = rtf::Unified<double>::try_from_coefficients(p0)) check(*model, target, options);
+        break;
+      case 1:
+        if (const auto model = rtf::ExtendedUnified<double>::try_from_coefficients(p0, p1)) {
+          check(*model, target, options);
+        }
+        break;
+      case 2:
+        if (const auto model = rtf::DoubleSphere<double>::try_from_coefficients(p0, p1)) {
+          check(*model, target, options);
+        }
+        break;
+      default:
+        if (const auto model = rtf::FieldOfView<double>::try_from_coefficients(p0)) check(*model, target, options);
+        break;
+    }
   } else {
     const rtf::Fisheye<double> model{in.bounded(1), in.bounded(1), in.bounded(1), in.bounded(1)};
     check(model, target, options);

@@ -178,6 +178,9 @@ TEMPLATE_TEST_CASE("every path of the projection with Jacobians gives the single
   check_every_jacobian_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
     return with_lens<rtf::DoubleSphere<TestType>>(c, random);
   });
+  check_every_jacobian_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::FieldOfView<TestType>>(c, random);
+  });
 }
 
 TEMPLATE_TEST_CASE("every path of the projection with Jacobians gives the single-point bits, fisheye", "", float,
@@ -234,6 +237,7 @@ TEMPLATE_TEST_CASE("Camera's batched project_with_jacobians is the kernel in bot
   check(with_lens<rtf::RadialTangential<S>>(s.camera, random));
   check(with_lens<rtf::RationalThinPrism<S>>(s.camera, random));
   check(with_lens<rtf::DoubleSphere<S>>(s.camera, random));
+  check(with_lens<rtf::FieldOfView<S>>(s.camera, random));
   check(with_lens<rtf::Fisheye<S>>(s.camera, random));
 }
 

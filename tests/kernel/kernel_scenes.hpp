@@ -114,6 +114,10 @@ rtf::DoubleSphere<S> random_lens(Random& random, rtf::DoubleSphere<S>) {
   return rtf::DoubleSphere<S>(S(random.uniform(-0.4, 0.4)), S(random.uniform(0.4, 0.75)));
 }
 template <class S>
+rtf::FieldOfView<S> random_lens(Random& random, rtf::FieldOfView<S>) {
+  return rtf::FieldOfView<S>(S(random.uniform(0.6, 2.0)));
+}
+template <class S>
 rtf::Fisheye<S> random_lens(Random& random, rtf::Fisheye<S>) {
   rtf::Fisheye<S> lens;
   lens.k1 = S(random.uniform(-0.1, 0.1));

@@ -162,6 +162,9 @@ TEMPLATE_TEST_CASE("every projection path through a wide-angle lens gives the si
   check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
     return with_lens<rtf::DoubleSphere<TestType>>(c, random);
   });
+  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
+    return with_lens<rtf::FieldOfView<TestType>>(c, random);
+  });
 }
 
 TEMPLATE_TEST_CASE("every projection path through a fisheye lens gives the single-point bits", "", float, double) {
@@ -212,6 +215,7 @@ TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default
     check(with_lens<rtf::RadialTangential<TestType>>(s.camera, random));
     check(with_lens<rtf::RationalThinPrism<TestType>>(s.camera, random));
     check(with_lens<rtf::DoubleSphere<TestType>>(s.camera, random));
+    check(with_lens<rtf::FieldOfView<TestType>>(s.camera, random));
     check(with_lens<rtf::Fisheye<TestType>>(s.camera, random));
   }
 }

@@ -80,6 +80,7 @@ TEST_CASE("fmt: cameras, lens models and pixels print as operator<< prints them"
   check_format(rtf::Unified<double>(0.9));
   check_format(rtf::ExtendedUnified<double>(0.6, 1.1));
   check_format(rtf::DoubleSphere<double>(-0.2, 0.6));
+  check_format(rtf::FieldOfView<double>(0.9));
   check_format(rtf::RationalThinPrism<double>(-0.28, 0.07, 0.001, -0.002, 0.01, 0.1, -0.02, 0.003, 1e-3, 0, 0, 0));
   check_format(rtf::Camera<Camera, World>(k, rtf::Transform<Camera, World>()));
   check_format(rtf::Camera<Camera, World, rtf::Fisheye<double>>(k, rtf::Transform<Camera, World>(),

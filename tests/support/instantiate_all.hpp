@@ -37,4 +37,5 @@
   template class rtf::Camera<Cam, A, rtf::Fisheye<S>>;           \
   template class rtf::Camera<Cam, A, rtf::Unified<S>>;           \
   template class rtf::Camera<Cam, A, rtf::ExtendedUnified<S>>;   \
-  template class rtf::Camera<Cam, A, rtf::DoubleSphere<S>>;
+  template class rtf::Camera<Cam, A, rtf::DoubleSphere<S>>;      \
+  template class rtf::Camera<Cam, A, rtf::FieldOfView<S>>;

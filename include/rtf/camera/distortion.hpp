@@ -160,6 +160,7 @@ namespace detail {
 struct unified_formula {};
 struct extended_unified_formula {};
 struct double_sphere_formula {};
+struct field_of_view_formula {};
 
 // The lens models' formulas and the projection's Jacobians, for one point (the kernel's tiles include them
 // once per vector unit).

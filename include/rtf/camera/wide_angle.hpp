@@ -1,6 +1,8 @@
-// rtf/camera/wide_angle.hpp: the wide-angle lens models of a projection through the unit sphere,
-// as Kalibr and Basalt calibrate them: Mei's unified model, the enhanced unified model (EUCM)
-// and the double sphere, with their closed-form unprojections.
+// rtf/camera/wide_angle.hpp: the wide-angle lens models that scale the normalized point by a
+// factor of its distance from the axis: those of a projection through the unit sphere, as Kalibr
+// and Basalt calibrate them (Mei's unified model, the enhanced unified model EUCM, the double
+// sphere), and Devernay and Faugeras' field-of-view model (COLMAP's FOV), with their
+// closed-form unprojections.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +17,7 @@
 
 #include "rtf/camera/detail/lane.hpp"
 #include "rtf/camera/distortion.hpp"
+#include "rtf/detail/literal.hpp"
 #include "rtf/error.hpp"
 
 namespace rtf {
@@ -31,23 +34,26 @@ struct ScaledLens {
   /// The distorted point s(|p|^2) p.
   Eigen::Matrix<Scalar, 2, 1> distort(const Eigen::Matrix<Scalar, 2, 1>& p) const {
     using Lane = ScalarLane<Scalar>;
-    const std::array<Scalar, Model::parameter_count> c = model().coefficients();
-    const Scalar s = scaled_lens_factor<typename Model::formula, Lane>(
+    const auto c = model().formula_coefficients();
+    const Scalar s = scaled_lens_factor<typename Model::formula, Lane, Scalar>(
         c.data(), Lane::madd(p.y(), p.y(), Lane::mul(p.x(), p.x())));
     return {Lane::mul(s, p.x()), Lane::mul(s, p.y())};
   }
   /// d distort / d p = s I + 2 (ds / dr^2) p p^T, by detail::scaled_lens_jacobian.
   Eigen::Matrix<Scalar, 2, 2> jacobian(const Eigen::Matrix<Scalar, 2, 1>& p) const {
     using Lane = ScalarLane<Scalar>;
-    const std::array<Scalar, Model::parameter_count> c = model().coefficients();
+    const auto c = model().formula_coefficients();
     using Formula = typename Model::formula;
     const Scalar r2 = Lane::madd(p.y(), p.y(), Lane::mul(p.x(), p.x()));
-    const Scalar s = scaled_lens_factor<Formula, Lane>(c.data(), r2);
+    const Scalar s = scaled_lens_factor<Formula, Lane, Scalar>(c.data(), r2);
     Eigen::Matrix<Scalar, 2, 2, Eigen::RowMajor> j;
-    scaled_lens_jacobian<Lane>(s, scaled_lens_factor_derivative<Formula, Lane>(c.data(), r2, s), p.x(), p.y(),
+    scaled_lens_jacobian<Lane>(s, scaled_lens_factor_derivative<Formula, Lane, Scalar>(c.data(), r2, s), p.x(), p.y(),
                                j.data());
     return j;
   }
+  /// The numbers detail::scaled_lens_factor reads (the single point and the batched tiles):
+  /// the model's coefficients, unless the model names others (FieldOfView).
+  auto formula_coefficients() const { return model().coefficients(); }
   /// The normalized point whose distortion is `target`, from the closed-form ray (no iteration):
   /// not converged where the target has no ray (outside the model's image), where the ray
   /// points behind the camera plane (z <= 0: no normalized point), or where the residual
@@ -163,8 +169,7 @@ struct ExtendedUnified : detail::ScaledLens<ExtendedUnified<Scalar>, Scalar> {
     const Scalar r2 = m.squaredNorm();
     const Scalar discriminant = Scalar(1) - (Scalar(2) * alpha - Scalar(1)) * beta * r2;
     if (!(discriminant >= Scalar(0))) return std::nullopt;
-    const Scalar mz =
-        (Scalar(1) - beta * alpha * alpha * r2) / (alpha * sqrt(discriminant) + (Scalar(1) - alpha));
+    const Scalar mz = (Scalar(1) - beta * alpha * alpha * r2) / (alpha * sqrt(discriminant) + (Scalar(1) - alpha));
     return Eigen::Matrix<Scalar, 3, 1>(m.x(), m.y(), mz);
   }
 
@@ -233,6 +238,77 @@ struct DoubleSphere : detail::ScaledLens<DoubleSphere<Scalar>, Scalar> {
   }
 };
 
+/// Devernay and Faugeras' field-of-view model (Straight lines have to be straight, Machine
+/// Vision and Applications 2001, eqs. 13-14; COLMAP's FOV, Tango's and Project Tango's lenses):
+/// the distance r_u = |n| of the normalized point from the axis becomes
+///     r_d = atan(2 r_u tan(omega / 2)) / omega,   m = (r_d / r_u) n,   pixel = K m,
+/// the ideal fisheye of field of view omega; omega = 0 is the pinhole (the limit omega -> 0).
+/// Invariant: omega finite, in [0, pi). The model keeps 2 tan(omega / 2) and its ratio to omega
+/// beside omega, computed once, so omega is read through omega() and set by constructing.
+template <class Scalar = double>
+class FieldOfView : public detail::ScaledLens<FieldOfView<Scalar>, Scalar> {
+ public:
+  using scalar_type = Scalar;
+  using formula = detail::field_of_view_formula;
+  static constexpr std::size_t parameter_count = 1;
+  static constexpr const char* undistort_name = "rtf::FieldOfView::undistort";
+
+  /// omega = 0: the pinhole.
+  FieldOfView() = default;
+  /// Throws rtf::InvalidArgument unless omega is finite and in [0, pi).
+  explicit FieldOfView(Scalar omega_) : omega_value(omega_) {
+    using std::tan;
+    detail::check_lens_parameters("rtf::FieldOfView", defect(omega_));
+    if (omega_ > Scalar(0)) {
+      two_tan_half_omega = Scalar(2) * tan(omega_ / Scalar(2));
+      tan_ratio = two_tan_half_omega / omega_;
+    }
+  }
+  /// As the constructor, but std::nullopt where it throws.
+  static std::optional<FieldOfView> try_from_coefficients(Scalar omega_) {
+    if (!defect(omega_).empty()) return std::nullopt;
+    return FieldOfView(omega_);
+  }
+
+  /// The field of view omega, in radians.
+  Scalar omega() const noexcept { return omega_value; }
+  std::array<Scalar, 1> coefficients() const { return {omega_value}; }
+  /// The numbers detail::scaled_lens_factor reads: a = 2 tan(omega / 2) and g = a / omega (1 at
+  /// omega = 0), so that m = g (atan(a r_u) / (a r_u)) n.
+  std::array<Scalar, 2> formula_coefficients() const { return {two_tan_half_omega, tan_ratio}; }
+  template <class NewScalar>
+  FieldOfView<NewScalar> cast() const {
+    return FieldOfView<NewScalar>(NewScalar(omega_value));
+  }
+
+  /// The ray of the points whose distorted normalized point is m, by eq. 14 of Devernay and
+  /// Faugeras: with r_d = |m| and theta = omega r_d, r_u = tan(theta) / (2 tan(omega / 2)), the
+  /// ray (m r_u / r_d, 1) = (m (tan(theta) / theta) / g, 1); nullopt where theta >= pi / 2 (m
+  /// outside the image of the half space z > 0).
+  std::optional<Eigen::Matrix<Scalar, 3, 1>> unproject(const Eigen::Matrix<Scalar, 2, 1>& m) const {
+    using std::sqrt;
+    using std::tan;
+    const Scalar theta = omega_value * sqrt(m.squaredNorm());
+    if (!(theta < detail::literal<Scalar>(1.57079632679489661923132169163975144L))) return std::nullopt;
+    // tan(theta) / theta is 1 to the last bit below 1e-8.
+    const Scalar stretch = theta < detail::literal<Scalar>(1e-8L) ? Scalar(1) : tan(theta) / theta;
+    const Scalar f = stretch / tan_ratio;
+    return Eigen::Matrix<Scalar, 3, 1>(f * m.x(), f * m.y(), Scalar(1));
+  }
+
+ private:
+  static std::string defect(Scalar omega_) {
+    using std::isfinite;
+    if (!isfinite(omega_) ||
+        !(omega_ >= Scalar(0) && omega_ < detail::literal<Scalar>(3.14159265358979323846264338327950288L)))
+      return "omega must be finite and in [0, pi)";
+    return {};
+  }
+  Scalar omega_value = 0;
+  Scalar two_tan_half_omega = 0;  // a = 2 tan(omega / 2)
+  Scalar tan_ratio = 1;           // g = a / omega, 1 at omega = 0
+};
+
 /// Exact equality of the models' parameters.
 template <class S>
 bool operator==(const Unified<S>& a, const Unified<S>& b) {
@@ -247,6 +323,10 @@ bool operator==(const DoubleSphere<S>& a, const DoubleSphere<S>& b) {
   return a.xi == b.xi && a.alpha == b.alpha;
 }
 template <class S>
+bool operator==(const FieldOfView<S>& a, const FieldOfView<S>& b) {
+  return a.omega() == b.omega();
+}
+template <class S>
 bool operator!=(const Unified<S>& a, const Unified<S>& b) {
   return !(a == b);
 }
@@ -256,6 +336,10 @@ bool operator!=(const ExtendedUnified<S>& a, const ExtendedUnified<S>& b) {
 }
 template <class S>
 bool operator!=(const DoubleSphere<S>& a, const DoubleSphere<S>& b) {
+  return !(a == b);
+}
+template <class S>
+bool operator!=(const FieldOfView<S>& a, const FieldOfView<S>& b) {
   return !(a == b);
 }
 
@@ -271,6 +355,10 @@ std::ostream& operator<<(std::ostream& os, const ExtendedUnified<S>& d) {
 template <class S>
 std::ostream& operator<<(std::ostream& os, const DoubleSphere<S>& d) {
   return os << "DoubleSphere(xi " << d.xi << ", alpha " << d.alpha << ")";
+}
+template <class S>
+std::ostream& operator<<(std::ostream& os, const FieldOfView<S>& d) {
+  return os << "FieldOfView(omega " << d.omega() << ")";
 }
 
 }  // namespace rtf

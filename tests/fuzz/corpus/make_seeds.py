@@ -16,6 +16,11 @@ def doubles(values):
     return b"".join(struct.pack("<d", v) for v in values)
 
 
+def bounded(value, limit):
+    """The bytes fuzz_input.hpp's Input::bounded(limit) reads as value."""
+    return struct.pack("<Q", round((value / limit + 1) / 2 * 2**53) << 11)
+
+
 def write(harness, name, data):
     folder = os.path.join(HERE, harness)
     os.makedirs(folder, exist_ok=True)
@@ -37,6 +42,10 @@ def main():
         write("exp_log", f"mode_{mode}", bytes([mode]) + bytes(range(8 * 3)) + bytes([mode * 40]) + bytes(range(8, 8 + 8 * 5)))
     for mode in range(16):
         write("undistort", f"mode_{mode}", bytes([mode]) + doubles([0.3, -0.2]) + bytes([10, 20]) + bytes(range(40)))
+    # The wide-angle models (mode 32 + 64 model), with parameters in their ranges.
+    for model, (p0, p1) in enumerate([(0.9, 0), (0.6, 1.1), (-0.2, 0.6), (0.9, 0)]):
+        write("undistort", f"wide_angle_{model}",
+              bytes([32 + 64 * model]) + doubles([0.3, -0.2]) + bytes([10, 20]) + bounded(p0, 4) + bounded(p1, 4))
     write("undistort", "nan_target", bytes([1]) + doubles([float("nan"), 0.0]) + bytes([10, 20]) + bytes(range(40)))
     write("camera_projective", "camera", bytes([1]) + bytes(range(64)) + bytes([0, 128]))
     write("camera_projective", "camera_negative", bytes([1]) + bytes(range(64, 128)) + bytes([1, 3]))
@@ -54,6 +63,11 @@ def main():
             camera += bytes(range(100, 100 + 8 * 3))
         write("projection", f"ordinary_{model}", camera + ordinary_points)
         write("projection", f"edges_{model}", camera + edge_points)
+    # The fisheye and the wide-angle models (3 to 7), with parameters in their ranges.
+    for model, lens in [(3, b""), (4, bounded(0.9, 4)), (5, bounded(0.6, 4) + bounded(1.1, 4)),
+                        (6, bounded(-0.2, 4) + bounded(0.6, 4)), (7, bounded(0.9, 4))]:
+        camera = bytes([model]) + bytes(range(40, 40 + 8 * 8)) + bytes(range(100, 100 + 8 * 3)) + lens
+        write("projection", f"ordinary_{model}", camera + ordinary_points)
     return 0
 
 

@@ -103,76 +103,6 @@ RTF_ALWAYS_INLINE void rational_thin_prism_jacobian(const T* c, T x, T y, T* j) 
                  L::madd(c[2], L::mul(L::set1(6), y), L::madd(c[3], two_x, L::madd(two_y, d_prism_y, radial))));
 }
 
-/// The wide-angle models of a projection through the unit sphere (rtf/camera/wide_angle.hpp)
-/// scale the normalized point n = (x/z, y/z) by a factor s(r^2) of r^2 = |n|^2 alone, n' = s n;
-/// d n' / d n = s I + 2 s' n n^T with s' = ds / dr^2, row-major into j.
-template <class L, class T>
-RTF_ALWAYS_INLINE void scaled_lens_jacobian(T s, T ds, T x, T y, T* j) noexcept {
-  const T two_ds = L::mul(L::set1(2), ds);
-  const T off_diagonal = L::mul(L::mul(two_ds, x), y);
-  j[0] = L::madd(L::mul(two_ds, x), x, s);
-  j[1] = off_diagonal;
-  j[2] = off_diagonal;
-  j[3] = L::madd(L::mul(two_ds, y), y, s);
-}
-
-/// The factor s(r^2) of a wide-angle model, its formula named by a tag of rtf/camera/
-/// distortion.hpp (a template argument, not a function argument, so that no copy of these
-/// formulas in another namespace is found beside this one):
-/// - Mei and Rives' unified model (ICRA 2007), xi = c[0]: the point X on the unit sphere seen
-///   from (0, 0, -xi), m = (x, y) / (z + xi |X|); in n, with rho = sqrt(1 + r^2),
-///   s = 1 / (1 + xi rho).
-/// - Khomutenko, Garcia and Martinet's enhanced unified model (RA-L 2016), alpha = c[0], beta =
-///   c[1]: m = (x, y) / (alpha d + (1 - alpha) z), d = sqrt(beta (x^2 + y^2) + z^2); in n, with
-///   q = sqrt(1 + beta r^2), s = 1 / (alpha q + (1 - alpha)).
-/// - Usenko, Demmel and Cremers' double sphere model (3DV 2018), xi = c[0], alpha = c[1]:
-///   m = (x, y) / (alpha d2 + (1 - alpha) (xi d1 + z)), d1 = |X|, d2 = |(x, y, xi d1 + z)|; in n,
-///   with rho1 = sqrt(1 + r^2), w = xi rho1 + 1 and rho2 = sqrt(r^2 + w^2),
-///   s = 1 / (alpha rho2 + (1 - alpha) w).
-/// (1 - a is a * -1 + 1, and a + b is a * 1 + b: one rounding, as the lanes have no subtraction.)
-template <class Formula, class L, class T>
-RTF_ALWAYS_INLINE T scaled_lens_factor(const T* c, T r2) noexcept {
-  const T one = L::set1(1);
-  if constexpr (std::is_same_v<Formula, unified_formula>) {
-    return L::div(one, L::madd(c[0], L::sqrt(L::madd(r2, one, one)), one));
-  } else if constexpr (std::is_same_v<Formula, extended_unified_formula>) {
-    const T q = L::sqrt(L::madd(c[1], r2, one));
-    return L::div(one, L::madd(c[0], q, L::madd(c[0], L::set1(-1), one)));
-  } else {
-    static_assert(std::is_same_v<Formula, double_sphere_formula>, "rtf: a wide-angle lens formula");
-    const T w = L::madd(c[0], L::sqrt(L::madd(r2, one, one)), one);
-    const T rho2 = L::sqrt(L::madd(w, w, r2));
-    return L::div(one, L::madd(c[1], rho2, L::mul(L::madd(c[1], L::set1(-1), one), w)));
-  }
-}
-
-/// s' = ds / dr^2 of the wide-angle model's factor s (scaled_lens_factor):
-/// - unified: s' = -xi s^2 / (2 rho);
-/// - enhanced unified: s' = -alpha beta s^2 / (2 q);
-/// - double sphere: s' = -s^2 (alpha rho2' + (1 - alpha) w'), with w' = xi / (2 rho1) and
-///   rho2' = (1 + 2 w w') / (2 rho2).
-template <class Formula, class L, class T>
-RTF_ALWAYS_INLINE T scaled_lens_factor_derivative(const T* c, T r2, T s) noexcept {
-  const T one = L::set1(1);
-  const T two = L::set1(2);
-  const T minus_s2 = L::mul(L::set1(-1), L::mul(s, s));
-  if constexpr (std::is_same_v<Formula, unified_formula>) {
-    const T rho = L::sqrt(L::madd(r2, one, one));
-    return L::div(L::mul(minus_s2, c[0]), L::mul(two, rho));
-  } else if constexpr (std::is_same_v<Formula, extended_unified_formula>) {
-    const T q = L::sqrt(L::madd(c[1], r2, one));
-    return L::div(L::mul(minus_s2, L::mul(c[0], c[1])), L::mul(two, q));
-  } else {
-    static_assert(std::is_same_v<Formula, double_sphere_formula>, "rtf: a wide-angle lens formula");
-    const T rho1 = L::sqrt(L::madd(r2, one, one));
-    const T w = L::madd(c[0], rho1, one);
-    const T rho2 = L::sqrt(L::madd(w, w, r2));
-    const T d_w = L::div(c[0], L::mul(two, rho1));
-    const T d_rho2 = L::div(L::madd(L::mul(two, w), d_w, one), L::mul(two, rho2));
-    return L::mul(minus_s2, L::madd(c[1], d_rho2, L::mul(L::madd(c[1], L::set1(-1), one), d_w)));
-  }
-}
-
 /// atan(x) for x >= 0, +inf or NaN, in the lanes: Moshier's algorithm (Cephes Math Library,
 /// atan.c): the argument reduced to [0, 0.66] by atan(x) = pi/2 + atan(-1/x) above tan(3 pi/8)
 /// and pi/4 + atan((x - 1)/(x + 1)) above 0.66, then x + x z P(z)/Q(z) with z = x^2 and the
@@ -208,6 +138,92 @@ RTF_ALWAYS_INLINE T atan_of_nonnegative(T x) noexcept {
   const T low_bits = L::select(big, L::set1(literal<S>(6.123233995736765886130e-17L)),
                                L::select(mid, L::set1(literal<S>(3.061616997868382943065e-17L)), zero));
   return L::madd(base, one, L::madd(reduced, one, low_bits));
+}
+
+/// The wide-angle models of a projection through the unit sphere (rtf/camera/wide_angle.hpp)
+/// scale the normalized point n = (x/z, y/z) by a factor s(r^2) of r^2 = |n|^2 alone, n' = s n;
+/// d n' / d n = s I + 2 s' n n^T with s' = ds / dr^2, row-major into j.
+template <class L, class T>
+RTF_ALWAYS_INLINE void scaled_lens_jacobian(T s, T ds, T x, T y, T* j) noexcept {
+  const T two_ds = L::mul(L::set1(2), ds);
+  const T off_diagonal = L::mul(L::mul(two_ds, x), y);
+  j[0] = L::madd(L::mul(two_ds, x), x, s);
+  j[1] = off_diagonal;
+  j[2] = off_diagonal;
+  j[3] = L::madd(L::mul(two_ds, y), y, s);
+}
+
+/// The factor s(r^2) of a wide-angle model in the scalar S, its formula named by a tag of rtf/camera/
+/// distortion.hpp (a template argument, not a function argument, so that no copy of these
+/// formulas in another namespace is found beside this one):
+/// - Mei and Rives' unified model (ICRA 2007), xi = c[0]: the point X on the unit sphere seen
+///   from (0, 0, -xi), m = (x, y) / (z + xi |X|); in n, with rho = sqrt(1 + r^2),
+///   s = 1 / (1 + xi rho).
+/// - Khomutenko, Garcia and Martinet's enhanced unified model (RA-L 2016), alpha = c[0], beta =
+///   c[1]: m = (x, y) / (alpha d + (1 - alpha) z), d = sqrt(beta (x^2 + y^2) + z^2); in n, with
+///   q = sqrt(1 + beta r^2), s = 1 / (alpha q + (1 - alpha)).
+/// - Usenko, Demmel and Cremers' double sphere model (3DV 2018), xi = c[0], alpha = c[1]:
+///   m = (x, y) / (alpha d2 + (1 - alpha) (xi d1 + z)), d1 = |X|, d2 = |(x, y, xi d1 + z)|; in n,
+///   with rho1 = sqrt(1 + r^2), w = xi rho1 + 1 and rho2 = sqrt(r^2 + w^2),
+///   s = 1 / (alpha rho2 + (1 - alpha) w).
+/// - Devernay and Faugeras' field-of-view model (MVA 2001, eq. 13), a = c[0] = 2 tan(omega / 2)
+///   and g = c[1] = a / omega: r_d = atan(a r) / omega with r = |n|, so with u = a r,
+///   s = g atan(u) / u (atan_of_nonnegative), or g where u < 1e-8 (on the axis; there
+///   atan(u) / u = 1 - u^2 / 3 + ... is 1 after rounding, in double and in float).
+/// (1 - a is a * -1 + 1, and a + b is a * 1 + b: one rounding, as the lanes have no subtraction.)
+template <class Formula, class L, class S, class T>
+RTF_ALWAYS_INLINE T scaled_lens_factor(const T* c, T r2) noexcept {
+  const T one = L::set1(1);
+  if constexpr (std::is_same_v<Formula, field_of_view_formula>) {
+    const T u = L::mul(c[0], L::sqrt(r2));
+    return L::select(L::less(u, L::set1(literal<S>(1e-8L))), c[1],
+                     L::div(L::mul(c[1], atan_of_nonnegative<L, S>(u)), u));
+  } else if constexpr (std::is_same_v<Formula, unified_formula>) {
+    return L::div(one, L::madd(c[0], L::sqrt(L::madd(r2, one, one)), one));
+  } else if constexpr (std::is_same_v<Formula, extended_unified_formula>) {
+    const T q = L::sqrt(L::madd(c[1], r2, one));
+    return L::div(one, L::madd(c[0], q, L::madd(c[0], L::set1(-1), one)));
+  } else {
+    static_assert(std::is_same_v<Formula, double_sphere_formula>, "rtf: a wide-angle lens formula");
+    const T w = L::madd(c[0], L::sqrt(L::madd(r2, one, one)), one);
+    const T rho2 = L::sqrt(L::madd(w, w, r2));
+    return L::div(one, L::madd(c[1], rho2, L::mul(L::madd(c[1], L::set1(-1), one), w)));
+  }
+}
+
+/// s' = ds / dr^2 of the wide-angle model's factor s (scaled_lens_factor):
+/// - unified: s' = -xi s^2 / (2 rho);
+/// - enhanced unified: s' = -alpha beta s^2 / (2 q);
+/// - double sphere: s' = -s^2 (alpha rho2' + (1 - alpha) w'), with w' = xi / (2 rho1) and
+///   rho2' = (1 + 2 w w') / (2 rho2);
+/// - field of view: s' = (g / (1 + u^2) - s) / (2 r^2), and its limit -g a^2 / 3 where u < 1e-8
+///   (the difference cancels as u -> 0, but J = s I + 2 s' n n^T multiplies it by r^2).
+template <class Formula, class L, class S, class T>
+RTF_ALWAYS_INLINE T scaled_lens_factor_derivative(const T* c, T r2, T s) noexcept {
+  const T one = L::set1(1);
+  const T two = L::set1(2);
+  const T minus_s2 = L::mul(L::set1(-1), L::mul(s, s));
+  if constexpr (std::is_same_v<Formula, field_of_view_formula>) {
+    const T a2 = L::mul(c[0], c[0]);
+    const T u = L::mul(c[0], L::sqrt(r2));
+    const T slope = L::madd(s, L::set1(-1), L::div(c[1], L::madd(a2, r2, one)));
+    return L::select(L::less(u, L::set1(literal<S>(1e-8L))),
+                     L::mul(L::mul(c[1], a2), L::set1(literal<S>(-1.0L / 3.0L))), L::div(slope, L::mul(two, r2)));
+  } else if constexpr (std::is_same_v<Formula, unified_formula>) {
+    const T rho = L::sqrt(L::madd(r2, one, one));
+    return L::div(L::mul(minus_s2, c[0]), L::mul(two, rho));
+  } else if constexpr (std::is_same_v<Formula, extended_unified_formula>) {
+    const T q = L::sqrt(L::madd(c[1], r2, one));
+    return L::div(L::mul(minus_s2, L::mul(c[0], c[1])), L::mul(two, q));
+  } else {
+    static_assert(std::is_same_v<Formula, double_sphere_formula>, "rtf: a wide-angle lens formula");
+    const T rho1 = L::sqrt(L::madd(r2, one, one));
+    const T w = L::madd(c[0], rho1, one);
+    const T rho2 = L::sqrt(L::madd(w, w, r2));
+    const T d_w = L::div(c[0], L::mul(two, rho1));
+    const T d_rho2 = L::div(L::madd(L::mul(two, w), d_w, one), L::mul(two, rho2));
+    return L::mul(minus_s2, L::madd(c[1], d_rho2, L::mul(L::madd(c[1], L::set1(-1), one), d_w)));
+  }
 }
 
 /// The steps of OpenCV's equidistant fisheye model at (x, y) that its image and its Jacobian

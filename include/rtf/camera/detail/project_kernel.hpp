@@ -10,10 +10,12 @@
 // bits whichever path a point takes, on whichever CPU it runs.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "rtf/camera/detail/project_point.hpp"
 #include "rtf/camera/detail/simd.hpp"

@@ -186,15 +186,16 @@ template <class Scalar, class Lens, class V = vec<Scalar>>
 struct ModelLanes {
   using T = typename V::type;
   using C = typename vec<Scalar>::type;
-  static constexpr std::size_t count = Lens::parameter_count;
+  static constexpr std::size_t count =
+      std::tuple_size<decltype(std::declval<const Lens&>().formula_coefficients())>::value;
   explicit ModelLanes(const Lens& m) noexcept {
-    const std::array<Scalar, count> k = m.coefficients();
+    const std::array<Scalar, count> k = m.formula_coefficients();
     for (std::size_t i = 0; i < count; ++i) c[i] = vec<Scalar>::set1(k[i]);
   }
   RTF_ALWAYS_INLINE void distort(T x, T y, T& xd, T& yd) const noexcept {
     T k[count];
     for (std::size_t i = 0; i < count; ++i) k[i] = as_lanes<V>(c[i]);
-    const T s = scaled_lens_factor<typename Lens::formula, V>(k, V::madd(y, y, V::mul(x, x)));
+    const T s = scaled_lens_factor<typename Lens::formula, V, Scalar>(k, V::madd(y, y, V::mul(x, x)));
     xd = V::mul(s, x);
     yd = V::mul(s, y);
   }
@@ -204,10 +205,10 @@ struct ModelLanes {
     for (std::size_t i = 0; i < count; ++i) k[i] = as_lanes<V>(c[i]);
     using Formula = typename Lens::formula;
     const T r2 = V::madd(y, y, V::mul(x, x));
-    const T s = scaled_lens_factor<Formula, V>(k, r2);
+    const T s = scaled_lens_factor<Formula, V, Scalar>(k, r2);
     xd = V::mul(s, x);
     yd = V::mul(s, y);
-    scaled_lens_jacobian<V>(s, scaled_lens_factor_derivative<Formula, V>(k, r2, s), x, y, j);
+    scaled_lens_jacobian<V>(s, scaled_lens_factor_derivative<Formula, V, Scalar>(k, r2, s), x, y, j);
   }
   C c[count];  // the model's parameters, one vector each, read by every vector of V
 };
