@@ -13,8 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <type_traits>
+#include <vector>
 
 #include "rtf/detail/quaternion.hpp"
 #include "rtf/time.hpp"
@@ -164,6 +164,20 @@ class TransformHistory {
 
  public:
   explicit TransformHistory(History history) : state_(new State(history)) {}
+  // Move-only, the state owned by hand: std::unique_ptr would bring <memory>, a fifth of what
+  // the frame trees add to the compile time of <rtf/rtf.hpp> (BENCH.md, Compile time).
+  TransformHistory(TransformHistory&& other) noexcept : state_(other.state_) { other.state_ = nullptr; }
+  TransformHistory& operator=(TransformHistory&& other) noexcept {
+    if (this != &other) {
+      delete state_;
+      state_ = other.state_;
+      other.state_ = nullptr;
+    }
+    return *this;
+  }
+  TransformHistory(const TransformHistory&) = delete;
+  TransformHistory& operator=(const TransformHistory&) = delete;
+  ~TransformHistory() { delete state_; }
 
   /// Inserts p in stamp order (out-of-order inserts allowed); an entry of the same stamp is
   /// replaced. Entries older than duration before the newest, and the oldest beyond
@@ -284,7 +298,7 @@ class TransformHistory {
   /// again).
   template <class Read>
   void read_consistently(Read&& read) const noexcept {
-    const Slot* const slots = state_->slots.get();
+    const Slot* const slots = state_->slots.data();
     const std::size_t capacity = state_->capacity;
     for (;;) {
       const std::uint64_t sequence = state_->sequence.load(std::memory_order_acquire);
@@ -371,15 +385,15 @@ class TransformHistory {
     explicit State(History history)
         : capacity(history.capacity > 0 ? history.capacity : 1),
           duration(history.duration.count() > 0 ? history.duration.count() : std::numeric_limits<std::int64_t>::max()),
-          slots(new Slot[capacity]) {}
+          slots(capacity) {}
     std::size_t capacity;
     std::int64_t duration;  // in nanoseconds; a zero or negative History::duration keeps by capacity alone
-    std::unique_ptr<Slot[]> slots;
+    std::vector<Slot> slots;
     std::atomic<std::size_t> begin{0};
     std::atomic<std::size_t> size{0};
     std::atomic<std::uint64_t> sequence{0};
   };
-  std::unique_ptr<State> state_;
+  State* state_;
 };
 
 /// A rotation matrix and translation as a stamped pose.
