@@ -21,7 +21,7 @@ namespace {
 const cv::Mat camera_matrix = (cv::Mat_<double>(3, 3) << 520, 0, 318, 0, 515, 244, 0, 0, 1);
 const cv::Mat dist_coeffs = (cv::Mat_<double>(1, 5) << -0.28, 0.07, 0.001, -0.002, 0.01);
 
-/// Points in front of a camera at the world's origin looking along +z, then moved by `pose`.
+/// Points in front of a camera at the world's origin looking along +z.
 std::vector<cv::Point3d> scene(std::mt19937_64& rng, int n) {
   std::uniform_real_distribution<double> lateral(-1.0, 1.0), depth(2.0, 6.0);
   std::vector<cv::Point3d> points;
@@ -32,6 +32,17 @@ std::vector<cv::Point3d> scene(std::mt19937_64& rng, int n) {
   return points;
 }
 
+/// The world's points that a camera at `pose` sees at `in_camera` (its own frame's points).
+std::vector<cv::Point3d> world_points(const rtf::Transform<Camera, World>& pose,
+                                      const std::vector<cv::Point3d>& in_camera) {
+  std::vector<cv::Point3d> world;
+  for (const auto& p : in_camera) {
+    const rtf::Point<World> w = pose.inverse() * rtf::Point<Camera>(p.x, p.y, p.z);
+    world.emplace_back(w.x(), w.y(), w.z());
+  }
+  return world;
+}
+
 }  // namespace
 
 TEST_CASE("opencv: the README's round trip") {
@@ -39,11 +50,7 @@ TEST_CASE("opencv: the README's round trip") {
   const std::vector<cv::Point3d> in_camera = scene(rng, 20);
   const cv::Mat K = camera_matrix, dist = dist_coeffs;
   const rtf::Transform<Camera, World> T_true(random_isometry(rng));
-  std::vector<cv::Point3d> object_points;
-  for (const auto& p : in_camera) {
-    const rtf::Point<World> w = T_true.inverse() * rtf::Point<Camera>(p.x, p.y, p.z);
-    object_points.emplace_back(w.x(), w.y(), w.z());
-  }
+  const std::vector<cv::Point3d> object_points = world_points(T_true, in_camera);
   std::vector<cv::Point2d> image_points;
   cv::projectPoints(object_points, rtf::opencv::rvec_of(T_true), rtf::opencv::tvec_of(T_true), K, dist, image_points);
   // --- begin README opencv ---
@@ -90,12 +97,7 @@ TEST_CASE("opencv: a camera from cameraMatrix and distCoeffs projects as cv::pro
   std::mt19937_64 rng(81);
   const std::vector<cv::Point3d> points = scene(rng, 200);
   const rtf::Transform<Camera, World> pose(random_isometry(rng));
-  // The world's points moved so that they stay in front of the camera at `pose`.
-  std::vector<cv::Point3d> world;
-  for (const auto& p : points) {
-    const auto w = pose.inverse() * rtf::Point<Camera>(p.x, p.y, p.z);
-    world.emplace_back(w.x(), w.y(), w.z());
-  }
+  const std::vector<cv::Point3d> world = world_points(pose, points);
   const cv::Mat rvec(rtf::opencv::rvec_of(pose)), tvec(rtf::opencv::tvec_of(pose));
   for (int count : {0, 4, 5, 8, 12, 14}) {
     CAPTURE(count);
@@ -120,11 +122,7 @@ TEST_CASE("opencv: a rational thin-prism camera from 8, 12 or 14 distCoeffs proj
   std::mt19937_64 rng(82);
   const std::vector<cv::Point3d> points = scene(rng, 200);
   const rtf::Transform<Camera, World> pose(random_isometry(rng));
-  std::vector<cv::Point3d> world;
-  for (const auto& p : points) {
-    const auto w = pose.inverse() * rtf::Point<Camera>(p.x, p.y, p.z);
-    world.emplace_back(w.x(), w.y(), w.z());
-  }
+  const std::vector<cv::Point3d> world = world_points(pose, points);
   const cv::Mat rvec(rtf::opencv::rvec_of(pose)), tvec(rtf::opencv::tvec_of(pose));
   const double full[12] = {-0.28, 0.07, 1e-3, -2e-4, 0.01, 0.12, -0.03, 4e-3, 1.5e-3, -2e-4, -1e-3, 3e-4};
   for (int count : {5, 8, 12, 14}) {

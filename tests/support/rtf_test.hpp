@@ -28,6 +28,17 @@ using Mat3 = Eigen::Matrix<S, 3, 3>;
 template <class S>
 using Vec3 = Eigen::Matrix<S, 3, 1>;
 
+/// d distort / d p of a lens model at p, by central differences of step h.
+template <class Model>
+Eigen::Matrix2d numeric_lens_jacobian(const Model& model, const Eigen::Vector2d& p, double h) {
+  Eigen::Matrix2d j;
+  for (int c = 0; c < 2; ++c) {
+    const Eigen::Vector2d e = Eigen::Vector2d::Unit(c) * h;
+    j.col(c) = (model.distort(p + e) - model.distort(p - e)) / (2 * h);
+  }
+  return j;
+}
+
 /// Largest absolute entry of a - b.
 template <class A, class B>
 auto max_abs_diff(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {

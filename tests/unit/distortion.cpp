@@ -21,17 +21,6 @@ using V2 = Eigen::Vector2d;
 namespace {
 rtf::RadialTangential<double> sample_radtan() { return {-0.28, 0.07, 8e-4, -5e-4, -0.006}; }
 rtf::Fisheye<double> sample_fisheye() { return {0.03, -0.012, 0.004, -0.001}; }
-
-template <class Model>
-Eigen::Matrix2d numeric_jacobian(const Model& model, const V2& x) {
-  const double h = 1e-7;
-  Eigen::Matrix2d j;
-  for (int i = 0; i < 2; ++i) {
-    const V2 d = V2::Unit(i) * h;
-    j.col(i) = (model.distort(x + d) - model.distort(x - d)) / (2 * h);
-  }
-  return j;
-}
 }  // namespace
 
 TEST_CASE("distortion: radial-tangential is OpenCV's formula") {
@@ -58,9 +47,9 @@ TEST_CASE("distortion: analytic Jacobians match central differences") {
   Random random;
   for (int i = 0; i < 200; ++i) {
     const V2 x(random.uniform(-0.6, 0.6), random.uniform(-0.6, 0.6));
-    CHECK(max_abs_diff(sample_radtan().jacobian(x), numeric_jacobian(sample_radtan(), x)) < 1e-8);
+    CHECK(max_abs_diff(sample_radtan().jacobian(x), numeric_lens_jacobian(sample_radtan(), x, 1e-7)) < 1e-8);
     const V2 wide(random.uniform(-1.5, 1.5), random.uniform(-1.5, 1.5));
-    CHECK(max_abs_diff(sample_fisheye().jacobian(wide), numeric_jacobian(sample_fisheye(), wide)) < 1e-8);
+    CHECK(max_abs_diff(sample_fisheye().jacobian(wide), numeric_lens_jacobian(sample_fisheye(), wide, 1e-7)) < 1e-8);
   }
   CHECK(max_abs_diff(sample_fisheye().jacobian(V2::Zero()), Eigen::Matrix2d::Identity()) == 0.0);
 }

@@ -21,18 +21,6 @@ using V2 = Eigen::Vector2d;
 
 namespace {
 
-// d distort / d p by central differences.
-template <class Model>
-Eigen::Matrix2d numeric_jacobian(const Model& model, const V2& p) {
-  const double h = 1e-6;
-  Eigen::Matrix2d j;
-  for (int c = 0; c < 2; ++c) {
-    const V2 e = V2::Unit(c) * h;
-    j.col(c) = (model.distort(p + e) - model.distort(p - e)) / (2 * h);
-  }
-  return j;
-}
-
 // The model's Jacobian is the derivative, and undistort inverts distort, over normalized points
 // up to `reach` (tan of the largest angle off the axis).
 template <class Model>
@@ -44,7 +32,7 @@ void check_model(const Model& model, double reach) {
       const V2 p(x, y);
       CAPTURE(x, y);
       const Eigen::Matrix2d j = model.jacobian(p);
-      CHECK(max_abs_diff(j, numeric_jacobian(model, p)) < 1e-8 * (1 + j.cwiseAbs().maxCoeff()));
+      CHECK(max_abs_diff(j, numeric_lens_jacobian(model, p, 1e-6)) < 1e-8 * (1 + j.cwiseAbs().maxCoeff()));
       const V2 m = model.distort(p);
       const rtf::Undistorted<double> back = model.undistort(m);
       REQUIRE(back.converged);
