@@ -38,7 +38,10 @@ constexpr void reject_conversion() {
 
 /// The coordinates themselves, without a frame: one class per scalar type and dimension,
 /// shared by the points and vectors of every frame, so that each frame adds only what
-/// names it (a program with many frames compiles these accessors once).
+/// names it (a program with many frames compiles these accessors once). It is the one base
+/// that holds data; the operations of a kind (VectorOps, PointOps) are empty bases beside it,
+/// so that constructing or copying a point of a new frame is one function of that frame and
+/// not one per layer (g++ -O2 spends a few million instructions on each).
 template <class Scalar, int Dim>
 class CoordinateStorage {
  public:
@@ -70,16 +73,21 @@ class CoordinateStorage {
   }
 
   eigen_type c_;
+
+ private:
+  template <template <class, class> class, class, class, int>
+  friend class VectorOps;
+  template <template <class, class> class, class, class, int>
+  friend class PointOps;
 };
 
 /// What vectors of any dimension have in common: a vector space with a dot product.
 /// `Self` is the public class template (Vector or Vector2), so results keep their type.
 template <template <class, class> class Self, class F, class Scalar, int Dim>
-class VectorOps : public CoordinateStorage<Scalar, Dim> {
-  using Storage = CoordinateStorage<Scalar, Dim>;
+class VectorOps {
+  using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
 
  public:
-  using typename Storage::eigen_type;
   /// A direction: rigid and affine maps rotate (and scale) it, but do not translate it.
   static constexpr bool is_position = false;
 
@@ -92,33 +100,32 @@ class VectorOps : public CoordinateStorage<Scalar, Dim> {
     return Self<F, Scalar>(eigen_type::UnitZ());
   }
 
-  Scalar norm() const { return this->c_.norm(); }
-  Scalar squared_norm() const { return this->c_.squaredNorm(); }
+  Scalar norm() const { return coordinates().norm(); }
+  Scalar squared_norm() const { return coordinates().squaredNorm(); }
   /// The unit vector along this one; a zero vector gives NaN coordinates (Eigen's rule
   /// would return zero, which is a silent wrong direction).
-  Self<F, Scalar> normalized() const { return Self<F, Scalar>(eigen_type(this->c_ / this->c_.norm())); }
-  Scalar dot(const Self<F, Scalar>& other) const { return this->c_.dot(other.eigen()); }
+  Self<F, Scalar> normalized() const { return Self<F, Scalar>(eigen_type(coordinates() / coordinates().norm())); }
+  Scalar dot(const Self<F, Scalar>& other) const { return coordinates().dot(other.eigen()); }
 
-  Self<F, Scalar> operator-() const { return Self<F, Scalar>(eigen_type(-this->c_)); }
+  Self<F, Scalar> operator-() const { return Self<F, Scalar>(eigen_type(-coordinates())); }
   Self<F, Scalar>& operator+=(const Self<F, Scalar>& other) { return add(other.eigen()); }
   Self<F, Scalar>& operator-=(const Self<F, Scalar>& other) { return add(-other.eigen()); }
   Self<F, Scalar>& operator*=(Scalar s) {
-    this->c_ *= s;
+    coordinates() *= s;
     return self();
   }
   Self<F, Scalar>& operator/=(Scalar s) {
-    this->c_ /= s;
+    coordinates() /= s;
     return self();
   }
 
- protected:
-  using Storage::Storage;
-
  private:
   Self<F, Scalar>& self() { return static_cast<Self<F, Scalar>&>(*this); }
+  const eigen_type& coordinates() const { return static_cast<const Self<F, Scalar>&>(*this).c_; }
+  eigen_type& coordinates() { return self().c_; }
   template <class Derived>
   Self<F, Scalar>& add(const Eigen::MatrixBase<Derived>& d) {
-    this->c_ += d;
+    coordinates() += d;
     return self();
   }
 };
@@ -126,8 +133,8 @@ class VectorOps : public CoordinateStorage<Scalar, Dim> {
 /// What positions of any dimension have in common: moved by vectors, never added.
 /// `Self` is the public class template (Point or Point2).
 template <template <class, class> class Self, class F, class Scalar, int Dim>
-class PointOps : public CoordinateStorage<Scalar, Dim> {
-  using Storage = CoordinateStorage<Scalar, Dim>;
+class PointOps {
+  using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
   using vector_type = typename space<Dim>::template vector<F, Scalar>;
 
  public:
@@ -136,18 +143,19 @@ class PointOps : public CoordinateStorage<Scalar, Dim> {
   /// The origin of F.
   static Self<F, Scalar> origin() { return Self<F, Scalar>(); }
   /// The displacement from the origin of F to this point.
-  vector_type vector() const { return vector_type(this->c_); }
+  vector_type vector() const { return vector_type(coordinates()); }
   Self<F, Scalar>& operator+=(const vector_type& v) {
-    this->c_ += v.eigen();
+    coordinates() += v.eigen();
     return static_cast<Self<F, Scalar>&>(*this);
   }
   Self<F, Scalar>& operator-=(const vector_type& v) {
-    this->c_ -= v.eigen();
+    coordinates() -= v.eigen();
     return static_cast<Self<F, Scalar>&>(*this);
   }
 
- protected:
-  using Storage::Storage;
+ private:
+  const eigen_type& coordinates() const { return static_cast<const Self<F, Scalar>&>(*this).c_; }
+  eigen_type& coordinates() { return static_cast<Self<F, Scalar>&>(*this).c_; }
 };
 
 /// Points (Point, Point2) are positions; the other coordinate classes are free vectors.
@@ -167,8 +175,8 @@ using operations_of =
 /// constructors, which the four public classes inherit. `Self` is the public class template
 /// (Vector, Point, Vector2, Point2), so results keep their type.
 template <template <class, class> class Self, class F, class Scalar, int Dim>
-class Coordinates : public operations_of<Self, F, Scalar, Dim> {
-  using Base = operations_of<Self, F, Scalar, Dim>;
+class Coordinates : public CoordinateStorage<Scalar, Dim>, public operations_of<Self, F, Scalar, Dim> {
+  using Base = CoordinateStorage<Scalar, Dim>;
 
  public:
   using frame = F;
@@ -347,13 +355,30 @@ template <class F1, class F2, class S1, class S2, int D1, int D2>
 constexpr bool operands_match() {
   return dimensions_must_match<D1, D2>::value && frames_must_match<F1, F2>::value && scalars_must_match<S1, S2>::value;
 }
+
+/// The coordinates of a point or vector reached through its kind's operations (an empty base
+/// beside the storage).
+template <template <class, class> class Self, class F, class S, int D>
+const Eigen::Matrix<S, D, 1>& coordinates_of(const VectorOps<Self, F, S, D>& v) noexcept {
+  return static_cast<const Self<F, S>&>(v).eigen();
+}
+template <template <class, class> class Self, class F, class S, int D>
+const Eigen::Matrix<S, D, 1>& coordinates_of(const PointOps<Self, F, S, D>& p) noexcept {
+  return static_cast<const Self<F, S>&>(p).eigen();
+}
+
+/// T in a context that does not deduce it.
+template <class T>
+struct nondeduced {
+  using type = T;
+};
 }  // namespace detail
 
 template <template <class, class> class V1, template <class, class> class V2, class F1, class F2, class S1, class S2,
           int D1, int D2>
 V1<F1, S1> operator+(const detail::VectorOps<V1, F1, S1, D1>& a, const detail::VectorOps<V2, F2, S2, D2>& b) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
-    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() + b.eigen()));
+    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(detail::coordinates_of(a) + detail::coordinates_of(b)));
   } else {
     return {};
   }
@@ -362,23 +387,23 @@ template <template <class, class> class V1, template <class, class> class V2, cl
           int D1, int D2>
 V1<F1, S1> operator-(const detail::VectorOps<V1, F1, S1, D1>& a, const detail::VectorOps<V2, F2, S2, D2>& b) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
-    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(a.eigen() - b.eigen()));
+    return V1<F1, S1>(typename V1<F1, S1>::eigen_type(detail::coordinates_of(a) - detail::coordinates_of(b)));
   } else {
     return {};
   }
 }
 // The scalar argument is not deduced, so `2 * v` works for a Vector<F, double>.
 template <template <class, class> class V, class F, class S, int D>
-V<F, S> operator*(const detail::VectorOps<V, F, S, D>& v, typename detail::VectorOps<V, F, S, D>::scalar_type s) {
-  return V<F, S>(typename V<F, S>::eigen_type(v.eigen() * s));
+V<F, S> operator*(const detail::VectorOps<V, F, S, D>& v, typename detail::nondeduced<S>::type s) {
+  return V<F, S>(typename V<F, S>::eigen_type(detail::coordinates_of(v) * s));
 }
 template <template <class, class> class V, class F, class S, int D>
-V<F, S> operator*(typename detail::VectorOps<V, F, S, D>::scalar_type s, const detail::VectorOps<V, F, S, D>& v) {
-  return V<F, S>(typename V<F, S>::eigen_type(s * v.eigen()));
+V<F, S> operator*(typename detail::nondeduced<S>::type s, const detail::VectorOps<V, F, S, D>& v) {
+  return V<F, S>(typename V<F, S>::eigen_type(s * detail::coordinates_of(v)));
 }
 template <template <class, class> class V, class F, class S, int D>
-V<F, S> operator/(const detail::VectorOps<V, F, S, D>& v, typename detail::VectorOps<V, F, S, D>::scalar_type s) {
-  return V<F, S>(typename V<F, S>::eigen_type(v.eigen() / s));
+V<F, S> operator/(const detail::VectorOps<V, F, S, D>& v, typename detail::nondeduced<S>::type s) {
+  return V<F, S>(typename V<F, S>::eigen_type(detail::coordinates_of(v) / s));
 }
 
 /// Point - Point -> Vector (same dimension, frame and scalar).
@@ -386,7 +411,7 @@ template <template <class, class> class P1, template <class, class> class P2, cl
           int D1, int D2>
 vector_t<F1, S1, D1> operator-(const detail::PointOps<P1, F1, S1, D1>& a, const detail::PointOps<P2, F2, S2, D2>& b) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
-    return vector_t<F1, S1, D1>(Eigen::Matrix<S1, D1, 1>(a.eigen() - b.eigen()));
+    return vector_t<F1, S1, D1>(Eigen::Matrix<S1, D1, 1>(detail::coordinates_of(a) - detail::coordinates_of(b)));
   } else {
     return {};
   }
@@ -396,7 +421,7 @@ template <template <class, class> class P, template <class, class> class V, clas
           int D1, int D2>
 P<F1, S1> operator+(const detail::PointOps<P, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
-    return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() + v.eigen()));
+    return P<F1, S1>(typename P<F1, S1>::eigen_type(detail::coordinates_of(p) + detail::coordinates_of(v)));
   } else {
     return {};
   }
@@ -412,7 +437,7 @@ template <template <class, class> class P, template <class, class> class V, clas
           int D1, int D2>
 P<F1, S1> operator-(const detail::PointOps<P, F1, S1, D1>& p, const detail::VectorOps<V, F2, S2, D2>& v) {
   if constexpr (detail::operands_match<F1, F2, S1, S2, D1, D2>()) {
-    return P<F1, S1>(typename P<F1, S1>::eigen_type(p.eigen() - v.eigen()));
+    return P<F1, S1>(typename P<F1, S1>::eigen_type(detail::coordinates_of(p) - detail::coordinates_of(v)));
   } else {
     return {};
   }

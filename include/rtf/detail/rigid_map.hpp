@@ -73,6 +73,18 @@ RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
   return inverse;
 }
 
+/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong, Hutchinson & Vidyasagar, 2.7), R1 R2 by
+/// rotation_product.
+template <class Scalar, int Dim>
+RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
+                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
+  RigidParts<Scalar, Dim> product{rotation_product(r1, r2), d1};
+  product.d.noalias() += r1 * d2;
+  return product;
+}
+
 /// R p + d.
 template <class Scalar, int Dim>
 Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
@@ -96,7 +108,10 @@ namespace rtf {
 /// Modeling and Control, 2.4); a transform on either side gives a transform,
 /// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (2.7), a rotation being [R 0]. R1 R2 stays a rotation
 /// however many products are chained (rtf/detail/rotation_product.hpp). Any other pairing
-/// stops at maps_must_compose, which names the rule that failed.
+/// stops at maps_must_compose, which names the rule that failed. The operators of this file
+/// are friends of TransformBase and read a transform's parts as members: through rotation()
+/// and translation(), g++ would compile two more functions for every pair of frames a
+/// program composes (a few million instructions each at -O2; bench/compile_time).
 template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::RigidMap<K1, A, B, S1, D1>& left,
                                                                const detail::RigidMap<K2, C, D, S2, D2>& right) {
@@ -107,14 +122,14 @@ inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::Rig
     if constexpr (detail::is_rotation_kind<K1> && detail::is_rotation_kind<K2>) {
       return Result(detail::trusted, detail::rotation_product(l.matrix(), r.matrix()));
     } else if constexpr (detail::is_rotation_kind<K2>) {
-      return Result(detail::trusted, detail::rotation_product(l.rotation().matrix(), r.matrix()),
-                    l.translation().eigen());
+      return Result(detail::trusted, detail::rotation_product(l.rotation_.matrix(), r.matrix()),
+                    l.translation_.eigen());
     } else if constexpr (detail::is_rotation_kind<K1>) {
-      return Result(detail::trusted, detail::rotation_product(l.matrix(), r.rotation().matrix()),
-                    l.matrix() * r.translation().eigen());
+      return Result(detail::trusted, detail::rotation_product(l.matrix(), r.rotation_.matrix()),
+                    l.matrix() * r.translation_.eigen());
     } else {
-      return Result(detail::trusted, detail::rotation_product(l.rotation().matrix(), r.rotation().matrix()),
-                    l.rotation().matrix() * r.translation().eigen() + l.translation().eigen());
+      return Result(detail::trusted, detail::compose_rigid(l.rotation_.matrix(), l.translation_.eigen(),
+                                                           r.rotation_.matrix(), r.translation_.eigen()));
     }
   } else {
     return Result();
@@ -131,9 +146,9 @@ Kind<A, S1> operator*(const detail::RigidMap<K, A, B, S1, D1>& map, const detail
     if constexpr (detail::is_rotation_kind<K>) {
       return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(m.matrix() * x.eigen()));
     } else if constexpr (Kind<F, S2>::is_position) {
-      return Kind<A, S1>(detail::apply_rigid(m.rotation().matrix(), m.translation().eigen(), x.eigen()));
+      return Kind<A, S1>(detail::apply_rigid(m.rotation_.matrix(), m.translation_.eigen(), x.eigen()));
     } else {
-      return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(m.rotation().matrix() * x.eigen()));
+      return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(m.rotation_.matrix() * x.eigen()));
     }
   } else {
     return Kind<A, S1>();
@@ -152,8 +167,8 @@ Points<A, S1> operator*(const detail::RigidMap<K, A, B, S1, D1>& map, const Poin
       return Points<A, S1>(m.matrix() * p.eigen());
     } else {
       typename Points<A, S1>::eigen_type out(3, p.eigen().cols());
-      out.noalias() = m.rotation().matrix() * p.eigen();
-      out.colwise() += m.translation().eigen();
+      out.noalias() = m.rotation_.matrix() * p.eigen();
+      out.colwise() += m.translation_.eigen();
       return Points<A, S1>(std::move(out));
     }
   } else {

@@ -34,6 +34,24 @@ bool is_rotation(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance) {
   return rotation_matrix_defect(m, tolerance).empty();
 }
 
+/// The matrix of a rotation, without frames: one class per scalar type and dimension, shared
+/// by the rotations between every pair of frames (as CoordinateStorage is by points), so that
+/// matrix(), which every operation reads, is compiled once and not once per pair: g++ -O2
+/// spends a few million instructions on each instance of even a one-line member function.
+template <class Scalar, int Dim>
+class RotationStorage {
+ public:
+  using matrix_type = Eigen::Matrix<Scalar, Dim, Dim>;
+
+  /// The matrix R_From^To: its columns are From's axes written in To.
+  const matrix_type& matrix() const noexcept { return r_; }
+
+ protected:
+  explicit RotationStorage(const matrix_type& m) noexcept : r_(m) {}
+
+  matrix_type r_;
+};
+
 /// An element of SO(Dim), Dim = 2 or 3, mapping coordinates in From to coordinates in To:
 /// p_To = R p_From (active convention, column vectors). The public classes Rotation2 and
 /// Rotation derive from it and add what only their dimension has (angles, quaternions, ...).
@@ -41,10 +59,12 @@ bool is_rotation(const Eigen::Matrix<Scalar, Dim, Dim>& m, Scalar tolerance) {
 /// Invariant: matrix() is orthonormal with det +1, to the tolerance it was checked with
 /// (or by construction, for rtf's own products, inverses and parameterizations).
 template <class To, class From, class Scalar, int Dim>
-class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim> {
+class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim>, public RotationStorage<Scalar, Dim> {
+  using Storage = RotationStorage<Scalar, Dim>;
+
  public:
   using typename RigidMap<rotation_kind, To, From, Scalar, Dim>::self_type;
-  using matrix_type = Eigen::Matrix<Scalar, Dim, Dim>;
+  using typename Storage::matrix_type;
   /// The rotation class of this dimension between other frames or scalars.
   template <class NewTo, class NewFrom, class NewScalar = Scalar>
   using rotation_t = typename space<Dim>::template rotation<NewTo, NewFrom, NewScalar>;
@@ -76,9 +96,6 @@ class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim> {
                "rtf: from_matrix_unchecked: the matrix is not a rotation");
     return self_type(trusted, m);
   }
-
-  /// The matrix R_From^To: its columns are From's axes written in To.
-  const matrix_type& matrix() const noexcept { return r_; }
 
   /// R^-1 = R^T, with the frames swapped.
   rotation_t<From, To> inverse() const { return rotation_t<From, To>(trusted, r_.transpose()); }
@@ -127,12 +144,12 @@ class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim> {
     return self_type(trusted, *verdict.value);
   }
 
-  RotationBase() : r_(matrix_type::Identity()) {}
-  RotationBase(trusted_t, const matrix_type& m) noexcept : r_(m) {}
+  RotationBase() : Storage(matrix_type::Identity()) {}
+  RotationBase(trusted_t, const matrix_type& m) noexcept : Storage(m) {}
   /// Rotations of other frames or scalars never convert implicitly; the public classes'
   /// converting constructors call this only to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>
-  explicit RotationBase(const RotationBase<OtherTo, OtherFrom, OtherScalar, Dim>&) : r_(matrix_type::Identity()) {
+  explicit RotationBase(const RotationBase<OtherTo, OtherFrom, OtherScalar, Dim>&) : Storage(matrix_type::Identity()) {
     static_assert(frames_must_be_equal<To, From, OtherTo, OtherFrom>::value);
     static_assert(scalars_must_match<Scalar, OtherScalar>::value);
   }
@@ -146,7 +163,7 @@ class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim> {
                   "cast the matrix first");
   }
 
-  matrix_type r_;
+  using Storage::r_;
 };
 
 }  // namespace rtf::detail

@@ -178,8 +178,11 @@ class TransformBase : public RigidMap<transform_kind, To, From, Scalar, Dim> {
 
  protected:
   TransformBase() = default;
+  // From the parts' matrices rather than by copy: the copy constructors of a pair's rotation
+  // and vector would be more functions of that pair to compile, the trusted constructors are
+  // needed anyway.
   TransformBase(const rotation_type& rotation, const translation_type& translation) noexcept
-      : rotation_(rotation), translation_(translation) {}
+      : rotation_(trusted, rotation.matrix()), translation_(translation.eigen()) {}
   TransformBase(trusted_t, const rotation_matrix_type& r, const translation_vector_type& d) noexcept
       : rotation_(trusted, r), translation_(d) {}
   TransformBase(trusted_t, const RigidParts<Scalar, Dim>& parts) noexcept
@@ -211,6 +214,16 @@ class TransformBase : public RigidMap<transform_kind, To, From, Scalar, Dim> {
     }
     return self;
   }
+
+  // Composition and the action on points read the parts as members (see rigid_map.hpp).
+  template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
+  friend rigid_product_t<K1, K2, A, D, S1, D1> rtf::operator*(const detail::RigidMap<K1, A, B, S1, D1>&,
+                                                              const detail::RigidMap<K2, C, D, S2, D2>&);
+  template <class K, class A, class B, class S1, int D1, template <class, class> class Kind, class F, class S2, int D2>
+  friend Kind<A, S1> rtf::operator*(const detail::RigidMap<K, A, B, S1, D1>&,
+                                    const detail::Coordinates<Kind, F, S2, D2>&);
+  template <class K, class A, class B, class S1, int D1, class F, class S2>
+  friend Points<A, S1> rtf::operator*(const detail::RigidMap<K, A, B, S1, D1>&, const Points<F, S2>&);
 
   template <class Derived>
   static self_type unchecked(const Eigen::MatrixBase<Derived>& h) {
