@@ -76,16 +76,29 @@ class CoordinateStorage {
 
  private:
   template <template <class, class> class, class, class, int>
-  friend class VectorOps;
-  template <template <class, class> class, class, class, int>
-  friend class PointOps;
+  friend class OperationsBase;
+};
+
+/// The empty base of the operations of a kind (VectorOps, PointOps): their way to the
+/// coordinates of the point or vector `Self<F, Scalar>` they are a base of.
+template <template <class, class> class Self, class F, class Scalar, int Dim>
+class OperationsBase {
+ protected:
+  using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
+
+  Self<F, Scalar>& self() { return static_cast<Self<F, Scalar>&>(*this); }
+  const eigen_type& coordinates() const { return static_cast<const Self<F, Scalar>&>(*this).c_; }
+  eigen_type& coordinates() { return self().c_; }
 };
 
 /// What vectors of any dimension have in common: a vector space with a dot product.
 /// `Self` is the public class template (Vector or Vector2), so results keep their type.
 template <template <class, class> class Self, class F, class Scalar, int Dim>
-class VectorOps {
-  using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
+class VectorOps : public OperationsBase<Self, F, Scalar, Dim> {
+  using Base = OperationsBase<Self, F, Scalar, Dim>;
+  using Base::coordinates;
+  using Base::self;
+  using typename Base::eigen_type;
 
  public:
   /// A direction: rigid and affine maps rotate (and scale) it, but do not translate it.
@@ -120,9 +133,6 @@ class VectorOps {
   }
 
  private:
-  Self<F, Scalar>& self() { return static_cast<Self<F, Scalar>&>(*this); }
-  const eigen_type& coordinates() const { return static_cast<const Self<F, Scalar>&>(*this).c_; }
-  eigen_type& coordinates() { return self().c_; }
   template <class Derived>
   Self<F, Scalar>& add(const Eigen::MatrixBase<Derived>& d) {
     coordinates() += d;
@@ -133,8 +143,10 @@ class VectorOps {
 /// What positions of any dimension have in common: moved by vectors, never added.
 /// `Self` is the public class template (Point or Point2).
 template <template <class, class> class Self, class F, class Scalar, int Dim>
-class PointOps {
-  using eigen_type = Eigen::Matrix<Scalar, Dim, 1>;
+class PointOps : public OperationsBase<Self, F, Scalar, Dim> {
+  using Base = OperationsBase<Self, F, Scalar, Dim>;
+  using Base::coordinates;
+  using Base::self;
   using vector_type = typename space<Dim>::template vector<F, Scalar>;
 
  public:
@@ -146,16 +158,12 @@ class PointOps {
   vector_type vector() const { return vector_type(coordinates()); }
   Self<F, Scalar>& operator+=(const vector_type& v) {
     coordinates() += v.eigen();
-    return static_cast<Self<F, Scalar>&>(*this);
+    return self();
   }
   Self<F, Scalar>& operator-=(const vector_type& v) {
     coordinates() -= v.eigen();
-    return static_cast<Self<F, Scalar>&>(*this);
+    return self();
   }
-
- private:
-  const eigen_type& coordinates() const { return static_cast<const Self<F, Scalar>&>(*this).c_; }
-  eigen_type& coordinates() { return static_cast<Self<F, Scalar>&>(*this).c_; }
 };
 
 /// Points (Point, Point2) are positions; the other coordinate classes are free vectors.
@@ -359,12 +367,8 @@ constexpr bool operands_match() {
 /// The coordinates of a point or vector reached through its kind's operations (an empty base
 /// beside the storage).
 template <template <class, class> class Self, class F, class S, int D>
-const Eigen::Matrix<S, D, 1>& coordinates_of(const VectorOps<Self, F, S, D>& v) noexcept {
-  return static_cast<const Self<F, S>&>(v).eigen();
-}
-template <template <class, class> class Self, class F, class S, int D>
-const Eigen::Matrix<S, D, 1>& coordinates_of(const PointOps<Self, F, S, D>& p) noexcept {
-  return static_cast<const Self<F, S>&>(p).eigen();
+const Eigen::Matrix<S, D, 1>& coordinates_of(const OperationsBase<Self, F, S, D>& x) noexcept {
+  return static_cast<const Self<F, S>&>(x).eigen();
 }
 
 /// T in a context that does not deduce it.

@@ -73,24 +73,23 @@ RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
   return inverse;
 }
 
-/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong, Hutchinson & Vidyasagar, 2.7), R1 R2 by
-/// rotation_product.
-template <class Scalar, int Dim>
-RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
-                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
-  RigidParts<Scalar, Dim> product{rotation_product(r1, r2), d1};
-  product.d.noalias() += r1 * d2;
-  return product;
-}
-
 /// R p + d.
 template <class Scalar, int Dim>
 Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
                                           const Eigen::Matrix<Scalar, Dim, 1>& d,
                                           const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
   return r * p + d;
+}
+
+/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong, Hutchinson & Vidyasagar, 2.7), R1 R2 by
+/// rotation_product, R1 d2 + d1 as the first's action on the second's origin (the bits of
+/// the composition before it was called out of line).
+template <class Scalar, int Dim>
+RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
+                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
+                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
+  return {rotation_product(r1, r2), apply_rigid(r1, d1, d2)};
 }
 
 /// The class of X * Y for rigid maps of kinds K1 and K2: a rotation for two rotations, else
