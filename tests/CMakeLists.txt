@@ -43,11 +43,6 @@ endif()
 # One executable per folder; each test case becomes its own ctest test.
 foreach(_kind unit property)
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*.cpp")
-  # The explicit instantiations of every class only have to compile, which the sanitizer build
-  # (-fsanitize in CMAKE_CXX_FLAGS) neither changes nor checks; the other builds compile them.
-  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-    list(FILTER _sources EXCLUDE REGEX "/instantiate_every_class_[a-z]+\\.cpp$")
-  endif()
   add_executable(rtf_${_kind}_tests ${_sources})
   target_link_libraries(rtf_${_kind}_tests PRIVATE rtf_test_support)
   catch_discover_tests(rtf_${_kind}_tests)

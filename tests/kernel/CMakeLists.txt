@@ -1,14 +1,19 @@
 # The batched projection kernel, built once per instruction set it has a path for, each
 # run on this machine when its CPU has the instructions (else the test reports SKIPPED):
 #   native   the build's own flags (SSE2 baseline on x86-64 without -march; the AVX and
-#            AVX-512 kernels are compiled too and each is tested where the CPU runs it)
+#            AVX-512 kernels are compiled too and each is tested where the CPU runs it), with
+#            OpenMP when it is found: RTF_ENABLE_OPENMP with a 64-point threshold and 3
+#            threads, so that the public overloads take the parallel split with uneven chunks
 #   optimized the same at -O2, where g++ would fuse a multiply and an add into an FMA if
 #            the kernel let it (the test preset itself builds at -O0)
-#   portable RTF_DISABLE_SIMD: the plain C++ loop used on other CPUs
+#   portable RTF_DISABLE_SIMD: the plain C++ loop used on other CPUs, and no OpenMP
 #   avx2     -mavx2 -mfma: 256-bit tiles with fused multiply-add
 #   avx512   -mavx512f -mfma: 512-bit tiles, mask registers, permute-based deinterleave
-#   openmp   RTF_ENABLE_OPENMP with a 64-point threshold and 3 threads, so that the public
-#            overloads take the parallel split with uneven chunks
+# Every build but native runs the serial split, and every build compiles the same tiles.
+# A sanitizer build (-fsanitize in CMAKE_CXX_FLAGS) instruments the native build alone: its
+# tiles, scalar loop and OpenMP split are the code the others recompile under other flags,
+# which ASan and UBSan do not check, and a sanitized kernel test takes three times the compile
+# time and memory of a plain one.
 include(CheckCXXCompilerFlag)
 
 function(rtf_add_kernel_test variant)
@@ -16,6 +21,9 @@ function(rtf_add_kernel_test variant)
   set(target rtf_kernel_tests_${variant})
   add_executable(${target} main.cpp projection_paths.cpp jacobian_paths.cpp $<TARGET_OBJECTS:rtf_catch_session>)
   target_link_libraries(${target} PRIVATE rtf_test_common ${arg_LIBRARIES})
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT variant STREQUAL "native")
+    target_compile_options(${target} PRIVATE -fno-sanitize=all)
+  endif()
   target_compile_options(${target} PRIVATE ${arg_OPTIONS})
   target_compile_definitions(${target} PRIVATE ${arg_DEFINITIONS})
   add_test(NAME "projection kernel, ${variant} build: every path gives the reference's bits" COMMAND ${target})
@@ -24,23 +32,24 @@ function(rtf_add_kernel_test variant)
     SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}")
 endfunction()
 
-rtf_add_kernel_test(native)
-# The -O2 build checks that no FMA is contracted where the kernel keeps two roundings; a
-# sanitizer build (-fsanitize in CMAKE_CXX_FLAGS) neither changes nor checks that, and skips it.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  rtf_add_kernel_test(native
+    DEFINITIONS RTF_ENABLE_OPENMP RTF_PROJECTION_PARALLEL_POINTS=64
+    LIBRARIES OpenMP::OpenMP_CXX
+    ENVIRONMENT OMP_NUM_THREADS=3)
+else()
+  message(STATUS "rtf: OpenMP not found; the parallel projection path is tested serially only")
+  rtf_add_kernel_test(native)
+endif()
+# The -O2 build checks that no FMA is contracted where the kernel keeps two roundings.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   rtf_add_kernel_test(optimized OPTIONS -O2)
 endif()
-# The portable build is the plain C++ loop alone; the native build runs that same loop too
-# (the scalar kernel is one of the paths every build tests), so a sanitizer build, whose
-# checks do not depend on which other kernels were compiled, leaves the portable build out.
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
-endif()
-
-# The native build compiles the AVX and AVX-512 tiles too and runs each the CPU has; the avx2
-# and avx512 builds add the baseline compiled for those sets, which a sanitizer build (whose
-# instrumentation is the same for either) leaves out.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
+# The avx2 and avx512 builds add the baseline compiled for those sets (the FMA in the scalar
+# lanes, the __AVX__ and __AVX512F__ code of simd.hpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
   check_cxx_compiler_flag("-mavx2 -mfma" RTF_COMPILER_HAS_AVX2)
   if(RTF_COMPILER_HAS_AVX2)
     rtf_add_kernel_test(avx2 OPTIONS -mavx2 -mfma)
@@ -49,14 +58,4 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$" AND NOT CMAKE_CX
   if(RTF_COMPILER_HAS_AVX512)
     rtf_add_kernel_test(avx512 OPTIONS -mavx512f -mfma)
   endif()
-endif()
-
-find_package(OpenMP COMPONENTS CXX)
-if(OpenMP_CXX_FOUND)
-  rtf_add_kernel_test(openmp
-    DEFINITIONS RTF_ENABLE_OPENMP RTF_PROJECTION_PARALLEL_POINTS=64
-    LIBRARIES OpenMP::OpenMP_CXX
-    ENVIRONMENT OMP_NUM_THREADS=3)
-else()
-  message(STATUS "rtf: OpenMP not found; the parallel projection path is tested serially only")
 endif()

@@ -105,9 +105,22 @@ const std::size_t sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32, 33, 47, 10
 
 }  // namespace
 
-// Every path of every kernel this CPU runs, for the camera `make_camera` makes of a scene's.
-template <class S, class MakeCamera>
-void check_every_path(Random& random, MakeCamera make_camera) {
+// Output misalignments (offset past a cache line, v's further shift): every one for the
+// pinhole camera, two for each lens. The stores (prologue, streaming, tails) are the same walk
+// whatever the model computes per lane, so the pinhole tests each misalignment once and a lens
+// needs only an aligned and a misaligned pair to show its lanes reach every store.
+struct Misalignment {
+  std::size_t offset, v_shift;
+};
+const Misalignment every_misalignment[] = {{0, 0},  {0, 1},  {0, 6}, {0, 13}, {1, 0},  {1, 1}, {1, 6},
+                                           {1, 13}, {2, 0},  {2, 1}, {2, 6},  {2, 13}, {3, 0}, {3, 1},
+                                           {3, 6},  {3, 13}, {5, 0}, {5, 1},  {5, 6},  {5, 13}};
+const Misalignment lens_misalignments[] = {{0, 0}, {3, 13}};
+
+// Every path of every kernel this CPU runs, for the camera `make_camera` makes of a scene's,
+// with the outputs at each of `misalignments`.
+template <class S, class MakeCamera, std::size_t M>
+void check_every_path(Random& random, MakeCamera make_camera, const Misalignment (&misalignments)[M]) {
   for (const rtf::detail::simd::Isa isa : runnable_isas()) {
     INFO("kernel: " << rtf::detail::simd::isa_name(isa));
     const ProjectionPolicy policies[] = {
@@ -121,10 +134,8 @@ void check_every_path(Random& random, MakeCamera make_camera) {
       const auto camera = make_camera(s.camera);
       const Reference<S> reference = single_point_reference(camera, s);
       for (const ProjectionPolicy& policy : policies) {
-        for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) {
-          for (std::size_t v_shift : {0u, 1u, 6u, 13u})
-            check_paths(rows_of(camera), s, reference, policy, offset, v_shift);
-        }
+        for (const Misalignment& m : misalignments)
+          check_paths(rows_of(camera), s, reference, policy, m.offset, m.v_shift);
       }
     }
   }
@@ -132,46 +143,60 @@ void check_every_path(Random& random, MakeCamera make_camera) {
 
 TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float, double) {
   Random random(11);
-  check_every_path<TestType>(random, [](const rtf::Camera<Camera, World, TestType>& c) { return c; });
+  check_every_path<TestType>(
+      random, [](const rtf::Camera<Camera, World, TestType>& c) { return c; }, every_misalignment);
 }
 
 TEMPLATE_TEST_CASE("every projection path through a radial-tangential lens gives the single-point bits", "", float,
                    double) {
   Random random(13);
-  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
-    return with_lens<rtf::RadialTangential<TestType>>(c, random);
-  });
+  check_every_path<TestType>(
+      random,
+      [&](const rtf::Camera<Camera, World, TestType>& c) {
+        return with_lens<rtf::RadialTangential<TestType>>(c, random);
+      },
+      lens_misalignments);
 }
 
 TEMPLATE_TEST_CASE("every projection path through a rational thin-prism lens gives the single-point bits", "", float,
                    double) {
   Random random(16);
-  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
-    return with_lens<rtf::RationalThinPrism<TestType>>(c, random);
-  });
+  check_every_path<TestType>(
+      random,
+      [&](const rtf::Camera<Camera, World, TestType>& c) {
+        return with_lens<rtf::RationalThinPrism<TestType>>(c, random);
+      },
+      lens_misalignments);
 }
 
 TEMPLATE_TEST_CASE("every projection path through a wide-angle lens gives the single-point bits", "", float, double) {
   Random random(17);
-  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
-    return with_lens<rtf::Unified<TestType>>(c, random);
-  });
-  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
-    return with_lens<rtf::ExtendedUnified<TestType>>(c, random);
-  });
-  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
-    return with_lens<rtf::DoubleSphere<TestType>>(c, random);
-  });
-  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
-    return with_lens<rtf::FieldOfView<TestType>>(c, random);
-  });
+  check_every_path<TestType>(
+      random,
+      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::Unified<TestType>>(c, random); },
+      lens_misalignments);
+  check_every_path<TestType>(
+      random,
+      [&](const rtf::Camera<Camera, World, TestType>& c) {
+        return with_lens<rtf::ExtendedUnified<TestType>>(c, random);
+      },
+      lens_misalignments);
+  check_every_path<TestType>(
+      random,
+      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::DoubleSphere<TestType>>(c, random); },
+      lens_misalignments);
+  check_every_path<TestType>(
+      random,
+      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::FieldOfView<TestType>>(c, random); },
+      lens_misalignments);
 }
 
 TEMPLATE_TEST_CASE("every projection path through a fisheye lens gives the single-point bits", "", float, double) {
   Random random(14);
-  check_every_path<TestType>(random, [&](const rtf::Camera<Camera, World, TestType>& c) {
-    return with_lens<rtf::Fisheye<TestType>>(c, random);
-  });
+  check_every_path<TestType>(
+      random,
+      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::Fisheye<TestType>>(c, random); },
+      lens_misalignments);
 }
 
 TEST_CASE("the widest kernel the CPU runs is the default, and the portable one is always there") {

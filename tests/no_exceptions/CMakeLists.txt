@@ -1,8 +1,7 @@
 # rtf with exceptions disabled: tests/no_exceptions/main.cpp built with -fno-exceptions (g++,
 # clang++), run in each of its modes by run_mode.cmake, which checks the exit status and
-# the message. CI covers it with g++ (the README's test command) and clang++ (ci-clang); a
-# sanitizer build (-fsanitize in CMAKE_CXX_FLAGS) adds nothing to what it checks and skips it.
-if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" OR CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+# the message. CI covers it with g++ (the README's test command) and clang++ (ci-clang).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   return()
 endif()
 

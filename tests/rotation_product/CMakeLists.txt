@@ -20,12 +20,6 @@ function(rtf_add_rotation_product_test variant form)
   set_tests_properties("${test}" PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 
-# The sanitizer build (-fsanitize in CMAKE_CXX_FLAGS) runs the drift tests in its own form only:
-# the forms differ in register arithmetic, which the sanitizers do not check, and share the
-# out-of-line repair, which its own form runs.
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  return()
-endif()
 rtf_add_rotation_product_test(scalar "scalar" DEFINITIONS EIGEN_DONT_VECTORIZE)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
   check_cxx_compiler_flag("-mavx2 -mfma" RTF_COMPILER_HAS_AVX2)
