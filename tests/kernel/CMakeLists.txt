@@ -26,10 +26,18 @@ function(rtf_add_kernel_test variant)
   endif()
   target_compile_options(${target} PRIVATE ${arg_OPTIONS})
   target_compile_definitions(${target} PRIVATE ${arg_DEFINITIONS})
-  add_test(NAME "projection kernel, ${variant} build: every path gives the reference's bits" COMMAND ${target})
-  # main.cpp returns 77 when the CPU lacks the instructions the build targets.
-  set_tests_properties("projection kernel, ${variant} build: every path gives the reference's bits" PROPERTIES
-    SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}")
+  # One ctest test per source file (Catch's filename tags), so that ctest runs the halves side
+  # by side; the kernel tests are the longest, so they start first (COST).
+  foreach(_part IN ITEMS "projection_paths:every projection path gives the reference's bits"
+                         "jacobian_paths:every path with Jacobians gives the single-point bits")
+    string(REPLACE ":" ";" _part "${_part}")
+    list(GET _part 0 _file)
+    list(GET _part 1 _what)
+    set(_test "projection kernel, ${variant} build: ${_what}")
+    add_test(NAME "${_test}" COMMAND ${target} -# "[#${_file}]")
+    # main.cpp returns 77 when the CPU lacks the instructions the build targets.
+    set_tests_properties("${_test}" PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}" COST 1000)
+  endforeach()
 endfunction()
 
 find_package(OpenMP COMPONENTS CXX)

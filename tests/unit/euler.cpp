@@ -168,12 +168,13 @@ TEST_CASE("euler: reference angles for all 24 sequences (scipy, cross-checked wi
   CHECK(matched == triples.size());
 }
 
-TEMPLATE_TEST_CASE("euler: round trips on 10^4 random rotations for every sequence", "", float, double) {
+TEMPLATE_TEST_CASE("euler: round trips on 2000 random rotations for every sequence", "", float, double) {
   using S = TestType;
   const double matrix_tol = std::is_same_v<S, float> ? 1e-5 : 1e-12;
   const double angle_tol = std::is_same_v<S, float> ? 1e-5 : 1e-10;
   Random random;
-  const int samples = 10000;
+  // 48,000 cases per scalar type; the fuzz harness (tests/fuzz/euler.cpp) draws further ones.
+  const int samples = 2000;
   for (int i = 0; i < samples; ++i) {
     const Eigen::Matrix3d m = random.rotation();
     for (const Sequence& s : all_sequences()) {
