@@ -29,13 +29,12 @@ function(rtf_add_kernel_test variant)
   # One ctest test per source file (Catch's filename tags; NoTests fails a tag that matches
   # nothing), so that ctest runs the halves side by side; the kernel tests are the longest, so
   # they start first (COST).
-  foreach(_part IN ITEMS "projection_paths:every projection path gives the reference's bits"
-                         "jacobian_paths:every path with Jacobians gives the single-point bits")
-    string(REPLACE ":" ";" _part "${_part}")
-    list(GET _part 0 _file)
-    list(GET _part 1 _what)
-    set(_test "projection kernel, ${variant} build: ${_what}")
-    add_test(NAME "${_test}" COMMAND ${target} "-#" "[#${_file}]" --warn NoTests)
+  set(_files projection_paths jacobian_paths)
+  set(_checks "every projection path gives the reference's bits"
+              "every path with Jacobians gives the single-point bits")
+  foreach(_part IN ZIP_LISTS _files _checks)
+    set(_test "projection kernel, ${variant} build: ${_part_1}")
+    add_test(NAME "${_test}" COMMAND ${target} "-#" "[#${_part_0}]" --warn NoTests)
     # main.cpp returns 77 when the CPU lacks the instructions the build targets.
     set_tests_properties("${_test}" PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${arg_ENVIRONMENT}" COST 1000)
   endforeach()

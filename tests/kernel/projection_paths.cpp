@@ -112,15 +112,19 @@ const std::size_t sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32, 33, 47, 10
 struct Misalignment {
   std::size_t offset, v_shift;
 };
-const Misalignment every_misalignment[] = {{0, 0},  {0, 1},  {0, 6}, {0, 13}, {1, 0},  {1, 1}, {1, 6},
-                                           {1, 13}, {2, 0},  {2, 1}, {2, 6},  {2, 13}, {3, 0}, {3, 1},
-                                           {3, 6},  {3, 13}, {5, 0}, {5, 1},  {5, 6},  {5, 13}};
-const Misalignment lens_misalignments[] = {{0, 0}, {3, 13}};
+std::vector<Misalignment> every_misalignment() {
+  std::vector<Misalignment> all;
+  for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) {
+    for (std::size_t v_shift : {0u, 1u, 6u, 13u}) all.push_back({offset, v_shift});
+  }
+  return all;
+}
+const std::vector<Misalignment> lens_misalignments = {{0, 0}, {3, 13}};
 
 // Every path of every kernel this CPU runs, for the camera `make_camera` makes of a scene's,
 // with the outputs at each of `misalignments`.
-template <class S, class MakeCamera, std::size_t M>
-void check_every_path(Random& random, MakeCamera make_camera, const Misalignment (&misalignments)[M]) {
+template <class S, class MakeCamera>
+void check_every_path(Random& random, MakeCamera make_camera, const std::vector<Misalignment>& misalignments) {
   for (const rtf::detail::simd::Isa isa : runnable_isas()) {
     INFO("kernel: " << rtf::detail::simd::isa_name(isa));
     const ProjectionPolicy policies[] = {
@@ -141,62 +145,42 @@ void check_every_path(Random& random, MakeCamera make_camera, const Misalignment
   }
 }
 
+// check_every_path for a scene's camera with a random lens of model Lens.
+template <class Lens, class S = typename Lens::scalar_type>
+void check_every_lens_path(Random& random) {
+  check_every_path<S>(
+      random, [&](const rtf::Camera<Camera, World, S>& c) { return with_lens<Lens>(c, random); }, lens_misalignments);
+}
+
 TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float, double) {
   Random random(11);
   check_every_path<TestType>(
-      random, [](const rtf::Camera<Camera, World, TestType>& c) { return c; }, every_misalignment);
+      random, [](const rtf::Camera<Camera, World, TestType>& c) { return c; }, every_misalignment());
 }
 
 TEMPLATE_TEST_CASE("every projection path through a radial-tangential lens gives the single-point bits", "", float,
                    double) {
   Random random(13);
-  check_every_path<TestType>(
-      random,
-      [&](const rtf::Camera<Camera, World, TestType>& c) {
-        return with_lens<rtf::RadialTangential<TestType>>(c, random);
-      },
-      lens_misalignments);
+  check_every_lens_path<rtf::RadialTangential<TestType>>(random);
 }
 
 TEMPLATE_TEST_CASE("every projection path through a rational thin-prism lens gives the single-point bits", "", float,
                    double) {
   Random random(16);
-  check_every_path<TestType>(
-      random,
-      [&](const rtf::Camera<Camera, World, TestType>& c) {
-        return with_lens<rtf::RationalThinPrism<TestType>>(c, random);
-      },
-      lens_misalignments);
+  check_every_lens_path<rtf::RationalThinPrism<TestType>>(random);
 }
 
 TEMPLATE_TEST_CASE("every projection path through a wide-angle lens gives the single-point bits", "", float, double) {
   Random random(17);
-  check_every_path<TestType>(
-      random,
-      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::Unified<TestType>>(c, random); },
-      lens_misalignments);
-  check_every_path<TestType>(
-      random,
-      [&](const rtf::Camera<Camera, World, TestType>& c) {
-        return with_lens<rtf::ExtendedUnified<TestType>>(c, random);
-      },
-      lens_misalignments);
-  check_every_path<TestType>(
-      random,
-      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::DoubleSphere<TestType>>(c, random); },
-      lens_misalignments);
-  check_every_path<TestType>(
-      random,
-      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::FieldOfView<TestType>>(c, random); },
-      lens_misalignments);
+  check_every_lens_path<rtf::Unified<TestType>>(random);
+  check_every_lens_path<rtf::ExtendedUnified<TestType>>(random);
+  check_every_lens_path<rtf::DoubleSphere<TestType>>(random);
+  check_every_lens_path<rtf::FieldOfView<TestType>>(random);
 }
 
 TEMPLATE_TEST_CASE("every projection path through a fisheye lens gives the single-point bits", "", float, double) {
   Random random(14);
-  check_every_path<TestType>(
-      random,
-      [&](const rtf::Camera<Camera, World, TestType>& c) { return with_lens<rtf::Fisheye<TestType>>(c, random); },
-      lens_misalignments);
+  check_every_lens_path<rtf::Fisheye<TestType>>(random);
 }
 
 TEST_CASE("the widest kernel the CPU runs is the default, and the portable one is always there") {
