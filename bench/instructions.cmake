@@ -7,7 +7,9 @@ set(_operations 4096)
 set(_comparisons
   "compose_transform_rtf compose_transform_eigen_matrix_vector"
   "compose_transform_rtf compose_transform_eigen_isometry"
-  "compose_rotation_rtf compose_rotation_eigen")
+  "compose_rotation_rtf compose_rotation_eigen"
+  "transform_point_rtf transform_point_eigen_matrix_vector"
+  "transform_point_rtf transform_point_eigen_isometry")
 
 function(count_instructions function out)
   execute_process(

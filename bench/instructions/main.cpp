@@ -89,6 +89,32 @@ int main(int argc, char** argv) {
     std::vector<Eigen::Matrix3d> out(measured_count);
     compose_rotation_eigen(in.r1.data(), in.r2.data(), out.data());
     for (const auto& r : out) checksum += r.sum();
+  } else if (function == "transform_point_rtf") {
+    std::vector<rtf::Transform<World, Body>> t;
+    std::vector<rtf::Point<Body>> p;
+    for (std::size_t i = 0; i < measured_count; ++i) {
+      t.emplace_back(rtf::Rotation<World, Body>::from_matrix(in.r1[i]), rtf::Vector<World>(in.t1[i]));
+      p.emplace_back(in.t2[i]);
+    }
+    std::vector<rtf::Point<World>> out(measured_count);
+    transform_point_rtf(t.data(), p.data(), out.data());
+    for (const auto& q : out) checksum += q.eigen().sum();
+  } else if (function == "transform_point_eigen_matrix_vector") {
+    std::vector<RawPose> t(measured_count);
+    for (std::size_t i = 0; i < measured_count; ++i) t[i] = {in.r1[i], in.t1[i]};
+    std::vector<Eigen::Vector3d> out(measured_count);
+    transform_point_eigen_matrix_vector(t.data(), in.t2.data(), out.data());
+    for (const auto& q : out) checksum += q.sum();
+  } else if (function == "transform_point_eigen_isometry") {
+    std::vector<Eigen::Isometry3d> t(measured_count);
+    for (std::size_t i = 0; i < measured_count; ++i) {
+      t[i].setIdentity();
+      t[i].linear() = in.r1[i];
+      t[i].translation() = in.t1[i];
+    }
+    std::vector<Eigen::Vector3d> out(measured_count);
+    transform_point_eigen_isometry(t.data(), in.t2.data(), out.data());
+    for (const auto& q : out) checksum += q.sum();
   } else {
     std::fprintf(stderr, "rtf_instructions: no measured function '%s'\n", argv[1]);
     return 2;

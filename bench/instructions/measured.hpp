@@ -31,4 +31,7 @@ void compose_rotation_rtf(const rtf::Rotation<World, Body>* a, const rtf::Rotati
 void compose_transform_eigen_matrix_vector(const RawPose* a, const RawPose* b, RawPose* out);
 void compose_transform_eigen_isometry(const Eigen::Isometry3d* a, const Eigen::Isometry3d* b, Eigen::Isometry3d* out);
 void compose_rotation_eigen(const Eigen::Matrix3d* a, const Eigen::Matrix3d* b, Eigen::Matrix3d* out);
+void transform_point_rtf(const rtf::Transform<World, Body>* t, const rtf::Point<Body>* p, rtf::Point<World>* out);
+void transform_point_eigen_matrix_vector(const RawPose* t, const Eigen::Vector3d* p, Eigen::Vector3d* out);
+void transform_point_eigen_isometry(const Eigen::Isometry3d* t, const Eigen::Vector3d* p, Eigen::Vector3d* out);
 }

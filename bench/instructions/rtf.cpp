@@ -10,3 +10,7 @@ void compose_rotation_rtf(const rtf::Rotation<World, Body>* a, const rtf::Rotati
                           rtf::Rotation<World, Tool>* out) {
   for (std::size_t i = 0; i < measured_count; ++i) out[i] = a[i] * b[i];
 }
+
+void transform_point_rtf(const rtf::Transform<World, Body>* t, const rtf::Point<Body>* p, rtf::Point<World>* out) {
+  for (std::size_t i = 0; i < measured_count; ++i) out[i] = t[i] * p[i];
+}

@@ -45,6 +45,21 @@ auto max_abs_diff(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) 
   return (a - b).cwiseAbs().maxCoeff();
 }
 
+/// M x summed row by row from the left, (m_i0 x_0 + m_i1 x_1) + m_i2 x_2: the order in which
+/// rtf's rotations and transforms act on coordinates (rtf/detail/rigid_map.hpp), so that their
+/// results can be checked to the bit. (Eigen's own product may sum a row in another order, per
+/// vector unit, and differ in the last bit.)
+inline Eigen::Vector3d row_sums(const Eigen::Matrix3d& m, const Eigen::Vector3d& x) {
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i) {
+    double sum = m(i, 0) * x[0];
+    sum += m(i, 1) * x[1];
+    sum += m(i, 2) * x[2];
+    out[i] = sum;
+  }
+  return out;
+}
+
 /// The lecture's basic rotation matrices, typed in entry by entry ("Rotation With Respect
 /// To The Current Frame" slides), as references for rot_x, rot_y, rot_z.
 template <class S>

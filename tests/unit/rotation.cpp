@@ -135,8 +135,9 @@ TEST_CASE("rotation: application to vectors, points and batches") {
   const Eigen::Matrix3d m = random.rotation();
   const R_wb r(m);
   const Eigen::Vector3d x(1, -2, 0.5);
-  CHECK((r * rtf::Vector<Body>(x)).eigen() == m * x);
-  CHECK((r * rtf::Point<Body>(x)).eigen() == m * x);
+  CHECK((r * rtf::Vector<Body>(x)).eigen() == row_sums(m, x));
+  CHECK((r * rtf::Point<Body>(x)).eigen() == row_sums(m, x));
+  CHECK(max_abs_diff((r * rtf::Point<Body>(x)).eigen(), m * x) <= 4 * std::numeric_limits<double>::epsilon());
   Eigen::Matrix3Xd cloud = Eigen::Matrix3Xd::Random(3, 17);
   const rtf::Points<World> moved = r * rtf::Points<Body>(cloud);
   CHECK(max_abs_diff(moved.eigen(), m * cloud) == 0.0);

@@ -87,7 +87,8 @@ TEST_CASE("transform: the inverse is R^T, -R^T d") {
     const rtf::Transform<Body, World> inv = h.inverse();
     const Eigen::Matrix3d rt = h.rotation().matrix().transpose();
     CHECK(inv.rotation().matrix() == rt);
-    CHECK(max_abs_diff(inv.translation().eigen(), -rt * h.translation().eigen()) == 0.0);
+    CHECK(inv.translation().eigen() == -row_sums(rt, h.translation().eigen()));
+    CHECK(max_abs_diff(inv.translation().eigen(), -rt * h.translation().eigen()) <= 1e-14);
     CHECK(max_abs_diff(inv.matrix(), h.matrix().inverse()) < 1e-13);
     CHECK((h * inv).is_approx(rtf::Transform<World, World>::identity(), 1e-13));
   }
@@ -100,7 +101,9 @@ TEST_CASE("transform: points move under translation, free vectors do not") {
   Random random;
   const auto h = random_transform<World, Body>(random);
   const rtf::Vector<Body> v(random.vector());
-  CHECK((h * v).eigen() == h.rotation().matrix() * v.eigen());
+  CHECK((h * v).eigen() == row_sums(h.rotation().matrix(), v.eigen()));
+  const rtf::Point<Body> p(random.vector());
+  CHECK((h * p).eigen() == row_sums(h.rotation().matrix(), p.eigen()) + h.translation().eigen());
 }
 
 TEST_CASE("transform: a batch is transformed like each of its points") {

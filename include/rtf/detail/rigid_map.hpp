@@ -64,21 +64,40 @@ struct RigidParts {
   Eigen::Matrix<Scalar, Dim, 1> d;
 };
 
+/// R v, row by row, (r_i0 v_0 + r_i1 v_1) + r_i2 v_2, and R p + d. Written out rather than
+/// as Eigen's product expression: inlined at every call, Eigen's expression leaves g++ -O2
+/// an assignment kernel to build and optimize for each (about 35 million compiler
+/// instructions per point a program transforms, against 5 for these; bench/compile_time).
+template <class Scalar, int Dim>
+Eigen::Matrix<Scalar, Dim, 1> rotate_coordinates(const Eigen::Matrix<Scalar, Dim, Dim>& r,
+                                                 const Eigen::Matrix<Scalar, Dim, 1>& v) noexcept {
+  if constexpr (Dim == 2) {
+    return {r(0, 0) * v[0] + r(0, 1) * v[1], r(1, 0) * v[0] + r(1, 1) * v[1]};
+  } else {
+    return {r(0, 0) * v[0] + r(0, 1) * v[1] + r(0, 2) * v[2], r(1, 0) * v[0] + r(1, 1) * v[1] + r(1, 2) * v[2],
+            r(2, 0) * v[0] + r(2, 1) * v[1] + r(2, 2) * v[2]};
+  }
+}
+template <class Scalar, int Dim>
+Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
+                                          const Eigen::Matrix<Scalar, Dim, 1>& d,
+                                          const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
+  if constexpr (Dim == 2) {
+    return {r(0, 0) * p[0] + r(0, 1) * p[1] + d[0], r(1, 0) * p[0] + r(1, 1) * p[1] + d[1]};
+  } else {
+    return {r(0, 0) * p[0] + r(0, 1) * p[1] + r(0, 2) * p[2] + d[0],
+            r(1, 0) * p[0] + r(1, 1) * p[1] + r(1, 2) * p[2] + d[1],
+            r(2, 0) * p[0] + r(2, 1) * p[1] + r(2, 2) * p[2] + d[2]};
+  }
+}
+
 /// [R d]^-1 = [R^T, -R^T d].
 template <class Scalar, int Dim>
 RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
                                      const Eigen::Matrix<Scalar, Dim, 1>& d) noexcept {
   RigidParts<Scalar, Dim> inverse{r.transpose(), {}};
-  inverse.d = -(inverse.r * d);
+  inverse.d = -rotate_coordinates(inverse.r, d);
   return inverse;
-}
-
-/// R p + d.
-template <class Scalar, int Dim>
-Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
-                                          const Eigen::Matrix<Scalar, Dim, 1>& d,
-                                          const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
-  return r * p + d;
 }
 
 /// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong, Hutchinson & Vidyasagar, 2.7), R1 R2 by
@@ -125,7 +144,7 @@ inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::Rig
                     l.translation_.eigen());
     } else if constexpr (detail::is_rotation_kind<K1>) {
       return Result(detail::trusted, detail::rotation_product(l.matrix(), r.rotation_.matrix()),
-                    l.matrix() * r.translation_.eigen());
+                    detail::rotate_coordinates(l.matrix(), r.translation_.eigen()));
     } else {
       return Result(detail::trusted, detail::compose_rigid(l.rotation_.matrix(), l.translation_.eigen(),
                                                            r.rotation_.matrix(), r.translation_.eigen()));
@@ -143,11 +162,11 @@ Kind<A, S1> operator*(const detail::RigidMap<K, A, B, S1, D1>& map, const detail
   if constexpr (detail::map_must_act<B, F, S1, S2, D1, D2>::value) {
     const auto& m = static_cast<const typename detail::RigidMap<K, A, B, S1, D1>::self_type&>(map);
     if constexpr (detail::is_rotation_kind<K>) {
-      return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(m.matrix() * x.eigen()));
+      return Kind<A, S1>(detail::rotate_coordinates(m.matrix(), x.eigen()));
     } else if constexpr (Kind<F, S2>::is_position) {
       return Kind<A, S1>(detail::apply_rigid(m.rotation_.matrix(), m.translation_.eigen(), x.eigen()));
     } else {
-      return Kind<A, S1>(Eigen::Matrix<S1, D1, 1>(m.rotation_.matrix() * x.eigen()));
+      return Kind<A, S1>(detail::rotate_coordinates(m.rotation_.matrix(), x.eigen()));
     }
   } else {
     return Kind<A, S1>();
