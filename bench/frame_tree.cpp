@@ -4,6 +4,7 @@
 // FrameTree against KDL's ChainFkSolverPos_recursive (liborocos-kdl-dev). The peers are
 // optional: without one its comparison is left out.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 
 #include <benchmark/benchmark.h>
 

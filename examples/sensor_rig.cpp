@@ -5,6 +5,7 @@
 // tree.get<Camera, Lidar>(stamp), each moving edge interpolated at the scan's time.
 #include <rtf/camera/batched.hpp>  // Camera::project of a batch of points
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -1,6 +1,8 @@
 // rtf/rtf.hpp: the umbrella header; includes every public rtf header and nothing else, but for
-// <rtf/camera/batched.hpp> (the batched projection kernel; include it where Camera's batched
-// project() is called: it is the one header that costs compile time).
+// two that cost compile time to every file that includes them: <rtf/camera/batched.hpp> (the
+// batched projection kernel; include it where Camera's batched project() is called) and
+// <rtf/tree/frame_tree.hpp> (frame trees, with <chrono> and the stamped histories; include it
+// where a FrameTree is declared).
 #pragma once
 
 // Foundation: version, errors, tolerances, frame tags, Euler-angle sequences.
@@ -31,9 +33,6 @@
 #include "rtf/lie/so2.hpp"
 #include "rtf/lie/so3.hpp"
 #include "rtf/motion.hpp"
-
-// Frame trees: the transform between any two frames of a declared tree.
-#include "rtf/tree/frame_tree.hpp"
 
 // Projective geometry: homogeneous points, lines, affine and projective maps.
 #include "rtf/projective/affine.hpp"

@@ -1,6 +1,7 @@
 // expect: compiles
 // The frame tree's and the DH links' accepted uses, beside the compile-fail tests of their rules.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 RTF_FRAME(World);
 RTF_FRAME(Base);
 RTF_FRAME(Link1);

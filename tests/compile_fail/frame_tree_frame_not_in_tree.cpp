@@ -2,6 +2,7 @@
 // expect: frame_must_be_in_tree<Lidar, rtf::detail::frame_list<World, Base, Camera>, false>
 // Lidar is not declared: the message names it and lists the tree's frames.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 RTF_FRAME(World);
 RTF_FRAME(Base);
 RTF_FRAME(Camera);

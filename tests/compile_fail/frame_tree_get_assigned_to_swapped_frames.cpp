@@ -1,6 +1,7 @@
 // expect: rtf: frame mismatch: the value maps the other way round
 // get<To, From>() names the transform it returns; assigning it to the reverse is caught.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 RTF_FRAME(World);
 RTF_FRAME(Base);
 RTF_FRAME(Camera);

@@ -2,6 +2,7 @@
 // expect: frames_must_be_joined_by_an_edge<World, Camera, false>
 // World and Camera are both in the tree, two edges apart: set() updates one edge.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 RTF_FRAME(World);
 RTF_FRAME(Base);
 RTF_FRAME(Camera);

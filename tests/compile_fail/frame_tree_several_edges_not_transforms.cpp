@@ -1,6 +1,7 @@
 // expect: rtf: FrameTree::set(t1, t2, ...) takes the edges' transforms
 // Only transforms go into set(t1, t2, ...): here a rotation stands where an edge's transform belongs.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 RTF_FRAME(World);
 RTF_FRAME(Base);
 RTF_FRAME(Camera);

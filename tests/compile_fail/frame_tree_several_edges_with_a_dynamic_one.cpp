@@ -2,6 +2,7 @@
 // expect: dynamic_edge_needs_a_stamp<Odom, Base, false>
 // set(t1, t2, ...) sets static edges; a dynamic edge among them would lose its stamp.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 RTF_FRAME(World);
 RTF_FRAME(Odom);
 RTF_FRAME(Base);

@@ -2,6 +2,7 @@
 // The derivative of a composed transform's output must match central finite differences,
 // with ceres::Jet (when Ceres is installed) and with the tests' own dual number.
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 
 #include <cmath>
 #include <functional>

@@ -1,6 +1,7 @@
 // The README's tour, verbatim, so that it cannot rot: it compiles, and its values are
 // checked. (Its two compiler errors are tests/compile_fail snippets.)
 #include <rtf/rtf.hpp>
+#include <rtf/tree/frame_tree.hpp>
 
 #include <chrono>
 #include <optional>
