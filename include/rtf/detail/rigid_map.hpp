@@ -66,8 +66,8 @@ struct RigidParts {
 
 /// R v, row by row, (r_i0 v_0 + r_i1 v_1) + r_i2 v_2, and R p + d. Written out rather than
 /// as Eigen's product expression: inlined at every call, Eigen's expression leaves g++ -O2
-/// an assignment kernel to build and optimize for each (about 35 million compiler
-/// instructions per point a program transforms, against 5 for these; bench/compile_time).
+/// an assignment kernel to build and optimize for each (about 47 million compiler
+/// instructions per point a program transforms, against 6 for these; BENCH.md, run T3).
 template <class Scalar, int Dim>
 Eigen::Matrix<Scalar, Dim, 1> rotate_coordinates(const Eigen::Matrix<Scalar, Dim, Dim>& r,
                                                  const Eigen::Matrix<Scalar, Dim, 1>& v) noexcept {
