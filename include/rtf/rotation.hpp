@@ -38,6 +38,17 @@ struct AxisAngle {
   Scalar angle;
 };
 
+/// The left Jacobian of SO(3) at the rotation vector w, J_l(w) = I + B [w]x + C [w]x^2 with
+/// B = (1 - cos t)/t^2, C = (t - sin t)/t^3, t = |w| (Barfoot, State Estimation for Robotics,
+/// eq. 7.77): exp(w + d) = exp(J_l(w) d) exp(w) to first order in d; Taylor series near 0.
+/// Frame-free, on Eigen vectors; the typed form is rtf::left_jacobian(RotationVector<F>)
+/// (rtf/lie/so3.hpp), which returns the same matrix as a Jacobian.
+template <class Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> so3_left_jacobian(const Eigen::MatrixBase<Derived>& w) {
+  static_assert(Derived::SizeAtCompileTime == 3, "rtf: so3_left_jacobian takes a rotation vector of 3 components");
+  return detail::so3_left_jacobian(Eigen::Matrix<typename Derived::Scalar, 3, 1>(w));
+}
+
 namespace detail {
 
 // The bodies of Rotation's checked factories, each returning a Verdict for both the

@@ -1,5 +1,6 @@
 // Tests for rtf/rotation.hpp: construction, validity checks, repair, inverse, application,
 // similarity, conversions and printing.
+#include <rtf/lie/so3.hpp>
 #include <rtf/motion.hpp>
 #include <rtf/rotation.hpp>
 
@@ -227,4 +228,30 @@ TEST_CASE("rotation: printing names both frames") {
 TEST_CASE("rotation: the frame tags cost no storage") {
   STATIC_REQUIRE(sizeof(rtf::Rotation<World, Body, double>) == sizeof(Eigen::Matrix3d));
   STATIC_REQUIRE(sizeof(rtf::Rotation<World, Body, float>) == sizeof(Eigen::Matrix3f));
+}
+
+TEST_CASE("rotation: so3_left_jacobian is d exp(w + d) exp(w)^-1 / d d, and the typed left_jacobian") {
+  // Eigen's AngleAxis as the independent exp and log.
+  const auto exp_of = [](const Eigen::Vector3d& v) -> Eigen::Matrix3d {
+    const double t = v.norm();
+    return Eigen::AngleAxisd(t, v / t).toRotationMatrix();
+  };
+  const auto log_of = [](const Eigen::Matrix3d& r) -> Eigen::Vector3d {
+    const Eigen::AngleAxisd aa(r);
+    return aa.angle() * aa.axis();
+  };
+  for (const Eigen::Vector3d& w :
+       {Eigen::Vector3d(0.3, -0.5, 0.8), Eigen::Vector3d(1e-4, 2e-4, -1e-4), Eigen::Vector3d(2.0, 1.0, -1.5)}) {
+    const Eigen::Matrix3d j = rtf::so3_left_jacobian(w);
+    const double h = 1e-6;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(i) * h;
+      const Eigen::Matrix3d back = exp_of(w).transpose();
+      const Eigen::Vector3d column = (log_of(exp_of(w + e) * back) - log_of(exp_of(w - e) * back)) / (2 * h);
+      CHECK(max_abs_diff(j.col(i), column) < 1e-8);
+    }
+    CHECK(max_abs_diff(j * w, w) < 1e-15);  // [w]x w = 0
+    CHECK(j == rtf::left_jacobian(rtf::RotationVector<World>(w)).matrix());
+  }
+  CHECK(rtf::so3_left_jacobian(Eigen::Vector3d::Zero().eval()) == Eigen::Matrix3d::Identity());
 }
