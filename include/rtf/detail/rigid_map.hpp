@@ -82,13 +82,11 @@ template <class Scalar, int Dim>
 Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
                                           const Eigen::Matrix<Scalar, Dim, 1>& d,
                                           const Eigen::Matrix<Scalar, Dim, 1>& p) noexcept {
-  if constexpr (Dim == 2) {
-    return {r(0, 0) * p[0] + r(0, 1) * p[1] + d[0], r(1, 0) * p[0] + r(1, 1) * p[1] + d[1]};
-  } else {
-    return {r(0, 0) * p[0] + r(0, 1) * p[1] + r(0, 2) * p[2] + d[0],
-            r(1, 0) * p[0] + r(1, 1) * p[1] + r(1, 2) * p[2] + d[1],
-            r(2, 0) * p[0] + r(2, 1) * p[1] + r(2, 2) * p[2] + d[2]};
-  }
+  Eigen::Matrix<Scalar, Dim, 1> moved = rotate_coordinates(r, p);
+  moved[0] += d[0];
+  moved[1] += d[1];
+  if constexpr (Dim == 3) moved[2] += d[2];
+  return moved;
 }
 
 /// [R d]^-1 = [R^T, -R^T d].
