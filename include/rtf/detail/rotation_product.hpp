@@ -18,6 +18,10 @@
 // vectorizes with (so no header is added): AVX2 with FMA, and SSE2 (every x86-64 CPU). With
 // the check they take 1.0-1.2x the instructions of Eigen's plain 3x3 product inlined, and the AVX2
 // form takes less time than Eigen's in a chain of products (BENCH.md, "Instructions per composition").
+// Being functions of doubles, not templates, they write to a caller's array instead of
+// returning an Eigen::Matrix3d: a non-template function naming Matrix3d as a value makes every
+// includer of rtf.hpp instantiate the class (60 M of g++'s instructions, about 1.4% of
+// <Eigen/Geometry>'s).
 #pragma once
 
 #include <Eigen/Core>
@@ -74,9 +78,9 @@ RTF_COLD void reorthonormalized_product(const Scalar* a, const Scalar* b, Scalar
   out[8] = c[0][0] * c[1][1] - c[0][1] * c[1][0];
 }
 
-/// SO(3) for any scalar (float, long double, autodiff types), column-major `a`, `b`.
+/// SO(3) for any scalar (float, long double, autodiff types), column-major `a`, `b`, `out`.
 template <class Scalar>
-RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> so3_product_generic(const Scalar* a, const Scalar* b) noexcept {
+RTF_ALWAYS_INLINE void so3_product_generic(const Scalar* a, const Scalar* b, Scalar* out) noexcept {
   Scalar c0[3], c1[3];
   for (int k = 0; k < 3; ++k) {
     c0[k] = a[k] * b[0] + a[3 + k] * b[1] + a[6 + k] * b[2];
@@ -95,11 +99,11 @@ RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> so3_product_generic(const Scalar* 
       c2[k] = repaired[6 + k];
     }
   }
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << c0[0], c1[0], c2[0],  //
-      c0[1], c1[1], c2[1],   //
-      c0[2], c1[2], c2[2];
-  return r;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = c0[k];
+    out[3 + k] = c1[k];
+    out[6 + k] = c2[k];
+  }
 }
 
 #if defined(EIGEN_VECTORIZE_AVX2) && defined(EIGEN_VECTORIZE_FMA)
@@ -107,7 +111,7 @@ RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> so3_product_generic(const Scalar* 
 inline constexpr const char* so3_product_double_form = "AVX2 with FMA";
 
 /// SO(3) of doubles with AVX2 and FMA: each column in one register, lane 3 zero.
-RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const double* b) noexcept {
+RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, double* out) noexcept {
   // A column is loaded as the two loads (two doubles, then one) its store below is made of:
   // in a chain x = x * y the product reads what the last one wrote, and a four-wide load
   // spanning two stores cannot take their data from the store buffer (a masked four-wide
@@ -146,8 +150,6 @@ RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const doub
     c1 = load3(repaired + 3);
     c2 = load3(repaired + 6);
   }
-  Eigen::Matrix3d r;
-  double* out = r.data();
   // Three doubles a column, as two stores (the loads above match them): four-wide stores that
   // overlap the next column count fewer instructions but measured twice the time per
   // composition (BENCH.md).
@@ -158,14 +160,13 @@ RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const doub
   store3(out, c0);
   store3(out + 3, c1);
   store3(out + 6, c2);
-  return r;
 }
 #elif defined(EIGEN_VECTORIZE_SSE2)
 inline constexpr const char* so3_product_double_form = "SSE2";
 
 /// SO(3) of doubles with SSE2, by columns as Eigen does: rows 0 and 1 of a column in one
 /// register, row 2 in the low lane of another.
-RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const double* b) noexcept {
+RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, double* out) noexcept {
   const __m128d a0 = _mm_loadu_pd(a), a0z = _mm_load_sd(a + 2);
   const __m128d a1 = _mm_loadu_pd(a + 3), a1z = _mm_load_sd(a + 5);
   const __m128d a2 = _mm_loadu_pd(a + 6), a2z = _mm_load_sd(a + 8);
@@ -200,21 +201,18 @@ RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const doub
     c1 = _mm_loadu_pd(repaired + 3), z1 = _mm_load_sd(repaired + 5);
     c2xy = _mm_loadu_pd(repaired + 6), c2z = _mm_load_sd(repaired + 8);
   }
-  Eigen::Matrix3d r;
-  double* out = r.data();
   _mm_storeu_pd(out, c0);
   _mm_store_sd(out + 2, z0);
   _mm_storeu_pd(out + 3, c1);
   _mm_store_sd(out + 5, z1);
   _mm_storeu_pd(out + 6, c2xy);
   _mm_store_sd(out + 8, c2z);
-  return r;
 }
 #else
 inline constexpr const char* so3_product_double_form = "scalar";
 
-RTF_ALWAYS_INLINE Eigen::Matrix3d so3_product_double(const double* a, const double* b) noexcept {
-  return so3_product_generic(a, b);
+RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, double* out) noexcept {
+  so3_product_generic(a, b, out);
 }
 #endif
 
@@ -243,10 +241,14 @@ inline Eigen::Matrix<Scalar, Dim, Dim> rotation_product(const Eigen::Matrix<Scal
   static_assert(Dim == 2 || Dim == 3, "rtf: rotations are of the plane or of space");
   if constexpr (Dim == 2) {
     return so2_product(r1.data(), r2.data());
-  } else if constexpr (std::is_same_v<Scalar, double>) {
-    return so3_product_double(r1.data(), r2.data());
   } else {
-    return so3_product_generic(r1.data(), r2.data());
+    Eigen::Matrix<Scalar, 3, 3> r;
+    if constexpr (std::is_same_v<Scalar, double>) {
+      so3_product_double(r1.data(), r2.data(), r.data());
+    } else {
+      so3_product_generic(r1.data(), r2.data(), r.data());
+    }
+    return r;
   }
 }
 
