@@ -20,8 +20,8 @@
 // form takes less time than Eigen's in a chain of products (BENCH.md, "Instructions per composition").
 // Being functions of doubles, not templates, they write to a caller's array instead of
 // returning an Eigen::Matrix3d: a non-template function naming Matrix3d as a value makes every
-// includer of rtf.hpp instantiate the class (60 M of g++'s instructions, about 1.4% of
-// <Eigen/Geometry>'s).
+// includer of rtf.hpp instantiate the class (49 M of g++ -O2's instructions for the umbrella,
+// 1.2% of <Eigen/Geometry>'s; BENCH.md, "Run T6").
 #pragma once
 
 #include <Eigen/Core>
