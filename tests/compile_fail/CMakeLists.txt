@@ -12,6 +12,21 @@ else()
   set(_std 17)
 endif()
 
+# <rtf/rtf.hpp> is precompiled once per test run, by a fixture every snippet requires (see
+# run_snippet.cmake): built by ctest rather than by the build, it can never be older than the
+# headers the snippets are run against.
+set(_pch_dir "${CMAKE_CURRENT_BINARY_DIR}/pch")
+set(_snippet_arguments
+  "-DCXX=${CMAKE_CXX_COMPILER}"
+  "-DCXX_ID=${CMAKE_CXX_COMPILER_ID}"
+  "-DCXX_STANDARD=${_std}"
+  "-DINCLUDE_DIRS=${PROJECT_SOURCE_DIR}/include"
+  "-DSYSTEM_INCLUDE_DIRS=${_eigen_includes}"
+  "-DPCH_DIR=${_pch_dir}")
+add_test(NAME "compile_fail: precompile <rtf/rtf.hpp>"
+  COMMAND ${CMAKE_COMMAND} ${_snippet_arguments} -DPRECOMPILE=ON -P "${CMAKE_CURRENT_SOURCE_DIR}/run_snippet.cmake")
+set_tests_properties("compile_fail: precompile <rtf/rtf.hpp>" PROPERTIES FIXTURES_SETUP rtf_precompiled_header)
+
 function(rtf_add_compile_fail_test source)
   cmake_parse_arguments(PARSE_ARGV 1 arg "WILL_FAIL" "" "")
   get_filename_component(_name "${source}" NAME_WE)
@@ -21,13 +36,8 @@ function(rtf_add_compile_fail_test source)
     set(_name "harness_${_name}")
   endif()
   add_test(NAME "compile_fail: ${_name}"
-    COMMAND ${CMAKE_COMMAND}
-      "-DCXX=${CMAKE_CXX_COMPILER}"
-      "-DCXX_STANDARD=${_std}"
-      "-DINCLUDE_DIRS=${PROJECT_SOURCE_DIR}/include"
-      "-DSYSTEM_INCLUDE_DIRS=${_eigen_includes}"
-      "-DSOURCE=${source}"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/run_snippet.cmake")
+    COMMAND ${CMAKE_COMMAND} ${_snippet_arguments} "-DSOURCE=${source}" -P "${CMAKE_CURRENT_SOURCE_DIR}/run_snippet.cmake")
+  set_tests_properties("compile_fail: ${_name}" PROPERTIES FIXTURES_REQUIRED rtf_precompiled_header)
   if(arg_WILL_FAIL)
     set_tests_properties("compile_fail: ${_name}" PROPERTIES WILL_FAIL TRUE)
   endif()
