@@ -53,11 +53,10 @@ class RigidMap {
   RigidMap() = default;
 };
 
-/// The rotation matrix and translation of a rigid motion, without frames: what the
-/// frame-free halves of the operations return. A frame-typed operation is a one-line
-/// forwarder to a frame-free function (these, rotation_product for composition), so that a
-/// program with many pairs of frames compiles the arithmetic once per scalar type, not once
-/// per pair.
+/// The rotation matrix and translation of a rigid motion, without frames: what the inverse's
+/// frame-free half returns. A frame-typed operation is a one-line forwarder to frame-free
+/// functions (these; rotation_product and apply_rigid for composition), so that a program
+/// with many pairs of frames compiles the arithmetic once per scalar type, not once per pair.
 template <class Scalar, int Dim>
 struct RigidParts {
   Eigen::Matrix<Scalar, Dim, Dim> r;
@@ -98,17 +97,6 @@ RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
   return inverse;
 }
 
-/// [R1 d1][R2 d2] = [R1 R2, R1 d2 + d1] (Spong, Hutchinson & Vidyasagar, 2.7), R1 R2 by
-/// rotation_product, R1 d2 + d1 as the first's action on the second's origin (the bits of
-/// the composition before it was called out of line).
-template <class Scalar, int Dim>
-RigidParts<Scalar, Dim> compose_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d1,
-                                      const Eigen::Matrix<Scalar, Dim, Dim>& r2,
-                                      const Eigen::Matrix<Scalar, Dim, 1>& d2) noexcept {
-  return {rotation_product(r1, r2), apply_rigid(r1, d1, d2)};
-}
-
 /// The class of X * Y for rigid maps of kinds K1 and K2: a rotation for two rotations, else
 /// a transform.
 template <class K1, class K2, class To, class From, class Scalar, int Dim>
@@ -127,7 +115,10 @@ namespace rtf {
 /// stops at maps_must_compose, which names the rule that failed. The operators of this file
 /// are friends of TransformBase and read a transform's parts as members: through rotation()
 /// and translation(), g++ would compile two more functions for every pair of frames a
-/// program composes (a few million instructions each at -O2; bench/compile_time).
+/// program composes (a few million instructions each at -O2; bench/compile_time). The
+/// result is built from R1 R2 and R1 d2 + d1 directly: through an intermediate RigidParts,
+/// a product left out of line had its 12 numbers copied twice on their way to the caller
+/// (clang -O2: 173 instructions a composition against 119; BENCH.md).
 template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::RigidMap<K1, A, B, S1, D1>& left,
                                                                const detail::RigidMap<K2, C, D, S2, D2>& right) {
@@ -144,8 +135,8 @@ inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::Rig
       return Result(detail::trusted, detail::rotation_product(l.matrix(), r.rotation_.matrix()),
                     detail::rotate_coordinates(l.matrix(), r.translation_.eigen()));
     } else {
-      return Result(detail::trusted, detail::compose_rigid(l.rotation_.matrix(), l.translation_.eigen(),
-                                                           r.rotation_.matrix(), r.translation_.eigen()));
+      return Result(detail::trusted, detail::rotation_product(l.rotation_.matrix(), r.rotation_.matrix()),
+                    detail::apply_rigid(l.rotation_.matrix(), l.translation_.eigen(), r.translation_.eigen()));
     }
   } else {
     return Result();

@@ -16,8 +16,9 @@
 //
 // The SO(3) product of doubles has vector forms for the instruction sets Eigen itself
 // vectorizes with (so no header is added): AVX2 with FMA, and SSE2 (every x86-64 CPU). With
-// the check they take 1.0-1.2x the instructions of Eigen's plain 3x3 product inlined, and the AVX2
-// form takes less time than Eigen's in a chain of products (BENCH.md, "Instructions per composition").
+// the check they take 1.07-1.23x the instructions of Eigen's plain 3x3 product where both are
+// inlined (1.29x at g++ -O2, which calls the checked product out of line), and the AVX2 form
+// takes less time than Eigen's in a chain of products (BENCH.md, "Instructions per composition").
 // Being functions of doubles, not templates, they write to a caller's array instead of
 // returning an Eigen::Matrix3d: a non-template function naming Matrix3d as a value makes every
 // includer of rtf.hpp instantiate the class (49 M of g++ -O2's instructions for the umbrella,
@@ -164,47 +165,49 @@ RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, doub
 #elif defined(EIGEN_VECTORIZE_SSE2)
 inline constexpr const char* so3_product_double_form = "SSE2";
 
-/// SO(3) of doubles with SSE2, by columns as Eigen does: rows 0 and 1 of a column in one
-/// register, row 2 in the low lane of another.
+/// SO(3) of doubles with SSE2, by rows: x = (c0.x, c1.x), y and z hold the rows of the two
+/// computed columns, so that one register swap (c1.x, c0.x) serves the dot product and the
+/// cross product, and the Gram entries come out two at a time. The sums run in the order of
+/// so3_product_generic, so the bits are its bits.
 RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, double* out) noexcept {
-  const __m128d a0 = _mm_loadu_pd(a), a0z = _mm_load_sd(a + 2);
-  const __m128d a1 = _mm_loadu_pd(a + 3), a1z = _mm_load_sd(a + 5);
-  const __m128d a2 = _mm_loadu_pd(a + 6), a2z = _mm_load_sd(a + 8);
-  const auto column = [&](const double* bj, __m128d& z) {
-    const __m128d b0 = _mm_set1_pd(bj[0]), b1 = _mm_set1_pd(bj[1]), b2 = _mm_set1_pd(bj[2]);
-    z = _mm_add_sd(_mm_add_sd(_mm_mul_sd(a0z, b0), _mm_mul_sd(a1z, b1)), _mm_mul_sd(a2z, b2));
-    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(a0, b0), _mm_mul_pd(a1, b1)), _mm_mul_pd(a2, b2));
+  const __m128d b0 = _mm_loadh_pd(_mm_load_sd(b), b + 3);  // (b00, b01)
+  const __m128d b1 = _mm_loadh_pd(_mm_load_sd(b + 1), b + 4);
+  const __m128d b2 = _mm_loadh_pd(_mm_load_sd(b + 2), b + 5);
+  // Row k of the first two columns: a_k0 (b00, b01) + a_k1 (b10, b11) + a_k2 (b20, b21).
+  const auto row = [&](const double* ak) {
+    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(ak[0]), b0), _mm_mul_pd(_mm_set1_pd(ak[3]), b1)),
+                      _mm_mul_pd(_mm_set1_pd(ak[6]), b2));
   };
-  __m128d z0, z1;
-  __m128d c0 = column(b, z0), c1 = column(b + 3, z1);
-  // c2 = c0 x c1: (y0 z1 - z0 y1, -(x0 z1 - z0 x1)) and x0 y1 - y0 x1.
-  const __m128d s0 = _mm_shuffle_pd(c0, c0, 1), s1 = _mm_shuffle_pd(c1, c1, 1);
-  __m128d c2xy =
-      _mm_xor_pd(_mm_sub_pd(_mm_mul_pd(s0, _mm_unpacklo_pd(z1, z1)), _mm_mul_pd(_mm_unpacklo_pd(z0, z0), s1)),
-                 _mm_set_pd(-0.0, 0.0));
-  const __m128d q = _mm_mul_pd(c0, s1);
-  __m128d c2z = _mm_sub_sd(q, _mm_unpackhi_pd(q, q));
-  // (|c0|^2 - 1, |c1|^2 - 1) in the two lanes, c0 . c1 in the low lane of another.
-  const __m128d p0 = _mm_mul_pd(c0, c0), p1 = _mm_mul_pd(c1, c1), p01 = _mm_mul_pd(c0, c1);
-  const __m128d zz = _mm_unpacklo_pd(z0, z1);
-  const __m128d norms = _mm_add_pd(_mm_add_pd(_mm_unpacklo_pd(p0, p1), _mm_unpackhi_pd(p0, p1)), _mm_mul_pd(zz, zz));
-  const __m128d dot = _mm_add_sd(_mm_add_sd(p01, _mm_unpackhi_pd(p01, p01)), _mm_mul_sd(z0, z1));
+  __m128d x = row(a), y = row(a + 1), z = row(a + 2);
+  const __m128d sx = _mm_shuffle_pd(x, x, 1), sy = _mm_shuffle_pd(y, y, 1), sz = _mm_shuffle_pd(z, z, 1);
+  // c2 = c0 x c1: y sz = (c0.y c1.z, c1.y c0.z) gives c2.x as its low lane less its high one;
+  // z sx gives c2.y, x sy gives c2.z.
+  const __m128d p = _mm_mul_pd(y, sz), q = _mm_mul_pd(z, sx), r = _mm_mul_pd(x, sy);
+  __m128d c2xy = _mm_sub_pd(_mm_unpacklo_pd(p, q), _mm_unpackhi_pd(p, q));
+  __m128d c2z = _mm_sub_sd(r, _mm_unpackhi_pd(r, r));
+  // (|c0|^2 - 1, |c1|^2 - 1) and c0 . c1 in both lanes.
+  const __m128d norms = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)), _mm_mul_pd(z, z));
+  const __m128d dots = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, sx), _mm_mul_pd(y, sy)), _mm_mul_pd(z, sz));
   const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
   const __m128d defect =
-      _mm_max_sd(_mm_and_pd(_mm_sub_pd(norms, _mm_set1_pd(1.0)), magnitude), _mm_and_pd(dot, magnitude));
-  // NaN compares "not less or equal" (unordered): a NaN product takes the repair path. (max_sd
-  // returns its second operand when either is NaN, so a NaN in |c0|^2 is caught by the dot.)
+      _mm_max_pd(_mm_and_pd(_mm_sub_pd(norms, _mm_set1_pd(1.0)), magnitude), _mm_and_pd(dots, magnitude));
+  // NaN compares "not less or equal" (unordered): a NaN product takes the repair path. (max_pd
+  // returns its second operand when either is NaN; a NaN or an infinity in a column makes the
+  // dot product NaN or infinite, so the second operand catches it.)
   if (_mm_movemask_pd(_mm_cmpnle_pd(defect, _mm_set1_pd(drift_tolerance<double>()))) != 0) {
     double repaired[9];
     reorthonormalized_product(a, b, repaired);
-    c0 = _mm_loadu_pd(repaired), z0 = _mm_load_sd(repaired + 2);
-    c1 = _mm_loadu_pd(repaired + 3), z1 = _mm_load_sd(repaired + 5);
+    x = _mm_loadh_pd(_mm_load_sd(repaired), repaired + 3);
+    y = _mm_loadh_pd(_mm_load_sd(repaired + 1), repaired + 4);
+    z = _mm_loadh_pd(_mm_load_sd(repaired + 2), repaired + 5);
     c2xy = _mm_loadu_pd(repaired + 6), c2z = _mm_load_sd(repaired + 8);
   }
-  _mm_storeu_pd(out, c0);
-  _mm_store_sd(out + 2, z0);
-  _mm_storeu_pd(out + 3, c1);
-  _mm_store_sd(out + 5, z1);
+  _mm_storel_pd(out, x);
+  _mm_storel_pd(out + 1, y);
+  _mm_storel_pd(out + 2, z);
+  _mm_storeh_pd(out + 3, x);
+  _mm_storeh_pd(out + 4, y);
+  _mm_storeh_pd(out + 5, z);
   _mm_storeu_pd(out + 6, c2xy);
   _mm_store_sd(out + 8, c2z);
 }
