@@ -118,7 +118,7 @@ namespace rtf {
 /// program composes (a few million instructions each at -O2; bench/compile_time). The
 /// result is built from R1 R2 and R1 d2 + d1 directly: through an intermediate RigidParts,
 /// a product left out of line had its 12 numbers copied twice on their way to the caller
-/// (clang -O2: 173 instructions a composition against 119; BENCH.md).
+/// (clang -O2: 170 instructions a composition against 119; BENCH.md).
 template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::RigidMap<K1, A, B, S1, D1>& left,
                                                                const detail::RigidMap<K2, C, D, S2, D2>& right) {

@@ -192,8 +192,8 @@ RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, doub
   const __m128d defect =
       _mm_max_pd(_mm_and_pd(_mm_sub_pd(norms, _mm_set1_pd(1.0)), magnitude), _mm_and_pd(dots, magnitude));
   // NaN compares "not less or equal" (unordered): a NaN product takes the repair path. (max_pd
-  // returns its second operand when either is NaN; a NaN or an infinity in a column makes the
-  // dot product NaN or infinite, so the second operand catches it.)
+  // returns its second operand when either is NaN; a norm is NaN only when its column holds a
+  // NaN, which makes the dot product NaN too, so the second operand catches it.)
   if (_mm_movemask_pd(_mm_cmpnle_pd(defect, _mm_set1_pd(drift_tolerance<double>()))) != 0) {
     double repaired[9];
     reorthonormalized_product(a, b, repaired);
