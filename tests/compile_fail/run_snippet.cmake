@@ -17,32 +17,38 @@ foreach(_dir IN LISTS SYSTEM_INCLUDE_DIRS)
   list(APPEND _args -isystem "${_dir}")
 endforeach()
 
+# Where the precompiled header goes: where g++ looks for it, or any file for clang.
+set(_pch)
+if(CXX_ID STREQUAL "GNU")
+  set(_pch "${PCH_DIR}/rtf/rtf.hpp.gch")
+elseif(CXX_ID STREQUAL "Clang")
+  set(_pch "${PCH_DIR}/rtf.pch")
+endif()
+
 if(DEFINED PRECOMPILE)
-  list(GET INCLUDE_DIRS 0 _include)
-  # A header compiled on its own is the "main file" to the compiler, which warns of its
-  # #pragma once (clang lets that warning be silenced; g++'s is in the output, which is dropped).
-  if(CXX_ID STREQUAL "GNU")
-    file(MAKE_DIRECTORY "${PCH_DIR}/rtf")
-    set(_output "${PCH_DIR}/rtf/rtf.hpp.gch")
-  elseif(CXX_ID STREQUAL "Clang")
-    file(MAKE_DIRECTORY "${PCH_DIR}")
-    set(_output "${PCH_DIR}/rtf.pch")
-    list(APPEND _args -Wno-pragma-once-outside-header)
-  else()
+  if(NOT _pch)
     message(STATUS "no precompiled header for ${CXX_ID}: every snippet parses <rtf/rtf.hpp>")
     return()
   endif()
+  list(GET INCLUDE_DIRS 0 _include)
+  get_filename_component(_pch_parent "${_pch}" DIRECTORY)
+  file(MAKE_DIRECTORY "${_pch_parent}")
+  # A header compiled on its own is the "main file" to the compiler, which warns of its
+  # #pragma once (clang lets that warning be silenced; g++'s is in the output, which is dropped).
+  if(CXX_ID STREQUAL "Clang")
+    list(APPEND _args -Wno-pragma-once-outside-header)
+  endif()
   execute_process(
     COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C "${CXX}" ${_args} -x c++-header
-            "${_include}/rtf/rtf.hpp" -o "${_output}"
+            "${_include}/rtf/rtf.hpp" -o "${_pch}"
     RESULT_VARIABLE _rc
     OUTPUT_VARIABLE _out
     ERROR_VARIABLE _out)
   if(NOT _rc EQUAL 0)
-    file(REMOVE "${_output}")
+    file(REMOVE "${_pch}")
     message(FATAL_ERROR "precompiling <rtf/rtf.hpp> failed:\n${_out}")
   endif()
-  message(STATUS "precompiled <rtf/rtf.hpp> to ${_output}")
+  message(STATUS "precompiled <rtf/rtf.hpp> to ${_pch}")
   return()
 endif()
 
@@ -67,7 +73,7 @@ if(_first_include STREQUAL "#include <rtf/rtf.hpp>")
   if(CXX_ID STREQUAL "GNU")
     list(PREPEND _args "-I${PCH_DIR}")
   elseif(CXX_ID STREQUAL "Clang")
-    list(PREPEND _args -include-pch "${PCH_DIR}/rtf.pch")
+    list(PREPEND _args -include-pch "${_pch}")
   endif()
 endif()
 

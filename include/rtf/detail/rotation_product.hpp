@@ -170,9 +170,9 @@ inline constexpr const char* so3_product_double_form = "SSE2";
 /// cross product, and the Gram entries come out two at a time. The sums run in the order of
 /// so3_product_generic, so the bits are its bits.
 RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, double* out) noexcept {
-  const __m128d b0 = _mm_loadh_pd(_mm_load_sd(b), b + 3);  // (b00, b01)
-  const __m128d b1 = _mm_loadh_pd(_mm_load_sd(b + 1), b + 4);
-  const __m128d b2 = _mm_loadh_pd(_mm_load_sd(b + 2), b + 5);
+  // (p[0], p[3]): one entry of a column-major 3x3's column 0 and the same entry of column 1.
+  const auto row_pair = [](const double* p) { return _mm_loadh_pd(_mm_load_sd(p), p + 3); };
+  const __m128d b0 = row_pair(b), b1 = row_pair(b + 1), b2 = row_pair(b + 2);  // b0 = (b00, b01)
   // Row k of the first two columns: a_k0 (b00, b01) + a_k1 (b10, b11) + a_k2 (b20, b21).
   const auto row = [&](const double* ak) {
     return _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(ak[0]), b0), _mm_mul_pd(_mm_set1_pd(ak[3]), b1)),
@@ -197,9 +197,7 @@ RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, doub
   if (_mm_movemask_pd(_mm_cmpnle_pd(defect, _mm_set1_pd(drift_tolerance<double>()))) != 0) {
     double repaired[9];
     reorthonormalized_product(a, b, repaired);
-    x = _mm_loadh_pd(_mm_load_sd(repaired), repaired + 3);
-    y = _mm_loadh_pd(_mm_load_sd(repaired + 1), repaired + 4);
-    z = _mm_loadh_pd(_mm_load_sd(repaired + 2), repaired + 5);
+    x = row_pair(repaired), y = row_pair(repaired + 1), z = row_pair(repaired + 2);
     c2xy = _mm_loadu_pd(repaired + 6), c2z = _mm_load_sd(repaired + 8);
   }
   _mm_storel_pd(out, x);
