@@ -176,6 +176,8 @@ class Rotation : public detail::RotationBase<To, From, Scalar, 3> {
   explicit Rotation(const Eigen::AngleAxis<Scalar>& aa) : Rotation(from_axis_angle(aa.axis(), aa.angle())) {}
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
   Rotation(detail::trusted_t, const matrix_type& m) noexcept : Base(detail::trusted, m) {}
+  RTF_ALWAYS_INLINE Rotation(detail::trusted_t, const detail::RotationFactors<Scalar, 3>& f) noexcept
+      : Base(detail::trusted, f) {}
   /// Rotations of other frames or scalars never convert implicitly; this overload exists
   /// to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>

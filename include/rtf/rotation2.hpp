@@ -45,6 +45,8 @@ class Rotation2 : public detail::RotationBase<To, From, Scalar, 2> {
   explicit Rotation2(const Eigen::Rotation2D<Scalar>& r) : Rotation2(from_angle(r.angle())) {}
   /// Unvalidated construction for rtf's own operations (see detail::trusted_t).
   Rotation2(detail::trusted_t, const matrix_type& m) noexcept : Base(detail::trusted, m) {}
+  RTF_ALWAYS_INLINE Rotation2(detail::trusted_t, const detail::RotationFactors<Scalar, 2>& f) noexcept
+      : Base(detail::trusted, f) {}
   /// Rotations of other frames or scalars never convert implicitly; this overload exists
   /// to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>

@@ -52,6 +52,10 @@ class Transform : public detail::TransformBase<To, From, Scalar, 3> {
   Transform(detail::trusted_t, const typename Base::rotation_matrix_type& r,
             const typename Base::translation_vector_type& d) noexcept
       : Base(detail::trusted, r, d) {}
+  template <class Translation>
+  RTF_ALWAYS_INLINE Transform(detail::trusted_t, const detail::RotationFactors<Scalar, 3>& f,
+                              const Translation& t) noexcept
+      : Base(detail::trusted, f, t) {}
   Transform(detail::trusted_t, const detail::RigidParts<Scalar, 3>& parts) noexcept : Base(detail::trusted, parts) {}
   /// A pure rotation (d = 0).
   explicit Transform(const rotation_type& rotation) : Base(rotation, translation_type()) {}

@@ -40,6 +40,10 @@ class Transform2 : public detail::TransformBase<To, From, Scalar, 2> {
   Transform2(detail::trusted_t, const typename Base::rotation_matrix_type& r,
              const typename Base::translation_vector_type& d) noexcept
       : Base(detail::trusted, r, d) {}
+  template <class Translation>
+  RTF_ALWAYS_INLINE Transform2(detail::trusted_t, const detail::RotationFactors<Scalar, 2>& f,
+                               const Translation& t) noexcept
+      : Base(detail::trusted, f, t) {}
   Transform2(detail::trusted_t, const detail::RigidParts<Scalar, 2>& parts) noexcept : Base(detail::trusted, parts) {}
   /// A pure rotation (d = 0).
   explicit Transform2(const rotation_type& rotation) : Base(rotation, translation_type()) {}

@@ -233,6 +233,44 @@ TEMPLATE_TEST_CASE("drift: the drift tolerance (8 eps of Gram defect) decides: 0
   }
 }
 
+TEMPLATE_TEST_CASE(
+    "drift: the drift tolerance is inclusive and exact: a defect of exactly 8 eps is kept, the next "
+    "one repaired",
+    "", float, double) {
+  // Every form of the product decides alike at the boundary (the SSE2 form compares squares:
+  // g^2 <= tol^2 exactly when |g| <= tol, tol being a power of two).
+  using S = TestType;
+  const S eps = std::numeric_limits<S>::epsilon();
+  const S tolerance = rtf::detail::drift_tolerance<S>();
+  // c0 . c1 = t exactly (the product with the identity is exact); |c1|^2 - 1 = t^2 rounds to 0.
+  Eigen::Matrix<S, 3, 3> a = Eigen::Matrix<S, 3, 3>::Identity();
+  a(0, 1) = tolerance;
+  INFO("c0 . c1 = the tolerance");
+  check_kept_or_repaired<S, 3>(a, false);
+  a(0, 1) = std::nextafter(tolerance, S(1));
+  INFO("c0 . c1 = the next number above it");
+  check_kept_or_repaired<S, 3>(a, true);
+  a(0, 1) = -tolerance;
+  INFO("c0 . c1 = minus the tolerance");
+  check_kept_or_repaired<S, 3>(a, false);
+  // |c0|^2 - 1: (1 + 4 eps)^2 rounds to 1 + 8 eps, exactly the tolerance; (1 + 5 eps)^2 to
+  // 1 + 10 eps, the next value the square takes above it.
+  for (const int column : {0, 1}) {
+    INFO("column " << column);
+    a = Eigen::Matrix<S, 3, 3>::Identity();
+    a(column, column) = 1 + 4 * eps;
+    check_kept_or_repaired<S, 3>(a, false);
+    a(column, column) = 1 + 5 * eps;
+    check_kept_or_repaired<S, 3>(a, true);
+    // Below 1: (1 - 4 eps)^2 = 1 - 8 eps + 16 eps^2 rounds to 1 - 8 eps (the spacing below 1 is
+    // eps / 2); (1 - 4.5 eps)^2 to 1 - 9 eps.
+    a(column, column) = 1 - 4 * eps;
+    check_kept_or_repaired<S, 3>(a, false);
+    a(column, column) = 1 - S(4.5) * eps;
+    check_kept_or_repaired<S, 3>(a, true);
+  }
+}
+
 TEMPLATE_TEST_CASE("drift: the last column is the cross product of the first two, a product of its factors to rounding",
                    "", float, double) {
   using S = TestType;

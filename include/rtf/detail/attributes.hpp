@@ -3,9 +3,10 @@
 
 /// RTF_ALWAYS_INLINE: for the small steps of a hot function that g++ would otherwise leave
 /// out of line (the forms of the rotation product inside rotation_product; the projection
-/// kernel's per-vector steps): there a call costs more than the arithmetic it wraps, and its
-/// result would round-trip through memory. The hot functions themselves are left to the
-/// compiler, which inlines them where it judges the growth worth it.
+/// kernel's per-vector steps), and for the constructors that only pass a product's factors
+/// on to rotation_product (RotationFactors): there a call costs more than the arithmetic it
+/// wraps, and its result would round-trip through memory. The hot functions themselves are
+/// left to the compiler, which inlines them where it judges the growth worth it.
 #if defined(__GNUC__) || defined(__clang__)
 #define RTF_ALWAYS_INLINE __attribute__((always_inline)) inline
 #elif defined(_MSC_VER)

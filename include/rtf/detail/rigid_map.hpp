@@ -88,6 +88,74 @@ Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>&
   return moved;
 }
 
+/// The translation of a product whose rotation part is computed into the object
+/// (RotationFactors): R1 d2 + d1 for [R1 d1][R2 d2], R1 d2 for R1 [R2 d2], d1 for [R1 d1] R2.
+/// The trusted constructors taking one evaluate it after the rotation: computed first, as an
+/// argument, its three numbers are live across the product, which g++ -O2 calls out of line
+/// and clang inlines, and both spill them (149.7 and 129.5 instructions a transform
+/// composition, against 145.7 and 119.4; BENCH.md, "Instructions per composition").
+template <class Scalar, int Dim>
+struct MovedTranslation {
+  const Eigen::Matrix<Scalar, Dim, Dim>& r1;
+  const Eigen::Matrix<Scalar, Dim, 1>& d1;
+  const Eigen::Matrix<Scalar, Dim, 1>& d2;
+};
+template <class Scalar, int Dim>
+struct RotatedTranslation {
+  const Eigen::Matrix<Scalar, Dim, Dim>& r1;
+  const Eigen::Matrix<Scalar, Dim, 1>& d2;
+};
+
+#if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX2)
+/// R v, and R v + d when `offset`, for a column-major 3x3 `r` of doubles: rows 0 and 1 by
+/// columns in one register, row 2 alone, the sums of rotate_coordinates and apply_rigid in
+/// their order, so their bits. After an inlined SSE2 rotation product (g++ -O3) the scalar
+/// form would reuse the product's nine scalar loads of R1 and hold them across it, spilling
+/// three (135.7 instructions a composition against 121.7); column loads are not the product's.
+/// Its inlining is left to the compiler: forced into each of the 50 compositions of
+/// bench/compile_time's program, it made g++ -O2 compile 9% more instructions (11,870 M
+/// against 10,870 M).
+template <bool offset>
+inline Eigen::Vector3d rigid_by_columns(const double* r, const double* v, const double* d) noexcept {
+  __m128d xy = _mm_add_pd(
+      _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(r), _mm_set1_pd(v[0])), _mm_mul_pd(_mm_loadu_pd(r + 3), _mm_set1_pd(v[1]))),
+      _mm_mul_pd(_mm_loadu_pd(r + 6), _mm_set1_pd(v[2])));
+  double z = r[2] * v[0] + r[5] * v[1] + r[8] * v[2];
+  if constexpr (offset) {
+    xy = _mm_add_pd(xy, _mm_loadu_pd(d));
+    z += d[2];
+  }
+  Eigen::Vector3d result;
+  _mm_storeu_pd(result.data(), xy);
+  result[2] = z;
+  return result;
+}
+#endif
+
+template <class Scalar, int Dim>
+inline Eigen::Matrix<Scalar, Dim, 1> product_translation(const RotatedTranslation<Scalar, Dim>& t) noexcept {
+#if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX2)
+  if constexpr (std::is_same_v<Scalar, double> && Dim == 3) {
+    return rigid_by_columns<false>(t.r1.data(), t.d2.data(), nullptr);
+  }
+#endif
+  return rotate_coordinates(t.r1, t.d2);
+}
+template <class Scalar, int Dim>
+inline Eigen::Matrix<Scalar, Dim, 1> product_translation(const MovedTranslation<Scalar, Dim>& t) noexcept {
+#if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX2)
+  if constexpr (std::is_same_v<Scalar, double> && Dim == 3) {
+    return rigid_by_columns<true>(t.r1.data(), t.d2.data(), t.d1.data());
+  }
+#endif
+  return apply_rigid(t.r1, t.d1, t.d2);
+}
+template <class Scalar, int Dim>
+RTF_ALWAYS_INLINE const Eigen::Matrix<Scalar, Dim, 1>& product_translation(
+    const Eigen::Matrix<Scalar, Dim, 1>& d1) noexcept {
+  return d1;
+}
+
 /// [R d]^-1 = [R^T, -R^T d].
 template <class Scalar, int Dim>
 RigidParts<Scalar, Dim> invert_rigid(const Eigen::Matrix<Scalar, Dim, Dim>& r,
@@ -116,9 +184,10 @@ namespace rtf {
 /// are friends of TransformBase and read a transform's parts as members: through rotation()
 /// and translation(), g++ would compile two more functions for every pair of frames a
 /// program composes (a few million instructions each at -O2; bench/compile_time). The
-/// result is built from R1 R2 and R1 d2 + d1 directly: through an intermediate RigidParts,
-/// a product left out of line had its 12 numbers copied twice on their way to the caller
-/// (clang -O2: 170 instructions a composition against 119; BENCH.md).
+/// result's constructor computes R1 R2 into its own storage, then R1 d2 + d1
+/// (RotationFactors, MovedTranslation): a product returned first, as a matrix, is copied
+/// into the result (through an intermediate RigidParts, twice: clang -O2 took 170
+/// instructions a composition against 119; BENCH.md).
 template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
 inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::RigidMap<K1, A, B, S1, D1>& left,
                                                                const detail::RigidMap<K2, C, D, S2, D2>& right) {
@@ -126,17 +195,18 @@ inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::Rig
   if constexpr (detail::maps_must_compose<A, B, C, D, S1, S2, D1, D2>::value) {
     const auto& l = static_cast<const typename detail::RigidMap<K1, A, B, S1, D1>::self_type&>(left);
     const auto& r = static_cast<const typename detail::RigidMap<K2, C, D, S2, D2>::self_type&>(right);
+    using Factors = detail::RotationFactors<S1, D1>;
     if constexpr (detail::is_rotation_kind<K1> && detail::is_rotation_kind<K2>) {
-      return Result(detail::trusted, detail::rotation_product(l.matrix(), r.matrix()));
+      return Result(detail::trusted, Factors{l.matrix(), r.matrix()});
     } else if constexpr (detail::is_rotation_kind<K2>) {
-      return Result(detail::trusted, detail::rotation_product(l.rotation_.matrix(), r.matrix()),
-                    l.translation_.eigen());
+      return Result(detail::trusted, Factors{l.rotation_.matrix(), r.matrix()}, l.translation_.eigen());
     } else if constexpr (detail::is_rotation_kind<K1>) {
-      return Result(detail::trusted, detail::rotation_product(l.matrix(), r.rotation_.matrix()),
-                    detail::rotate_coordinates(l.matrix(), r.translation_.eigen()));
+      return Result(detail::trusted, Factors{l.matrix(), r.rotation_.matrix()},
+                    detail::RotatedTranslation<S1, D1>{l.matrix(), r.translation_.eigen()});
     } else {
-      return Result(detail::trusted, detail::rotation_product(l.rotation_.matrix(), r.rotation_.matrix()),
-                    detail::apply_rigid(l.rotation_.matrix(), l.translation_.eigen(), r.translation_.eigen()));
+      return Result(
+          detail::trusted, Factors{l.rotation_.matrix(), r.rotation_.matrix()},
+          detail::MovedTranslation<S1, D1>{l.rotation_.matrix(), l.translation_.eigen(), r.translation_.eigen()});
     }
   } else {
     return Result();

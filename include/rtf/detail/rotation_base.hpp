@@ -48,6 +48,8 @@ class RotationStorage {
 
  protected:
   explicit RotationStorage(const matrix_type& m) noexcept : r_(m) {}
+  RTF_ALWAYS_INLINE explicit RotationStorage(const RotationFactors<Scalar, Dim>& f) noexcept
+      : r_(rotation_product(f.left, f.right)) {}
 
   matrix_type r_;
 };
@@ -146,6 +148,7 @@ class RotationBase : public RigidMap<rotation_kind, To, From, Scalar, Dim>, publ
 
   RotationBase() : Storage(matrix_type::Identity()) {}
   RotationBase(trusted_t, const matrix_type& m) noexcept : Storage(m) {}
+  RTF_ALWAYS_INLINE RotationBase(trusted_t, const RotationFactors<Scalar, Dim>& f) noexcept : Storage(f) {}
   /// Rotations of other frames or scalars never convert implicitly; the public classes'
   /// converting constructors call this only to say why (use inverse(), relabel<>() or cast<>()).
   template <class OtherTo, class OtherFrom, class OtherScalar>

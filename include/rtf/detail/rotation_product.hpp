@@ -16,9 +16,10 @@
 //
 // The SO(3) product of doubles has vector forms for the instruction sets Eigen itself
 // vectorizes with (so no header is added): AVX2 with FMA, and SSE2 (every x86-64 CPU). With
-// the check they take 1.07-1.23x the instructions of Eigen's plain 3x3 product where both are
-// inlined (1.29x at g++ -O2, which calls the checked product out of line), and the AVX2 form
-// takes less time than Eigen's in a chain of products (BENCH.md, "Instructions per composition").
+// the check they take 1.07-1.24x the instructions of Eigen's plain 3x3 product in every build
+// counted, g++ -O2 included, where the checked product is called out of line and Eigen's is
+// inlined; the AVX2 form takes less time than Eigen's in a chain of products (BENCH.md,
+// "Instructions per composition").
 // Being functions of doubles, not templates, they write to a caller's array instead of
 // returning an Eigen::Matrix3d: a non-template function naming Matrix3d as a value makes every
 // includer of rtf.hpp instantiate the class (49 M of g++ -O2's instructions for the umbrella,
@@ -56,9 +57,11 @@ bool within_drift(const Scalar& g00, const Scalar& g11, const Scalar& g01) noexc
 /// and column 2 their cross product, written column-major to `out`: the repair of a product
 /// that drifted. It computes the product anew from the factors and writes to a scratch
 /// array of the caller's, so that the common path's result never has its address taken (it
-/// stays in registers and is stored once, into the caller's object).
+/// stays in registers and is stored once, into the caller's object). `out` comes first because
+/// rotation_product's own arguments arrive as (result, r1, r2): where it is out of line (g++
+/// -O2), the call then needs only the scratch address, and no argument moves on the hot path.
 template <class Scalar>
-RTF_COLD void reorthonormalized_product(const Scalar* a, const Scalar* b, Scalar* out) noexcept {
+RTF_COLD void reorthonormalized_product(Scalar* out, const Scalar* a, const Scalar* b) noexcept {
   using std::sqrt;
   Scalar c[2][3];
   for (int j = 0; j < 2; ++j) {
@@ -93,7 +96,7 @@ RTF_ALWAYS_INLINE void so3_product_generic(const Scalar* a, const Scalar* b, Sca
   const Scalar g01 = c0[0] * c1[0] + c0[1] * c1[1] + c0[2] * c1[2];
   if (!within_drift(g00, g11, g01)) {
     Scalar repaired[9];
-    reorthonormalized_product(a, b, repaired);
+    reorthonormalized_product(repaired, a, b);
     for (int k = 0; k < 3; ++k) {
       c0[k] = repaired[k];
       c1[k] = repaired[3 + k];
@@ -146,7 +149,7 @@ RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, doub
   const __m256d drifted = _mm256_cmp_pd(defect, _mm256_set1_pd(drift_tolerance<double>()), _CMP_NLE_UQ);
   if (!_mm256_testz_pd(drifted, drifted)) {
     double repaired[9];
-    reorthonormalized_product(a, b, repaired);
+    reorthonormalized_product(repaired, a, b);
     c0 = load3(repaired);
     c1 = load3(repaired + 3);
     c2 = load3(repaired + 6);
@@ -188,15 +191,19 @@ RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, doub
   // (|c0|^2 - 1, |c1|^2 - 1) and c0 . c1 in both lanes.
   const __m128d norms = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)), _mm_mul_pd(z, z));
   const __m128d dots = _mm_add_pd(_mm_add_pd(_mm_mul_pd(x, sx), _mm_mul_pd(y, sy)), _mm_mul_pd(z, sz));
-  const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
-  const __m128d defect =
-      _mm_max_pd(_mm_and_pd(_mm_sub_pd(norms, _mm_set1_pd(1.0)), magnitude), _mm_and_pd(dots, magnitude));
-  // NaN compares "not less or equal" (unordered): a NaN product takes the repair path. (max_pd
-  // returns its second operand when either is NaN; a norm is NaN only when its column holds a
-  // NaN, which makes the dot product NaN too, so the second operand catches it.)
-  if (_mm_movemask_pd(_mm_cmpnle_pd(defect, _mm_set1_pd(drift_tolerance<double>()))) != 0) {
+  // The check compares squares, max(g00^2, g11^2, g01^2) <= tol^2: the decision of |g| <= tol
+  // (tol = 2^-49, so tol^2 is exact and rounding is monotone), without the mask an absolute
+  // value takes (g++ builds each constant vector of two equal lanes from a scalar load and a
+  // shuffle). NaN fails the comparison: a NaN product takes the repair path. (max_pd and max_sd
+  // return their second operand when either is NaN; a norm is NaN only when its column holds
+  // a NaN, which makes c0 . c1, in both lanes, NaN too.)
+  const __m128d g = _mm_sub_pd(norms, _mm_set1_pd(1.0));
+  const __m128d squared_defect = _mm_max_pd(_mm_mul_pd(g, g), _mm_mul_pd(dots, dots));
+  const double worst = _mm_cvtsd_f64(_mm_max_sd(squared_defect, _mm_unpackhi_pd(squared_defect, squared_defect)));
+  constexpr double tolerance = drift_tolerance<double>();
+  if (!(worst <= tolerance * tolerance)) {
     double repaired[9];
-    reorthonormalized_product(a, b, repaired);
+    reorthonormalized_product(repaired, a, b);
     x = row_pair(repaired), y = row_pair(repaired + 1), z = row_pair(repaired + 2);
     c2xy = _mm_loadu_pd(repaired + 6), c2z = _mm_load_sd(repaired + 8);
   }
@@ -252,5 +259,16 @@ inline Eigen::Matrix<Scalar, Dim, Dim> rotation_product(const Eigen::Matrix<Scal
     return r;
   }
 }
+
+/// The factors of R1 R2, for the trusted constructors that compute the product into the new
+/// object's own storage (RotationStorage: rotation_product's result initializes the matrix
+/// member directly). Through a matrix argument instead, the product is a temporary that the
+/// constructor copies: where g++ -O2 calls rotation_product out of line, the copy's loads and
+/// stores stay in every transform composition, its stores even when dead.
+template <class Scalar, int Dim>
+struct RotationFactors {
+  const Eigen::Matrix<Scalar, Dim, Dim>& left;
+  const Eigen::Matrix<Scalar, Dim, Dim>& right;
+};
 
 }  // namespace rtf::detail

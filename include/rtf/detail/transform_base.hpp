@@ -185,6 +185,9 @@ class TransformBase : public RigidMap<transform_kind, To, From, Scalar, Dim> {
       : rotation_(trusted, rotation.matrix()), translation_(translation.eigen()) {}
   TransformBase(trusted_t, const rotation_matrix_type& r, const translation_vector_type& d) noexcept
       : rotation_(trusted, r), translation_(d) {}
+  template <class Translation>
+  RTF_ALWAYS_INLINE TransformBase(trusted_t, const RotationFactors<Scalar, Dim>& f, const Translation& t) noexcept
+      : rotation_(trusted, f), translation_(product_translation(t)) {}
   TransformBase(trusted_t, const RigidParts<Scalar, Dim>& parts) noexcept
       : rotation_(trusted, parts.r), translation_(parts.d) {}
   /// Transforms of other frames or scalars never convert implicitly; the public classes'
