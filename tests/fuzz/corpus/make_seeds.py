@@ -31,11 +31,14 @@ def write(harness, name, data):
 def main():
     identity = [1, 0, 0, 0, 1, 0, 0, 0, 1]
     rotation = [0.36, 0.48, -0.8, -0.8, 0.6, 0.0, 0.48, 0.64, 0.6]
-    for mode in range(5):
+    for mode in range(6):
         write("rotation_factories", f"identity_{mode}", bytes([mode]) + doubles(identity))
         write("rotation_factories", f"rotation_{mode}", bytes([mode]) + doubles(rotation))
         write("rotation_factories", f"edges_{mode}", bytes([mode]) + doubles(EDGES[:9]))
         write("rotation_factories", f"huge_{mode}", bytes([mode]) + doubles([1.7976931348623157e308] + [0] * 8))
+    # Mode 5, products: 64 steps of r = r q r, then two translations.
+    write("rotation_factories", "chain_5", bytes([5]) + doubles([0.9, 0.1, 0.2, 0.3, 0.7, -0.4, 0.1, 0.5]) +
+          bytes([63]) + doubles([1, 2, 3, -4, 5, 6]))
     for which in (0, 5, 6, 11, 12, 23, 0x80, 0x86 + 12):
         write("euler", f"sequence_{which}", bytes([which]) + bytes(range(24)))
     for mode in range(3):
