@@ -89,21 +89,17 @@ Eigen::Matrix<Scalar, Dim, 1> apply_rigid(const Eigen::Matrix<Scalar, Dim, Dim>&
 }
 
 /// The translation of a product whose rotation part is computed into the object
-/// (RotationFactors): R1 d2 + d1 for [R1 d1][R2 d2], R1 d2 for R1 [R2 d2], d1 for [R1 d1] R2.
-/// The trusted constructors taking one evaluate it after the rotation: computed first, as an
-/// argument, its three numbers are live across the product, which g++ -O2 calls out of line
-/// and clang inlines, and both spill them (149.7 and 129.5 instructions a transform
-/// composition, against 145.7 and 119.4; BENCH.md, "Instructions per composition").
-template <class Scalar, int Dim>
-struct MovedTranslation {
-  const Eigen::Matrix<Scalar, Dim, Dim>& r1;
-  const Eigen::Matrix<Scalar, Dim, 1>& d1;
-  const Eigen::Matrix<Scalar, Dim, 1>& d2;
-};
-template <class Scalar, int Dim>
-struct RotatedTranslation {
+/// (RotationFactors): R1 d2 + d1 for [R1 d1][R2 d2] (`offset`, d1 non-null), R1 d2 for
+/// R1 [R2 d2]; for [R1 d1] R2 the constructor takes d1 itself. The trusted constructors taking
+/// one evaluate it after the rotation: computed first, as an argument, its three numbers are
+/// live across the product, which g++ -O2 calls out of line and clang inlines, and both spill
+/// them (149.7 and 129.5 instructions a transform composition, against 145.7 and 119.4;
+/// BENCH.md, "Instructions per composition").
+template <class Scalar, int Dim, bool offset>
+struct ProductTranslation {
   const Eigen::Matrix<Scalar, Dim, Dim>& r1;
   const Eigen::Matrix<Scalar, Dim, 1>& d2;
+  const Eigen::Matrix<Scalar, Dim, 1>* d1;
 };
 
 #if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX2)
@@ -132,23 +128,18 @@ inline Eigen::Vector3d rigid_by_columns(const double* r, const double* v, const 
 }
 #endif
 
-template <class Scalar, int Dim>
-inline Eigen::Matrix<Scalar, Dim, 1> product_translation(const RotatedTranslation<Scalar, Dim>& t) noexcept {
+template <class Scalar, int Dim, bool offset>
+inline Eigen::Matrix<Scalar, Dim, 1> product_translation(const ProductTranslation<Scalar, Dim, offset>& t) noexcept {
 #if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX2)
   if constexpr (std::is_same_v<Scalar, double> && Dim == 3) {
-    return rigid_by_columns<false>(t.r1.data(), t.d2.data(), nullptr);
+    return rigid_by_columns<offset>(t.r1.data(), t.d2.data(), offset ? t.d1->data() : nullptr);
   }
 #endif
-  return rotate_coordinates(t.r1, t.d2);
-}
-template <class Scalar, int Dim>
-inline Eigen::Matrix<Scalar, Dim, 1> product_translation(const MovedTranslation<Scalar, Dim>& t) noexcept {
-#if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX2)
-  if constexpr (std::is_same_v<Scalar, double> && Dim == 3) {
-    return rigid_by_columns<true>(t.r1.data(), t.d2.data(), t.d1.data());
+  if constexpr (offset) {
+    return apply_rigid(t.r1, *t.d1, t.d2);
+  } else {
+    return rotate_coordinates(t.r1, t.d2);
   }
-#endif
-  return apply_rigid(t.r1, t.d1, t.d2);
 }
 template <class Scalar, int Dim>
 RTF_ALWAYS_INLINE const Eigen::Matrix<Scalar, Dim, 1>& product_translation(
@@ -185,7 +176,7 @@ namespace rtf {
 /// and translation(), g++ would compile two more functions for every pair of frames a
 /// program composes (a few million instructions each at -O2; bench/compile_time). The
 /// result's constructor computes R1 R2 into its own storage, then R1 d2 + d1
-/// (RotationFactors, MovedTranslation): a product returned first, as a matrix, is copied
+/// (RotationFactors, ProductTranslation): a product returned first, as a matrix, is copied
 /// into the result (through an intermediate RigidParts, twice: clang -O2 took 170
 /// instructions a composition against 119; BENCH.md).
 template <class K1, class K2, class A, class B, class C, class D, class S1, class S2, int D1, int D2>
@@ -202,11 +193,11 @@ inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::Rig
       return Result(detail::trusted, Factors{l.rotation_.matrix(), r.matrix()}, l.translation_.eigen());
     } else if constexpr (detail::is_rotation_kind<K1>) {
       return Result(detail::trusted, Factors{l.matrix(), r.rotation_.matrix()},
-                    detail::RotatedTranslation<S1, D1>{l.matrix(), r.translation_.eigen()});
+                    detail::ProductTranslation<S1, D1, false>{l.matrix(), r.translation_.eigen(), nullptr});
     } else {
-      return Result(
-          detail::trusted, Factors{l.rotation_.matrix(), r.rotation_.matrix()},
-          detail::MovedTranslation<S1, D1>{l.rotation_.matrix(), l.translation_.eigen(), r.translation_.eigen()});
+      return Result(detail::trusted, Factors{l.rotation_.matrix(), r.rotation_.matrix()},
+                    detail::ProductTranslation<S1, D1, true>{l.rotation_.matrix(), r.translation_.eigen(),
+                                                             &l.translation_.eigen()});
     }
   } else {
     return Result();
