@@ -7,7 +7,13 @@
 /// on to rotation_product (RotationFactors): there a call costs more than the arithmetic it
 /// wraps, and its result would round-trip through memory. The hot functions themselves are
 /// left to the compiler, which inlines them where it judges the growth worth it.
-#if defined(__GNUC__) || defined(__clang__)
+/// Without optimization (-O0, no __OPTIMIZE__) it is plain `inline`: a debug build gains no
+/// speed from the forced inlining, only code to compile. Forced, every call of a step became
+/// a copy of its body, and one unit of the kernel's tests took 1.6-1.8x the g++ -O0 time and
+/// 4.2x the clang -O0 ASan time (tests/kernel, tests/unit/projection_consistency.cpp).
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__OPTIMIZE__)
+#define RTF_ALWAYS_INLINE inline
+#elif defined(__GNUC__) || defined(__clang__)
 #define RTF_ALWAYS_INLINE __attribute__((always_inline)) inline
 #elif defined(_MSC_VER)
 #define RTF_ALWAYS_INLINE __forceinline
