@@ -5,6 +5,7 @@
 #include <rtf/lie/jacobians.hpp>
 #include <rtf/motion.hpp>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -176,6 +177,34 @@ TEST_CASE("camera: from_projection_matrix recovers K, R and C for any scale of e
   Eigen::Matrix<double, 3, 4> with_nan = random_camera(random).projection_matrix();
   with_nan(1, 1) = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_AS(Cam::from_projection_matrix(with_nan), rtf::InvalidArgument);
+}
+
+TEST_CASE("camera: from_projection_matrix of the 24 axis-aligned rotations is exact, zeros found by the RQ included") {
+  // R a signed permutation (det +1): M = K R holds K's entries, permuted and signed, so two
+  // of the three Givens rotations meet an entry that is zero already, some with both entries of
+  // their row zero, and every rotation is exact (c, s in {0, +-1}).
+  const K k(800, 700, 320, 240, 3);
+  const rtf::Vector<Camera> t(0.25, -0.5, 2.0);
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  int rotations = 0;
+  for (const auto& axes : {std::array<int, 3>{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}) {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+      for (int i = 0; i < 3; ++i) r(i, axes[static_cast<std::size_t>(i)]) = (signs >> i) & 1 ? -1.0 : 1.0;
+      if (r.determinant() < 0) continue;
+      ++rotations;
+      const Cam camera(k, rtf::Transform<Camera, World>(rtf::Rotation<Camera, World>::from_matrix(r), t));
+      CAPTURE(r);
+      for (const double scale : {1.0, -3.0}) {
+        const Cam recovered =
+            Cam::from_projection_matrix(Eigen::Matrix<double, 3, 4>(scale * camera.projection_matrix()));
+        CHECK(recovered.extrinsics().rotation().matrix() == r);
+        CHECK(max_abs_diff(recovered.intrinsics().matrix(), k.matrix()) <= 4 * eps * 800);
+        CHECK(max_abs_diff(recovered.extrinsics().translation().eigen(), t.eigen()) <= 4 * eps * 2);
+      }
+    }
+  }
+  CHECK(rotations == 24);
 }
 
 TEST_CASE("camera: agrees with cv2.projectPoints to 1e-9 px") {

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/QR>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <cstddef>
@@ -134,14 +134,31 @@ Verdict<CameraParts<Scalar>> decompose_projection(Eigen::Matrix<Scalar, 3, 4> p)
     p = -p;
     m = -m;
   }
-  // RQ from QR: with J the exchange matrix, (J M)^T = Q' R' gives M = (J R'^T J)(J Q'^T).
-  Eigen::Matrix<Scalar, 3, 3> j = Eigen::Matrix<Scalar, 3, 3>::Zero();
-  j(0, 2) = j(1, 1) = j(2, 0) = Scalar(1);
-  const Eigen::HouseholderQR<Eigen::Matrix<Scalar, 3, 3>> qr(Eigen::Matrix<Scalar, 3, 3>((j * m).transpose()));
-  const Eigen::Matrix<Scalar, 3, 3> q_prime = qr.householderQ();
-  const Eigen::Matrix<Scalar, 3, 3> r_prime = qr.matrixQR().template triangularView<Eigen::Upper>();
-  Eigen::Matrix<Scalar, 3, 3> k = j * r_prime.transpose() * j;
-  Eigen::Matrix<Scalar, 3, 3> r = j * q_prime.transpose();
+  // M = K R by three Givens rotations applied on the right (Hartley & Zisserman, A4.1.1): each
+  // turns a pair of columns to zero one entry below the diagonal, (2, 1), (2, 0), then (1, 0),
+  // leaving the zeros made before it, so that M G1 G2 G3 = K is upper triangular and
+  // R = (G1 G2 G3)^T, a rotation: det R = +1.
+  Eigen::Matrix<Scalar, 3, 3> k = m;
+  Eigen::Matrix<Scalar, 3, 3> q = Eigen::Matrix<Scalar, 3, 3>::Identity();
+  const auto zero_entry = [&k, &q](int row, int a, int b) {
+    using std::hypot;
+    // Columns (a, b) <- (c a + s b, c b - s a), with k(row, a) c + k(row, b) s = 0.
+    const Scalar rho = hypot(k(row, a), k(row, b));
+    if (!(rho > Scalar(0))) return;  // both entries are zero already
+    const Scalar c = k(row, b) / rho, s = -k(row, a) / rho;
+    for (Eigen::Matrix<Scalar, 3, 3>* x : {&k, &q}) {
+      for (int i = 0; i < 3; ++i) {
+        const Scalar xa = (*x)(i, a), xb = (*x)(i, b);
+        (*x)(i, a) = c * xa + s * xb;
+        (*x)(i, b) = c * xb - s * xa;
+      }
+    }
+    k(row, a) = Scalar(0);
+  };
+  zero_entry(2, 1, 2);
+  zero_entry(2, 0, 2);
+  zero_entry(1, 0, 1);
+  Eigen::Matrix<Scalar, 3, 3> r = q.transpose();
   // Make K's diagonal positive: K D and D R with D = diag(sign K_ii), D^2 = I.
   for (int i = 0; i < 3; ++i) {
     if (k(i, i) < Scalar(0)) {
