@@ -7,13 +7,12 @@
 #include <rtf/transform.hpp>
 #include <rtf/transform2.hpp>
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <cmath>
 #include <sstream>
 #include <type_traits>
 
 #include "catch.hpp"
+#include "matrix_exponential.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
@@ -116,13 +115,13 @@ TEST_CASE("tangent: exp of a tangent of F is a motion of F, the matrix exponenti
   for (double angle : {0.0, 1e-9, 1e-4, 0.5, 2.0, pi - 1e-6}) {
     const rtf::Twist<Body> xi = random_twist<Body>(random, angle);
     const rtf::Transform<Body, Body> t = rtf::exp(xi);
-    CHECK(max_abs_diff(t.matrix(), Eigen::Matrix4d(xi.hat().exp())) < 1e-12);
+    CHECK(max_abs_diff(t.matrix(), rtf_test::expm(xi.hat())) < 1e-12);
     CHECK(rtf::Transform<Body, Body>::exp(xi) == t);
     const rtf::Rotation<Body, Body> r = rtf::exp(xi.rotation_vector());
-    CHECK(max_abs_diff(r.matrix(), Eigen::Matrix3d(xi.rotation_vector().hat().exp())) < 1e-12);
+    CHECK(max_abs_diff(r.matrix(), rtf_test::expm(xi.rotation_vector().hat())) < 1e-12);
     const rtf::Twist2<Body> xi2 = random_twist2<Body>(random, angle);
     const rtf::Transform2<Body, Body> t2 = rtf::exp(xi2);
-    CHECK(max_abs_diff(t2.matrix(), Eigen::Matrix3d(xi2.hat().exp())) < 1e-12);
+    CHECK(max_abs_diff(t2.matrix(), rtf_test::expm(xi2.hat())) < 1e-12);
     // The typed exp is the frame-free formula of a pose.
     CHECK(rtf::Transform<World, Body>::from_exp_coordinates(xi.eigen()).matrix() == t.matrix());
   }
@@ -171,20 +170,20 @@ TEST_CASE("tangent: the adjoint carries a twist of B into A, as T carries a poin
                        Eigen::Matrix<double, 6, 6>(t.adjoint() * t2.adjoint())) < 1e-12);
     CHECK(max_abs_diff(Eigen::Matrix<double, 6, 6>(t.inverse().adjoint() * t.adjoint()),
                        Eigen::Matrix<double, 6, 6>::Identity()) < 1e-12);
-    CHECK(max_abs_diff(rtf::exp(xi).adjoint(), Eigen::Matrix<double, 6, 6>(xi.ad().exp())) < 1e-11);
+    CHECK(max_abs_diff(rtf::exp(xi).adjoint(), rtf_test::expm(xi.ad())) < 1e-11);
     // SO(3): R exp(w_b) R^-1 = exp(R * w_b), and a rotation acts on twists as a transform
     // without translation.
     const rtf::RotationVector<Body> w = xi.rotation_vector();
     CHECK((t.rotation() * rtf::exp(w) * t.rotation().inverse()).is_approx(rtf::exp(t.rotation() * w), 1e-12));
     CHECK((t.rotation() * xi).is_approx(rtf::Transform<World, Body>(t.rotation()) * xi, 1e-15));
     CHECK(t.rotation().adjoint() == t.rotation().matrix());
-    CHECK(max_abs_diff(rtf::exp(w).adjoint(), Eigen::Matrix3d(w.ad().exp())) < 1e-13);
+    CHECK(max_abs_diff(rtf::exp(w).adjoint(), rtf_test::expm(w.ad())) < 1e-13);
     // SE(2) alike.
     const rtf::Transform2<World, Body> p = random_pose2(random);
     const rtf::Twist2<Body> eta = random_twist2<Body>(random, 1.0);
     CHECK((p * rtf::exp(eta) * p.inverse()).is_approx(rtf::exp(p * eta), 1e-12));
     CHECK(max_abs_diff(Eigen::Vector3d(p.adjoint() * eta.eigen()), (p * eta).eigen()) < 1e-12);
-    CHECK(max_abs_diff(rtf::exp(eta).adjoint(), Eigen::Matrix3d(eta.ad().exp())) < 1e-11);
+    CHECK(max_abs_diff(rtf::exp(eta).adjoint(), rtf_test::expm(eta.ad())) < 1e-11);
   }
 }
 
@@ -199,9 +198,9 @@ TEST_CASE("tangent: a rotation angle is so(2), of a frame, and SO(2)'s adjoint i
   // hat, vee, and exp of the hat is the rotation.
   CHECK(a.hat() == (Eigen::Matrix2d() << 0, -0.5, 0.5, 0).finished());
   CHECK(rtf::RotationAngle<Body>::vee(a.hat()) == a);
-  CHECK(max_abs_diff(Eigen::Matrix2d(a.hat().exp()), rtf::exp(a).matrix()) < 1e-15);
+  CHECK(max_abs_diff(rtf_test::expm(a.hat()), rtf::exp(a).matrix()) < 1e-15);
   CHECK(a.ad() == Eigen::Matrix<double, 1, 1>::Zero());
-  CHECK(rtf::exp(a).adjoint() == Eigen::Matrix<double, 1, 1>(a.ad().exp()));
+  CHECK(rtf::exp(a).adjoint() == rtf_test::expm(a.ad()));
   CHECK(rtf::exp(a) == rtf::Rotation2<Body, Body>::exp(0.5));
   std::ostringstream os;
   os << a;

@@ -2,13 +2,12 @@
 #include <rtf/motion.hpp>
 #include <rtf/transform.hpp>
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <cmath>
 #include <vector>
 
 #include "catch.hpp"
 #include "dual.hpp"
+#include "matrix_exponential.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
@@ -34,7 +33,7 @@ TEST_CASE("transform exp/log: exp is the matrix exponential of the twist") {
   Random random;
   for (int i = 0; i < 200; ++i) {
     const Twist xi = twist(random.vector(5.0), random.vector().normalized() * random.uniform(0, pi));
-    CHECK(max_abs_diff(T::from_exp_coordinates(xi).matrix(), Eigen::Matrix4d(hat(xi).exp())) < 1e-12);
+    CHECK(max_abs_diff(T::from_exp_coordinates(xi).matrix(), rtf_test::expm(hat(xi))) < 1e-12);
   }
 }
 
