@@ -137,35 +137,31 @@ Verdict<CameraParts<Scalar>> decompose_projection(Eigen::Matrix<Scalar, 3, 4> p)
   // M = K R by three Givens rotations applied on the right (Hartley & Zisserman, A4.1.1): each
   // turns a pair of columns to zero one entry below the diagonal, (2, 1), (2, 0), then (1, 0),
   // leaving the zeros made before it, so that M G1 G2 G3 = K is upper triangular and
-  // R = (G1 G2 G3)^T, a rotation: det R = +1.
+  // R = (G1 G2 G3)^T, a rotation: det R = +1. K's diagonal is positive: K22 and K11 are the
+  // lengths of the last two rotations' pairs (nonzero, M being regular), and K00 K11 K22 = det M > 0.
   Eigen::Matrix<Scalar, 3, 3> k = m;
   Eigen::Matrix<Scalar, 3, 3> q = Eigen::Matrix<Scalar, 3, 3>::Identity();
   const auto zero_entry = [&k, &q](int row, int a, int b) {
     using std::hypot;
-    // Columns (a, b) <- (c a + s b, c b - s a), with k(row, a) c + k(row, b) s = 0.
     const Scalar rho = hypot(k(row, a), k(row, b));
     if (!(rho > Scalar(0))) return;  // both entries are zero already
+    // Columns (a, b) <- (c a + s b, c b - s a), with k(row, a) c + k(row, b) s = 0.
     const Scalar c = k(row, b) / rho, s = -k(row, a) / rho;
-    for (Eigen::Matrix<Scalar, 3, 3>* x : {&k, &q}) {
+    const auto turn = [&](Eigen::Matrix<Scalar, 3, 3>& x) {
       for (int i = 0; i < 3; ++i) {
-        const Scalar xa = (*x)(i, a), xb = (*x)(i, b);
-        (*x)(i, a) = c * xa + s * xb;
-        (*x)(i, b) = c * xb - s * xa;
+        const Scalar xa = x(i, a), xb = x(i, b);
+        x(i, a) = c * xa + s * xb;
+        x(i, b) = c * xb - s * xa;
       }
-    }
+    };
+    turn(k);
+    turn(q);
     k(row, a) = Scalar(0);
   };
   zero_entry(2, 1, 2);
   zero_entry(2, 0, 2);
   zero_entry(1, 0, 1);
-  Eigen::Matrix<Scalar, 3, 3> r = q.transpose();
-  // Make K's diagonal positive: K D and D R with D = diag(sign K_ii), D^2 = I.
-  for (int i = 0; i < 3; ++i) {
-    if (k(i, i) < Scalar(0)) {
-      k.col(i) = -k.col(i);
-      r.row(i) = -r.row(i);
-    }
-  }
+  const Eigen::Matrix<Scalar, 3, 3> r = q.transpose();
   const Eigen::Matrix<Scalar, 3, 1> t = k.template triangularView<Eigen::Upper>().solve(p.col(3));
   const Scalar k22 = k(2, 2);
   k /= k22;
