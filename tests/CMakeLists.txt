@@ -40,11 +40,20 @@ if(RTF_ONLY_CONCURRENCY_TESTS)
   return()
 endif()
 
-# One executable per folder; each test case becomes its own ctest test.
+# One executable per folder; each test case becomes its own ctest test. The files are compiled
+# several to a compiler run (CMake's unity build): each instantiates much the same rtf, Eigen and
+# Catch templates, which an unoptimized build would otherwise compile again for every object.
+# The batches are as large as keeps a compiler run within about 2 GB (the property tests are
+# heavier per file).
+option(RTF_UNITY_TESTS "Compile the unit and property tests several files to a compiler run" ON)
+set(_batch_unit 8)
+set(_batch_property 3)
 foreach(_kind unit property)
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*.cpp")
   add_executable(rtf_${_kind}_tests ${_sources})
   target_link_libraries(rtf_${_kind}_tests PRIVATE rtf_test_support)
+  set_target_properties(rtf_${_kind}_tests PROPERTIES UNITY_BUILD ${RTF_UNITY_TESTS}
+                        UNITY_BUILD_BATCH_SIZE ${_batch_${_kind}})
   catch_discover_tests(rtf_${_kind}_tests)
 endforeach()
 # The lecture's closed-form formulas live with the lecture walkthrough example.

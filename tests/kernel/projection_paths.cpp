@@ -232,7 +232,7 @@ TEMPLATE_TEST_CASE("the public batched overloads are the kernel with the default
 TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in long double", "", float, double) {
   using S = TestType;
   Random random(13);
-  const S eps = std::numeric_limits<S>::epsilon();
+  const S epsilon = std::numeric_limits<S>::epsilon();
   for (int trial = 0; trial < 20; ++trial) {
     const Scene<S> s = random_scene<S>(500, random);
     const rtf::detail::PinholeRows<S> rows = rows_of(s.camera);
@@ -280,8 +280,8 @@ TEMPLATE_TEST_CASE("the reference is within its rounding bound of K (R X + t) in
       const Eigen::Matrix<long double, 3, 1> scale = k.cwiseAbs() * (r.cwiseAbs() * abs_x + t.cwiseAbs());
       const long double w = q.z();
       const long double exact_u = q.x() / w, exact_v = q.y() / w;
-      const long double bound_u = 16 * eps * (scale.x() + std::fabs(exact_u) * scale.z()) / w;
-      const long double bound_v = 16 * eps * (scale.y() + std::fabs(exact_v) * scale.z()) / w;
+      const long double bound_u = 16 * epsilon * (scale.x() + std::fabs(exact_u) * scale.z()) / w;
+      const long double bound_v = 16 * epsilon * (scale.y() + std::fabs(exact_v) * scale.z()) / w;
       CHECK(std::fabs(u - exact_u) <= bound_u);
       CHECK(std::fabs(v - exact_v) <= bound_v);
     }

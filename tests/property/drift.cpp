@@ -202,33 +202,33 @@ void check_kept_or_repaired(const Eigen::Matrix<S, Dim, Dim>& a, bool repaired) 
 TEMPLATE_TEST_CASE("drift: the drift tolerance (8 eps of Gram defect) decides: 0.5x is kept, 2x repaired", "", float,
                    double) {
   using S = TestType;
-  const S eps = std::numeric_limits<S>::epsilon();
-  CHECK(rtf::detail::drift_tolerance<S>() == 8 * eps);
+  const S epsilon = std::numeric_limits<S>::epsilon();
+  CHECK(rtf::detail::drift_tolerance<S>() == 8 * epsilon);
   for (const bool repaired : {false, true}) {
     // 0.5x the tolerance: a defect of 4 eps; 2x: 16 eps.
     const S k = repaired ? S(8) : S(2);
     INFO((repaired ? "2x the tolerance" : "0.5x the tolerance"));
     // |c0|^2 - 1 = (1 + k eps)^2 - 1 = 2 k eps (the square rounds to 1 + 2 k eps).
     Eigen::Matrix<S, 3, 3> a = Eigen::Matrix<S, 3, 3>::Identity();
-    a(0, 0) = 1 + k * eps;
+    a(0, 0) = 1 + k * epsilon;
     check_kept_or_repaired<S, 3>(a, repaired);
     // |c1|^2 - 1, the same.
     a = Eigen::Matrix<S, 3, 3>::Identity();
-    a(1, 1) = 1 + k * eps;
+    a(1, 1) = 1 + k * epsilon;
     check_kept_or_repaired<S, 3>(a, repaired);
     // c0 . c1 = 2 k eps, |c1|^2 - 1 = (2 k eps)^2, below the tolerance.
     a = Eigen::Matrix<S, 3, 3>::Identity();
-    a(0, 1) = 2 * k * eps;
+    a(0, 1) = 2 * k * epsilon;
     check_kept_or_repaired<S, 3>(a, repaired);
     // A defect of the product's last column never survives: it is the cross product of the
     // first two. (a turned: a's stretched first column becomes the product's last.)
     Eigen::Matrix<S, 3, 3> turned;
     turned << 0, 0, 1, 1, 0, 0, 0, 1, 0;
     a = Eigen::Matrix<S, 3, 3>::Identity();
-    a(0, 0) = 1 + k * eps;
+    a(0, 0) = 1 + k * epsilon;
     CHECK(max_abs_diff(typed_product<S, 3>(a, turned), turned) == 0);
     // The plane: |c0|^2 - 1 = 2 k eps.
-    Eigen::Matrix<S, 2, 2> p = Eigen::Matrix<S, 2, 2>::Identity() * (1 + k * eps);
+    Eigen::Matrix<S, 2, 2> p = Eigen::Matrix<S, 2, 2>::Identity() * (1 + k * epsilon);
     check_kept_or_repaired<S, 2>(p, repaired);
   }
 }
@@ -240,7 +240,7 @@ TEMPLATE_TEST_CASE(
   // Every form of the product decides alike at the boundary (the SSE2 form compares squares:
   // g^2 <= tol^2 exactly when |g| <= tol, tol being a power of two).
   using S = TestType;
-  const S eps = std::numeric_limits<S>::epsilon();
+  const S epsilon = std::numeric_limits<S>::epsilon();
   const S tolerance = rtf::detail::drift_tolerance<S>();
   // c0 . c1 = t exactly (the product with the identity is exact); |c1|^2 - 1 = t^2 rounds to 0.
   Eigen::Matrix<S, 3, 3> a = Eigen::Matrix<S, 3, 3>::Identity();
@@ -258,15 +258,15 @@ TEMPLATE_TEST_CASE(
   for (const int column : {0, 1}) {
     INFO("column " << column);
     a = Eigen::Matrix<S, 3, 3>::Identity();
-    a(column, column) = 1 + 4 * eps;
+    a(column, column) = 1 + 4 * epsilon;
     check_kept_or_repaired<S, 3>(a, false);
-    a(column, column) = 1 + 5 * eps;
+    a(column, column) = 1 + 5 * epsilon;
     check_kept_or_repaired<S, 3>(a, true);
     // Below 1: (1 - 4 eps)^2 = 1 - 8 eps + 16 eps^2 rounds to 1 - 8 eps (the spacing below 1 is
     // eps / 2); (1 - 4.5 eps)^2 to 1 - 9 eps.
-    a(column, column) = 1 - 4 * eps;
+    a(column, column) = 1 - 4 * epsilon;
     check_kept_or_repaired<S, 3>(a, false);
-    a(column, column) = 1 - S(4.5) * eps;
+    a(column, column) = 1 - S(4.5) * epsilon;
     check_kept_or_repaired<S, 3>(a, true);
   }
 }

@@ -11,7 +11,7 @@
 using namespace rtf_test;
 
 namespace {
-constexpr int samples = 1000;
+constexpr int samples_per_type = 1000;
 
 // Bounds per scalar: a few hundred ulps of the entries involved (|entries| <= 1 for
 // rotations, <= ~100 for the translations of these samples).
@@ -37,7 +37,7 @@ rtf::Transform<To, From, S> random_transform(Random& random) {
 TEMPLATE_TEST_CASE("property: rotations are orthonormal with det +1", "", float, double) {
   using S = TestType;
   Random random;
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < samples_per_type; ++i) {
     const auto r = random_rotation<S, World, Body>(random);
     CHECK(max_abs_diff(r.matrix() * r.matrix().transpose(), Mat3<S>::Identity()) <= rotation_bound<S>());
     CHECK(std::abs(r.matrix().determinant() - S(1)) <= rotation_bound<S>());
@@ -51,7 +51,7 @@ TEMPLATE_TEST_CASE("property: rotations are orthonormal with det +1", "", float,
 TEMPLATE_TEST_CASE("property: points move under translation and vectors do not", "", float, double) {
   using S = TestType;
   Random random;
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < samples_per_type; ++i) {
     const rtf::Vector<World, S> d(random.vector<S>());
     const rtf::Point<World, S> p(random.vector<S>());
     const rtf::Vector<World, S> v(random.vector<S>());
@@ -67,7 +67,7 @@ TEMPLATE_TEST_CASE("property: points move under translation and vectors do not",
 TEMPLATE_TEST_CASE("property: point minus point is a vector, mapped by the rotation alone", "", float, double) {
   using S = TestType;
   Random random;
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < samples_per_type; ++i) {
     const rtf::Point<World, S> p(random.vector<S>()), q(random.vector<S>());
     const rtf::Vector<World, S> d = p - q;
     STATIC_REQUIRE(std::is_same_v<decltype(p - q), rtf::Vector<World, S>>);
@@ -82,7 +82,7 @@ TEMPLATE_TEST_CASE("property: point minus point is a vector, mapped by the rotat
 TEMPLATE_TEST_CASE("property: the similarity of a motion is the same motion seen elsewhere", "", float, double) {
   using S = TestType;
   Random random;
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < samples_per_type; ++i) {
     const auto h01 = random_transform<S, World, Body>(random);
     const auto a = random_transform<S, World, World>(random);
     const rtf::Point<Body, S> p(random.vector<S>());

@@ -10,7 +10,7 @@
 using namespace rtf_test;
 
 namespace {
-constexpr int samples = 1000;
+constexpr int random_samples = 1000;
 template <class S>
 S bound() {
   return std::is_same_v<S, float> ? S(2e-4) : S(1e-11);
@@ -27,7 +27,7 @@ Eigen::Matrix<S, Dim, Dim> well_conditioned(Random& random) {
 TEMPLATE_TEST_CASE("property: projective maps preserve incidence of points and lines", "", float, double) {
   using S = TestType;
   Random random;
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < random_samples; ++i) {
     const rtf::Projective<Camera, World, S, 2> h(well_conditioned<S, 3>(random));
     const rtf::Point2<World, S> p(S(random.uniform(-5, 5)), S(random.uniform(-5, 5)));
     const rtf::Point2<World, S> q(S(random.uniform(-5, 5)), S(random.uniform(-5, 5)));

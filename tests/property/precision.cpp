@@ -12,21 +12,12 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "long_double.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
 
 namespace {
-
-using LD = long double;
-using Vec3L = Eigen::Matrix<LD, 3, 1>;
-using Mat3L = Eigen::Matrix<LD, 3, 3>;
-
-Mat3L skew_ld(const Vec3L& w) {
-  Mat3L m;
-  m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-  return m;
-}
 
 // I + a [w]x + b [w]x^2 in long double.
 Mat3L polynomial_ld(const Vec3L& w, LD a, LD b) {
@@ -72,7 +63,7 @@ Mat3L left_jacobian_inverse_ld(const Vec3L& w) {
 }
 
 // |w| from 1e-9 to 3, log-spaced, and densely on both sides of the series switch at 1e-3.
-std::vector<double> angles() {
+std::vector<double> magnitudes_around_the_switch() {
   std::vector<double> t;
   for (int i = 0; i <= 90; ++i) t.push_back(std::pow(10.0, -9.0 + i * 0.1055));
   for (int i = -20; i <= 20; ++i) t.push_back(1e-3 * (1 + i * 1e-3));
@@ -85,7 +76,7 @@ template <class S, class F, class G>
 double worst_error_in_eps(F&& function, G&& reference) {
   Random random(29);
   double worst = 0;
-  for (const double t : angles()) {
+  for (const double t : magnitudes_around_the_switch()) {
     for (int k = 0; k < 8; ++k) {
       const Eigen::Matrix<S, 3, 1> w = (random.vector<double>(1.0).normalized() * t).template cast<S>();
       const Eigen::Matrix<S, 3, 3> computed = function(w);
@@ -133,7 +124,7 @@ TEMPLATE_TEST_CASE("precision: log of SO(3) near the identity, in its series bra
   using S = TestType;
   Random random(31);
   double worst = 0;
-  for (const double t : angles()) {
+  for (const double t : magnitudes_around_the_switch()) {
     if (t > 2) continue;  // near pi the log takes its own branch, tested by the round trips
     for (int k = 0; k < 8; ++k) {
       const Eigen::Matrix<S, 3, 1> w = (random.vector<double>(1.0).normalized() * t).template cast<S>();

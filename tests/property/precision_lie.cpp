@@ -12,15 +12,12 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "long_double.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
 
 namespace {
-
-using LD = long double;
-using Vec3L = Eigen::Matrix<LD, 3, 1>;
-using Mat3L = Eigen::Matrix<LD, 3, 3>;
 
 LD factorial(int n) {
   LD f = 1;
@@ -55,12 +52,6 @@ LD c3_ld(LD t) {
   return (2 * t - 3 * std::sin(t) + t * std::cos(t)) / (2 * t * t * t * t * t);
 }
 
-Mat3L skew_ld(const Vec3L& w) {
-  Mat3L m;
-  m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-  return m;
-}
-
 Mat3L q_ld(const Vec3L& rho, const Vec3L& omega) {
   const LD t = omega.norm();
   const Mat3L p = skew_ld(rho), w = skew_ld(omega);
@@ -81,7 +72,7 @@ Mat3L se2_right_jacobian_ld(const Vec3L& xi) {
   return m;
 }
 
-std::vector<double> angles() {
+std::vector<double> magnitudes_around_the_switches() {
   std::vector<double> t;
   for (int i = 0; i <= 90; ++i) t.push_back(std::pow(10.0, -9.0 + i * 0.1055));
   for (const double edge : {1e-3, 1.0}) {
@@ -105,7 +96,7 @@ double error_in_eps(const M& computed, const R& reference) {
 TEST_CASE("precision: the Q block of SE(3)'s left Jacobian and its inverse within a few ulp") {
   Random random(41);
   double worst_q = 0, worst_inverse = 0;
-  for (const double t : angles()) {
+  for (const double t : magnitudes_around_the_switches()) {
     for (int k = 0; k < 8; ++k) {
       const Eigen::Vector3d omega = random.vector<double>(1.0).normalized() * t;
       const Eigen::Vector3d rho = random.vector<double>(3.0);
@@ -135,7 +126,7 @@ TEST_CASE("precision: the Q block of SE(3)'s left Jacobian and its inverse withi
 TEST_CASE("precision: SE(2)'s right Jacobian, its inverse, exp and log within a few ulp") {
   Random random(43);
   double worst_j = 0, worst_inverse = 0, worst_exp = 0;
-  for (const double t : angles()) {
+  for (const double t : magnitudes_around_the_switches()) {
     for (const double sign : {1.0, -1.0}) {
       const Eigen::Vector3d xi(random.uniform(-3, 3), random.uniform(-3, 3), sign * t);
       const Mat3L expected = se2_right_jacobian_ld(xi.cast<LD>());

@@ -22,6 +22,8 @@ RTF_FRAME(Link);
 RTF_FRAME(Camera);
 
 inline constexpr double pi = 3.141592653589793238462643383279502884;
+// The machine epsilon of double, the unit of the tests' tolerances in double.
+inline constexpr double eps = std::numeric_limits<double>::epsilon();
 
 template <class S>
 using Mat3 = Eigen::Matrix<S, 3, 3>;

@@ -36,13 +36,13 @@ rtf::Point<World> point_in_front(Random& random, const Cam& camera) {
 
 TEST_CASE("camera: the lecture's mappings 1, 2, 3, 2+3 and 1+2+3, numerically") {
   const double f = 0.01, k = 50000, x0 = 320, y0 = 240;  // 10 mm, 50 px/mm
-  const auto R = rtf::rot_y<Camera>(0.2).relabel<Camera, World>();
+  const auto rotation = rtf::rot_y<Camera>(0.2).relabel<Camera, World>();
   const rtf::Point<World> center(0.5, -0.25, -3.0);
-  const rtf::Vector<Camera> t = -(R * center.vector());  // t = -R C
-  const Cam camera(K::from_focal(f, k, x0, y0), rtf::Transform<Camera, World>(R, t));
+  const rtf::Vector<Camera> t = -(rotation * center.vector());  // t = -R C
+  const Cam camera(K::from_focal(f, k, x0, y0), rtf::Transform<Camera, World>(rotation, t));
   const rtf::Point<World> q(0.4, 0.3, 2.0);
   // Mapping 1: Q_c = [R t] Q.
-  const Eigen::Vector3d qc = R.matrix() * q.eigen() + t.eigen();
+  const Eigen::Vector3d qc = rotation.matrix() * q.eigen() + t.eigen();
   CHECK(max_abs_diff((camera.extrinsics() * q).eigen(), qc) < 1e-15);
   // Mapping 2: u = f X^c / Z^c, v = f Y^c / Z^c (retina, metric).
   const double u = f * qc.x() / qc.z(), v = f * qc.y() / qc.z();
@@ -185,7 +185,6 @@ TEST_CASE("camera: from_projection_matrix of the 24 axis-aligned rotations is ex
   // their row zero, and every rotation is exact (c, s in {0, +-1}).
   const K k(800, 700, 320, 240, 3);
   const rtf::Vector<Camera> t(0.25, -0.5, 2.0);
-  constexpr double eps = std::numeric_limits<double>::epsilon();
   int rotations = 0;
   for (const auto& axes : {std::array<int, 3>{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}) {
     for (int signs = 0; signs < 8; ++signs) {

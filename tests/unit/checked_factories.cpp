@@ -13,6 +13,11 @@
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
+using R = rtf::Rotation<World, Body>;
+using R2 = rtf::Rotation2<World, Body>;
+using K = rtf::Intrinsics<double>;
+using T = rtf::Transform<World, Body>;
+using T2 = rtf::Transform2<World, Body>;
 
 namespace {
 const double not_a_number = std::numeric_limits<double>::quiet_NaN();
@@ -31,7 +36,6 @@ void check_twins(Good good, TryGood try_good, Bad bad, TryBad try_bad) {
 }  // namespace
 
 TEST_CASE("checked factories: Rotation's parameterizations have try_ twins") {
-  using R = rtf::Rotation<World, Body>;
   const Eigen::Vector3d axis(1, 2, 3);
   check_twins([&] { return R::from_axis_angle(axis, 0.4); }, [&] { return R::try_from_axis_angle(axis, 0.4); },
               [&] { return R::from_axis_angle(Eigen::Vector3d::Zero(), 0.4); },
@@ -73,7 +77,6 @@ TEST_CASE("checked factories: Rotation's parameterizations have try_ twins") {
 }
 
 TEST_CASE("checked factories: Rotation2, Transform and Transform2 have try_ twins") {
-  using R2 = rtf::Rotation2<World, Body>;
   check_twins([] { return R2::from_angle(0.3); }, [] { return R2::try_from_angle(0.3); },
               [] { return R2::from_angle(not_a_number); }, [] { return R2::try_from_angle(not_a_number); });
   const Eigen::Matrix2d scaled = 2.0 * R2::from_angle(0.3).matrix();
@@ -83,13 +86,11 @@ TEST_CASE("checked factories: Rotation2, Transform and Transform2 have try_ twin
   check_twins([&] { return R2::from_matrix(R2::from_angle(0.3).matrix()); },
               [&] { return R2::try_from_matrix(R2::from_angle(0.3).matrix()); },
               [&] { return R2::from_matrix(scaled); }, [&] { return R2::try_from_matrix(scaled); });
-  using T = rtf::Transform<World, Body>;
   Eigen::Matrix4d not_rigid = Eigen::Matrix4d::Identity();
   not_rigid(3, 0) = 0.5;
   check_twins([] { return T::from_matrix(Eigen::Matrix4d::Identity()); },
               [] { return T::try_from_matrix(Eigen::Matrix4d::Identity()); }, [&] { return T::from_matrix(not_rigid); },
               [&] { return T::try_from_matrix(not_rigid); });
-  using T2 = rtf::Transform2<World, Body>;
   check_twins([] { return T2::from_matrix(Eigen::Matrix3d::Identity()); },
               [] { return T2::try_from_matrix(Eigen::Matrix3d::Identity()); },
               [] { return T2::from_matrix(Eigen::Matrix3d::Zero()); },
@@ -126,7 +127,6 @@ TEST_CASE("checked factories: the projective types have try_ twins") {
 }
 
 TEST_CASE("checked factories: Intrinsics and Camera have try_ twins") {
-  using K = rtf::Intrinsics<double>;
   check_twins([] { return K(500, 510, 320, 240, 0.5); }, [] { return K::try_from_parameters(500, 510, 320, 240, 0.5); },
               [] { return K(500, -1, 320, 240); }, [] { return K::try_from_parameters(500, -1, 320, 240); });
   check_twins([] { return K::from_focal(5, 100, 320, 240); }, [] { return K::try_from_focal(5, 100, 320, 240); },

@@ -26,8 +26,6 @@ Eigen::Matrix4d modified_by_motions(double alpha, double a, double theta, double
   return (rtf::rot_x<L0>(alpha) * rtf::trans_x<L0>(a) * rtf::rot_z<L0>(theta) * rtf::trans_z<L0>(d)).matrix();
 }
 
-constexpr double eps = std::numeric_limits<double>::epsilon();
-
 }  // namespace
 
 TEST_CASE("dh: the standard link is Rot_z,theta Trans_z,d Trans_x,a Rot_x,alpha") {

@@ -17,10 +17,9 @@ RTF_FRAME(Tool);
 RTF_FRAME(Link1);
 RTF_FRAME(Camera);
 RTF_FRAME(Odom);
-}  // namespace readme
 
+// Inside the frames' namespace, so that they are the ones the tour's unqualified names find.
 TEST_CASE("README tour: the code compiles and gives the values the text implies") {
-  using namespace readme;
   // --- begin README tour ---
   rtf::Transform<World, Base> T_world_base(rtf::Rotation<World, Base>::from_euler<rtf::rpy>(0, 0, 0.3),
                                            rtf::Vector<World>(1, 0, 0));
@@ -163,3 +162,5 @@ TEST_CASE("README tour: the code compiles and gives the values the text implies"
   }
   CHECK(named);
 }
+
+}  // namespace readme

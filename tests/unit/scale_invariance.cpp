@@ -15,13 +15,15 @@
 using namespace rtf_test;
 using Catch::Matchers::ContainsSubstring;
 using R = rtf::Rotation<World, Body>;
+using P3 = rtf::Projective3<World, World>;
+using A3 = rtf::Affine3<World, World>;
+using H3 = rtf::Homogeneous3<World>;
 using R2 = rtf::Rotation2<World, Body>;
 using PinholeCamera = rtf::Camera<Camera, World>;
 
 namespace {
 
 const std::vector<double> scales = {1e-300, 1e-150, 1.0, 1e150, 1e300};
-constexpr double eps = std::numeric_limits<double>::epsilon();
 
 double orthonormality(const Eigen::Matrix3d& r) {
   return (r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
@@ -107,8 +109,6 @@ TEST_CASE("scale invariance: nearest of s M is nearest of M, in space and in the
 }
 
 TEST_CASE("scale invariance: projective and affine inverses at every scale") {
-  using P3 = rtf::Projective<World, Body, double, 3>;
-  using A3 = rtf::Affine<World, Body, double, 3>;
   Eigen::Matrix4d h;
   h << 2, 0.5, 0, 1, 0.1, 1.5, 0.2, -1, 0, 0.3, 1, 2, 0.01, 0.02, 0.03, 1;
   const Eigen::Matrix4d h_inverse = P3(h).inverse().matrix();
@@ -181,7 +181,6 @@ TEST_CASE("scale invariance: intrinsics are accepted only when K^-1 is represent
 }
 
 TEST_CASE("scale invariance: homogeneous points never turn into Inf") {
-  using H3 = rtf::Homogeneous<World, double, 3>;
   for (const double s : scales) {
     INFO("scale " << s);
     const H3 h(Eigen::Vector4d(s * 1, s * 2, s * 3, s * 4));

@@ -11,10 +11,15 @@
 
 using namespace rtf_test;
 using Catch::Matchers::ContainsSubstring;
+using R = rtf::Rotation<World, Body>;
+using R2 = rtf::Rotation2<World, Body>;
+using K = rtf::Intrinsics<double>;
+using T = rtf::Transform<World, Body>;
+using T2 = rtf::Transform2<World, Body>;
+using P3 = rtf::Projective3<World, World>;
+using A3 = rtf::Affine3<World, World>;
 
 namespace {
-
-constexpr double eps = std::numeric_limits<double>::epsilon();
 
 // diag(1 + e, 1, 1) rotated: max |M^T M - I| = 2e + e^2 exactly in real arithmetic; e is
 // chosen so that the defect is `fraction` of `tolerance`.
@@ -28,8 +33,6 @@ Eigen::Matrix3d stretched(double fraction, double tolerance) {
 }  // namespace
 
 TEST_CASE("tolerances: the orthonormality check of SO(3) and SO(2) at 0.5x and 2x") {
-  using R = rtf::Rotation<World, Body>;
-  using R2 = rtf::Rotation2<World, Body>;
   for (const double tolerance : {rtf::default_tolerance<double>(), 1e-6, 1e-3}) {
     INFO("tolerance " << tolerance);
     CHECK(R::try_from_matrix(stretched(0.5, tolerance), tolerance).has_value());
@@ -45,7 +48,6 @@ TEST_CASE("tolerances: the orthonormality check of SO(3) and SO(2) at 0.5x and 2
 }
 
 TEST_CASE("tolerances: the determinant check of SO(3)") {
-  using R = rtf::Rotation<World, Body>;
   // (1 + e) I: orthonormality defect 2e + e^2, determinant defect 3e + ..., so the
   // determinant check is the one that decides between 2e < tol < 3e.
   const double tolerance = 1e-6;
@@ -55,8 +57,6 @@ TEST_CASE("tolerances: the determinant check of SO(3)") {
 }
 
 TEST_CASE("tolerances: the last row of SE(3) and SE(2)") {
-  using T = rtf::Transform<World, Body>;
-  using T2 = rtf::Transform2<World, Body>;
   for (const double tolerance : {rtf::default_tolerance<double>(), 1e-6}) {
     INFO("tolerance " << tolerance);
     Eigen::Matrix4d h = Eigen::Matrix4d::Identity();
@@ -73,7 +73,6 @@ TEST_CASE("tolerances: the last row of SE(3) and SE(2)") {
 }
 
 TEST_CASE("tolerances: Intrinsics::from_matrix, relative to the focal lengths") {
-  using K = rtf::Intrinsics<double>;
   const double tolerance = 1e-8;
   Eigen::Matrix3d k;
   k << 800, 0.5, 320, 0, 780, 240, 0, 0, 1;
@@ -90,8 +89,6 @@ TEST_CASE("tolerances: Intrinsics::from_matrix, relative to the focal lengths") 
 }
 
 TEST_CASE("tolerances: Projective::to_affine and Affine::to_transform") {
-  using P3 = rtf::Projective<World, Body, double, 3>;
-  using A3 = rtf::Affine<World, Body, double, 3>;
   const double tolerance = 1e-7;
   Eigen::Matrix4d h = Eigen::Matrix4d::Identity();
   h(3, 0) = 0.5 * tolerance;
@@ -106,8 +103,6 @@ TEST_CASE("tolerances: Projective::to_affine and Affine::to_transform") {
 }
 
 TEST_CASE("tolerances: is_approx of rotations, transforms and points") {
-  using R = rtf::Rotation<World, Body>;
-  using T = rtf::Transform<World, Body>;
   const double tolerance = 1e-9;
   const R r = R::from_axis_angle(Eigen::Vector3d(1, 2, 3), 0.4);
   // Rotations compare entrywise.
