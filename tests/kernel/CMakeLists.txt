@@ -4,8 +4,10 @@
 #            AVX-512 kernels are compiled too and each is tested where the CPU runs it), with
 #            OpenMP when it is found: RTF_ENABLE_OPENMP with a 64-point threshold and 3
 #            threads, so that the public overloads take the parallel split with uneven chunks
-#   optimized the same at -O2, where g++ would fuse a multiply and an add into an FMA if
-#            the kernel let it (the test preset itself builds at -O0)
+#   optimized -O2, with -mavx2 -mfma on x86: where a compiler would contract a multiply and an
+#            add into an FMA if the kernel let it (g++ does so across statements at -O2,
+#            -ffp-contract=fast; the test preset builds at -O0, and without FMA in the baseline
+#            there is nothing to contract)
 #   portable RTF_DISABLE_SIMD: the plain C++ loop used on other CPUs, and no OpenMP
 #   avx2     -mavx2 -mfma: 256-bit tiles with fused multiply-add
 #   avx512   -mavx512f -mfma: 512-bit tiles, mask registers, permute-based deinterleave
@@ -42,28 +44,33 @@ endfunction()
 
 find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)
+  # Passive waiting: idle threads sleep instead of spinning, which beside other tests would only
+  # take their cores.
   rtf_add_kernel_test(native
     DEFINITIONS RTF_ENABLE_OPENMP RTF_PROJECTION_PARALLEL_POINTS=64
     LIBRARIES OpenMP::OpenMP_CXX
-    ENVIRONMENT OMP_NUM_THREADS=3)
+    ENVIRONMENT OMP_NUM_THREADS=3 OMP_WAIT_POLICY=PASSIVE)
 else()
   message(STATUS "rtf: OpenMP not found; the parallel projection path is tested serially only")
   rtf_add_kernel_test(native)
 endif()
-# The -O2 build checks that no FMA is contracted where the kernel keeps two roundings.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  rtf_add_kernel_test(optimized OPTIONS -O2)
-endif()
 rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
 # The avx2 and avx512 builds add the baseline compiled for those sets (the FMA in the scalar
-# lanes, the __AVX__ and __AVX512F__ code of simd.hpp).
+# lanes, the __AVX__ and __AVX512F__ code of simd.hpp). The optimized build checks that no
+# multiply and add are contracted into an FMA where the kernel keeps two roundings, so it needs
+# a baseline with FMA.
+set(_optimized_options -O2)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
   check_cxx_compiler_flag("-mavx2 -mfma" RTF_COMPILER_HAS_AVX2)
   if(RTF_COMPILER_HAS_AVX2)
     rtf_add_kernel_test(avx2 OPTIONS -mavx2 -mfma)
+    list(APPEND _optimized_options -mavx2 -mfma)
   endif()
   check_cxx_compiler_flag("-mavx512f -mfma" RTF_COMPILER_HAS_AVX512)
   if(RTF_COMPILER_HAS_AVX512)
     rtf_add_kernel_test(avx512 OPTIONS -mavx512f -mfma)
   endif()
+endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  rtf_add_kernel_test(optimized OPTIONS ${_optimized_options})
 endif()
