@@ -4,10 +4,9 @@
 #            AVX-512 kernels are compiled too and each is tested where the CPU runs it), with
 #            OpenMP when it is found: RTF_ENABLE_OPENMP with a 64-point threshold and 3
 #            threads, so that the public overloads take the parallel split with uneven chunks
-#   optimized -O2, with -mavx2 -mfma on x86: where a compiler would contract a multiply and an
-#            add into an FMA if the kernel let it (g++ does so across statements at -O2,
-#            -ffp-contract=fast; the test preset builds at -O0, and without FMA in the baseline
-#            there is nothing to contract)
+#   optimized g++ only, -O2 with -mavx2 -mfma on x86: where g++ would contract a multiply and
+#            an add into an FMA if the kernel let it (the test preset builds at -O0, and without
+#            FMA in the baseline there is nothing to contract)
 #   portable RTF_DISABLE_SIMD: the plain C++ loop used on other CPUs, and no OpenMP
 #   avx2     -mavx2 -mfma: 256-bit tiles with fused multiply-add
 #   avx512   -mavx512f -mfma: 512-bit tiles, mask registers, permute-based deinterleave
@@ -23,6 +22,8 @@ function(rtf_add_kernel_test variant)
   set(target rtf_kernel_tests_${variant})
   add_executable(${target} main.cpp projection_paths.cpp jacobian_paths.cpp $<TARGET_OBJECTS:rtf_catch_session>)
   target_link_libraries(${target} PRIVATE rtf_test_common ${arg_LIBRARIES})
+  # The files compile as one (RTF_UNITY_TESTS, tests/CMakeLists.txt): both instantiate the kernel.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${RTF_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0)
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT variant STREQUAL "native")
     target_compile_options(${target} PRIVATE -fno-sanitize=all)
   endif()
@@ -71,6 +72,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
     rtf_add_kernel_test(avx512 OPTIONS -mavx512f -mfma)
   endif()
 endif()
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+# Only g++ needs it: g++ contracts across statements, and only when optimizing
+# (-ffp-contract=fast); clang++ contracts within one expression at every level
+# (-ffp-contract=on), which its -O0 avx2 build compiles already.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   rtf_add_kernel_test(optimized OPTIONS ${_optimized_options})
 endif()

@@ -121,13 +121,13 @@ void check_layout(const rtf::detail::JacobianRows<S, Lens>& rows, const Scene<S>
   CHECK(untouched_changed == 0);
 }
 
-const std::size_t sizes[] = {0, 1, 2, 3, 7, 8, 9, 15, 16, 17, 33, 100, 1021};
+const std::size_t jacobian_sizes[] = {0, 1, 2, 3, 7, 8, 9, 15, 16, 17, 33, 100, 1021};
 
 template <class S, class MakeCamera>
 void check_every_jacobian_path(Random& random, MakeCamera make_camera) {
   for (const rtf::detail::simd::Isa isa : runnable_isas()) {
     const ProjectionPolicy policies[] = {{never, never, isa}, {never, 0, isa}};
-    for (std::size_t n : sizes) {
+    for (std::size_t n : jacobian_sizes) {
       const Scene<S> s = random_scene<S>(n, random);
       const auto camera = make_camera(s.camera);
       const auto reference = single_point_jacobians(camera, s);

@@ -101,7 +101,7 @@ void check_paths(const Rows& rows, const Scene<S>& s, const Reference<S>& refere
   CHECK(uv[2 * (offset + n)] == S(-7));
 }
 
-const std::size_t sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32, 33, 47, 100, 1021, 4099};
+const std::size_t projection_sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32, 33, 47, 100, 1021, 4099};
 
 }  // namespace
 
@@ -133,7 +133,7 @@ void check_every_path(Random& random, MakeCamera make_camera, const std::vector<
         {never, 0, isa},      // split across threads (one thread where OpenMP is off)
         {0, 0, isa},          // both
     };
-    for (std::size_t n : sizes) {
+    for (std::size_t n : projection_sizes) {
       const Scene<S> s = random_scene<S>(n, random);
       const auto camera = make_camera(s.camera);
       const Reference<S> reference = single_point_reference(camera, s);
