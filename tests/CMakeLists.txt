@@ -45,15 +45,18 @@ endif()
 # Catch templates, which an unoptimized build would otherwise compile again for every object.
 # The batches are as large as keeps a compiler run within about 2 GB (the property tests are
 # heavier per file).
-option(RTF_UNITY_TESTS "Compile the unit and property tests several files to a compiler run" ON)
+option(RTF_UNITY_TESTS "Compile the unit, property and kernel tests several files to a compiler run" ON)
 set(_batch_unit 8)
 set(_batch_property 3)
+# With Ninja, at most two such runs at a time (the pool rtf_test_batches): on a machine with
+# two cores Ninja runs three jobs, and three of these would need 6 GB.
+set_property(GLOBAL APPEND PROPERTY JOB_POOLS rtf_test_batches=2)
 foreach(_kind unit property)
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_kind}/*.cpp")
   add_executable(rtf_${_kind}_tests ${_sources})
   target_link_libraries(rtf_${_kind}_tests PRIVATE rtf_test_support)
   set_target_properties(rtf_${_kind}_tests PROPERTIES UNITY_BUILD ${RTF_UNITY_TESTS}
-                        UNITY_BUILD_BATCH_SIZE ${_batch_${_kind}})
+                        UNITY_BUILD_BATCH_SIZE ${_batch_${_kind}} JOB_POOL_COMPILE rtf_test_batches)
   catch_discover_tests(rtf_${_kind}_tests)
 endforeach()
 # The lecture's closed-form formulas live with the lecture walkthrough example.

@@ -23,7 +23,8 @@ function(rtf_add_kernel_test variant)
   add_executable(${target} main.cpp projection_paths.cpp jacobian_paths.cpp $<TARGET_OBJECTS:rtf_catch_session>)
   target_link_libraries(${target} PRIVATE rtf_test_common ${arg_LIBRARIES})
   # The files compile as one (RTF_UNITY_TESTS, tests/CMakeLists.txt): both instantiate the kernel.
-  set_target_properties(${target} PROPERTIES UNITY_BUILD ${RTF_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${RTF_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0
+                                             JOB_POOL_COMPILE rtf_test_batches)
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT variant STREQUAL "native")
     target_compile_options(${target} PRIVATE -fno-sanitize=all)
   endif()
