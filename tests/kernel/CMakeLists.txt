@@ -22,13 +22,9 @@ function(rtf_add_kernel_test variant)
   set(target rtf_kernel_tests_${variant})
   add_executable(${target} main.cpp projection_paths.cpp jacobian_paths.cpp $<TARGET_OBJECTS:rtf_catch_session>)
   target_link_libraries(${target} PRIVATE rtf_test_common ${arg_LIBRARIES})
-  # Unoptimized, the files compile as one (RTF_UNITY_TESTS, tests/CMakeLists.txt): both
-  # instantiate the kernel. At -O2 each file is the longest compilation of the build, and two
-  # outside the pool of unity batches start early, beside them, instead of ending the build alone.
-  if(NOT "-O2" IN_LIST arg_OPTIONS)
-    set_target_properties(${target} PROPERTIES UNITY_BUILD ${RTF_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0
-                                               JOB_POOL_COMPILE rtf_test_batches)
-  endif()
+  # The files compile as one (RTF_UNITY_TESTS, tests/CMakeLists.txt): both instantiate the kernel.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${RTF_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0
+                                             JOB_POOL_COMPILE rtf_test_batches)
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT variant STREQUAL "native")
     target_compile_options(${target} PRIVATE -fno-sanitize=all)
   endif()
