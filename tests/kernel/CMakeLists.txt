@@ -44,6 +44,27 @@ function(rtf_add_kernel_test variant)
   endforeach()
 endfunction()
 
+set(_x86 FALSE)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
+  set(_x86 TRUE)
+  check_cxx_compiler_flag("-mavx2 -mfma" RTF_COMPILER_HAS_AVX2)
+  check_cxx_compiler_flag("-mavx512f -mfma" RTF_COMPILER_HAS_AVX512)
+endif()
+
+# The optimized build checks that no multiply and add are contracted into an FMA where the
+# kernel keeps two roundings, so it needs a baseline with FMA. Only g++ needs it: g++ contracts
+# across statements, and only when optimizing (-ffp-contract=fast); clang++ contracts within one
+# expression at every level (-ffp-contract=on), which its -O0 avx2 build compiles already. It is
+# the longest compilation of the build, so it is declared before the other kernel builds: Ninja
+# starts the jobs of a pool (rtf_test_batches) in the order they are declared.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  if(_x86 AND RTF_COMPILER_HAS_AVX2)
+    rtf_add_kernel_test(optimized OPTIONS -O2 -mavx2 -mfma)
+  else()
+    rtf_add_kernel_test(optimized OPTIONS -O2)
+  endif()
+endif()
+
 find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)
   # Passive waiting: idle threads sleep instead of spinning, which beside other tests would only
@@ -58,24 +79,10 @@ else()
 endif()
 rtf_add_kernel_test(portable DEFINITIONS RTF_DISABLE_SIMD)
 # The avx2 and avx512 builds add the baseline compiled for those sets (the FMA in the scalar
-# lanes, the __AVX__ and __AVX512F__ code of simd.hpp). The optimized build checks that no
-# multiply and add are contracted into an FMA where the kernel keeps two roundings, so it needs
-# a baseline with FMA.
-set(_optimized_options -O2)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
-  check_cxx_compiler_flag("-mavx2 -mfma" RTF_COMPILER_HAS_AVX2)
-  if(RTF_COMPILER_HAS_AVX2)
-    rtf_add_kernel_test(avx2 OPTIONS -mavx2 -mfma)
-    list(APPEND _optimized_options -mavx2 -mfma)
-  endif()
-  check_cxx_compiler_flag("-mavx512f -mfma" RTF_COMPILER_HAS_AVX512)
-  if(RTF_COMPILER_HAS_AVX512)
-    rtf_add_kernel_test(avx512 OPTIONS -mavx512f -mfma)
-  endif()
+# lanes, the __AVX__ and __AVX512F__ code of simd.hpp).
+if(_x86 AND RTF_COMPILER_HAS_AVX2)
+  rtf_add_kernel_test(avx2 OPTIONS -mavx2 -mfma)
 endif()
-# Only g++ needs it: g++ contracts across statements, and only when optimizing
-# (-ffp-contract=fast); clang++ contracts within one expression at every level
-# (-ffp-contract=on), which its -O0 avx2 build compiles already.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  rtf_add_kernel_test(optimized OPTIONS ${_optimized_options})
+if(_x86 AND RTF_COMPILER_HAS_AVX512)
+  rtf_add_kernel_test(avx512 OPTIONS -mavx512f -mfma)
 endif()
