@@ -35,12 +35,18 @@ using Robot =
     rtf::FrameTree<rtf::Edge<World, Odom>, rtf::Edge<Odom, Base>, rtf::Edge<Base, Arm1>, rtf::Edge<Arm1, Arm2>,
                    rtf::Edge<Arm2, Tool>, rtf::Edge<Base, Camera>, rtf::Edge<Base, Lidar>, rtf::Edge<Lidar, Imu>>;
 
-// The same tree for the run-time walk: frame indices in Robot::frames order, each frame's
-// parent (-1 for the root).
-namespace frame_index {
-constexpr int world = 0, odom = 1, base = 2, arm1 = 3, arm2 = 4, lidar = 5, tool = 6, camera = 7, imu = 8;
-constexpr std::array<int, 9> parent_of = {-1, world, odom, base, arm1, base, arm2, base, lidar};
-}  // namespace frame_index
+// The same tree for the run-time walk: each frame's slot in the walk's arrays is its position in
+// Robot::frames, and parent_slot gives each slot's parent (no_parent for the root).
+template <class F, class... Frames>
+constexpr std::size_t position_in(rtf::detail::frame_list<Frames...>) {
+  return rtf::detail::index_of<F, Frames...>();
+}
+template <class F>
+constexpr std::size_t slot = position_in<F>(Robot::frames{});
+constexpr std::size_t no_parent = rtf::detail::no_index;
+// In Robot::frames order: World, Odom, Base, Arm1, Arm2, Lidar, Tool, Camera, Imu.
+constexpr std::array<std::size_t, 9> parent_slot = {no_parent,  slot<World>, slot<Odom>, slot<Base>, slot<Arm1>,
+                                                    slot<Base>, slot<Arm2>,  slot<Base>, slot<Lidar>};
 
 static_assert(
     std::is_same_v<Robot::frames, rtf::detail::frame_list<World, Odom, Base, Arm1, Arm2, Lidar, Tool, Camera, Imu>>);
@@ -65,26 +71,26 @@ struct Fixture {
   explicit Fixture(std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     for (auto& e : edge) e = random_isometry(rng);
-    edge[frame_index::world] = Eigen::Isometry3d::Identity();
-    tree.set(rtf::Transform<World, Odom>(edge[frame_index::odom]));
-    tree.set(rtf::Transform<Odom, Base>(edge[frame_index::base]));
-    tree.set(rtf::Transform<Base, Arm1>(edge[frame_index::arm1]));
-    tree.set(rtf::Transform<Arm1, Arm2>(edge[frame_index::arm2]));
-    tree.set(rtf::Transform<Arm2, Tool>(edge[frame_index::tool]));
-    tree.set(rtf::Transform<Base, Camera>(edge[frame_index::camera]));
-    tree.set(rtf::Transform<Base, Lidar>(edge[frame_index::lidar]));
-    tree.set(rtf::Transform<Lidar, Imu>(edge[frame_index::imu]));
-    for (int f = 0; f < 9; ++f) {
+    edge[slot<World>] = Eigen::Isometry3d::Identity();
+    tree.set(rtf::Transform<World, Odom>(edge[slot<Odom>]));
+    tree.set(rtf::Transform<Odom, Base>(edge[slot<Base>]));
+    tree.set(rtf::Transform<Base, Arm1>(edge[slot<Arm1>]));
+    tree.set(rtf::Transform<Arm1, Arm2>(edge[slot<Arm2>]));
+    tree.set(rtf::Transform<Arm2, Tool>(edge[slot<Tool>]));
+    tree.set(rtf::Transform<Base, Camera>(edge[slot<Camera>]));
+    tree.set(rtf::Transform<Base, Lidar>(edge[slot<Lidar>]));
+    tree.set(rtf::Transform<Lidar, Imu>(edge[slot<Imu>]));
+    for (std::size_t f = 0; f < 9; ++f) {
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      for (int g = f; g != -1; g = frame_index::parent_of[static_cast<std::size_t>(g)])
-        pose = edge[static_cast<std::size_t>(g)] * pose;
-      in_world[static_cast<std::size_t>(f)] = pose;
+      for (std::size_t g = f; g != no_parent; g = parent_slot[g]) pose = edge[g] * pose;
+      in_world[f] = pose;
     }
   }
 
   /// T_to_from by the run-time walk: (world <- to)^-1 (world <- from).
-  Eigen::Matrix4d expected(int to, int from) const {
-    return (in_world[static_cast<std::size_t>(to)].inverse() * in_world[static_cast<std::size_t>(from)]).matrix();
+  template <class To, class From>
+  Eigen::Matrix4d expected() const {
+    return (in_world[slot<To>].inverse() * in_world[slot<From>]).matrix();
   }
 };
 
@@ -107,35 +113,26 @@ TEST_CASE("frame tree: a lookup between a frame and itself is the identity") {
 
 TEST_CASE("frame tree: an edge reads back as set, and its reverse as the inverse") {
   const Fixture f(2);
-  CHECK(max_abs_diff(f.tree.get<Arm2, Tool>().matrix(), f.edge[frame_index::tool].matrix()) == 0.0);
-  CHECK(max_abs_diff(f.tree.get<Tool, Arm2>().matrix(), f.edge[frame_index::tool].inverse().matrix()) < 1e-15);
+  CHECK(max_abs_diff(f.tree.get<Arm2, Tool>().matrix(), f.edge[slot<Tool>].matrix()) == 0.0);
+  CHECK(max_abs_diff(f.tree.get<Tool, Arm2>().matrix(), f.edge[slot<Tool>].inverse().matrix()) < 1e-15);
 }
 
 TEST_CASE("frame tree: lookups up, down, across and through the root match the run-time walk") {
   for (std::uint64_t seed = 10; seed < 30; ++seed) {
     const Fixture f(seed);
     // Up the tree: a descendant into its ancestor.
-    CHECK(max_abs_diff(f.tree.get<World, Tool>().matrix(), f.expected(frame_index::world, frame_index::tool)) <
-          lookup_tolerance);
-    CHECK(max_abs_diff(f.tree.get<Base, Imu>().matrix(), f.expected(frame_index::base, frame_index::imu)) <
-          lookup_tolerance);
-    CHECK(max_abs_diff(f.tree.get<Odom, Arm2>().matrix(), f.expected(frame_index::odom, frame_index::arm2)) <
-          lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<World, Tool>().matrix(), f.expected<World, Tool>()) < lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Base, Imu>().matrix(), f.expected<Base, Imu>()) < lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Odom, Arm2>().matrix(), f.expected<Odom, Arm2>()) < lookup_tolerance);
     // Down the tree: an ancestor into its descendant.
-    CHECK(max_abs_diff(f.tree.get<Tool, World>().matrix(), f.expected(frame_index::tool, frame_index::world)) <
-          lookup_tolerance);
-    CHECK(max_abs_diff(f.tree.get<Imu, Odom>().matrix(), f.expected(frame_index::imu, frame_index::odom)) <
-          lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Tool, World>().matrix(), f.expected<Tool, World>()) < lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Imu, Odom>().matrix(), f.expected<Imu, Odom>()) < lookup_tolerance);
     // Across: through the nearest common ancestor (base for both).
-    CHECK(max_abs_diff(f.tree.get<Camera, Tool>().matrix(), f.expected(frame_index::camera, frame_index::tool)) <
-          lookup_tolerance);
-    CHECK(max_abs_diff(f.tree.get<Imu, Arm1>().matrix(), f.expected(frame_index::imu, frame_index::arm1)) <
-          lookup_tolerance);
-    CHECK(max_abs_diff(f.tree.get<Tool, Imu>().matrix(), f.expected(frame_index::tool, frame_index::imu)) <
-          lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Camera, Tool>().matrix(), f.expected<Camera, Tool>()) < lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Imu, Arm1>().matrix(), f.expected<Imu, Arm1>()) < lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Tool, Imu>().matrix(), f.expected<Tool, Imu>()) < lookup_tolerance);
     // Siblings.
-    CHECK(max_abs_diff(f.tree.get<Lidar, Camera>().matrix(), f.expected(frame_index::lidar, frame_index::camera)) <
-          lookup_tolerance);
+    CHECK(max_abs_diff(f.tree.get<Lidar, Camera>().matrix(), f.expected<Lidar, Camera>()) < lookup_tolerance);
   }
 }
 
@@ -154,29 +151,27 @@ TEST_CASE("frame tree: every pair of frames, both ways, chains and inverts consi
 
 TEST_CASE("frame tree: set takes an edge's transform either way round") {
   Fixture f(3);
-  const rtf::Transform<Camera, Base> camera_from_base(f.edge[frame_index::camera].inverse());
+  const rtf::Transform<Camera, Base> camera_from_base(f.edge[slot<Camera>].inverse());
   Robot by_inverse = f.tree;
   by_inverse.set(rtf::Transform<Base, Camera>());
   by_inverse.set(camera_from_base);
-  CHECK(max_abs_diff(by_inverse.get<Base, Camera>().matrix(), f.edge[frame_index::camera].matrix()) < 1e-15);
-  CHECK(max_abs_diff(by_inverse.get<Camera, Tool>().matrix(), f.expected(frame_index::camera, frame_index::tool)) <
-        lookup_tolerance);
+  CHECK(max_abs_diff(by_inverse.get<Base, Camera>().matrix(), f.edge[slot<Camera>].matrix()) < 1e-15);
+  CHECK(max_abs_diff(by_inverse.get<Camera, Tool>().matrix(), f.expected<Camera, Tool>()) < lookup_tolerance);
   // With the frames written out, set<A, B> takes a Transform<A, B>.
   Robot explicit_frames;
   explicit_frames.set<Camera, Base>(camera_from_base);
-  CHECK(max_abs_diff(explicit_frames.get<Base, Camera>().matrix(), f.edge[frame_index::camera].matrix()) < 1e-15);
+  CHECK(max_abs_diff(explicit_frames.get<Base, Camera>().matrix(), f.edge[slot<Camera>].matrix()) < 1e-15);
 }
 
 TEST_CASE("frame tree: set replaces one edge and leaves the others") {
   Fixture f(4);
   const Eigen::Matrix4d camera_before = f.tree.get<World, Camera>().matrix();
-  const rtf::Transform<Arm1, Arm2> moved =
-      rtf::Transform<Arm1, Arm2>(f.edge[frame_index::arm2]) * rtf::rot_z<Arm2>(0.3);
+  const rtf::Transform<Arm1, Arm2> moved = rtf::Transform<Arm1, Arm2>(f.edge[slot<Arm2>]) * rtf::rot_z<Arm2>(0.3);
   f.tree.set(moved);
   CHECK(f.tree.get<Arm1, Arm2>() == moved);
   CHECK(f.tree.get<World, Camera>().matrix() == camera_before);
   const Eigen::Matrix4d tool_in_base =
-      (f.edge[frame_index::arm1] * Eigen::Isometry3d(moved.matrix()) * f.edge[frame_index::tool]).matrix();
+      (f.edge[slot<Arm1>] * Eigen::Isometry3d(moved.matrix()) * f.edge[slot<Tool>]).matrix();
   CHECK(max_abs_diff(f.tree.get<Base, Tool>().matrix(), tool_in_base) < lookup_tolerance);
 }
 
@@ -213,10 +208,8 @@ TEST_CASE("frame tree: a tree declared in any edge order has the same lookups") 
   s.set(f.tree.get<Base, Camera>());
   s.set(f.tree.get<Base, Lidar>());
   s.set(f.tree.get<Lidar, Imu>());
-  CHECK(max_abs_diff(s.get<Camera, Imu>().matrix(), f.expected(frame_index::camera, frame_index::imu)) <
-        lookup_tolerance);
-  CHECK(max_abs_diff(s.get<World, Tool>().matrix(), f.expected(frame_index::world, frame_index::tool)) <
-        lookup_tolerance);
+  CHECK(max_abs_diff(s.get<Camera, Imu>().matrix(), f.expected<Camera, Imu>()) < lookup_tolerance);
+  CHECK(max_abs_diff(s.get<World, Tool>().matrix(), f.expected<World, Tool>()) < lookup_tolerance);
 }
 
 TEST_CASE("frame tree: a precomposed lookup is the composition of the path's edges, to the bit") {
@@ -241,9 +234,11 @@ TEST_CASE("frame tree: a precomposed lookup is the composition of the path's edg
   f.tree.set(moved);
   CHECK(f.tree.get<World, Tool>() == fold());
   CHECK(f.tree.get<World, Odom>() == odom_before);
-  CHECK(max_abs_diff(f.tree.get<World, Imu>().matrix(), (f.edge[frame_index::odom] * Eigen::Isometry3d(moved.matrix()) *
-                                                         f.edge[frame_index::lidar] * f.edge[frame_index::imu])
-                                                            .matrix()) < lookup_tolerance);
+  CHECK(
+      max_abs_diff(
+          f.tree.get<World, Imu>().matrix(),
+          (f.edge[slot<Odom>] * Eigen::Isometry3d(moved.matrix()) * f.edge[slot<Lidar>] * f.edge[slot<Imu>]).matrix()) <
+      lookup_tolerance);
   // And a copy keeps its precomposed poses.
   const Robot copy = f.tree;
   CHECK(copy.get<World, Tool>() == f.tree.get<World, Tool>());
@@ -261,7 +256,7 @@ TEST_CASE("frame tree: set(t1, t2, ...) sets several edges, each either way roun
   CHECK(at_once.get<World, Tool>() == one_by_one.get<World, Tool>());
   CHECK(at_once.get<Base, Tool>() == one_by_one.get<Base, Tool>());
   CHECK(at_once.get<Arm1, Base>() == arm1_inverse.inverse().inverse());
-  CHECK(max_abs_diff(at_once.get<Base, Arm1>().matrix(), f.edge[frame_index::arm1].matrix()) < 1e-15);
+  CHECK(max_abs_diff(at_once.get<Base, Arm1>().matrix(), f.edge[slot<Arm1>].matrix()) < 1e-15);
   // The edges not given keep their transforms (here the identity).
   CHECK(at_once.get<Odom, Base>().matrix() == Eigen::Matrix4d::Identity());
   CHECK(at_once.get<Base, Imu>().matrix() == Eigen::Matrix4d::Identity());
