@@ -89,3 +89,74 @@ TEST_CASE("frame tree: readers of a dynamic edge set by another thread see only 
   const auto last = tree.get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(updates * step_ns - step_ns / 2)));
   CHECK(last.is_approx(world_odom * edge_at(updates * step_ns - step_ns / 2), 1e-12));
 }
+
+namespace {
+
+RTF_FRAME(Arm);
+RTF_FRAME(Tool);
+
+using Chain = rtf::FrameTree<rtf::DynamicEdge<World, Odom>, rtf::DynamicEdge<Odom, Base>, rtf::DynamicEdge<Base, Arm>,
+                             rtf::Edge<Arm, Tool>>;
+
+/// The three dynamic edges at `ns`, each a screw at its own constant rates (so that the
+/// interpolation of two entries is exact), about and along different axes.
+rtf::Transform<World, Odom> world_odom_at(std::int64_t ns) {
+  const double t = static_cast<double>(ns) * 1e-9;
+  return (rtf::trans_y<World>(0.2 * t) * rtf::rot_x<World>(0.3 * t)).relabel<World, Odom>();
+}
+rtf::Transform<Base, Arm> base_arm_at(std::int64_t ns) {
+  const double t = static_cast<double>(ns) * 1e-9;
+  return (rtf::trans_z<Base>(-0.1 * t) * rtf::rot_y<Base>(0.7 * t)).relabel<Base, Arm>();
+}
+
+}  // namespace
+
+TEST_CASE("frame tree: readers of a chain of dynamic edges set by another thread see only consistent transforms") {
+  // A lookup through a chain reads its edges side by side and reads again any edge whose
+  // history changed under it: each edge must still come out as set or interpolated.
+  Chain chain(rtf::History{512, std::chrono::seconds(10)});
+  const rtf::Transform<Arm, Tool> arm_tool = (rtf::trans_x<Arm>(0.3) * rtf::rot_z<Arm>(0.4)).relabel<Arm, Tool>();
+  chain.set(arm_tool);
+  const rtf::TimePoint zero(std::chrono::nanoseconds(0));
+  chain.set(world_odom_at(0), zero);
+  chain.set(edge_at(0), zero);
+  chain.set(base_arm_at(0), zero);
+  std::atomic<bool> done{false};
+
+  const auto reader = [&](Reads& reads, std::int64_t offset_ns) {
+    while (!done.load(std::memory_order_relaxed)) {
+      const auto latest = chain.latest_common_time<World, Tool>();
+      if (!latest) continue;
+      const std::int64_t stamp = latest->time_since_epoch().count() - offset_ns;
+      const auto t = chain.try_get<World, Tool>(rtf::TimePoint(std::chrono::nanoseconds(stamp)));
+      if (!t) {
+        ++reads.evicted;
+        continue;
+      }
+      const rtf::Transform<World, Tool> expected =
+          world_odom_at(stamp) * edge_at(stamp) * base_arm_at(stamp) * arm_tool;
+      if (t->is_approx(expected, 1e-12)) {
+        ++reads.found;
+      } else {
+        ++reads.wrong;
+      }
+    }
+  };
+  Reads first, second;
+  std::thread a(reader, std::ref(first), step_ns / 3);
+  std::thread b(reader, std::ref(second), 5 * step_ns + step_ns / 5);
+  for (int i = 1; i <= updates; ++i) {
+    const std::int64_t ns = std::int64_t(i) * step_ns;
+    const rtf::TimePoint stamp{std::chrono::nanoseconds(ns)};
+    // The edges in turn, so that a reader often finds one of them a step ahead of the others.
+    CHECK(chain.set(world_odom_at(ns), stamp));
+    CHECK(chain.set(edge_at(ns), stamp));
+    CHECK(chain.set(base_arm_at(ns), stamp));
+  }
+  done = true;
+  a.join();
+  b.join();
+  CHECK(first.wrong == 0);
+  CHECK(second.wrong == 0);
+  CHECK(first.found + second.found > 100);
+}

@@ -21,6 +21,7 @@
 // composes a run of them as quaternions, as tf2 does.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -543,40 +544,53 @@ class FrameTree {
     return f;
   }
 
-  /// The pose of frame F in frame G at *stamp, every edge between them dynamic, composed as
-  /// quaternions (as tf2 does) and made a matrix once.
+  /// The frames of the dynamic run from G down to F: the child of G first, F last.
+  template <std::size_t G, std::size_t F>
+  static constexpr auto run_frames() noexcept {
+    std::array<std::size_t, shape.depth(F) - shape.depth(G)> run{};
+    std::size_t f = F;
+    for (std::size_t k = run.size(); k-- > 0; f = parents[f]) run[k] = f;
+    return run;
+  }
+
+  /// The pose of frame F in frame G at *stamp, every edge between them dynamic: the edges
+  /// interpolated side by side, a lane each, then composed as quaternions from G down (as tf2
+  /// accumulates a path) and made a matrix once.
   template <std::size_t G, std::size_t F>
   Transform<frame_at<G>, frame_at<F>, scalar_type> dynamic_run(const std::int64_t* stamp,
                                                                detail::TreeMiss* miss) const noexcept {
-    detail::Pose<scalar_type> pose = dynamic_pose<G, F>(stamp, miss);
-    if constexpr (parents[F] != G) {
-      using std::sqrt;
-      const scalar_type norm =
-          sqrt(pose.q[0] * pose.q[0] + pose.q[1] * pose.q[1] + pose.q[2] * pose.q[2] + pose.q[3] * pose.q[3]);
-      for (scalar_type& c : pose.q) c /= norm;
-    }
-    const Eigen::Quaternion<scalar_type> q(pose.q[0], pose.q[1], pose.q[2], pose.q[3]);
+    constexpr auto run = run_frames<G, F>();
+    constexpr std::size_t lanes = detail::interpolation_lanes<scalar_type>(run.size());
+    detail::InterpolationLanes<scalar_type, lanes> entries;
+    bracket_run<G, F>(*stamp, entries, miss, std::make_index_sequence<run.size()>());
+    detail::LaneArray<scalar_type, lanes> q[4], d[3];
+    detail::interpolate_lanes(entries, q, d);
+    const auto edge = [&](std::size_t k) -> detail::Pose<scalar_type> {
+      return {{q[0][k], q[1][k], q[2][k], q[3][k]}, {d[0][k], d[1][k], d[2][k]}};
+    };
+    detail::Pose<scalar_type> pose = edge(0);
+    for (std::size_t k = 1; k < run.size(); ++k) pose = detail::compose_poses(pose, edge(k));
+    if (run.size() > 1 || entries.elapsed[0] != 0.0) detail::normalize(pose);  // an entry alone is as it was set
+    const Eigen::Quaternion<scalar_type> rotation(pose.q[0], pose.q[1], pose.q[2], pose.q[3]);
     return Transform<frame_at<G>, frame_at<F>, scalar_type>(
-        detail::trusted, detail::matrix_from_unit_quaternion(q),
+        detail::trusted, detail::matrix_from_unit_quaternion(rotation),
         Eigen::Matrix<scalar_type, 3, 1>(pose.d[0], pose.d[1], pose.d[2]));
   }
-  template <std::size_t G, std::size_t F>
-  detail::Pose<scalar_type> dynamic_pose(const std::int64_t* stamp, detail::TreeMiss* miss) const noexcept {
-    if constexpr (parents[F] == G) {
-      return edge_pose<F>(stamp, miss);
-    } else {
-      return detail::compose_poses(dynamic_pose<G, parents[F]>(stamp, miss), edge_pose<F>(stamp, miss));
-    }
-  }
 
-  /// The pose of the dynamic edge into frame F at *stamp; a miss is recorded in *miss (the
-  /// first one) and the edge stands in as the identity.
-  template <std::size_t F>
-  detail::Pose<scalar_type> edge_pose(const std::int64_t* stamp, detail::TreeMiss* miss) const noexcept {
-    constexpr std::size_t e = edge_of[F];
-    using E = edge_at<e>;
-    detail::Pose<scalar_type> pose{{1, 0, 0, 0}, {0, 0, 0}};
-    const detail::HistoryMiss found = std::get<e>(edges_).at(*stamp, pose);
+  /// Lane K of `entries` from the edge into the K-th frame of the run from G down to F, for
+  /// each K; the first of them (in that order) without a transform at the stamp is recorded in
+  /// *miss, and its lane stays the identity.
+  template <std::size_t G, std::size_t F, class Lanes, std::size_t... K>
+  void bracket_run(std::int64_t stamp, Lanes& entries, detail::TreeMiss* miss,
+                   std::index_sequence<K...>) const noexcept {
+    constexpr auto run = run_frames<G, F>();
+    const detail::TransformHistory<scalar_type>* const histories[] = {&std::get<edge_of[run[K]]>(edges_)...};
+    detail::HistoryMiss found[sizeof...(K)];
+    detail::TransformHistory<scalar_type>::bracket_all(histories, stamp, entries, found);
+    (record_miss<edge_at<edge_of[run[K]]>>(found[K], miss), ...);
+  }
+  template <class E>
+  static void record_miss(const detail::HistoryMiss& found, detail::TreeMiss* miss) noexcept {
     if (found.reason != detail::HistoryMiss::Reason::none && !miss->missed) {
       *miss = {true,
                found.reason == detail::HistoryMiss::Reason::empty,
@@ -585,7 +599,6 @@ class FrameTree {
                found.oldest,
                found.newest};
     }
-    return pose;
   }
 
   /// The latest stamp every dynamic edge on the path between To and From has (nullopt: none

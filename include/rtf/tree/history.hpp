@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "rtf/detail/attributes.hpp"
 #include "rtf/detail/quaternion.hpp"
 #include "rtf/time.hpp"
 
@@ -74,6 +75,64 @@ Pose<Scalar> compose_poses(const Pose<Scalar>& a, const Pose<Scalar>& b) noexcep
   return out;
 }
 
+/// p with its quaternion scaled to unit length.
+template <class Scalar>
+void normalize(Pose<Scalar>& p) noexcept {
+  using std::sqrt;
+  const Scalar norm = sqrt(p.q[0] * p.q[0] + p.q[1] * p.q[1] + p.q[2] * p.q[2] + p.q[3] * p.q[3]);
+  for (Scalar& c : p.q) c /= norm;
+}
+
+/// The lanes a run of n dynamic edges is interpolated in, one edge a lane: one for a single
+/// edge; otherwise n rounded up to a multiple of one 256-bit vector's lanes (four doubles,
+/// eight floats), so that every loop over the lanes fills whole vectors.
+template <class Scalar>
+constexpr std::size_t interpolation_lanes(std::size_t edges) noexcept {
+  constexpr std::size_t width = 32 / sizeof(Scalar);
+  return edges <= 1 ? 1 : (edges + width - 1) / width * width;
+}
+
+/// One value per lane, aligned for the vector registers a loop over the lanes runs in.
+template <class Scalar, std::size_t Lanes>
+struct LaneArray {
+  alignas(Lanes * sizeof(Scalar) >= 32 ? 32 : alignof(Scalar)) Scalar lane[Lanes];
+  Scalar& operator[](std::size_t k) noexcept { return lane[k]; }
+  const Scalar& operator[](std::size_t k) const noexcept { return lane[k]; }
+};
+
+/// The entries around a stamp of several dynamic edges, one edge a lane, structure of arrays:
+/// component c of lane k's entry at or before the stamp is a[c][k] and of the entry after it
+/// b[c][k] (q0..q3 the unit quaternion (w, x, y, z), then the translation d0..d2), taken
+/// elapsed[k] / span[k] of the way from a to b. A lane whose stamp is an entry's (and a lane
+/// left unfilled, the identity) has b = a and elapsed 0: it is that entry, as it was set.
+template <class Scalar, std::size_t Lanes>
+struct InterpolationLanes {
+  LaneArray<Scalar, Lanes> a[7];
+  LaneArray<Scalar, Lanes> b[7];
+  LaneArray<double, Lanes> elapsed;
+  LaneArray<double, Lanes> span;
+
+  InterpolationLanes() noexcept {
+    for (std::size_t k = 0; k < Lanes; ++k) reset(k);
+  }
+  /// Makes lane k the identity.
+  void reset(std::size_t k) noexcept {
+    for (std::size_t c = 0; c < 7; ++c) a[c][k] = b[c][k] = Scalar(c == 0 ? 1 : 0);
+    at_entry(k);
+  }
+  /// Makes lane k its entry a, as it was set.
+  void at_entry(std::size_t k) noexcept {
+    for (std::size_t c = 0; c < 7; ++c) b[c][k] = a[c][k];
+    elapsed[k] = 0;
+    span[k] = 1;
+  }
+  /// Lane k is `from_a` nanoseconds past entry a, of the `a_to_b` from a to b.
+  void between(std::size_t k, double from_a, double a_to_b) noexcept {
+    elapsed[k] = from_a;
+    span[k] = a_to_b;
+  }
+};
+
 /// The weights of the two ends in a spherical linear interpolation at fraction t in [0, 1],
 /// sin((1 - t) theta) / sin(theta) and sin(t theta) / sin(theta), from y = cos(theta) - 1 by
 /// Eberly's series (A Fast and Accurate Algorithm for Computing SLERP, Journal of Graphics,
@@ -81,72 +140,131 @@ Pose<Scalar> compose_poses(const Pose<Scalar>& a, const Pose<Scalar>& b) noexcep
 /// a_0 = u and a_i = a_(i-1) (u^2 - i^2) / (i (2 i + 1)). For theta <= 0.59 (y >= -0.17),
 /// fourteen terms are within a few ulp of the sines (tests/unit/frame_tree.cpp checks them
 /// against long double), at a fraction of their cost. |a_i / a_(i-1)| < 1/2 for u in [0, 1],
-/// so each term is less than |y| / 2 of the one before, and the sums stop once both terms
-/// are below 2^-56 of their sums: the rest is then below 2^-58 of each, beneath its rounding.
-/// Between entries a few milliseconds apart theta is small and three or four terms do.
+/// so each term is less than |y| / 2 of the one before, and a lane's sums stop once both its
+/// terms are below 2^-56 of their sums: the rest is then below 2^-58 of each, beneath its
+/// rounding. Between entries a few milliseconds apart theta is small and three or four terms
+/// do. The lanes are computed side by side, each stopping at its own term (a lane that has
+/// stopped adds zeros), so a lane's weights do not depend on the other lanes. Every loop over
+/// the lanes is branch-free, so that it runs as vector instructions.
 inline constexpr double slerp_series_limit = -0.17;
-template <class Scalar>
-void slerp_weights_series(Scalar t, Scalar y, Scalar& near_weight, Scalar& far_weight) noexcept {
+template <class Scalar, std::size_t Lanes>
+RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, const LaneArray<Scalar, Lanes>& y,
+                                            LaneArray<Scalar, Lanes>& near_weight,
+                                            LaneArray<Scalar, Lanes>& far_weight) noexcept {
   using std::abs;
   // 1 / (i (2 i + 1)) for i = 1..14, rounded once (a multiplication instead of a division per term).
   constexpr double reciprocal[14] = {1.0 / 3,   1.0 / 10,  1.0 / 21,  1.0 / 36,  1.0 / 55,  1.0 / 78,  1.0 / 105,
                                      1.0 / 136, 1.0 / 171, 1.0 / 210, 1.0 / 253, 1.0 / 300, 1.0 / 351, 1.0 / 406};
   const Scalar negligible = std::numeric_limits<Scalar>::epsilon() / Scalar(16);
-  const Scalar s = Scalar(1) - t;
-  const Scalar s2 = s * s, t2 = t * t;
-  Scalar a_near = s, a_far = t, power = Scalar(1);
-  near_weight = s;
-  far_weight = t;
+  LaneArray<Scalar, Lanes> s2, t2, a_near, a_far, power, adding;
+  for (std::size_t k = 0; k < Lanes; ++k) {
+    const Scalar s = Scalar(1) - t[k];
+    s2[k] = s * s;
+    t2[k] = t[k] * t[k];
+    a_near[k] = near_weight[k] = s;
+    a_far[k] = far_weight[k] = t[k];
+    power[k] = Scalar(1);
+    adding[k] = Scalar(1);  // 1 while the lane's terms count, 0 once they are negligible
+  }
   for (int i = 1; i <= 14; ++i) {
     const Scalar i2 = Scalar(i * i), r = Scalar(reciprocal[i - 1]);
-    a_near *= (s2 - i2) * r;
-    a_far *= (t2 - i2) * r;
-    power *= y;
-    const Scalar near_term = a_near * power, far_term = a_far * power;
-    near_weight += near_term;
-    far_weight += far_term;
-    if (abs(near_term) <= negligible * abs(near_weight) && abs(far_term) <= negligible * abs(far_weight)) break;
+    Scalar still_adding = 0;
+    for (std::size_t k = 0; k < Lanes; ++k) {
+      a_near[k] *= (s2[k] - i2) * r;
+      a_far[k] *= (t2[k] - i2) * r;
+      power[k] *= y[k];
+      const Scalar near_term = a_near[k] * power[k] * adding[k], far_term = a_far[k] * power[k] * adding[k];
+      near_weight[k] += near_term;
+      far_weight[k] += far_term;
+      const bool near_done = abs(near_term) <= negligible * abs(near_weight[k]);
+      const bool far_done = abs(far_term) <= negligible * abs(far_weight[k]);
+      adding[k] = near_done && far_done ? Scalar(0) : adding[k];
+      still_adding += adding[k];
+    }
+    if (still_adding == Scalar(0)) break;
   }
 }
 
-/// Spherical linear interpolation of unit quaternions along the shorter arc, and linear
-/// interpolation of the translations, at fraction t of the way from a to b. The angle theta
-/// between the quaternions comes from |a - b|^2 = 2 - 2 cos(theta) (accurate also where acos
-/// of their dot product is not: nearly equal rotations, the usual case between consecutive
-/// stamps); up to 0.59 the weights are the series above, beyond it the sines.
+/// The weights of one interpolation (one lane of the above).
 template <class Scalar>
-Pose<Scalar> interpolate_poses(const Pose<Scalar>& a, const Pose<Scalar>& b, double t) noexcept {
+void slerp_weights_series(Scalar t, Scalar y, Scalar& near_weight, Scalar& far_weight) noexcept {
+  LaneArray<Scalar, 1> near_lane, far_lane;
+  slerp_weights_series(LaneArray<Scalar, 1>{{t}}, LaneArray<Scalar, 1>{{y}}, near_lane, far_lane);
+  near_weight = near_lane[0];
+  far_weight = far_lane[0];
+}
+
+/// Spherical linear interpolation of unit quaternions along the shorter arc, and linear
+/// interpolation of the translations, lane by lane (the lanes side by side: the edges of a
+/// path are independent until they are composed). The angle theta between the quaternions
+/// comes from |a - b|^2 = 2 - 2 cos(theta) (accurate also where acos of their dot product is
+/// not: nearly equal rotations, the usual case between consecutive stamps); up to 0.59 the
+/// weights are the series above, beyond it the sines. Lane k of q and d is the result, its
+/// quaternion of unit length to rounding and not normalized: a path of edges is normalized
+/// once, after they are composed (a square root per lane would keep the lanes from running as
+/// vectors: std::sqrt sets errno).
+template <class Scalar, std::size_t Lanes>
+RTF_ALWAYS_INLINE void interpolate_lanes(const InterpolationLanes<Scalar, Lanes>& in, LaneArray<Scalar, Lanes> (&q)[4],
+                                         LaneArray<Scalar, Lanes> (&d)[3]) noexcept {
   using std::atan2;
   using std::sin;
   using std::sqrt;
-  Scalar qb[4] = {b.q[0], b.q[1], b.q[2], b.q[3]};
-  if (a.q[0] * qb[0] + a.q[1] * qb[1] + a.q[2] * qb[2] + a.q[3] * qb[3] < Scalar(0)) {
-    for (Scalar& c : qb) c = -c;
+  LaneArray<Scalar, Lanes> t, dot, difference, y, wa, wb, b[4];
+  for (std::size_t k = 0; k < Lanes; ++k) {
+    t[k] = static_cast<Scalar>(in.elapsed[k] / in.span[k]);
+    dot[k] = in.a[0][k] * in.b[0][k] + in.a[1][k] * in.b[1][k] + in.a[2][k] * in.b[2][k] + in.a[3][k] * in.b[3][k];
+    difference[k] = 0;
   }
-  Scalar difference = 0;
-  for (int i = 0; i < 4; ++i) difference += (a.q[i] - qb[i]) * (a.q[i] - qb[i]);
-  const Scalar y = -difference / Scalar(2);  // cos(theta) - 1
-  const Scalar ts = static_cast<Scalar>(t);
-  Scalar wa, wb;
-  if (y >= Scalar(slerp_series_limit)) {
-    slerp_weights_series(ts, y, wa, wb);
-  } else {
-    Scalar sum = 0;
-    for (int i = 0; i < 4; ++i) sum += (a.q[i] + qb[i]) * (a.q[i] + qb[i]);
-    const Scalar theta = Scalar(2) * atan2(sqrt(difference), sqrt(sum));
-    const Scalar s = sin(theta);
-    wa = sin((Scalar(1) - ts) * theta) / s;
-    wb = sin(ts * theta) / s;
+  for (std::size_t c = 0; c < 4; ++c) {
+    for (std::size_t k = 0; k < Lanes; ++k) {
+      b[c][k] = dot[k] < Scalar(0) ? -in.b[c][k] : in.b[c][k];  // the shorter arc
+      difference[k] += (in.a[c][k] - b[c][k]) * (in.a[c][k] - b[c][k]);
+    }
   }
-  Pose<Scalar> out;
-  Scalar norm = 0;
-  for (int i = 0; i < 4; ++i) {
-    out.q[i] = wa * a.q[i] + wb * qb[i];
-    norm += out.q[i] * out.q[i];
+  bool beyond_series = false;
+  for (std::size_t k = 0; k < Lanes; ++k) {
+    y[k] = -difference[k] / Scalar(2);  // cos(theta) - 1
+    beyond_series |= !(y[k] >= Scalar(slerp_series_limit));
   }
-  const Scalar inverse_norm = Scalar(1) / sqrt(norm);
-  for (Scalar& c : out.q) c *= inverse_norm;
-  for (int i = 0; i < 3; ++i) out.d[i] = a.d[i] + ts * (b.d[i] - a.d[i]);
+  slerp_weights_series(t, y, wa, wb);
+  if (beyond_series) {
+    for (std::size_t k = 0; k < Lanes; ++k) {
+      if (y[k] >= Scalar(slerp_series_limit)) continue;
+      Scalar sum = 0;
+      for (std::size_t c = 0; c < 4; ++c) sum += (in.a[c][k] + b[c][k]) * (in.a[c][k] + b[c][k]);
+      const Scalar theta = Scalar(2) * atan2(sqrt(difference[k]), sqrt(sum));
+      const Scalar s = sin(theta);
+      wa[k] = sin((Scalar(1) - t[k]) * theta) / s;
+      wb[k] = sin(t[k] * theta) / s;
+    }
+  }
+  // A lane at an entry's stamp (b = a, t = 0, so weights 1 and 0) is that entry, as it was set.
+  for (std::size_t c = 0; c < 4; ++c) {
+    for (std::size_t k = 0; k < Lanes; ++k) q[c][k] = wa[k] * in.a[c][k] + wb[k] * b[c][k];
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t k = 0; k < Lanes; ++k) d[c][k] = in.a[4 + c][k] + t[k] * (in.b[4 + c][k] - in.a[4 + c][k]);
+  }
+}
+
+/// The interpolation of one pair of poses at fraction t of the way from a to b (one lane of
+/// the above).
+template <class Scalar>
+Pose<Scalar> interpolate_poses(const Pose<Scalar>& a, const Pose<Scalar>& b, double t) noexcept {
+  InterpolationLanes<Scalar, 1> in;
+  for (std::size_t c = 0; c < 4; ++c) {
+    in.a[c][0] = a.q[c];
+    in.b[c][0] = b.q[c];
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    in.a[4 + c][0] = a.d[c];
+    in.b[4 + c][0] = b.d[c];
+  }
+  in.elapsed[0] = t;
+  LaneArray<Scalar, 1> q[4], d[3];
+  interpolate_lanes(in, q, d);
+  Pose<Scalar> out{{q[0][0], q[1][0], q[2][0], q[3][0]}, {d[0][0], d[1][0], d[2][0]}};
+  if (t != 0.0) normalize(out);
   return out;
 }
 
@@ -225,11 +343,13 @@ class TransformHistory {
     return true;
   }
 
-  /// The pose at `stamp` into `pose`: an entry of that stamp, or the interpolation between
-  /// the two entries around it. Otherwise `pose` is left as it is and the miss says why.
-  HistoryMiss at(std::int64_t stamp, Pose<Scalar>& pose) const noexcept {
+  /// Lane `lane` of `lanes` from the entries around `stamp`: the entry of that stamp, or the
+  /// two entries around it and how far between them the stamp is. Otherwise the lane is left
+  /// as it is and the miss says why.
+  template <std::size_t Lanes>
+  HistoryMiss bracket(std::int64_t stamp, InterpolationLanes<Scalar, Lanes>& lanes, std::size_t lane) const noexcept {
     HistoryMiss miss;
-    StampedPose<Scalar> before{}, after{};
+    std::int64_t before = 0, after = 0;
     bool exact = false;
     read_consistently([&](const Window& entries, std::size_t size) {
       miss.reason = HistoryMiss::Reason::none;
@@ -245,20 +365,81 @@ class TransformHistory {
         miss.reason = HistoryMiss::Reason::after;
       } else {
         const std::size_t i = last_at_or_before(entries, size, stamp, miss.oldest, miss.newest);
-        before = load(entries[i]);
-        exact = before.stamp == stamp || i + 1 == size;
-        if (!exact) after = load(entries[i + 1]);
+        before = load(entries[i], lanes.a, lane);
+        exact = before == stamp || i + 1 == size;
+        if (!exact) after = load(entries[i + 1], lanes.b, lane);
       }
     });
     if (miss.reason == HistoryMiss::Reason::none) {
-      if (exact || after.stamp <= before.stamp) {
-        pose = before.pose;
+      if (exact || after <= before) {
+        lanes.at_entry(lane);
       } else {
-        const double t = elapsed(before.stamp, stamp) / elapsed(before.stamp, after.stamp);
-        pose = interpolate_poses(before.pose, after.pose, t);
+        lanes.between(lane, elapsed(before, stamp), elapsed(before, after));
       }
     }
     return miss;
+  }
+
+  /// Lanes 0..N-1 of `lanes` from histories[0..N-1] at `stamp`, as bracket() fills each, and
+  /// misses[k] as it returns for history k. The histories are read side by side, a step of all
+  /// of them at a time (the seqlock's counter and the ring, its ends, the guessed bracket, its
+  /// entries, the counter again): each history's read is a chain of dependent loads and a
+  /// division, and read one after another (bracket() in turn) each chain waited for the one
+  /// before; side by side they overlap (BENCH.md, Frame trees). This covers the usual case, a
+  /// stamp strictly inside a history that no write changed meanwhile, whose interpolation
+  /// search finds the bracket at its first guess; any other history is read again by
+  /// bracket(), which handles every case.
+  template <std::size_t N, std::size_t Lanes>
+  static void bracket_all(const TransformHistory* const (&histories)[N], std::int64_t stamp,
+                          InterpolationLanes<Scalar, Lanes>& lanes, HistoryMiss (&misses)[N]) noexcept {
+    const State* states[N];
+    std::uint64_t sequence[N];
+    Window entries[N];
+    std::size_t last[N];  // size - 1
+    bool found[N];
+    for (std::size_t k = 0; k < N; ++k) states[k] = histories[k]->state_;
+    for (std::size_t k = 0; k < N; ++k) {
+      const State& state = *states[k];
+      sequence[k] = state.sequence.load(std::memory_order_acquire);
+      const std::size_t size = state.size.load(std::memory_order_acquire);
+      entries[k] = Window{state.slots.data(), state.capacity, state.begin.load(std::memory_order_acquire)};
+      // (bitwise & and |: one branch for the usual case rather than one per condition)
+      found[k] = ((sequence[k] & 1) == 0) & (size >= 2) & (size <= entries[k].capacity) &
+                 (entries[k].begin < entries[k].capacity);
+      if (!found[k]) entries[k].begin = 0;  // the steps below read slots 0 and 1, unused
+      last[k] = found[k] ? size - 1 : 0;
+    }
+    std::size_t guess[N];
+    for (std::size_t k = 0; k < N; ++k) {
+      const std::int64_t oldest = entries[k].stamp(0), newest = entries[k].stamp(last[k]);
+      // The first guess of last_at_or_before, in proportion to the time.
+      const double scaled = elapsed(oldest, stamp) / elapsed(oldest, newest) * static_cast<double>(last[k]);
+      guess[k] = ((scaled >= 0.0) & (scaled < static_cast<double>(last[k]))) ? static_cast<std::size_t>(scaled) : 0;
+      found[k] = found[k] & (oldest <= stamp) & (stamp < newest);
+    }
+    std::int64_t before[N], after[N];
+    for (std::size_t k = 0; k < N; ++k) {
+      before[k] = entries[k].stamp(guess[k]);
+      after[k] = entries[k].stamp(guess[k] + 1 <= last[k] ? guess[k] + 1 : last[k]);
+      found[k] = found[k] & (before[k] <= stamp) & (stamp < after[k]);
+    }
+    for (std::size_t k = 0; k < N; ++k) {
+      load(entries[k][guess[k]], lanes.a, k);
+      if (before[k] == stamp) {
+        lanes.at_entry(k);
+      } else {
+        load(entries[k][guess[k] + 1 <= last[k] ? guess[k] + 1 : last[k]], lanes.b, k);
+        lanes.between(k, elapsed(before[k], stamp), elapsed(before[k], after[k]));
+      }
+    }
+    for (std::size_t k = 0; k < N; ++k) {
+      if (found[k] && states[k]->sequence.load(std::memory_order_relaxed) == sequence[k]) {
+        misses[k] = HistoryMiss{};
+      } else {
+        lanes.reset(k);  // what was loaded above is not used
+        misses[k] = histories[k]->bracket(stamp, lanes, k);
+      }
+    }
   }
 
   /// The newest stamp, if any entry.
@@ -378,6 +559,12 @@ class TransformHistory {
     return p;
   }
   static void copy(const Slot& from, Slot& to) noexcept { store(to, load(from)); }
+  /// Loads a slot into lane `lane` of the components `to`; returns its stamp.
+  template <class Lane>
+  RTF_ALWAYS_INLINE static std::int64_t load(const Slot& slot, Lane (&to)[7], std::size_t lane) noexcept {
+    for (std::size_t c = 0; c < 7; ++c) to[c][lane] = slot.value[c].load(std::memory_order_acquire);
+    return slot.stamp.load(std::memory_order_acquire);
+  }
 
   /// Everything a history holds, behind one pointer, so that the history (and a FrameTree
   /// holding it) can be moved (not while other threads use it).
