@@ -48,10 +48,12 @@ Reference<S> single_point_reference(const rtf::Camera<Camera, World, Model>& cam
 // Runs one layout under one policy with outputs starting `offset` scalars past a cache
 // line (so that the streaming prologue meets every misalignment) and v a further
 // `v_shift` scalars along (so that u and v are aligned differently, as two std::vectors
-// usually are), and compares every pixel with the reference bits.
+// usually are), v at u's offset in a 4 KiB page or half a page away (two large std::vectors
+// are at the same offset: the kernel then streams v later), and compares every pixel with
+// the reference bits.
 template <class Rows, class S>
 void check_paths(const Rows& rows, const Scene<S>& s, const Reference<S>& reference, const ProjectionPolicy& policy,
-                 std::size_t offset, std::size_t v_shift) {
+                 std::size_t offset, std::size_t v_shift, bool v_half_a_page_away) {
   const std::size_t n = s.size();
   const std::vector<S>& ru = reference.u;
   const std::vector<S>& rv = reference.v;
@@ -63,20 +65,24 @@ void check_paths(const Rows& rows, const Scene<S>& s, const Reference<S>& refere
     xyz[3 * (offset + i) + 1] = s.y[i];
     xyz[3 * (offset + i) + 2] = s.z[i];
   }
-  // u at a cache line + offset, v at a later cache line + offset + v_shift, -7 around both.
-  constexpr std::size_t line = 64 / sizeof(S);
-  const std::size_t stride = (n + offset + v_shift + 2 * line) / line * line;
+  // u at a cache line + offset, v at u's offset in a later page (or half a page on) +
+  // v_shift, -7 around both.
+  constexpr std::size_t line = 64 / sizeof(S), page = rtf::detail::page_bytes / sizeof(S);
+  const std::size_t stride =
+      (n + offset + v_shift + 2 * line + page - 1) / page * page + (v_half_a_page_away ? page / 2 : 0);
   std::vector<S> outputs(2 * stride + 2 * line, S(-7));
   const std::size_t to_line = rtf::detail::points_until_aligned(outputs.data(), 1, 64);
   REQUIRE(to_line != never);
   S* const u = outputs.data() + to_line + offset;
   S* const v = outputs.data() + to_line + stride + offset + v_shift;
+  REQUIRE(rtf::detail::near_in_page(u, v) == !v_half_a_page_away);
   std::vector<S> uv(2 * (n + offset) + 1, S(-7));
   const std::size_t soa_valid = rtf::detail::project_soa(rows, s.x.data(), s.y.data(), s.z.data(), n, u, v, policy);
   const std::size_t interleaved_valid =
       rtf::detail::project_interleaved(rows, xyz.data() + 3 * offset, n, uv.data() + 2 * offset, policy);
 
-  CAPTURE(n, offset, v_shift, policy.stream_above_bytes, policy.parallel_above_points, static_cast<int>(policy.isa));
+  CAPTURE(n, offset, v_shift, v_half_a_page_away, policy.stream_above_bytes, policy.parallel_above_points,
+          static_cast<int>(policy.isa));
   CHECK(soa_valid == reference_valid);
   CHECK(interleaved_valid == reference_valid);
   std::size_t mismatches = 0;
@@ -105,21 +111,25 @@ const std::size_t projection_sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32,
 
 }  // namespace
 
-// Output misalignments (offset past a cache line, v's further shift): every one for the
-// pinhole camera, two for each lens. The stores (prologue, streaming, tails) are the same walk
-// whatever the model computes per lane, so the pinhole tests each misalignment once and a lens
-// needs only an aligned and a misaligned pair to show its lanes reach every store.
+// Output misalignments (offset past a cache line, v's further shift, v half a page from u's
+// offset in a page or not): every one for the pinhole camera, two for each lens. The stores
+// (prologue, streaming, tails) are the same walk whatever the model computes per lane, so the
+// pinhole tests each misalignment once and a lens needs only an aligned and a misaligned pair
+// to show its lanes reach every store. Half a page away matters only where u and v are
+// aligned alike (v_shift 0): v is then streamed as the tiles write it, not later.
 struct Misalignment {
   std::size_t offset, v_shift;
+  bool v_half_a_page_away;
 };
 std::vector<Misalignment> every_misalignment() {
   std::vector<Misalignment> all;
   for (std::size_t offset : {0u, 1u, 2u, 3u, 5u}) {
-    for (std::size_t v_shift : {0u, 1u, 6u, 13u}) all.push_back({offset, v_shift});
+    for (std::size_t v_shift : {0u, 1u, 6u, 13u}) all.push_back({offset, v_shift, false});
+    all.push_back({offset, 0, true});
   }
   return all;
 }
-const std::vector<Misalignment> lens_misalignments = {{0, 0}, {3, 13}};
+const std::vector<Misalignment> lens_misalignments = {{0, 0, false}, {3, 13, false}};
 
 // Every path of every kernel this CPU runs, for the camera `make_camera` makes of a scene's,
 // with the outputs at each of `misalignments`.
@@ -139,7 +149,7 @@ void check_every_path(Random& random, MakeCamera make_camera, const std::vector<
       const Reference<S> reference = single_point_reference(camera, s);
       for (const ProjectionPolicy& policy : policies) {
         for (const Misalignment& m : misalignments)
-          check_paths(rows_of(camera), s, reference, policy, m.offset, m.v_shift);
+          check_paths(rows_of(camera), s, reference, policy, m.offset, m.v_shift, m.v_half_a_page_away);
       }
     }
   }

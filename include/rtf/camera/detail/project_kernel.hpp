@@ -82,6 +82,17 @@ inline ProjectionPolicy default_projection_policy() {
 /// flushed half-filled (BENCH.md, "Kernel design").
 inline constexpr std::size_t stream_alignment = 64;
 
+/// The page whose offsets DelayedStream keeps two output streams apart in (x86's 4 KiB).
+inline constexpr std::size_t page_bytes = 4096;
+
+/// Whether v lies within a quarter page of u's offset in a page, either way round: the
+/// structure-of-arrays outputs DelayedStream streams half a page apart.
+template <class Scalar>
+bool near_in_page(const Scalar* u, const Scalar* v) noexcept {
+  const std::size_t offset = (reinterpret_cast<std::uintptr_t>(v) - reinterpret_cast<std::uintptr_t>(u)) % page_bytes;
+  return offset < page_bytes / 4 || offset > page_bytes - page_bytes / 4;
+}
+
 /// Points to process before `out` (advancing `step` scalars per point) is aligned to
 /// `alignment` bytes, or `never` if it cannot become aligned.
 template <class Scalar>

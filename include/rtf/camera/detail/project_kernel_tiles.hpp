@@ -466,6 +466,45 @@ struct ShiftedStream {
   alignas(64) Scalar stage[2 * tile];  // the previous tile's values, then this tile's
 };
 
+/// Streams an output `delay` tiles after the tiles write it, for one region of consecutive
+/// tiles: each tile writes its values into the oldest of `delay` staged tiles, once that one
+/// has been streamed to where it belongs. For structure-of-arrays outputs whose v lies at u's
+/// offset within a 4 KiB page, or near it (two large std::vector<double> do: each is mapped
+/// at the same offset in its pages), so that the two streams of streaming stores are half a
+/// page apart instead of side by side: on the Zen 3 machine side by side cost 1.8x the time
+/// at 10^7 points (BENCH.md, "u and v at the same offset in their pages").
+template <class Scalar>
+struct DelayedStream {
+  using V = vec<Scalar>;
+  static constexpr std::size_t tile = projection_tile;
+  static constexpr std::size_t delay = page_bytes / 2 / (tile * sizeof(Scalar));
+
+  /// Where the tile that writes to `out` puts its values: the oldest staged tile, streamed first.
+  Scalar* tile_values() noexcept {
+    flush(next);
+    return staged[next];
+  }
+  /// After the tile at `out` has written tile_values().
+  void tile_written(Scalar* out) noexcept {
+    destination[next] = out;
+    next = next + 1 == delay ? 0 : next + 1;
+  }
+  /// After the last tile of the region: streams the tiles still staged, oldest first.
+  void finish() noexcept {
+    for (std::size_t k = 0; k < delay; ++k) flush(next + k < delay ? next + k : next + k - delay);
+  }
+
+  void flush(std::size_t slot) noexcept {
+    if (destination[slot] == nullptr) return;
+    for (std::size_t k = 0; k < tile; k += V::width) V::stream(destination[slot] + k, V::load(staged[slot] + k));
+    destination[slot] = nullptr;
+  }
+
+  std::size_t next = 0;  // the slot of the oldest staged tile
+  Scalar* destination[delay] = {};
+  alignas(64) Scalar staged[delay][tile];
+};
+
 /// Fewer than a tile of points (a prologue or a tail): the whole vectors among them projected
 /// in place, the last count % width points through one vector padded with NaN (which has no
 /// pixel and is not counted), by the same code, copied back.
@@ -864,8 +903,9 @@ std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
 
 /// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
 /// written with streaming stores after a prologue that aligns u to a cache line; v is
-/// streamed directly when that aligns it too, through ShiftedStream otherwise. (Normal
-/// stores are used when u or v is not aligned to its scalar.)
+/// streamed directly when that aligns it too (DelayedStream when it also lies near u's offset
+/// in a page), through ShiftedStream otherwise. (Normal stores are used when u or v is not
+/// aligned to its scalar.)
 template <class Rows, class Scalar>
 std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
@@ -879,7 +919,21 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
   const std::size_t shift =
       prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment) : never;
   if (shift != never && prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
-  if (shift == 0) {
+  if (shift == 0 && near_in_page(u, v)) {
+    DelayedStream<Scalar> delayed[streamed_regions];
+    valid += sum_over_streamed_tiles(prologue, n, i, [=, &delayed](std::size_t at, std::size_t region) {
+      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
+      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
+      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n);
+      DelayedStream<Scalar>& s = delayed[region];
+      const std::size_t count =
+          simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
+      s.tile_written(v + at);
+      return count;
+    });
+    for (auto& s : delayed) s.finish();
+    simd::stream_fence();
+  } else if (shift == 0) {
     valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
       RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
