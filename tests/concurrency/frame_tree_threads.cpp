@@ -39,6 +39,27 @@ struct Reads {
   long wrong = 0;
 };
 
+/// Until `done`: looks up To <- From in `tree` `offset_ns` before the latest time its path's
+/// edges have, and counts the lookups equal to expected(stamp) to 1e-12, the others, and the
+/// stamps the history no longer holds.
+template <class To, class From, class FrameTree, class Expected>
+void read_until(const FrameTree& tree, const std::atomic<bool>& done, std::int64_t offset_ns, Expected expected,
+                Reads& reads) {
+  while (!done.load(std::memory_order_relaxed)) {
+    const auto latest = tree.template latest_common_time<To, From>();
+    if (!latest) continue;
+    const std::int64_t stamp = latest->time_since_epoch().count() - offset_ns;
+    const auto t = tree.template try_get<To, From>(rtf::TimePoint(std::chrono::nanoseconds(stamp)));
+    if (!t) {
+      ++reads.evicted;
+    } else if (t->is_approx(expected(stamp), 1e-12)) {
+      ++reads.found;
+    } else {
+      ++reads.wrong;
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("frame tree: readers of a dynamic edge set by another thread see only set or interpolated transforms") {
@@ -48,28 +69,11 @@ TEST_CASE("frame tree: readers of a dynamic edge set by another thread see only 
   std::atomic<bool> done{false};
   const rtf::Transform<World, Odom> world_odom = tree.get<World, Odom>();
 
-  const auto reader = [&](Reads& reads, std::int64_t offset_ns) {
-    while (!done.load(std::memory_order_relaxed)) {
-      const auto latest = tree.latest_common_time<World, Base>();
-      if (!latest) continue;
-      // Half a step before the newest entries: an interpolation between two of them.
-      const std::int64_t stamp = latest->time_since_epoch().count() - offset_ns;
-      const auto t = tree.try_get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(stamp)));
-      if (!t) {
-        ++reads.evicted;
-        continue;
-      }
-      const rtf::Transform<World, Base> expected = world_odom * edge_at(stamp);
-      if (t->is_approx(expected, 1e-12)) {
-        ++reads.found;
-      } else {
-        ++reads.wrong;
-      }
-    }
-  };
+  const auto expected = [&](std::int64_t stamp) { return world_odom * edge_at(stamp); };
   Reads first, second;
-  std::thread a(reader, std::ref(first), step_ns / 2);
-  std::thread b(reader, std::ref(second), 7 * step_ns + step_ns / 4);
+  // Half a step before the newest entries (an interpolation between two of them), and further back.
+  std::thread a([&] { read_until<World, Base>(tree, done, step_ns / 2, expected, first); });
+  std::thread b([&] { read_until<World, Base>(tree, done, 7 * step_ns + step_ns / 4, expected, second); });
   for (int i = 1; i <= updates; ++i) {
     const std::int64_t ns = std::int64_t(i) * step_ns;
     // Every tenth update is out of order: the one after it first.
@@ -123,28 +127,12 @@ TEST_CASE("frame tree: readers of a chain of dynamic edges set by another thread
   chain.set(base_arm_at(0), zero);
   std::atomic<bool> done{false};
 
-  const auto reader = [&](Reads& reads, std::int64_t offset_ns) {
-    while (!done.load(std::memory_order_relaxed)) {
-      const auto latest = chain.latest_common_time<World, Tool>();
-      if (!latest) continue;
-      const std::int64_t stamp = latest->time_since_epoch().count() - offset_ns;
-      const auto t = chain.try_get<World, Tool>(rtf::TimePoint(std::chrono::nanoseconds(stamp)));
-      if (!t) {
-        ++reads.evicted;
-        continue;
-      }
-      const rtf::Transform<World, Tool> expected =
-          world_odom_at(stamp) * edge_at(stamp) * base_arm_at(stamp) * arm_tool;
-      if (t->is_approx(expected, 1e-12)) {
-        ++reads.found;
-      } else {
-        ++reads.wrong;
-      }
-    }
+  const auto expected = [&](std::int64_t stamp) {
+    return world_odom_at(stamp) * edge_at(stamp) * base_arm_at(stamp) * arm_tool;
   };
   Reads first, second;
-  std::thread a(reader, std::ref(first), step_ns / 3);
-  std::thread b(reader, std::ref(second), 5 * step_ns + step_ns / 5);
+  std::thread a([&] { read_until<World, Tool>(chain, done, step_ns / 3, expected, first); });
+  std::thread b([&] { read_until<World, Tool>(chain, done, 5 * step_ns + step_ns / 5, expected, second); });
   for (int i = 1; i <= updates; ++i) {
     const std::int64_t ns = std::int64_t(i) * step_ns;
     const rtf::TimePoint stamp{std::chrono::nanoseconds(ns)};

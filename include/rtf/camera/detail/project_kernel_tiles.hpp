@@ -919,20 +919,24 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
   const std::size_t shift =
       prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment) : never;
   if (shift != never && prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
-  if (shift == 0 && near_in_page(u, v)) {
-    DelayedStream<Scalar> delayed[streamed_regions];
-    valid += sum_over_streamed_tiles(prologue, n, i, [=, &delayed](std::size_t at, std::size_t region) {
+  // The streamed tiles with v written through one stage per region (ShiftedStream, DelayedStream).
+  const auto through_stages = [&](auto& stages) {
+    valid += sum_over_streamed_tiles(prologue, n, i, [=, &stages](std::size_t at, std::size_t region) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
       RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
       RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n);
-      DelayedStream<Scalar>& s = delayed[region];
+      auto& s = stages[region];
       const std::size_t count =
           simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
       s.tile_written(v + at);
       return count;
     });
-    for (auto& s : delayed) s.finish();
+    for (auto& s : stages) s.finish();
     simd::stream_fence();
+  };
+  if (shift == 0 && near_in_page(u, v)) {
+    DelayedStream<Scalar> delayed[streamed_regions];
+    through_stages(delayed);
   } else if (shift == 0) {
     valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
@@ -944,18 +948,7 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
   } else if (shift != never) {
     ShiftedStream<Scalar> shifted[streamed_regions];
     for (auto& s : shifted) s.shift = shift;
-    valid += sum_over_streamed_tiles(prologue, n, i, [=, &shifted](std::size_t at, std::size_t region) {
-      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
-      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
-      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n);
-      ShiftedStream<Scalar>& s = shifted[region];
-      const std::size_t count =
-          simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
-      s.tile_written(v + at);
-      return count;
-    });
-    for (auto& s : shifted) s.finish();
-    simd::stream_fence();
+    through_stages(shifted);
   } else if constexpr (vec<Scalar>::registers < 32 || !Lanes::splits_at_division) {  // see one_vector_ahead
     for (; i + tile <= n; i += tile) {
       valid += simd::popcount(tiles.template soa<false, false>(x + i, y + i, z + i, u + i, v + i));
