@@ -509,6 +509,41 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
   CHECK(chain.latest_common_time<World, Tool>() == at_seconds(1.9));
 }
 
+TEST_CASE("frame tree: dynamic edges of floats interpolate to float precision, alone and in a chain") {
+  // The chain's lookup runs its three edges in eight float lanes, the lone edge in one.
+  using FloatChain = rtf::FrameTree<rtf::DynamicEdge<World, Odom, float>, rtf::DynamicEdge<Odom, Base, float>,
+                                    rtf::DynamicEdge<Base, Arm1, float>>;
+  std::mt19937_64 rng(57);
+  FloatChain chain;
+  std::array<std::array<Eigen::Isometry3d, 2>, 3> poses;
+  for (auto& edge : poses) {
+    // Rounded to float first, so that both sides start from the same transforms.
+    for (auto& pose : edge) pose = random_isometry(rng).cast<float>().cast<double>();
+  }
+  const std::array<double, 3> starts = {1.0, 1.2, 0.9};
+  for (int k = 0; k < 2; ++k) {
+    const auto as_float = [&](std::size_t e) { return poses[e][std::size_t(k)].cast<float>(); };
+    chain.set(rtf::Transform<World, Odom, float>(as_float(0)), at_seconds(starts[0] + k));
+    chain.set(rtf::Transform<Odom, Base, float>(as_float(1)), at_seconds(starts[1] + k));
+    chain.set(rtf::Transform<Base, Arm1, float>(as_float(2)), at_seconds(starts[2] + k));
+  }
+  for (double s : {1.2, 1.5, 1.9}) {
+    Eigen::Matrix4d expected = Eigen::Matrix4d::Identity();
+    for (std::size_t e = 0; e < 3; ++e)
+      expected = expected * eigen_interpolation(poses[e][0], poses[e][1], s - starts[e]);
+    const Eigen::Matrix4d looked_up = chain.get<World, Arm1>(at_seconds(s)).matrix().cast<double>();
+    CHECK(max_abs_diff(looked_up, expected) < 2e-5);
+    const Eigen::Matrix4d lone = chain.get<Odom, Base>(at_seconds(s)).matrix().cast<double>();
+    CHECK(max_abs_diff(lone, eigen_interpolation(poses[1][0], poses[1][1], s - starts[1])) < 1e-5);
+    const Eigen::Matrix3f r = chain.get<World, Arm1>(at_seconds(s)).rotation().matrix();
+    CHECK(max_abs_diff(Eigen::Matrix3d((r.transpose() * r).cast<double>()), Eigen::Matrix3d::Identity()) <
+          8 * std::numeric_limits<float>::epsilon());
+  }
+  // At an entry's stamp the edge is that entry (through its quaternion, as every entry is kept).
+  const Eigen::Matrix4d at_entry = chain.get<Odom, Base>(at_seconds(2.2)).matrix().cast<double>();
+  CHECK(max_abs_diff(at_entry, poses[1][1].matrix()) < 4 * std::numeric_limits<float>::epsilon());
+}
+
 TEST_CASE("frame tree: the bracket of a stamp is found however irregular the stamps") {
   // 600 entries with gaps from 1 ns to 10 ms, some bursts, some pauses: the proportional
   // guess is often wrong and the bisection must finish the search. Entry i is a translation
