@@ -242,10 +242,17 @@ RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 2, 2> so2_product(const Scalar* a, const
   return r;
 }
 
-/// R1 R2 for rotation matrices, kept in SO(n) (see the top of this file). NaN propagates.
+/// R1 R2 for rotation matrices, kept in SO(n) (see the top of this file), always inline:
+/// for the loops that compose many products in one function (a frame tree recomposing a
+/// chain, rtf/tree/frame_tree.hpp), where g++ would call rotation_product out of line and
+/// each product would wait for the last one's result to come back through memory. The
+/// compositions of user code keep rotation_product, whose inlining is the compiler's choice:
+/// forced into each of the 50 compositions of bench/compile_time's program, it made g++
+/// compile 29% more instructions at -O2 (13,917 M against 10,778 M) and 20% more at -O3
+/// -march=native (17,322 M against 14,408 M). NaN propagates.
 template <class Scalar, int Dim>
-inline Eigen::Matrix<Scalar, Dim, Dim> rotation_product(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
-                                                        const Eigen::Matrix<Scalar, Dim, Dim>& r2) noexcept {
+RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, Dim, Dim> rotation_product_inlined(
+    const Eigen::Matrix<Scalar, Dim, Dim>& r1, const Eigen::Matrix<Scalar, Dim, Dim>& r2) noexcept {
   static_assert(Dim == 2 || Dim == 3, "rtf: rotations are of the plane or of space");
   if constexpr (Dim == 2) {
     return so2_product(r1.data(), r2.data());
@@ -258,6 +265,13 @@ inline Eigen::Matrix<Scalar, Dim, Dim> rotation_product(const Eigen::Matrix<Scal
     }
     return r;
   }
+}
+
+/// R1 R2 for rotation matrices, kept in SO(n) (see the top of this file). NaN propagates.
+template <class Scalar, int Dim>
+inline Eigen::Matrix<Scalar, Dim, Dim> rotation_product(const Eigen::Matrix<Scalar, Dim, Dim>& r1,
+                                                        const Eigen::Matrix<Scalar, Dim, Dim>& r2) noexcept {
+  return rotation_product_inlined(r1, r2);
 }
 
 /// The factors of R1 R2, for the trusted constructors that compute the product into the new
