@@ -9,12 +9,16 @@
 //
 // Angles in radians, lengths in the chain's unit. Like the basic rotations, the functions take
 // any value: a NaN or Inf parameter gives a NaN transform (documented propagation, as
-// std::cos does).
+// std::cos does). The sines and cosines of float and double angles are rtf's own, inline
+// (rtf/detail/sin_cos.hpp: within 1 ulp, as libm's are, though not always libm's bits), so
+// that a chain's joints are computed side by side; other scalars (autodiff types such as
+// ceres::Jet, long double) find theirs by argument-dependent lookup.
 #pragma once
 
 #include <cmath>
 #include <type_traits>
 
+#include "rtf/detail/sin_cos.hpp"
 #include "rtf/transform.hpp"
 
 namespace rtf {
@@ -60,9 +64,9 @@ Transform<Parent, Child, Scalar> dh(Scalar theta, typename Transform<Parent, Chi
                                     typename Transform<Parent, Child, Scalar>::scalar_type a,
                                     typename Transform<Parent, Child, Scalar>::scalar_type alpha) {
   detail::check_dh_scalar<Scalar>();
-  using std::cos;
-  using std::sin;
-  return detail::standard_dh_link<Parent, Child, Scalar>(cos(theta), sin(theta), cos(alpha), sin(alpha), d, a);
+  const auto t = detail::sin_cos(theta);
+  const auto al = detail::sin_cos(alpha);
+  return detail::standard_dh_link<Parent, Child, Scalar>(t.cos, t.sin, al.cos, al.sin, d, a);
 }
 
 /// Modified (Craig's) DH: Rot_x,alpha Trans_x,a Rot_z,theta Trans_z,d (Craig, 3.6):
@@ -76,9 +80,9 @@ Transform<Parent, Child, Scalar> modified_dh(typename Transform<Parent, Child, S
                                              typename Transform<Parent, Child, Scalar>::scalar_type a, Scalar theta,
                                              typename Transform<Parent, Child, Scalar>::scalar_type d) {
   detail::check_dh_scalar<Scalar>();
-  using std::cos;
-  using std::sin;
-  return detail::modified_dh_link<Parent, Child, Scalar>(cos(theta), sin(theta), cos(alpha), sin(alpha), a, d);
+  const auto t = detail::sin_cos(theta);
+  const auto al = detail::sin_cos(alpha);
+  return detail::modified_dh_link<Parent, Child, Scalar>(t.cos, t.sin, al.cos, al.sin, a, d);
 }
 
 /// How a DhLink reads its parameters: standard (dh) or modified (modified_dh).
@@ -94,29 +98,21 @@ class DhLink {
 
  public:
   DhLink(Scalar d, Scalar a, Scalar alpha, Scalar theta_offset = Scalar(0))
-      : d_(d), a_(a), cos_alpha_(cosine(alpha)), sin_alpha_(sine(alpha)), theta_offset_(theta_offset) {}
+      : DhLink(d, a, detail::sin_cos(alpha), theta_offset) {}
 
   /// The link's transform at joint angle q.
   Transform<Parent, Child, Scalar> operator()(Scalar q) const {
-    const Scalar theta = q + theta_offset_;
-    const Scalar ct = cosine(theta), st = sine(theta);
+    const auto t = detail::sin_cos(Scalar(q + theta_offset_));
     if constexpr (Convention == DhConvention::standard) {
-      return detail::standard_dh_link<Parent, Child, Scalar>(ct, st, cos_alpha_, sin_alpha_, d_, a_);
+      return detail::standard_dh_link<Parent, Child, Scalar>(t.cos, t.sin, cos_alpha_, sin_alpha_, d_, a_);
     } else {
-      return detail::modified_dh_link<Parent, Child, Scalar>(ct, st, cos_alpha_, sin_alpha_, a_, d_);
+      return detail::modified_dh_link<Parent, Child, Scalar>(t.cos, t.sin, cos_alpha_, sin_alpha_, a_, d_);
     }
   }
 
  private:
-  // By argument-dependent lookup, so that autodiff scalars (ceres::Jet) find their own.
-  static Scalar cosine(const Scalar& x) {
-    using std::cos;
-    return cos(x);
-  }
-  static Scalar sine(const Scalar& x) {
-    using std::sin;
-    return sin(x);
-  }
+  DhLink(Scalar d, Scalar a, const detail::SinCos<Scalar>& alpha, Scalar theta_offset)
+      : d_(d), a_(a), cos_alpha_(alpha.cos), sin_alpha_(alpha.sin), theta_offset_(theta_offset) {}
 
   Scalar d_, a_, cos_alpha_, sin_alpha_, theta_offset_;
 };

@@ -22,7 +22,7 @@ endif()
 function(layer_of header out)
   set(_layer -1)
   if(header MATCHES "^rtf/(version|error|tolerance|frame|euler|time)\\.hpp$"
-     OR header MATCHES "^rtf/detail/(attributes|literal|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible|lie_coefficients)\\.hpp$")
+     OR header MATCHES "^rtf/detail/(attributes|literal|space|so2|so3|quaternion|euler|rotation_check|rotation_product|scale|invertible|lie_coefficients|sin_cos)\\.hpp$")
     set(_layer 0)
   elseif(header MATCHES "^rtf/(point|tangent|tangent2|rotation|rotation2|transform|transform2)\\.hpp$"
          OR header MATCHES "^rtf/detail/(rigid_map|rotation_base|transform_base|tangent_base)\\.hpp$")

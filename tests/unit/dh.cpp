@@ -1,14 +1,17 @@
 // Tests for rtf/dh.hpp: each convention's closed form against the product of the four basic
 // motions it stands for, the published arms at their zero pose against the hand-derived
 // poses, and a frame tree of DH links against the chain composed by hand.
+#include <rtf/detail/sin_cos.hpp>
 #include <rtf/dh.hpp>
 #include <rtf/motion.hpp>
 #include <rtf/tree/frame_tree.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "catch.hpp"
 #include "robots.hpp"
@@ -26,7 +29,81 @@ Eigen::Matrix4d modified_by_motions(double alpha, double a, double theta, double
   return (rtf::rot_x<L0>(alpha) * rtf::trans_x<L0>(a) * rtf::rot_z<L0>(theta) * rtf::trans_z<L0>(d)).matrix();
 }
 
+/// |got - exact| in units of the last place of the exact value rounded to Scalar, the exact
+/// value taken in long double (64 bits on x86; where long double is double, libm's own value
+/// is the reference and the bound below allows for its error too).
+template <class Scalar>
+double ulps_from(Scalar got, long double exact) {
+  const auto rounded = static_cast<Scalar>(exact);
+  const Scalar ulp = std::nextafter(std::abs(rounded), std::numeric_limits<Scalar>::infinity()) - std::abs(rounded);
+  return static_cast<double>(std::abs(static_cast<long double>(got) - exact) / static_cast<long double>(ulp));
+}
+constexpr double ulp_bound = std::numeric_limits<long double>::digits > 53 ? 1.0 : 1.5;
+
+/// The largest error in ulps of rtf's sine and cosine over these angles.
+template <class Scalar, class Angles>
+std::array<double, 2> worst_sin_cos(const Angles& angles) {
+  std::array<double, 2> worst = {0, 0};
+  for (const Scalar x : angles) {
+    const rtf::detail::SinCos<Scalar> sc = rtf::detail::sin_cos(x);
+    worst[0] = std::max(worst[0], ulps_from(sc.sin, std::sin(static_cast<long double>(x))));
+    worst[1] = std::max(worst[1], ulps_from(sc.cos, std::cos(static_cast<long double>(x))));
+  }
+  return worst;
+}
+
 }  // namespace
+
+TEST_CASE("dh: the sine and cosine of an angle are within one ulp of the exact values") {
+  // Joint angles (a few turns), then wider: the reduction by multiples of pi/2 up to 2^19 pi/2.
+  std::mt19937_64 rng(35);
+  for (const double range : {1e-6, 0.7, 7.0, 1e3, 8e5}) {
+    std::uniform_real_distribution<double> angle(-range, range);
+    std::vector<double> angles(200000);
+    for (double& x : angles) x = angle(rng);
+    const auto worst = worst_sin_cos<double>(angles);
+    INFO("angles within " << range << ": sin " << worst[0] << " ulp, cos " << worst[1] << " ulp");
+    CHECK(worst[0] < ulp_bound);
+    CHECK(worst[1] < ulp_bound);
+    std::vector<float> floats(angles.begin(), angles.end());
+    const auto worst_float = worst_sin_cos<float>(floats);
+    CHECK(worst_float[0] < ulp_bound);
+    CHECK(worst_float[1] < ulp_bound);
+  }
+  // Next to multiples of pi/2, where the reduced angle cancels to a few bits of x and the
+  // second and third steps of the reduction are taken; and at the switches of the cosine's
+  // correction (|y| = 0.3, 0.78125) and of the reduction (pi/4).
+  std::vector<double> hard;
+  for (int k = -100000; k <= 100000; k += 7) {
+    double x = k * (pi / 2);
+    for (int step = 0; step < 3; ++step) x = std::nextafter(x, 0.0);
+    for (int step = 0; step < 7; ++step, x = std::nextafter(x, std::numeric_limits<double>::infinity())) {
+      hard.push_back(x);
+    }
+  }
+  for (const double edge : {0.3, 0.78125, pi / 4, 3 * pi / 4}) {
+    double x = std::nextafter(std::nextafter(edge, 0.0), 0.0);
+    for (int step = 0; step < 5; ++step, x = std::nextafter(x, 1.0)) {
+      hard.push_back(x);
+      hard.push_back(-x);
+    }
+  }
+  const auto worst = worst_sin_cos<double>(hard);
+  INFO("near multiples of pi/2 and the switches: sin " << worst[0] << " ulp, cos " << worst[1] << " ulp");
+  CHECK(worst[0] < ulp_bound);
+  CHECK(worst[1] < ulp_bound);
+  // Signed zero, and what goes to libm: beyond 2^19 pi/2, Inf and NaN.
+  CHECK(std::signbit(rtf::detail::sin_cos(-0.0).sin));
+  CHECK(rtf::detail::sin_cos(-0.0).cos == 1.0);
+  for (const double x : {823550.0, -1e6, 1e300}) {
+    CHECK(rtf::detail::sin_cos(x).sin == std::sin(x));
+    CHECK(rtf::detail::sin_cos(x).cos == std::cos(x));
+  }
+  for (const double x : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    CHECK(std::isnan(rtf::detail::sin_cos(x).sin));
+    CHECK(std::isnan(rtf::detail::sin_cos(x).cos));
+  }
+}
 
 TEST_CASE("dh: the standard link is Rot_z,theta Trans_z,d Trans_x,a Rot_x,alpha") {
   std::mt19937_64 rng(31);
