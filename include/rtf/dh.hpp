@@ -34,10 +34,18 @@ constexpr void check_dh_scalar() {
 template <class Parent, class Child, class Scalar>
 Transform<Parent, Child, Scalar> standard_dh_link(const Scalar& ct, const Scalar& st, const Scalar& ca,
                                                   const Scalar& sa, const Scalar& d, const Scalar& a) {
+  // Entry by entry: g++ -O2 leaves Eigen's comma initializer out of line in a large function,
+  // nine calls a link.
   Eigen::Matrix<Scalar, 3, 3> r;
-  r << ct, -st * ca, st * sa,  //
-      st, ct * ca, -ct * sa,   //
-      Scalar(0), sa, ca;
+  r(0, 0) = ct;
+  r(0, 1) = -st * ca;
+  r(0, 2) = st * sa;
+  r(1, 0) = st;
+  r(1, 1) = ct * ca;
+  r(1, 2) = -ct * sa;
+  r(2, 0) = Scalar(0);
+  r(2, 1) = sa;
+  r(2, 2) = ca;
   return Transform<Parent, Child, Scalar>(trusted, r, Eigen::Matrix<Scalar, 3, 1>(a * ct, a * st, d));
 }
 
@@ -45,10 +53,16 @@ Transform<Parent, Child, Scalar> standard_dh_link(const Scalar& ct, const Scalar
 template <class Parent, class Child, class Scalar>
 Transform<Parent, Child, Scalar> modified_dh_link(const Scalar& ct, const Scalar& st, const Scalar& ca,
                                                   const Scalar& sa, const Scalar& a, const Scalar& d) {
-  Eigen::Matrix<Scalar, 3, 3> r;
-  r << ct, -st, Scalar(0),    //
-      st * ca, ct * ca, -sa,  //
-      st * sa, ct * sa, ca;
+  Eigen::Matrix<Scalar, 3, 3> r;  // entry by entry, as standard_dh_link
+  r(0, 0) = ct;
+  r(0, 1) = -st;
+  r(0, 2) = Scalar(0);
+  r(1, 0) = st * ca;
+  r(1, 1) = ct * ca;
+  r(1, 2) = -sa;
+  r(2, 0) = st * sa;
+  r(2, 1) = ct * sa;
+  r(2, 2) = ca;
   return Transform<Parent, Child, Scalar>(trusted, r, Eigen::Matrix<Scalar, 3, 1>(a, -sa * d, ca * d));
 }
 }  // namespace detail

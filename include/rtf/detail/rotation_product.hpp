@@ -114,18 +114,29 @@ RTF_ALWAYS_INLINE void so3_product_generic(const Scalar* a, const Scalar* b, Sca
 /// The name of the form so3_product_double takes in this translation unit.
 inline constexpr const char* so3_product_double_form = "AVX2 with FMA";
 
+// The steps of the forms below are functions forced inline rather than lambdas: g++ -O2 calls
+// a lambda out of line from a large function (a frame tree's recomposition of a chain), a call
+// for each column.
+
+/// A column of three doubles, lane 3 zero, loaded as the two loads (two doubles, then one) that
+/// avx2_store3 stores it with: in a chain x = x * y the product reads what the last one wrote,
+/// and a four-wide load spanning two stores cannot take their data from the store buffer (a
+/// masked four-wide load took 26 ns per chained composition against 12 ns; BENCH.md).
+RTF_ALWAYS_INLINE __m256d avx2_load3(const double* p) noexcept {
+  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p + 2), 1);
+}
+/// Three doubles a column, as two stores: four-wide stores that overlap the next column count
+/// fewer instructions but measured twice the time per composition (BENCH.md).
+RTF_ALWAYS_INLINE void avx2_store3(double* p, __m256d v) noexcept {
+  _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
+  _mm_store_sd(p + 2, _mm256_extractf128_pd(v, 1));
+}
+
 /// SO(3) of doubles with AVX2 and FMA: each column in one register, lane 3 zero.
 RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, double* out) noexcept {
-  // A column is loaded as the two loads (two doubles, then one) its store below is made of:
-  // in a chain x = x * y the product reads what the last one wrote, and a four-wide load
-  // spanning two stores cannot take their data from the store buffer (a masked four-wide
-  // load took 26 ns per chained composition against 12 ns; BENCH.md).
-  const auto load3 = [](const double* p) {
-    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p + 2), 1);
-  };
-  const __m256d a0 = load3(a);
-  const __m256d a1 = load3(a + 3);
-  const __m256d a2 = load3(a + 6);
+  const __m256d a0 = avx2_load3(a);
+  const __m256d a1 = avx2_load3(a + 3);
+  const __m256d a2 = avx2_load3(a + 6);
   __m256d c0 =
       _mm256_fmadd_pd(a2, _mm256_broadcast_sd(b + 2),
                       _mm256_fmadd_pd(a1, _mm256_broadcast_sd(b + 1), _mm256_mul_pd(a0, _mm256_broadcast_sd(b))));
@@ -150,38 +161,35 @@ RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, doub
   if (!_mm256_testz_pd(drifted, drifted)) {
     double repaired[9];
     reorthonormalized_product(repaired, a, b);
-    c0 = load3(repaired);
-    c1 = load3(repaired + 3);
-    c2 = load3(repaired + 6);
+    c0 = avx2_load3(repaired);
+    c1 = avx2_load3(repaired + 3);
+    c2 = avx2_load3(repaired + 6);
   }
-  // Three doubles a column, as two stores (the loads above match them): four-wide stores that
-  // overlap the next column count fewer instructions but measured twice the time per
-  // composition (BENCH.md).
-  const auto store3 = [](double* p, __m256d v) {
-    _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
-    _mm_store_sd(p + 2, _mm256_extractf128_pd(v, 1));
-  };
-  store3(out, c0);
-  store3(out + 3, c1);
-  store3(out + 6, c2);
+  avx2_store3(out, c0);
+  avx2_store3(out + 3, c1);
+  avx2_store3(out + 6, c2);
 }
 #elif defined(EIGEN_VECTORIZE_SSE2)
 inline constexpr const char* so3_product_double_form = "SSE2";
+
+// The steps of the SSE2 form, functions forced inline as the AVX2 form's are.
+/// (p[0], p[3]): one entry of a column-major 3x3's column 0 and the same entry of column 1.
+RTF_ALWAYS_INLINE __m128d sse2_row_pair(const double* p) noexcept { return _mm_loadh_pd(_mm_load_sd(p), p + 3); }
+/// Row k of R1 R2's first two columns, a_k0 (b00, b01) + a_k1 (b10, b11) + a_k2 (b20, b21), with
+/// ak = R1 + k (column-major) and b0, b1, b2 the row pairs of R2.
+RTF_ALWAYS_INLINE __m128d sse2_product_row(const double* ak, __m128d b0, __m128d b1, __m128d b2) noexcept {
+  return _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(ak[0]), b0), _mm_mul_pd(_mm_set1_pd(ak[3]), b1)),
+                    _mm_mul_pd(_mm_set1_pd(ak[6]), b2));
+}
 
 /// SO(3) of doubles with SSE2, by rows: x = (c0.x, c1.x), y and z hold the rows of the two
 /// computed columns, so that one register swap (c1.x, c0.x) serves the dot product and the
 /// cross product, and the Gram entries come out two at a time. The sums run in the order of
 /// so3_product_generic, so the bits are its bits.
 RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, double* out) noexcept {
-  // (p[0], p[3]): one entry of a column-major 3x3's column 0 and the same entry of column 1.
-  const auto row_pair = [](const double* p) { return _mm_loadh_pd(_mm_load_sd(p), p + 3); };
-  const __m128d b0 = row_pair(b), b1 = row_pair(b + 1), b2 = row_pair(b + 2);  // b0 = (b00, b01)
-  // Row k of the first two columns: a_k0 (b00, b01) + a_k1 (b10, b11) + a_k2 (b20, b21).
-  const auto row = [&](const double* ak) {
-    return _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(ak[0]), b0), _mm_mul_pd(_mm_set1_pd(ak[3]), b1)),
-                      _mm_mul_pd(_mm_set1_pd(ak[6]), b2));
-  };
-  __m128d x = row(a), y = row(a + 1), z = row(a + 2);
+  const __m128d b0 = sse2_row_pair(b), b1 = sse2_row_pair(b + 1), b2 = sse2_row_pair(b + 2);  // b0 = (b00, b01)
+  __m128d x = sse2_product_row(a, b0, b1, b2), y = sse2_product_row(a + 1, b0, b1, b2),
+          z = sse2_product_row(a + 2, b0, b1, b2);
   const __m128d sx = _mm_shuffle_pd(x, x, 1), sy = _mm_shuffle_pd(y, y, 1), sz = _mm_shuffle_pd(z, z, 1);
   // c2 = c0 x c1: y sz = (c0.y c1.z, c1.y c0.z) gives c2.x as its low lane less its high one;
   // z sx gives c2.y, x sy gives c2.z.
@@ -204,7 +212,7 @@ RTF_ALWAYS_INLINE void so3_product_double(const double* a, const double* b, doub
   if (!(worst <= tolerance * tolerance)) {
     double repaired[9];
     reorthonormalized_product(repaired, a, b);
-    x = row_pair(repaired), y = row_pair(repaired + 1), z = row_pair(repaired + 2);
+    x = sse2_row_pair(repaired), y = sse2_row_pair(repaired + 1), z = sse2_row_pair(repaired + 2);
     c2xy = _mm_loadu_pd(repaired + 6), c2z = _mm_load_sd(repaired + 8);
   }
   _mm_storel_pd(out, x);

@@ -106,7 +106,7 @@ RTF_ALWAYS_INLINE SinCos<double> sin_cos_double(double x) noexcept {
 /// rounded once to float), by argument-dependent lookup of sin and cos for any other scalar
 /// (long double, autodiff types such as ceres::Jet).
 template <class Scalar>
-SinCos<Scalar> sin_cos(const Scalar& x) {
+RTF_ALWAYS_INLINE SinCos<Scalar> sin_cos(const Scalar& x) {
   if constexpr (std::is_same_v<Scalar, double>) {
     return sin_cos_double(x);
   } else if constexpr (std::is_same_v<Scalar, float>) {
