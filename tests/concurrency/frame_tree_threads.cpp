@@ -60,35 +60,44 @@ void read_until(const FrameTree& tree, const std::atomic<bool>& done, std::int64
   }
 }
 
+/// Two readers of To <- From in `tree` (read_until, `offset_ns[0]` and `offset_ns[1]` before
+/// the latest time) while `write` runs on this thread; then checks that no read was wrong and
+/// that the readers ran alongside the writer, not after it.
+template <class To, class From, class FrameTree, class Expected, class Write>
+void read_while_writing(const FrameTree& tree, const std::int64_t (&offset_ns)[2], Expected expected, Write write) {
+  std::atomic<bool> done{false};
+  Reads first, second;
+  std::thread a([&] { read_until<To, From>(tree, done, offset_ns[0], expected, first); });
+  std::thread b([&] { read_until<To, From>(tree, done, offset_ns[1], expected, second); });
+  write();
+  done = true;
+  a.join();
+  b.join();
+  CHECK(first.wrong == 0);
+  CHECK(second.wrong == 0);
+  CHECK(first.found + second.found > 100);
+}
+
 }  // namespace
 
 TEST_CASE("frame tree: readers of a dynamic edge set by another thread see only set or interpolated transforms") {
   Tree tree(rtf::History{512, std::chrono::seconds(10)});
   tree.set((rtf::trans_z<World>(1.0) * rtf::rot_x<World>(0.2)).relabel<World, Odom>());
   tree.set(edge_at(0), rtf::TimePoint(std::chrono::nanoseconds(0)));
-  std::atomic<bool> done{false};
   const rtf::Transform<World, Odom> world_odom = tree.get<World, Odom>();
 
   const auto expected = [&](std::int64_t stamp) { return world_odom * edge_at(stamp); };
-  Reads first, second;
   // Half a step before the newest entries (an interpolation between two of them), and further back.
-  std::thread a([&] { read_until<World, Base>(tree, done, step_ns / 2, expected, first); });
-  std::thread b([&] { read_until<World, Base>(tree, done, 7 * step_ns + step_ns / 4, expected, second); });
-  for (int i = 1; i <= updates; ++i) {
-    const std::int64_t ns = std::int64_t(i) * step_ns;
-    // Every tenth update is out of order: the one after it first.
-    if (i % 10 == 1 && i < updates) {
-      CHECK(tree.set(edge_at(ns + step_ns), rtf::TimePoint(std::chrono::nanoseconds(ns + step_ns))));
+  read_while_writing<World, Base>(tree, {step_ns / 2, 7 * step_ns + step_ns / 4}, expected, [&] {
+    for (int i = 1; i <= updates; ++i) {
+      const std::int64_t ns = std::int64_t(i) * step_ns;
+      // Every tenth update is out of order: the one after it first.
+      if (i % 10 == 1 && i < updates) {
+        CHECK(tree.set(edge_at(ns + step_ns), rtf::TimePoint(std::chrono::nanoseconds(ns + step_ns))));
+      }
+      if (i % 10 != 2) CHECK(tree.set(edge_at(ns), rtf::TimePoint(std::chrono::nanoseconds(ns))));
     }
-    if (i % 10 != 2) CHECK(tree.set(edge_at(ns), rtf::TimePoint(std::chrono::nanoseconds(ns))));
-  }
-  done = true;
-  a.join();
-  b.join();
-  CHECK(first.wrong == 0);
-  CHECK(second.wrong == 0);
-  // The readers ran alongside the writer, not after it.
-  CHECK(first.found + second.found > 100);
+  });
   // After the writer: the last half second, from the tree as it was left.
   const auto last = tree.get<World, Base>(rtf::TimePoint(std::chrono::nanoseconds(updates * step_ns - step_ns / 2)));
   CHECK(last.is_approx(world_odom * edge_at(updates * step_ns - step_ns / 2), 1e-12));
@@ -125,26 +134,18 @@ TEST_CASE("frame tree: readers of a chain of dynamic edges set by another thread
   chain.set(world_odom_at(0), zero);
   chain.set(edge_at(0), zero);
   chain.set(base_arm_at(0), zero);
-  std::atomic<bool> done{false};
 
   const auto expected = [&](std::int64_t stamp) {
     return world_odom_at(stamp) * edge_at(stamp) * base_arm_at(stamp) * arm_tool;
   };
-  Reads first, second;
-  std::thread a([&] { read_until<World, Tool>(chain, done, step_ns / 3, expected, first); });
-  std::thread b([&] { read_until<World, Tool>(chain, done, 5 * step_ns + step_ns / 5, expected, second); });
-  for (int i = 1; i <= updates; ++i) {
-    const std::int64_t ns = std::int64_t(i) * step_ns;
-    const rtf::TimePoint stamp{std::chrono::nanoseconds(ns)};
-    // The edges in turn, so that a reader often finds one of them a step ahead of the others.
-    CHECK(chain.set(world_odom_at(ns), stamp));
-    CHECK(chain.set(edge_at(ns), stamp));
-    CHECK(chain.set(base_arm_at(ns), stamp));
-  }
-  done = true;
-  a.join();
-  b.join();
-  CHECK(first.wrong == 0);
-  CHECK(second.wrong == 0);
-  CHECK(first.found + second.found > 100);
+  read_while_writing<World, Tool>(chain, {step_ns / 3, 5 * step_ns + step_ns / 5}, expected, [&] {
+    for (int i = 1; i <= updates; ++i) {
+      const std::int64_t ns = std::int64_t(i) * step_ns;
+      const rtf::TimePoint stamp{std::chrono::nanoseconds(ns)};
+      // The edges in turn, so that a reader often finds one of them a step ahead of the others.
+      CHECK(chain.set(world_odom_at(ns), stamp));
+      CHECK(chain.set(edge_at(ns), stamp));
+      CHECK(chain.set(base_arm_at(ns), stamp));
+    }
+  });
 }

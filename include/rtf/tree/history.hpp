@@ -418,9 +418,11 @@ class TransformHistory {
       found[k] = found[k] & (oldest <= stamp) & (stamp < newest);
     }
     std::int64_t before[N], after[N];
+    std::size_t next[N];  // the entry after the guess (the guess itself at the newest)
     for (std::size_t k = 0; k < N; ++k) {
+      next[k] = guess[k] + 1 <= last[k] ? guess[k] + 1 : last[k];
       before[k] = entries[k].stamp(guess[k]);
-      after[k] = entries[k].stamp(guess[k] + 1 <= last[k] ? guess[k] + 1 : last[k]);
+      after[k] = entries[k].stamp(next[k]);
       found[k] = found[k] & (before[k] <= stamp) & (stamp < after[k]);
     }
     for (std::size_t k = 0; k < N; ++k) {
@@ -428,7 +430,7 @@ class TransformHistory {
       if (before[k] == stamp) {
         lanes.at_entry(k);
       } else {
-        load(entries[k][guess[k] + 1 <= last[k] ? guess[k] + 1 : last[k]], lanes.b, k);
+        load(entries[k][next[k]], lanes.b, k);
         lanes.between(k, elapsed(before[k], stamp), elapsed(before[k], after[k]));
       }
     }
