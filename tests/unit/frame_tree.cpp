@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <string>
 #include <type_traits>
 
 #include "catch.hpp"
@@ -507,6 +508,100 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
   }
   CHECK_FALSE(chain.try_get<World, Arm1>(at_seconds(1.1)));  // before Odom -> Base's history
   CHECK(chain.latest_common_time<World, Tool>() == at_seconds(1.9));
+}
+
+// Frames of a chain of ten dynamic edges, D0 -> D1 -> ... -> D10.
+RTF_FRAME(D0);
+RTF_FRAME(D1);
+RTF_FRAME(D2);
+RTF_FRAME(D3);
+RTF_FRAME(D4);
+RTF_FRAME(D5);
+RTF_FRAME(D6);
+RTF_FRAME(D7);
+RTF_FRAME(D8);
+RTF_FRAME(D9);
+RTF_FRAME(D10);
+
+TEST_CASE("frame tree: the lanes of a run of dynamic edges compose in path order, for every run length") {
+  // A run of n edges is interpolated in 1, 4, 8 or 16 lanes and composed by halves, the lanes
+  // holding the edges in bit-reversed order: the runs D0 <- Dn (n = 1..10), D3 <- D10 and
+  // D2 <- D9, both ways, against the product of the edges' own one-lane lookups and of Eigen's
+  // interpolations.
+  static_assert(rtf::detail::interpolation_lanes<double>(1) == 1 && rtf::detail::interpolation_lanes<double>(4) == 4 &&
+                rtf::detail::interpolation_lanes<double>(5) == 8 && rtf::detail::interpolation_lanes<double>(9) == 16 &&
+                rtf::detail::interpolation_lanes<float>(3) == 8 && rtf::detail::interpolation_lanes<float>(9) == 16);
+  // Eight lanes: positions 0 4 2 6 1 5 3 7; with seven edges lane 7 (position 7) is the identity.
+  static_assert(rtf::detail::edge_in_lane(0, 7, 8) == 0 && rtf::detail::edge_in_lane(1, 7, 8) == 4 &&
+                rtf::detail::edge_in_lane(2, 7, 8) == 2 && rtf::detail::edge_in_lane(3, 7, 8) == 6 &&
+                rtf::detail::edge_in_lane(4, 7, 8) == 1 && rtf::detail::edge_in_lane(6, 7, 8) == 3);
+  // Five edges in eight lanes take positions 0 4 2 6 1 in lanes 0..4: edges 0 3 2 4 1.
+  static_assert(rtf::detail::edge_in_lane(1, 5, 8) == 3 && rtf::detail::edge_in_lane(3, 5, 8) == 4 &&
+                rtf::detail::edge_in_lane(4, 5, 8) == 1 && rtf::detail::lane_of_edge(1, 5, 8) == 4);
+  using Long = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
+                              rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
+                              rtf::DynamicEdge<D6, D7>, rtf::DynamicEdge<D7, D8>, rtf::DynamicEdge<D8, D9>,
+                              rtf::DynamicEdge<D9, D10>>;
+  std::mt19937_64 rng(58);
+  Long chain;
+  std::array<std::array<Eigen::Isometry3d, 2>, 10> poses;
+  for (auto& edge : poses) edge = {random_isometry(rng), random_isometry(rng)};
+  const auto set_entry = [&](std::size_t k) {
+    const double s = 1.0 + 1.05 * double(k);  // edge e's entries at 1 + 0.01 e and 2.05 + 0.01 e
+    const auto at = [&](std::size_t e) { return at_seconds(s + 0.01 * double(e)); };
+    chain.set(rtf::Transform<D0, D1>(poses[0][k]), at(0));
+    chain.set(rtf::Transform<D1, D2>(poses[1][k]), at(1));
+    chain.set(rtf::Transform<D2, D3>(poses[2][k]), at(2));
+    chain.set(rtf::Transform<D3, D4>(poses[3][k]), at(3));
+    chain.set(rtf::Transform<D4, D5>(poses[4][k]), at(4));
+    chain.set(rtf::Transform<D5, D6>(poses[5][k]), at(5));
+    chain.set(rtf::Transform<D6, D7>(poses[6][k]), at(6));
+    chain.set(rtf::Transform<D7, D8>(poses[7][k]), at(7));
+    chain.set(rtf::Transform<D8, D9>(poses[8][k]), at(8));
+    chain.set(rtf::Transform<D9, D10>(poses[9][k]), at(9));
+  };
+  set_entry(0);
+  set_entry(1);  // (the fractions at a stamp differ from edge to edge)
+  const rtf::TimePoint stamp = at_seconds(1.6);
+  std::array<Eigen::Matrix4d, 10> edge_alone, edge_expected;
+  edge_alone[0] = chain.get<D0, D1>(stamp).matrix();
+  edge_alone[1] = chain.get<D1, D2>(stamp).matrix();
+  edge_alone[2] = chain.get<D2, D3>(stamp).matrix();
+  edge_alone[3] = chain.get<D3, D4>(stamp).matrix();
+  edge_alone[4] = chain.get<D4, D5>(stamp).matrix();
+  edge_alone[5] = chain.get<D5, D6>(stamp).matrix();
+  edge_alone[6] = chain.get<D6, D7>(stamp).matrix();
+  edge_alone[7] = chain.get<D7, D8>(stamp).matrix();
+  edge_alone[8] = chain.get<D8, D9>(stamp).matrix();
+  edge_alone[9] = chain.get<D9, D10>(stamp).matrix();
+  for (std::size_t e = 0; e < 10; ++e) {
+    edge_expected[e] = eigen_interpolation(poses[e][0], poses[e][1], (1.6 - 1.0 - 0.01 * double(e)) / 1.05);
+    CHECK(max_abs_diff(edge_alone[e], edge_expected[e]) < 1e-14);
+  }
+  const auto product = [&](std::size_t from, std::size_t to) {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    for (std::size_t e = from; e < to; ++e) m = m * edge_expected[e];
+    return m;
+  };
+  const std::array<Eigen::Matrix4d, 10> run = {chain.get<D0, D1>(stamp).matrix(), chain.get<D0, D2>(stamp).matrix(),
+                                               chain.get<D0, D3>(stamp).matrix(), chain.get<D0, D4>(stamp).matrix(),
+                                               chain.get<D0, D5>(stamp).matrix(), chain.get<D0, D6>(stamp).matrix(),
+                                               chain.get<D0, D7>(stamp).matrix(), chain.get<D0, D8>(stamp).matrix(),
+                                               chain.get<D0, D9>(stamp).matrix(), chain.get<D0, D10>(stamp).matrix()};
+  for (std::size_t n = 1; n <= 10; ++n) {
+    INFO("run of " << n << " edges");
+    CHECK(max_abs_diff(run[n - 1], product(0, n)) < 1e-13);
+  }
+  CHECK(max_abs_diff(chain.get<D3, D10>(stamp).matrix(), product(3, 10)) < 1e-13);
+  CHECK(max_abs_diff(chain.get<D10, D3>(stamp).matrix(), product(3, 10).inverse()) < 1e-13);
+  CHECK(max_abs_diff(chain.get<D2, D9>(stamp).matrix(), product(2, 9)) < 1e-13);
+  // A miss is reported for the first edge of the path that misses, whatever its lane: the
+  // edges D5 -> D6 to D9 -> D10 begin at 1.05 s to 1.09 s, and at 1.045 s the first of them
+  // on the path is named.
+  const rtf::TimePoint early = at_seconds(1.045);
+  CHECK(chain.try_get<D0, D4>(early));
+  CHECK_FALSE(chain.try_get<D0, D10>(early));
+  CHECK(message_of([&] { chain.get<D0, D10>(early); }).find("the edge D5 -> D6") != std::string::npos);
 }
 
 TEST_CASE("frame tree: dynamic edges of floats interpolate to float precision, alone and in a chain") {

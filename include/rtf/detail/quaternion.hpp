@@ -7,20 +7,27 @@
 
 #include <cmath>
 
+#include "rtf/detail/attributes.hpp"
+
 namespace rtf::detail {
 
 /// The rotation matrix of the unit quaternion q = w + x i + y j + z k (Hamilton
 /// convention, as Eigen: v' = q v q*). The caller normalizes q.
 template <class Scalar>
-Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<Scalar>& q) {
+RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<Scalar>& q) {
   const Scalar w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const Scalar one(1), two(2);
+  // Entry by entry: g++ -O2 calls Eigen's comma initializer out of line.
   Eigen::Matrix<Scalar, 3, 3> m;
-  // clang-format off: one matrix row per line
-  m << one - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y), two * (x * y + w * z),
-      one - two * (x * x + z * z), two * (y * z - w * x), two * (x * z - w * y), two * (y * z + w * x),
-      one - two * (x * x + y * y);
-  // clang-format on
+  m(0, 0) = one - two * (y * y + z * z);
+  m(0, 1) = two * (x * y - w * z);
+  m(0, 2) = two * (x * z + w * y);
+  m(1, 0) = two * (x * y + w * z);
+  m(1, 1) = one - two * (x * x + z * z);
+  m(1, 2) = two * (y * z - w * x);
+  m(2, 0) = two * (x * z - w * y);
+  m(2, 1) = two * (y * z + w * x);
+  m(2, 2) = one - two * (x * x + y * y);
   return m;
 }
 

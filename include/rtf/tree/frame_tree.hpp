@@ -582,11 +582,7 @@ class FrameTree {
     bracket_run<G, F>(*stamp, entries, miss, std::make_index_sequence<run.size()>());
     detail::LaneArray<scalar_type, lanes> q[4], d[3];
     detail::interpolate_lanes(entries, q, d);
-    const auto edge = [&](std::size_t k) -> detail::Pose<scalar_type> {
-      return {{q[0][k], q[1][k], q[2][k], q[3][k]}, {d[0][k], d[1][k], d[2][k]}};
-    };
-    detail::Pose<scalar_type> pose = edge(0);
-    for (std::size_t k = 1; k < run.size(); ++k) pose = detail::compose_poses(pose, edge(k));
+    detail::Pose<scalar_type> pose = detail::compose_lanes(q, d);
     if (run.size() > 1 || entries.elapsed[0] != 0.0) detail::normalize(pose);  // an entry alone is as it was set
     const Eigen::Quaternion<scalar_type> rotation(pose.q[0], pose.q[1], pose.q[2], pose.q[3]);
     return Transform<frame_at<G>, frame_at<F>, scalar_type>(
@@ -594,17 +590,21 @@ class FrameTree {
         Eigen::Matrix<scalar_type, 3, 1>(pose.d[0], pose.d[1], pose.d[2]));
   }
 
-  /// Lane K of `entries` from the edge into the K-th frame of the run from G down to F, for
-  /// each K; the first of them (in that order) without a transform at the stamp is recorded in
-  /// *miss, and its lane stays the identity.
-  template <std::size_t G, std::size_t F, class Lanes, std::size_t... K>
-  void bracket_run(std::int64_t stamp, Lanes& entries, detail::TreeMiss* miss,
-                   std::index_sequence<K...>) const noexcept {
+  /// The lanes of `entries` from the edges of the run from G down to F, lane J from the edge
+  /// into frame run[edge_in_lane(J)] (the order compose_lanes composes them in); the first
+  /// edge of the run (in path order) without a transform at the stamp is recorded in *miss,
+  /// and its lane stays the identity.
+  template <std::size_t G, std::size_t F, std::size_t Lanes, std::size_t... J>
+  void bracket_run(std::int64_t stamp, detail::InterpolationLanes<scalar_type, Lanes>& entries, detail::TreeMiss* miss,
+                   std::index_sequence<J...>) const noexcept {
     constexpr auto run = run_frames<G, F>();
-    const detail::TransformHistory<scalar_type>* const histories[] = {&std::get<edge_of[run[K]]>(edges_)...};
-    detail::HistoryMiss found[sizeof...(K)];
+    constexpr std::size_t n = sizeof...(J);
+    constexpr std::size_t edge[] = {detail::edge_in_lane(J, n, Lanes)...};
+    const detail::TransformHistory<scalar_type>* const histories[] = {&std::get<edge_of[run[edge[J]]]>(edges_)...};
+    detail::HistoryMiss found[n];
     detail::TransformHistory<scalar_type>::bracket_all(histories, stamp, entries, found);
-    (record_miss<edge_at<edge_of[run[K]]>>(found[K], miss), ...);
+    // J standing for the edges K = 0..n-1 here, in path order:
+    (record_miss<edge_at<edge_of[run[J]]>>(found[detail::lane_of_edge(J, n, Lanes)], miss), ...);
   }
   template <class E>
   static void record_miss(const detail::HistoryMiss& found, detail::TreeMiss* miss) noexcept {

@@ -55,26 +55,6 @@ struct HistoryMiss {
   std::int64_t newest = 0;
 };
 
-/// a b: the motion b, then a (q = qa qb, d = da + qa db qa*), as tf2 accumulates a path. The
-/// product is left unnormalized: a chain normalizes once, at its end.
-template <class Scalar>
-Pose<Scalar> compose_poses(const Pose<Scalar>& a, const Pose<Scalar>& b) noexcept {
-  const Scalar w = a.q[0], x = a.q[1], y = a.q[2], z = a.q[3];
-  Pose<Scalar> out;
-  out.q[0] = w * b.q[0] - x * b.q[1] - y * b.q[2] - z * b.q[3];
-  out.q[1] = w * b.q[1] + x * b.q[0] + y * b.q[3] - z * b.q[2];
-  out.q[2] = w * b.q[2] - x * b.q[3] + y * b.q[0] + z * b.q[1];
-  out.q[3] = w * b.q[3] + x * b.q[2] - y * b.q[1] + z * b.q[0];
-  // qa v qa* = v + w c + (x, y, z) x c with c = 2 (x, y, z) x v, for unit qa.
-  const Scalar cx = Scalar(2) * (y * b.d[2] - z * b.d[1]);
-  const Scalar cy = Scalar(2) * (z * b.d[0] - x * b.d[2]);
-  const Scalar cz = Scalar(2) * (x * b.d[1] - y * b.d[0]);
-  out.d[0] = a.d[0] + b.d[0] + w * cx + (y * cz - z * cy);
-  out.d[1] = a.d[1] + b.d[1] + w * cy + (z * cx - x * cz);
-  out.d[2] = a.d[2] + b.d[2] + w * cz + (x * cy - y * cx);
-  return out;
-}
-
 /// p with its quaternion scaled to unit length.
 template <class Scalar>
 void normalize(Pose<Scalar>& p) noexcept {
@@ -84,12 +64,38 @@ void normalize(Pose<Scalar>& p) noexcept {
 }
 
 /// The lanes a run of n dynamic edges is interpolated in, one edge a lane: one for a single
-/// edge; otherwise n rounded up to a multiple of one 256-bit vector's lanes (four doubles,
-/// eight floats), so that every loop over the lanes fills whole vectors.
+/// edge; otherwise n rounded up to a power of two, and to at least one 256-bit vector's lanes
+/// (four doubles, eight floats), so that every loop over the lanes fills whole vectors and the
+/// lanes can be composed by halves (compose_lanes).
 template <class Scalar>
 constexpr std::size_t interpolation_lanes(std::size_t edges) noexcept {
-  constexpr std::size_t width = 32 / sizeof(Scalar);
-  return edges <= 1 ? 1 : (edges + width - 1) / width * width;
+  std::size_t lanes = 32 / sizeof(Scalar);
+  while (lanes < edges) lanes *= 2;
+  return edges <= 1 ? 1 : lanes;
+}
+
+/// The edge of a run of n (in path order, 0 first) that lane j of `lanes` holds, for the lanes
+/// to be composed by halves: lane j stands for position r(j) of the product, r reversing the
+/// bits of j (log2 lanes of them), so that halving pairs neighbours (r(k + lanes / 2) =
+/// r(k) + 1 for k < lanes / 2, and so on down). Lanes 0..n-1 hold the edges, in the order of
+/// their positions; the others are the identity, which is the same wherever it stands.
+constexpr std::size_t reversed_bits(std::size_t j, std::size_t lanes) noexcept {
+  std::size_t r = 0;
+  for (std::size_t bit = 1; bit < lanes; bit *= 2) r = 2 * r + ((j & bit) != 0 ? std::size_t{1} : std::size_t{0});
+  return r;
+}
+constexpr std::size_t edge_in_lane(std::size_t j, std::size_t n, std::size_t lanes) noexcept {
+  std::size_t edge = 0;  // how many of lanes 0..n-1 stand for an earlier position
+  for (std::size_t i = 0; i < n; ++i) {
+    if (reversed_bits(i, lanes) < reversed_bits(j, lanes)) ++edge;
+  }
+  return edge;
+}
+/// The lane that holds edge k of the n.
+constexpr std::size_t lane_of_edge(std::size_t k, std::size_t n, std::size_t lanes) noexcept {
+  std::size_t j = 0;
+  while (edge_in_lane(j, n, lanes) != k) ++j;
+  return j;
 }
 
 /// One value per lane, aligned for the vector registers a loop over the lanes runs in.
@@ -168,7 +174,6 @@ RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, c
   }
   for (int i = 1; i <= 14; ++i) {
     const Scalar i2 = Scalar(i * i), r = Scalar(reciprocal[i - 1]);
-    Scalar still_adding = 0;
     for (std::size_t k = 0; k < Lanes; ++k) {
       a_near[k] *= (s2[k] - i2) * r;
       a_far[k] *= (t2[k] - i2) * r;
@@ -179,9 +184,15 @@ RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, c
       const bool near_done = abs(near_term) <= negligible * abs(near_weight[k]);
       const bool far_done = abs(far_term) <= negligible * abs(far_weight[k]);
       adding[k] = near_done && far_done ? Scalar(0) : adding[k];
-      still_adding += adding[k];
     }
-    if (still_adding == Scalar(0)) break;
+    // Whether every lane has stopped, asked after the 4th and the 8th term only (a sum across
+    // the vector, lane by lane, is as long a chain as a term): a lane adds exact zeros after
+    // its last term, so that running on changes nothing.
+    if (i == 4 || i == 8) {
+      Scalar still_adding = 0;
+      for (std::size_t k = 0; k < Lanes; ++k) still_adding += adding[k];
+      if (still_adding == Scalar(0)) break;
+    }
   }
 }
 
@@ -245,6 +256,40 @@ RTF_ALWAYS_INLINE void interpolate_lanes(const InterpolationLanes<Scalar, Lanes>
   for (std::size_t c = 0; c < 3; ++c) {
     for (std::size_t k = 0; k < Lanes; ++k) d[c][k] = in.a[4 + c][k] + t[k] * (in.b[4 + c][k] - in.a[4 + c][k]);
   }
+}
+
+/// The product of lanes 0..Lanes-1 of q and d (unit quaternions and translations) taken in
+/// the order edge_in_lane gives them, by halves: lane k and lane k + Lanes / 2 composed into
+/// lane k (neighbours in the product), then the same on the first half, down to lane 0. The
+/// same motion as composing them one after another, as tf2 accumulates a path (composition is
+/// associative), its chain of dependent compositions log2(Lanes) deep instead of Lanes - 1,
+/// and each half composed as vectors. The arrays are overwritten.
+///
+/// The composition a b (the motion b, then a) is q = qa qb, d = da + qa db qa*, the rotation
+/// of db by qa as db + w c + (x, y, z) x c with c = 2 (x, y, z) x db, for unit qa = (w, x, y,
+/// z). The product is left unnormalized: the path is normalized once, at its end.
+template <class Scalar, std::size_t Lanes>
+RTF_ALWAYS_INLINE Pose<Scalar> compose_lanes(LaneArray<Scalar, Lanes> (&q)[4],
+                                             LaneArray<Scalar, Lanes> (&d)[3]) noexcept {
+  for (std::size_t half = Lanes / 2; half >= 1; half /= 2) {
+    for (std::size_t k = 0; k < half; ++k) {
+      // (lane k) (lane k + half)
+      const Scalar w = q[0][k], x = q[1][k], y = q[2][k], z = q[3][k];
+      const Scalar bw = q[0][k + half], bx = q[1][k + half], by = q[2][k + half], bz = q[3][k + half];
+      const Scalar dx = d[0][k + half], dy = d[1][k + half], dz = d[2][k + half];
+      q[0][k] = w * bw - x * bx - y * by - z * bz;
+      q[1][k] = w * bx + x * bw + y * bz - z * by;
+      q[2][k] = w * by - x * bz + y * bw + z * bx;
+      q[3][k] = w * bz + x * by - y * bx + z * bw;
+      const Scalar cx = Scalar(2) * (y * dz - z * dy);
+      const Scalar cy = Scalar(2) * (z * dx - x * dz);
+      const Scalar cz = Scalar(2) * (x * dy - y * dx);
+      d[0][k] = d[0][k] + dx + w * cx + (y * cz - z * cy);
+      d[1][k] = d[1][k] + dy + w * cy + (z * cx - x * cz);
+      d[2][k] = d[2][k] + dz + w * cz + (x * cy - y * cx);
+    }
+  }
+  return {{q[0][0], q[1][0], q[2][0], q[3][0]}, {d[0][0], d[1][0], d[2][0]}};
 }
 
 /// The interpolation of one pair of poses at fraction t of the way from a to b (one lane of
@@ -381,61 +426,50 @@ class TransformHistory {
   }
 
   /// Lanes 0..N-1 of `lanes` from histories[0..N-1] at `stamp`, as bracket() fills each, and
-  /// misses[k] as it returns for history k. The histories are read side by side, a step of all
-  /// of them at a time (the seqlock's counter and the ring, its ends, the guessed bracket, its
-  /// entries, the counter again): each history's read is a chain of dependent loads and a
-  /// division, and read one after another (bracket() in turn) each chain waited for the one
-  /// before; side by side they overlap (BENCH.md, Frame trees). This covers the usual case, a
-  /// stamp strictly inside a history that no write changed meanwhile, whose interpolation
-  /// search finds the bracket at its first guess; any other history is read again by
-  /// bracket(), which handles every case.
+  /// misses[k] as it returns for history k. A first pass reads each history once, with no
+  /// retry and no search (the seqlock's counter, the ring's ends, the guessed bracket, its
+  /// entries): the usual case, a stamp strictly inside a history that no write changed
+  /// meanwhile, whose interpolation search finds the bracket at its first guess. With no
+  /// loop in it that depends on what it reads, the reads of successive histories overlap in
+  /// the processor (each is a chain of dependent loads and a division); read by bracket() in
+  /// turn, each waited for the one before (BENCH.md, Frame trees). The counters are then
+  /// checked again, and any other history is read again by bracket(), which handles every case.
   template <std::size_t N, std::size_t Lanes>
   static void bracket_all(const TransformHistory* const (&histories)[N], std::int64_t stamp,
                           InterpolationLanes<Scalar, Lanes>& lanes, HistoryMiss (&misses)[N]) noexcept {
-    const State* states[N];
     std::uint64_t sequence[N];
-    Window entries[N];
-    std::size_t last[N];  // size - 1
     bool found[N];
-    for (std::size_t k = 0; k < N; ++k) states[k] = histories[k]->state_;
     for (std::size_t k = 0; k < N; ++k) {
-      const State& state = *states[k];
+      const State& state = *histories[k]->state_;
       sequence[k] = state.sequence.load(std::memory_order_acquire);
       const std::size_t size = state.size.load(std::memory_order_acquire);
-      entries[k] = Window{state.slots.data(), state.capacity, state.begin.load(std::memory_order_acquire)};
-      // (bitwise & and |: one branch for the usual case rather than one per condition)
-      found[k] = ((sequence[k] & 1) == 0) & (size >= 2) & (size <= entries[k].capacity) &
-                 (entries[k].begin < entries[k].capacity);
-      if (!found[k]) entries[k].begin = 0;  // the steps below read slots 0 and 1, unused
-      last[k] = found[k] ? size - 1 : 0;
-    }
-    std::size_t guess[N];
-    for (std::size_t k = 0; k < N; ++k) {
-      const std::int64_t oldest = entries[k].stamp(0), newest = entries[k].stamp(last[k]);
+      Window entries{state.slots.data(), state.capacity, state.begin.load(std::memory_order_acquire)};
+      // (bitwise & and |: no branch a condition)
+      bool usual =
+          ((sequence[k] & 1) == 0) & (size >= 2) & (size <= entries.capacity) & (entries.begin < entries.capacity);
+      if (!usual) entries.begin = 0;  // the reads below stay in the ring; what they give is not used
+      const std::size_t last = usual ? size - 1 : 0;
+      const std::int64_t oldest = entries.stamp(0), newest = entries.stamp(last);
       // The first guess of last_at_or_before, in proportion to the time.
-      const double scaled = elapsed(oldest, stamp) / elapsed(oldest, newest) * static_cast<double>(last[k]);
-      guess[k] = ((scaled >= 0.0) & (scaled < static_cast<double>(last[k]))) ? static_cast<std::size_t>(scaled) : 0;
-      found[k] = found[k] & (oldest <= stamp) & (stamp < newest);
-    }
-    std::int64_t before[N], after[N];
-    std::size_t next[N];  // the entry after the guess (the guess itself at the newest)
-    for (std::size_t k = 0; k < N; ++k) {
-      next[k] = guess[k] + 1 <= last[k] ? guess[k] + 1 : last[k];
-      before[k] = entries[k].stamp(guess[k]);
-      after[k] = entries[k].stamp(next[k]);
-      found[k] = found[k] & (before[k] <= stamp) & (stamp < after[k]);
-    }
-    for (std::size_t k = 0; k < N; ++k) {
-      load(entries[k][guess[k]], lanes.a, k);
-      if (before[k] == stamp) {
+      const double scaled = elapsed(oldest, stamp) / elapsed(oldest, newest) * static_cast<double>(last);
+      const bool in_range = (scaled >= 0.0) & (scaled < static_cast<double>(last));
+      const std::size_t guess = in_range ? static_cast<std::size_t>(scaled) : 0;
+      const Slot& at = entries[guess];
+      const Slot& next = entries[guess + 1 <= last ? guess + 1 : last];  // the guess itself at the newest
+      const std::int64_t before = at.stamp.load(std::memory_order_acquire);
+      const std::int64_t after = next.stamp.load(std::memory_order_acquire);
+      usual = usual & (oldest <= stamp) & (stamp < newest);
+      found[k] = usual & (before <= stamp) & (stamp < after);
+      load_values(at, lanes.a, k);
+      if (before == stamp) {
         lanes.at_entry(k);
       } else {
-        load(entries[k][next[k]], lanes.b, k);
-        lanes.between(k, elapsed(before[k], stamp), elapsed(before[k], after[k]));
+        load_values(next, lanes.b, k);
+        lanes.between(k, elapsed(before, stamp), elapsed(before, after));
       }
     }
     for (std::size_t k = 0; k < N; ++k) {
-      if (found[k] && states[k]->sequence.load(std::memory_order_relaxed) == sequence[k]) {
+      if (found[k] && histories[k]->state_->sequence.load(std::memory_order_relaxed) == sequence[k]) {
         misses[k] = HistoryMiss{};
       } else {
         lanes.reset(k);  // what was loaded above is not used
@@ -561,6 +595,19 @@ class TransformHistory {
     return p;
   }
   static void copy(const Slot& from, Slot& to) noexcept { store(to, load(from)); }
+  /// Loads a slot's values into lane `lane` of the components `to` (one statement a
+  /// component: g++ keeps a loop of atomic loads a loop).
+  template <class Lane>
+  RTF_ALWAYS_INLINE static void load_values(const Slot& slot, Lane (&to)[7], std::size_t lane) noexcept {
+    static_assert(std::size(decltype(slot.value){}) == 7);
+    to[0][lane] = slot.value[0].load(std::memory_order_acquire);
+    to[1][lane] = slot.value[1].load(std::memory_order_acquire);
+    to[2][lane] = slot.value[2].load(std::memory_order_acquire);
+    to[3][lane] = slot.value[3].load(std::memory_order_acquire);
+    to[4][lane] = slot.value[4].load(std::memory_order_acquire);
+    to[5][lane] = slot.value[5].load(std::memory_order_acquire);
+    to[6][lane] = slot.value[6].load(std::memory_order_acquire);
+  }
   /// Loads a slot into lane `lane` of the components `to`; returns its stamp.
   template <class Lane>
   RTF_ALWAYS_INLINE static std::int64_t load(const Slot& slot, Lane (&to)[7], std::size_t lane) noexcept {
