@@ -162,13 +162,18 @@ RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, c
   constexpr double reciprocal[14] = {1.0 / 3,   1.0 / 10,  1.0 / 21,  1.0 / 36,  1.0 / 55,  1.0 / 78,  1.0 / 105,
                                      1.0 / 136, 1.0 / 171, 1.0 / 210, 1.0 / 253, 1.0 / 300, 1.0 / 351, 1.0 / 406};
   const Scalar negligible = std::numeric_limits<Scalar>::epsilon() / Scalar(16);
-  LaneArray<Scalar, Lanes> s2, t2, a_near, a_far, power, adding;
+  // The sums run twice: near_sum and far_sum take every term, and decide where the lane stops
+  // (the first term negligible in both); near_weight and far_weight take the terms up to there.
+  // Up to there the two are the same numbers, and the decision does not wait on the masked
+  // sums: the chain from one term to the next is an addition, not an addition, a comparison
+  // and a masking.
+  LaneArray<Scalar, Lanes> s2, t2, a_near, a_far, power, adding, near_sum, far_sum;
   for (std::size_t k = 0; k < Lanes; ++k) {
     const Scalar s = Scalar(1) - t[k];
     s2[k] = s * s;
     t2[k] = t[k] * t[k];
-    a_near[k] = near_weight[k] = s;
-    a_far[k] = far_weight[k] = t[k];
+    a_near[k] = near_weight[k] = near_sum[k] = s;
+    a_far[k] = far_weight[k] = far_sum[k] = t[k];
     power[k] = Scalar(1);
     adding[k] = Scalar(1);  // 1 while the lane's terms count, 0 once they are negligible
   }
@@ -178,11 +183,13 @@ RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, c
       a_near[k] *= (s2[k] - i2) * r;
       a_far[k] *= (t2[k] - i2) * r;
       power[k] *= y[k];
-      const Scalar near_term = a_near[k] * power[k] * adding[k], far_term = a_far[k] * power[k] * adding[k];
-      near_weight[k] += near_term;
-      far_weight[k] += far_term;
-      const bool near_done = abs(near_term) <= negligible * abs(near_weight[k]);
-      const bool far_done = abs(far_term) <= negligible * abs(far_weight[k]);
+      const Scalar near_term = a_near[k] * power[k], far_term = a_far[k] * power[k];
+      near_weight[k] += near_term * adding[k];
+      far_weight[k] += far_term * adding[k];
+      near_sum[k] += near_term;
+      far_sum[k] += far_term;
+      const bool near_done = abs(near_term) <= negligible * abs(near_sum[k]);
+      const bool far_done = abs(far_term) <= negligible * abs(far_sum[k]);
       adding[k] = near_done && far_done ? Scalar(0) : adding[k];
     }
     // Whether every lane has stopped, asked after the 4th and the 8th term only (a sum across
@@ -384,6 +391,10 @@ class TransformHistory {
     }
     state_->begin.store(first, std::memory_order_release);
     state_->size.store(count, std::memory_order_release);
+    const std::int64_t oldest = state_->slots[first].stamp.load(std::memory_order_relaxed);
+    state_->oldest.store(oldest, std::memory_order_release);
+    state_->entries_per_ns.store(count > 1 ? static_cast<double>(count - 1) / elapsed(oldest, newest) : 0.0,
+                                 std::memory_order_release);
     end_write();
     return true;
   }
@@ -449,16 +460,19 @@ class TransformHistory {
           ((sequence[k] & 1) == 0) & (size >= 2) & (size <= entries.capacity) & (entries.begin < entries.capacity);
       if (!usual) entries.begin = 0;  // the reads below stay in the ring; what they give is not used
       const std::size_t last = usual ? size - 1 : 0;
-      const std::int64_t oldest = entries.stamp(0), newest = entries.stamp(last);
-      // The first guess of last_at_or_before, in proportion to the time.
-      const double scaled = elapsed(oldest, stamp) / elapsed(oldest, newest) * static_cast<double>(last);
+      // The first guess of last_at_or_before, in proportion to the time (the writer keeps the
+      // oldest stamp and the entries per nanosecond beside the counter: no division here, and
+      // no load of the ring's ends before the guess's).
+      const double scaled = elapsed(state.oldest.load(std::memory_order_acquire), stamp) *
+                            state.entries_per_ns.load(std::memory_order_acquire);
       const bool in_range = (scaled >= 0.0) & (scaled < static_cast<double>(last));
       const std::size_t guess = in_range ? static_cast<std::size_t>(scaled) : 0;
       const Slot& at = entries[guess];
       const Slot& next = entries[guess + 1 <= last ? guess + 1 : last];  // the guess itself at the newest
       const std::int64_t before = at.stamp.load(std::memory_order_acquire);
       const std::int64_t after = next.stamp.load(std::memory_order_acquire);
-      usual = usual & (oldest <= stamp) & (stamp < newest);
+      // Two neighbouring entries around the stamp: it is inside the history, strictly before
+      // its newest entry (however the guess came about).
       found[k] = usual & (before <= stamp) & (stamp < after);
       load_values(at, lanes.a, k);
       if (before == stamp) {
@@ -628,6 +642,8 @@ class TransformHistory {
     std::atomic<std::size_t> begin{0};
     std::atomic<std::size_t> size{0};
     std::atomic<std::uint64_t> sequence{0};
+    std::atomic<std::int64_t> oldest{0};    // the oldest entry's stamp
+    std::atomic<double> entries_per_ns{0};  // (size - 1) / (newest - oldest), 0 below two entries
   };
   State* state_;
 };
