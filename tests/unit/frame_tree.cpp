@@ -502,10 +502,28 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
                            eigen_interpolation(poses[2][0], poses[2][1], s - starts[2])) < 1e-14);
     CHECK(max_abs_diff(chain.get<Tool, World>(at_seconds(s)).matrix(), (expected * arm1_tool.matrix()).inverse()) <
           1e-14);
-    // The rotation of a composed chain is a rotation to rounding.
-    const Eigen::Matrix3d r = chain.get<World, Tool>(at_seconds(s)).rotation().matrix();
-    CHECK(max_abs_diff(r.transpose() * r, Eigen::Matrix3d::Identity()) < 8 * std::numeric_limits<double>::epsilon());
   }
+  // The rotation of a composed chain is a rotation to rounding: R^T R - I over 300 chains of
+  // random edges at 19 stamps each, the dynamic run alone and with the static Arm1 -> Tool
+  // after it (one matrix product more).
+  double worst_run = 0, worst_path = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Chain random_chain;
+    random_chain.set(arm1_tool);
+    for (int k = 0; k < 2; ++k) {
+      random_chain.set(rtf::Transform<World, Odom>(random_isometry(rng)), at_seconds(1.0 + k));
+      random_chain.set(rtf::Transform<Odom, Base>(random_isometry(rng)), at_seconds(1.0 + k));
+      random_chain.set(rtf::Transform<Base, Arm1>(random_isometry(rng)), at_seconds(1.0 + k));
+    }
+    for (int j = 1; j < 20; ++j) {
+      const Eigen::Matrix3d run = random_chain.get<World, Arm1>(at_seconds(1.0 + 0.05 * j)).rotation().matrix();
+      const Eigen::Matrix3d path = random_chain.get<World, Tool>(at_seconds(1.0 + 0.05 * j)).rotation().matrix();
+      worst_run = std::max(worst_run, max_abs_diff(run.transpose() * run, Eigen::Matrix3d::Identity()));
+      worst_path = std::max(worst_path, max_abs_diff(path.transpose() * path, Eigen::Matrix3d::Identity()));
+    }
+  }
+  CHECK(worst_run <= 12 * std::numeric_limits<double>::epsilon());
+  CHECK(worst_path <= 16 * std::numeric_limits<double>::epsilon());
   CHECK_FALSE(chain.try_get<World, Arm1>(at_seconds(1.1)));  // before Odom -> Base's history
   CHECK(chain.latest_common_time<World, Tool>() == at_seconds(1.9));
 }

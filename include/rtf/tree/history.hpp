@@ -55,12 +55,20 @@ struct HistoryMiss {
   std::int64_t newest = 0;
 };
 
-/// p with its quaternion scaled to unit length.
+/// p with its quaternion scaled to unit length. A product of unit quaternions is of unit
+/// length to a few rounding errors, |q|^2 = 1 + e with e of the order of the epsilon, and
+/// there 1 / |q| is 1 - e / 2 to within 3 e^2 / 8 (the first Newton step for 1 / sqrt from 1):
+/// for e^2 <= epsilon / 4 that is below a tenth of the epsilon, and saves a square root and
+/// a division on the lookup's chain. Further from unit length, the square root.
 template <class Scalar>
-void normalize(Pose<Scalar>& p) noexcept {
+RTF_ALWAYS_INLINE void normalize(Pose<Scalar>& p) noexcept {
+  using std::abs;
   using std::sqrt;
-  const Scalar norm = sqrt(p.q[0] * p.q[0] + p.q[1] * p.q[1] + p.q[2] * p.q[2] + p.q[3] * p.q[3]);
-  for (Scalar& c : p.q) c /= norm;
+  const Scalar squared = p.q[0] * p.q[0] + p.q[1] * p.q[1] + p.q[2] * p.q[2] + p.q[3] * p.q[3];
+  const Scalar e = squared - Scalar(1);
+  const Scalar scale = e * e <= std::numeric_limits<Scalar>::epsilon() / Scalar(4) ? Scalar(1) - e / Scalar(2)
+                                                                                   : Scalar(1) / sqrt(squared);
+  for (Scalar& c : p.q) c *= scale;
 }
 
 /// The lanes a run of n dynamic edges is interpolated in, one edge a lane: one for a single
@@ -275,27 +283,31 @@ RTF_ALWAYS_INLINE void interpolate_lanes(const InterpolationLanes<Scalar, Lanes>
 /// The composition a b (the motion b, then a) is q = qa qb, d = da + qa db qa*, the rotation
 /// of db by qa as db + w c + (x, y, z) x c with c = 2 (x, y, z) x db, for unit qa = (w, x, y,
 /// z). The product is left unnormalized: the path is normalized once, at its end.
+template <std::size_t Half, class Scalar, std::size_t Lanes>
+RTF_ALWAYS_INLINE void compose_halves(LaneArray<Scalar, Lanes> (&q)[4], LaneArray<Scalar, Lanes> (&d)[3]) noexcept {
+  // One loop a level, its trip count a constant (whole vectors), the levels unrolled.
+  for (std::size_t k = 0; k < Half; ++k) {
+    // (lane k) (lane k + Half)
+    const Scalar w = q[0][k], x = q[1][k], y = q[2][k], z = q[3][k];
+    const Scalar bw = q[0][k + Half], bx = q[1][k + Half], by = q[2][k + Half], bz = q[3][k + Half];
+    const Scalar dx = d[0][k + Half], dy = d[1][k + Half], dz = d[2][k + Half];
+    q[0][k] = w * bw - x * bx - y * by - z * bz;
+    q[1][k] = w * bx + x * bw + y * bz - z * by;
+    q[2][k] = w * by - x * bz + y * bw + z * bx;
+    q[3][k] = w * bz + x * by - y * bx + z * bw;
+    const Scalar cx = Scalar(2) * (y * dz - z * dy);
+    const Scalar cy = Scalar(2) * (z * dx - x * dz);
+    const Scalar cz = Scalar(2) * (x * dy - y * dx);
+    d[0][k] = d[0][k] + dx + w * cx + (y * cz - z * cy);
+    d[1][k] = d[1][k] + dy + w * cy + (z * cx - x * cz);
+    d[2][k] = d[2][k] + dz + w * cz + (x * cy - y * cx);
+  }
+  if constexpr (Half > 1) compose_halves<Half / 2>(q, d);
+}
 template <class Scalar, std::size_t Lanes>
 RTF_ALWAYS_INLINE Pose<Scalar> compose_lanes(LaneArray<Scalar, Lanes> (&q)[4],
                                              LaneArray<Scalar, Lanes> (&d)[3]) noexcept {
-  for (std::size_t half = Lanes / 2; half >= 1; half /= 2) {
-    for (std::size_t k = 0; k < half; ++k) {
-      // (lane k) (lane k + half)
-      const Scalar w = q[0][k], x = q[1][k], y = q[2][k], z = q[3][k];
-      const Scalar bw = q[0][k + half], bx = q[1][k + half], by = q[2][k + half], bz = q[3][k + half];
-      const Scalar dx = d[0][k + half], dy = d[1][k + half], dz = d[2][k + half];
-      q[0][k] = w * bw - x * bx - y * by - z * bz;
-      q[1][k] = w * bx + x * bw + y * bz - z * by;
-      q[2][k] = w * by - x * bz + y * bw + z * bx;
-      q[3][k] = w * bz + x * by - y * bx + z * bw;
-      const Scalar cx = Scalar(2) * (y * dz - z * dy);
-      const Scalar cy = Scalar(2) * (z * dx - x * dz);
-      const Scalar cz = Scalar(2) * (x * dy - y * dx);
-      d[0][k] = d[0][k] + dx + w * cx + (y * cz - z * cy);
-      d[1][k] = d[1][k] + dy + w * cy + (z * cx - x * cz);
-      d[2][k] = d[2][k] + dz + w * cz + (x * cy - y * cx);
-    }
-  }
+  if constexpr (Lanes > 1) compose_halves<Lanes / 2>(q, d);
   return {{q[0][0], q[1][0], q[2][0], q[3][0]}, {d[0][0], d[1][0], d[2][0]}};
 }
 
