@@ -126,8 +126,10 @@ struct InterpolationLanes {
   LaneArray<double, Lanes> elapsed;
   LaneArray<double, Lanes> span;
 
-  InterpolationLanes() noexcept {
-    for (std::size_t k = 0; k < Lanes; ++k) reset(k);
+  /// Lanes `filled` and after the identity; the lanes before them are the caller's to fill,
+  /// every one of their values.
+  explicit InterpolationLanes(std::size_t filled = 0) noexcept {
+    for (std::size_t k = filled; k < Lanes; ++k) reset(k);
   }
   /// Makes lane k the identity.
   void reset(std::size_t k) noexcept {
@@ -449,7 +451,8 @@ class TransformHistory {
   }
 
   /// Lanes 0..N-1 of `lanes` from histories[0..N-1] at `stamp`, as bracket() fills each, and
-  /// misses[k] as it returns for history k. A first pass reads each history once, with no
+  /// misses[k] as it returns for history k (left as it is, HistoryMiss{} from the caller, for
+  /// a history found). A first pass reads each history once, with no
   /// retry and no search (the seqlock's counter, the ring's ends, the guessed bracket, its
   /// entries): the usual case, a stamp strictly inside a history that no write changed
   /// meanwhile, whose interpolation search finds the bracket at its first guess. With no
@@ -467,10 +470,10 @@ class TransformHistory {
       sequence[k] = state.sequence.load(std::memory_order_acquire);
       const std::size_t size = state.size.load(std::memory_order_acquire);
       Window entries{state.slots.data(), state.capacity, state.begin.load(std::memory_order_acquire)};
-      // (bitwise & and |: no branch a condition)
-      bool usual =
-          ((sequence[k] & 1) == 0) & (size >= 2) & (size <= entries.capacity) & (entries.begin < entries.capacity);
-      if (!usual) entries.begin = 0;  // the reads below stay in the ring; what they give is not used
+      // Every begin and size the writer stores is below (at most) the capacity, so that the
+      // reads below stay in the ring even where the two are from different writes (what they
+      // give is then not used). Bitwise &: no branch a condition.
+      const bool usual = ((sequence[k] & 1) == 0) & (size >= 2);
       const std::size_t last = usual ? size - 1 : 0;
       // The first guess of last_at_or_before, in proportion to the time (the writer keeps the
       // oldest stamp and the entries per nanosecond beside the counter: no division here, and
@@ -495,9 +498,7 @@ class TransformHistory {
       }
     }
     for (std::size_t k = 0; k < N; ++k) {
-      if (found[k] && histories[k]->state_->sequence.load(std::memory_order_relaxed) == sequence[k]) {
-        misses[k] = HistoryMiss{};
-      } else {
+      if (!found[k] || histories[k]->state_->sequence.load(std::memory_order_relaxed) != sequence[k]) {
         lanes.reset(k);  // what was loaded above is not used
         misses[k] = histories[k]->bracket(stamp, lanes, k);
       }
