@@ -163,6 +163,19 @@ struct InterpolationLanes {
 /// stopped adds zeros), so a lane's weights do not depend on the other lanes. Every loop over
 /// the lanes is branch-free, so that it runs as vector instructions.
 inline constexpr double slerp_series_limit = -0.17;
+
+/// The sum of the lanes (Lanes a power of two) by halves, log2(Lanes) additions deep: in
+/// turn, as g++ keeps a floating-point sum without -ffast-math, it is Lanes deep. For sums
+/// that are exact either way (small integers).
+template <class Scalar, std::size_t Lanes>
+RTF_ALWAYS_INLINE Scalar lanes_sum(const LaneArray<Scalar, Lanes>& x) noexcept {
+  static_assert((Lanes & (Lanes - 1)) == 0, "rtf: lanes come in powers of two");
+  LaneArray<Scalar, Lanes> sum = x;
+  for (std::size_t half = Lanes / 2; half >= 1; half /= 2) {
+    for (std::size_t k = 0; k < half; ++k) sum[k] += sum[k + half];
+  }
+  return sum[0];
+}
 template <class Scalar, std::size_t Lanes>
 RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, const LaneArray<Scalar, Lanes>& y,
                                             LaneArray<Scalar, Lanes>& near_weight,
@@ -202,14 +215,10 @@ RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, c
       const bool far_done = abs(far_term) <= negligible * abs(far_sum[k]);
       adding[k] = near_done && far_done ? Scalar(0) : adding[k];
     }
-    // Whether every lane has stopped, asked after the 4th and the 8th term only (a sum across
-    // the vector, lane by lane, is as long a chain as a term): a lane adds exact zeros after
-    // its last term, so that running on changes nothing.
-    if (i == 4 || i == 8) {
-      Scalar still_adding = 0;
-      for (std::size_t k = 0; k < Lanes; ++k) still_adding += adding[k];
-      if (still_adding == Scalar(0)) break;
-    }
+    // Whether every lane has stopped, asked after the 4th and the 8th term only (the sum
+    // across the vector costs about as much as a term): a lane adds exact zeros after its
+    // last term, so that running on changes nothing.
+    if ((i == 4 || i == 8) && lanes_sum(adding) == Scalar(0)) break;
   }
 }
 
