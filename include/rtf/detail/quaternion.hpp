@@ -11,24 +11,33 @@
 
 namespace rtf::detail {
 
-/// The rotation matrix of the unit quaternion q = w + x i + y j + z k (Hamilton
-/// convention, as Eigen: v' = q v q*). The caller normalizes q.
+/// The rotation matrix of the quaternion q = w + x i + y j + z k (Hamilton convention, as
+/// Eigen: v' = q v q* / |q|^2), given s = 2 / |q|^2: R = I + s (w [v]x + [v]x^2) with
+/// v = (x, y, z) (Barfoot, State Estimation for Robotics, 6.2.4). A caller that has |q|^2
+/// close to 1 passes s without normalizing q first.
 template <class Scalar>
-RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<Scalar>& q) {
+RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> matrix_from_quaternion(const Eigen::Quaternion<Scalar>& q,
+                                                                     const Scalar s) {
   const Scalar w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  const Scalar one(1), two(2);
+  const Scalar one(1);
   // Entry by entry: g++ -O2 calls Eigen's comma initializer out of line.
   Eigen::Matrix<Scalar, 3, 3> m;
-  m(0, 0) = one - two * (y * y + z * z);
-  m(0, 1) = two * (x * y - w * z);
-  m(0, 2) = two * (x * z + w * y);
-  m(1, 0) = two * (x * y + w * z);
-  m(1, 1) = one - two * (x * x + z * z);
-  m(1, 2) = two * (y * z - w * x);
-  m(2, 0) = two * (x * z - w * y);
-  m(2, 1) = two * (y * z + w * x);
-  m(2, 2) = one - two * (x * x + y * y);
+  m(0, 0) = one - s * (y * y + z * z);
+  m(0, 1) = s * (x * y - w * z);
+  m(0, 2) = s * (x * z + w * y);
+  m(1, 0) = s * (x * y + w * z);
+  m(1, 1) = one - s * (x * x + z * z);
+  m(1, 2) = s * (y * z - w * x);
+  m(2, 0) = s * (x * z - w * y);
+  m(2, 1) = s * (y * z + w * x);
+  m(2, 2) = one - s * (x * x + y * y);
   return m;
+}
+
+/// The rotation matrix of the unit quaternion q. The caller normalizes q.
+template <class Scalar>
+RTF_ALWAYS_INLINE Eigen::Matrix<Scalar, 3, 3> matrix_from_unit_quaternion(const Eigen::Quaternion<Scalar>& q) {
+  return matrix_from_quaternion(q, Scalar(2));
 }
 
 /// The unit quaternion of a rotation matrix in scipy's canonical form: w >= 0, and at w = 0

@@ -582,11 +582,13 @@ class FrameTree {
     bracket_run<G, F>(*stamp, entries, miss, std::make_index_sequence<run.size()>());
     detail::LaneArray<scalar_type, lanes> q[4], d[3];
     detail::interpolate_lanes(entries, q, d);
-    detail::Pose<scalar_type> pose = detail::compose_lanes(q, d);
-    if (run.size() > 1 || entries.elapsed[0] != 0.0) detail::normalize(pose);  // an entry alone is as it was set
+    const detail::Pose<scalar_type> pose = detail::compose_lanes(q, d);
+    // An entry alone is as it was set (its quaternion made unit when it was stored).
+    const scalar_type s =
+        run.size() > 1 || entries.elapsed[0] != 0.0 ? detail::two_over_squared_norm(pose) : scalar_type(2);
     const Eigen::Quaternion<scalar_type> rotation(pose.q[0], pose.q[1], pose.q[2], pose.q[3]);
     return Transform<frame_at<G>, frame_at<F>, scalar_type>(
-        detail::trusted, detail::matrix_from_unit_quaternion(rotation),
+        detail::trusted, detail::matrix_from_quaternion(rotation, s),
         Eigen::Matrix<scalar_type, 3, 1>(pose.d[0], pose.d[1], pose.d[2]));
   }
 

@@ -55,20 +55,17 @@ struct HistoryMiss {
   std::int64_t newest = 0;
 };
 
-/// p with its quaternion scaled to unit length. A product of unit quaternions is of unit
-/// length to a few rounding errors, |q|^2 = 1 + e with e of the order of the epsilon, and
-/// there 1 / |q| is 1 - e / 2 to within 3 e^2 / 8 (the first Newton step for 1 / sqrt from 1):
-/// for e^2 <= epsilon / 4 that is below a tenth of the epsilon, and saves a square root and
-/// a division on the lookup's chain. Further from unit length, the square root.
+/// 2 / |q|^2 for p's quaternion q, the factor that makes the rotation matrix of q
+/// (matrix_from_quaternion) without normalizing q first. A product of unit quaternions is of
+/// unit length to a few rounding errors, |q|^2 = 1 + e with e of the order of the epsilon, and
+/// there 2 / |q|^2 is 2 (1 - e) to within 2 e^2 (for e^2 <= epsilon / 8, a quarter of the
+/// epsilon): a subtraction on the lookup's chain rather than a division. Further from unit
+/// length, the division.
 template <class Scalar>
-RTF_ALWAYS_INLINE void normalize(Pose<Scalar>& p) noexcept {
-  using std::abs;
-  using std::sqrt;
+RTF_ALWAYS_INLINE Scalar two_over_squared_norm(const Pose<Scalar>& p) noexcept {
   const Scalar squared = p.q[0] * p.q[0] + p.q[1] * p.q[1] + p.q[2] * p.q[2] + p.q[3] * p.q[3];
   const Scalar e = squared - Scalar(1);
-  const Scalar scale = e * e <= std::numeric_limits<Scalar>::epsilon() / Scalar(4) ? Scalar(1) - e / Scalar(2)
-                                                                                   : Scalar(1) / sqrt(squared);
-  for (Scalar& c : p.q) c *= scale;
+  return e * e <= std::numeric_limits<Scalar>::epsilon() / Scalar(8) ? Scalar(2) - Scalar(2) * e : Scalar(2) / squared;
 }
 
 /// The lanes a run of n dynamic edges is interpolated in, one edge a lane: one for a single
@@ -323,7 +320,7 @@ RTF_ALWAYS_INLINE Pose<Scalar> compose_lanes(LaneArray<Scalar, Lanes> (&q)[4],
 }
 
 /// The interpolation of one pair of poses at fraction t of the way from a to b (one lane of
-/// the above).
+/// the above), its quaternion normalized.
 template <class Scalar>
 Pose<Scalar> interpolate_poses(const Pose<Scalar>& a, const Pose<Scalar>& b, double t) noexcept {
   InterpolationLanes<Scalar, 1> in;
@@ -338,9 +335,10 @@ Pose<Scalar> interpolate_poses(const Pose<Scalar>& a, const Pose<Scalar>& b, dou
   in.elapsed[0] = t;
   LaneArray<Scalar, 1> q[4], d[3];
   interpolate_lanes(in, q, d);
-  Pose<Scalar> out{{q[0][0], q[1][0], q[2][0], q[3][0]}, {d[0][0], d[1][0], d[2][0]}};
-  if (t != 0.0) normalize(out);
-  return out;
+  using std::sqrt;
+  const Scalar norm =
+      t != 0.0 ? sqrt(q[0][0] * q[0][0] + q[1][0] * q[1][0] + q[2][0] * q[2][0] + q[3][0] * q[3][0]) : Scalar(1);
+  return {{q[0][0] / norm, q[1][0] / norm, q[2][0] / norm, q[3][0] / norm}, {d[0][0], d[1][0], d[2][0]}};
 }
 
 /// A time-ordered ring of stamped poses. One writer (insert) may run concurrently with any
