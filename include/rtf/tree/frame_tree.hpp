@@ -571,8 +571,9 @@ class FrameTree {
   }
 
   /// The pose of frame F in frame G at *stamp, every edge between them dynamic: the edges
-  /// interpolated side by side, a lane each, then composed as quaternions from G down (as tf2
-  /// accumulates a path) and made a matrix once.
+  /// interpolated side by side, a lane each, then composed as quaternions in path order (the
+  /// motion tf2 accumulates from G down), by halves of the lanes (compose_lanes), and made a
+  /// matrix once.
   template <std::size_t G, std::size_t F>
   Transform<frame_at<G>, frame_at<F>, scalar_type> dynamic_run(const std::int64_t* stamp,
                                                                detail::TreeMiss* miss) const noexcept {

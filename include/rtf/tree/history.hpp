@@ -58,9 +58,9 @@ struct HistoryMiss {
 /// 2 / |q|^2 for p's quaternion q, the factor that makes the rotation matrix of q
 /// (matrix_from_quaternion) without normalizing q first. A product of unit quaternions is of
 /// unit length to a few rounding errors, |q|^2 = 1 + e with e of the order of the epsilon, and
-/// there 2 / |q|^2 is 2 (1 - e) to within 2 e^2 (for e^2 <= epsilon / 8, a quarter of the
-/// epsilon): a subtraction on the lookup's chain rather than a division. Further from unit
-/// length, the division.
+/// there 2 (1 - e) is 2 / |q|^2 to a relative e^2 (below an eighth of the epsilon for
+/// e^2 <= epsilon / 8): a subtraction on the lookup's chain rather than a division. Further
+/// from unit length, the division.
 template <class Scalar>
 RTF_ALWAYS_INLINE Scalar two_over_squared_norm(const Pose<Scalar>& p) noexcept {
   const Scalar squared = p.q[0] * p.q[0] + p.q[1] * p.q[1] + p.q[2] * p.q[2] + p.q[3] * p.q[3];
@@ -290,7 +290,8 @@ RTF_ALWAYS_INLINE void interpolate_lanes(const InterpolationLanes<Scalar, Lanes>
 ///
 /// The composition a b (the motion b, then a) is q = qa qb, d = da + qa db qa*, the rotation
 /// of db by qa as db + w c + (x, y, z) x c with c = 2 (x, y, z) x db, for unit qa = (w, x, y,
-/// z). The product is left unnormalized: the path is normalized once, at its end.
+/// z). The product is left unnormalized: the path's rotation matrix takes its length into
+/// account once, at its end (two_over_squared_norm).
 template <std::size_t Half, class Scalar, std::size_t Lanes>
 RTF_ALWAYS_INLINE void compose_halves(LaneArray<Scalar, Lanes> (&q)[4], LaneArray<Scalar, Lanes> (&d)[3]) noexcept {
   // One loop a level, its trip count a constant (whole vectors), the levels unrolled.
