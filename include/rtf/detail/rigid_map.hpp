@@ -204,6 +204,25 @@ inline detail::rigid_product_t<K1, K2, A, D, S1, D1> operator*(const detail::Rig
   }
 }
 
+namespace detail {
+/// left * right for two transforms, the same bits, with the rotation product forced inline
+/// (rotation_product_inlined) where operator* leaves its inlining to the compiler: for a loop
+/// of compositions in one function, each from the last (FrameTree::set recomposing a run),
+/// where each product called out of line waits for the last one's result through memory (a
+/// UR5's forward kinematics, six links set at once: 141-147 ns out of line, 103-109 ns
+/// inlined; g++ -O3 -march=native, Zen 5; BENCH.md, "Frame trees and DH chains").
+template <class A, class B, class C, class S, int Dim>
+RTF_ALWAYS_INLINE rigid_product_t<transform_kind, transform_kind, A, C, S, Dim> compose_inlined(
+    const RigidMap<transform_kind, A, B, S, Dim>& left, const RigidMap<transform_kind, B, C, S, Dim>& right) noexcept {
+  const auto& l = static_cast<const typename RigidMap<transform_kind, A, B, S, Dim>::self_type&>(left);
+  const auto& r = static_cast<const typename RigidMap<transform_kind, B, C, S, Dim>::self_type&>(right);
+  const auto& r1 = l.rotation().matrix();
+  return rigid_product_t<transform_kind, transform_kind, A, C, S, Dim>(
+      trusted, rotation_product_inlined(r1, r.rotation().matrix()),
+      product_translation(ProductTranslation<S, Dim, true>{r1, r.translation().eigen(), &l.translation().eigen()}));
+}
+}  // namespace detail
+
 /// A rigid map X<A, B> applied to a point or a free vector of B, of the same dimension: the
 /// same position or direction with coordinates in A. A rotation turns both about the common
 /// origin; a transform moves a point, p_A = R p_B + d, and only turns a vector, v_A = R v_B.

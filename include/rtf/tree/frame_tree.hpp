@@ -33,10 +33,8 @@
 #include <type_traits>
 #include <utility>
 
-#include "rtf/detail/attributes.hpp"
 #include "rtf/detail/quaternion.hpp"
 #include "rtf/detail/rigid_map.hpp"
-#include "rtf/detail/rotation_product.hpp"
 #include "rtf/error.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/transform.hpp"
@@ -54,20 +52,6 @@ struct EdgeFrames {
   using scalar_type = Scalar;
   using transform_type = Transform<Parent, Child, Scalar>;
 };
-
-/// T1 T2, the same bits as T1 * T2, with the rotation product inlined
-/// (rotation_product_inlined): set() recomposes a run's frames in one function, each from the
-/// last, and called out of line each product waits for the last one's result through memory
-/// (a UR5's forward kinematics, six links set at once: 141-147 ns out of line, 103-109 ns
-/// inlined; g++ -O3 -march=native, Zen 5; BENCH.md, "Frame trees and DH chains").
-template <class A, class B, class C, class Scalar>
-RTF_ALWAYS_INLINE Transform<A, C, Scalar> compose_inlined(const Transform<A, B, Scalar>& t1,
-                                                          const Transform<B, C, Scalar>& t2) noexcept {
-  const auto& r1 = t1.rotation().matrix();
-  return Transform<A, C, Scalar>(trusted, rotation_product_inlined(r1, t2.rotation().matrix()),
-                                 product_translation(ProductTranslation<Scalar, 3, true>{r1, t2.translation().eigen(),
-                                                                                         &t1.translation().eigen()}));
-}
 }  // namespace detail
 
 /// An edge of a FrameTree, from Parent to Child: it holds Transform<Parent, Child, Scalar>,

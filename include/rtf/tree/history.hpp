@@ -442,7 +442,8 @@ class TransformHistory {
       } else if (stamp > miss.newest) {
         miss.reason = HistoryMiss::Reason::after;
       } else {
-        const std::size_t i = last_at_or_before(entries, size, stamp, miss.oldest, miss.newest);
+        const std::size_t i =
+            last_at_or_before(entries, size, stamp, miss.newest, proportional_guess(*state_, stamp, size - 1));
         before = load(entries[i], lanes.a, lane);
         exact = before == stamp || i + 1 == size;
         if (!exact) after = load(entries[i + 1], lanes.b, lane);
@@ -483,13 +484,7 @@ class TransformHistory {
       // give is then not used). Bitwise &: no branch a condition.
       const bool usual = ((sequence[k] & 1) == 0) & (size >= 2);
       const std::size_t last = usual ? size - 1 : 0;
-      // The first guess of last_at_or_before, in proportion to the time (the writer keeps the
-      // oldest stamp and the entries per nanosecond beside the counter: no division here, and
-      // no load of the ring's ends before the guess's).
-      const double scaled = elapsed(state.oldest.load(std::memory_order_acquire), stamp) *
-                            state.entries_per_ns.load(std::memory_order_acquire);
-      const bool in_range = (scaled >= 0.0) & (scaled < static_cast<double>(last));
-      const std::size_t guess = in_range ? static_cast<std::size_t>(scaled) : 0;
+      const std::size_t guess = proportional_guess(state, stamp, last);
       const Slot& at = entries[guess];
       const Slot& next = entries[guess + 1 <= last ? guess + 1 : last];  // the guess itself at the newest
       const std::int64_t before = at.stamp.load(std::memory_order_acquire);
@@ -569,22 +564,16 @@ class TransformHistory {
     return static_cast<double>(static_cast<std::uint64_t>(to) - static_cast<std::uint64_t>(from));
   }
 
-  /// The offset of the last entry stamped at or before `stamp`, between the oldest entry's
-  /// stamp and the newest's. Entries mostly come at a steady rate, so the offset is first
-  /// guessed in proportion to the time (an interpolation search: one or two loads); a wrong
-  /// guess still narrows the bisection that follows. Values read while a write was under way
-  /// give some offset in range, and the seqlock has the read done again.
-  static std::size_t last_at_or_before(const Window& entries, std::size_t size, std::int64_t stamp, std::int64_t oldest,
-                                       std::int64_t newest) noexcept {
+  /// The offset of the last entry stamped at or before `stamp`, at or after the oldest entry's
+  /// stamp. Entries mostly come at a steady rate, so the search starts at `guess`
+  /// (proportional_guess: an interpolation search, one or two loads); a wrong guess still
+  /// narrows the bisection that follows. Values read while a write was under way give some
+  /// offset in range, and the seqlock has the read done again.
+  static std::size_t last_at_or_before(const Window& entries, std::size_t size, std::int64_t stamp, std::int64_t newest,
+                                       std::size_t guess) noexcept {
     std::size_t high = size - 1;
     if (stamp >= newest) return high;
-    // size >= 2 here, and oldest <= stamp < newest.
-    const double fraction = elapsed(oldest, stamp) / elapsed(oldest, newest);
-    const double scaled = fraction * static_cast<double>(high);
-    // !(scaled >= 0) also catches the NaN of a torn read; the guess stays below high.
-    const std::size_t guess = !(scaled >= 0.0)                          ? 0
-                              : scaled >= static_cast<double>(high - 1) ? high - 1
-                                                                        : static_cast<std::size_t>(scaled);
+    // size >= 2 here, oldest <= stamp < newest, and guess < high.
     std::size_t low = 0;  // entries.stamp(low) <= stamp < entries.stamp(high)
     if (entries.stamp(guess) <= stamp) {
       if (entries.stamp(guess + 1) > stamp) return guess;
@@ -666,6 +655,18 @@ class TransformHistory {
     std::atomic<std::int64_t> oldest{0};    // the oldest entry's stamp
     std::atomic<double> entries_per_ns{0};  // (size - 1) / (newest - oldest), 0 below two entries
   };
+
+  /// The first guess of the offset of the last entry at or before `stamp`, in proportion to
+  /// the time: the writer keeps the oldest stamp and the entries per nanosecond beside the
+  /// counter, so that the guess is a multiplication (no division, and no load of the ring's
+  /// ends before the guessed entry's). An offset below `last`; 0 where the proportion is not
+  /// (a stamp outside the history, values of different writes, NaN).
+  static std::size_t proportional_guess(const State& state, std::int64_t stamp, std::size_t last) noexcept {
+    const double scaled = elapsed(state.oldest.load(std::memory_order_acquire), stamp) *
+                          state.entries_per_ns.load(std::memory_order_acquire);
+    return ((scaled >= 0.0) & (scaled < static_cast<double>(last))) ? static_cast<std::size_t>(scaled) : 0;
+  }
+
   State* state_;
 };
 
