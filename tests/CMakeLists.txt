@@ -69,6 +69,8 @@ add_subdirectory(kernel)
 add_subdirectory(rotation_product)
 add_subdirectory(ceres)
 add_subdirectory(peers)
+# After peers: it builds the cross-check against tf2 again when peers found tf2.
+add_subdirectory(tree_rows)
 add_subdirectory(layering)
 add_subdirectory(readme)
 # The compile-fail snippets are compiled without the build's flags (only the compiler and the

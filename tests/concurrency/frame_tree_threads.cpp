@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "dynamic_chain.hpp"
 
 namespace {
 
@@ -147,5 +148,58 @@ TEST_CASE("frame tree: readers of a chain of dynamic edges set by another thread
       CHECK(chain.set(edge_at(ns), stamp));
       CHECK(chain.set(base_arm_at(ns), stamp));
     }
+  });
+}
+
+namespace {
+
+// A run of seven dynamic edges D0 -> D1 -> ... -> D7 (dynamic_chain.hpp), interpolated in
+// eight lanes (read a slot at a time where the build has AVX-512: tests/tree_rows builds this
+// file so).
+using namespace rtf_test;
+
+using Run = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
+                           rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
+                           rtf::DynamicEdge<D6, D7>>;
+
+/// Edge k (Parent -> Child) at `ns`: a screw at its own constant rates, along x, y or z and
+/// about another axis.
+template <class Parent, class Child>
+rtf::Transform<Parent, Child> screw_at(int k, std::int64_t ns) {
+  const double t = static_cast<double>(ns) * 1e-9, v = 0.05 * (k + 1), w = 0.3 - 0.04 * k;
+  switch (k % 3) {
+    case 0:
+      return (rtf::trans_x<Parent>(v * t) * rtf::rot_z<Parent>(w * t)).template relabel<Parent, Child>();
+    case 1:
+      return (rtf::trans_y<Parent>(v * t) * rtf::rot_x<Parent>(w * t)).template relabel<Parent, Child>();
+    default:
+      return (rtf::trans_z<Parent>(v * t) * rtf::rot_y<Parent>(w * t)).template relabel<Parent, Child>();
+  }
+}
+
+}  // namespace
+
+TEST_CASE("frame tree: readers of a run of seven dynamic edges set by another thread see only consistent transforms") {
+  Run run(rtf::History{256, std::chrono::seconds(10)});
+  const auto set_all = [&](std::int64_t ns) {
+    const rtf::TimePoint stamp{std::chrono::nanoseconds(ns)};
+    bool kept = run.set(screw_at<D0, D1>(0, ns), stamp);
+    kept &= run.set(screw_at<D1, D2>(1, ns), stamp);
+    kept &= run.set(screw_at<D2, D3>(2, ns), stamp);
+    kept &= run.set(screw_at<D3, D4>(3, ns), stamp);
+    kept &= run.set(screw_at<D4, D5>(4, ns), stamp);
+    kept &= run.set(screw_at<D5, D6>(5, ns), stamp);
+    kept &= run.set(screw_at<D6, D7>(6, ns), stamp);
+    return kept;
+  };
+  set_all(0);
+  const auto expected = [](std::int64_t stamp) {
+    return screw_at<D0, D1>(0, stamp) * screw_at<D1, D2>(1, stamp) * screw_at<D2, D3>(2, stamp) *
+           screw_at<D3, D4>(3, stamp) * screw_at<D4, D5>(4, stamp) * screw_at<D5, D6>(5, stamp) *
+           screw_at<D6, D7>(6, stamp);
+  };
+  // Each edge's entries are set in turn, so that a reader often finds some edges a step ahead.
+  read_while_writing<D0, D7>(run, {step_ns / 3, 9 * step_ns + step_ns / 7}, expected, [&] {
+    for (int i = 1; i <= updates / 4; ++i) CHECK(set_all(std::int64_t(i) * step_ns));
   });
 }

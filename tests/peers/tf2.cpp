@@ -11,12 +11,14 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "catch.hpp"
+#include "dynamic_chain.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
@@ -148,5 +150,48 @@ TEST_CASE("frame tree: tf2::BufferCore and rtf both refuse a stamp outside an ed
       tf2_refused = true;
     }
     CHECK(tf2_refused);
+  }
+}
+
+namespace {
+
+// A run of seven dynamic edges D0 -> D1 -> ... -> D7 (dynamic_chain.hpp), the bench's
+// interpolated lookup: eight lanes, read a slot at a time where the build has AVX-512
+// (tests/tree_rows builds this file so).
+using Run = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
+                           rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
+                           rtf::DynamicEdge<D6, D7>>;
+
+}  // namespace
+
+TEST_CASE("frame tree: a run of seven dynamic edges equals tf2::BufferCore's, both ways") {
+  std::mt19937_64 rng(72);
+  Run run(rtf::History{64, std::chrono::seconds(100)});
+  tf2::BufferCore buffer{ros::Duration(100.0)};
+  const std::string names[] = {"D0", "D1", "D2", "D3", "D4", "D5", "D6", "D7"};
+  std::uniform_int_distribution<std::int64_t> jitter(0, 200000000);  // up to 0.2 s
+  std::int64_t first = 0, last = INT64_MAX;
+  for (std::size_t edge = 0; edge < 7; ++edge) {
+    // 80 stamps an edge in rings of 64: the first 16 are dropped, and the rings wrap.
+    std::vector<std::int64_t> stamps;
+    std::int64_t t = 1700000000000000000 + jitter(rng);
+    for (int i = 0; i < 80; ++i, t += 50000000 + jitter(rng)) stamps.push_back(t);
+    first = std::max(first, stamps[16]);
+    last = std::min(last, stamps.back());
+    for (std::int64_t s : stamps) {
+      const Eigen::Isometry3d pose = random_isometry(rng);
+      REQUIRE(set_chain_edge(run, edge, pose, rtf_time(s)));
+      buffer.setTransform(message(names[edge], names[edge + 1], pose, s), "rtf test");
+    }
+  }
+  std::uniform_int_distribution<std::int64_t> within(first, last);
+  for (int i = 0; i < 300; ++i) {
+    const std::int64_t s = within(rng);
+    CHECK(max_abs_diff(run.get<D0, D7>(rtf_time(s)).matrix(),
+                       matrix_of(buffer.lookupTransform("D0", "D7", ros_time(s)))) < 1e-12);
+    CHECK(max_abs_diff(run.get<D7, D0>(rtf_time(s)).matrix(),
+                       matrix_of(buffer.lookupTransform("D7", "D0", ros_time(s)))) < 1e-12);
+    CHECK(max_abs_diff(run.get<D2, D6>(rtf_time(s)).matrix(),
+                       matrix_of(buffer.lookupTransform("D2", "D6", ros_time(s)))) < 1e-12);
   }
 }

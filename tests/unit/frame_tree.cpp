@@ -13,11 +13,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "catch.hpp"
+#include "dynamic_chain.hpp"
 #include "rtf_test.hpp"
 
 using namespace rtf_test;
@@ -528,18 +531,8 @@ TEST_CASE("frame tree: a chain of dynamic edges interpolates each and composes t
   CHECK(chain.latest_common_time<World, Tool>() == at_seconds(1.9));
 }
 
-// Frames of a chain of ten dynamic edges, D0 -> D1 -> ... -> D10.
-RTF_FRAME(D0);
-RTF_FRAME(D1);
-RTF_FRAME(D2);
-RTF_FRAME(D3);
-RTF_FRAME(D4);
-RTF_FRAME(D5);
-RTF_FRAME(D6);
-RTF_FRAME(D7);
-RTF_FRAME(D8);
-RTF_FRAME(D9);
-RTF_FRAME(D10);
+// The chains of dynamic edges below run through the frames D0 -> D1 -> ... -> D10
+// (dynamic_chain.hpp).
 
 TEST_CASE("frame tree: the lanes of a run of dynamic edges compose in path order, for every run length") {
   // A run of n edges is interpolated in 1, 4, 8 or 16 lanes and composed by halves, the lanes
@@ -620,6 +613,68 @@ TEST_CASE("frame tree: the lanes of a run of dynamic edges compose in path order
   CHECK(chain.try_get<D0, D4>(early));
   CHECK_FALSE(chain.try_get<D0, D10>(early));
   CHECK(message_of([&] { chain.get<D0, D10>(early); }).find("the edge D5 -> D6") != std::string::npos);
+}
+
+TEST_CASE("frame tree: a run of eight lanes gives its edges' own lookups, whatever bracket each edge is in") {
+  // The runs of five to eight edges of doubles are read a slot at a time where the build has
+  // AVX-512 (TransformHistory::reads_rows_as_vectors; tests/tree_rows builds this file so), as
+  // values elsewhere. Seven edges of four-entry rings, each in another situation at the stamps
+  // below: wrapped rings, stamps on an entry, on the oldest and the newest entry, a single
+  // entry, irregular stamps that defeat the proportional guess, and stamps outside some
+  // histories. The run D0 <- D7 and its inverse against the product of the edges' one-lane
+  // lookups, and a miss where and only where one of those misses, naming the first such edge.
+  using Seven = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
+                               rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
+                               rtf::DynamicEdge<D6, D7>>;
+  std::mt19937_64 rng(61);
+  Seven run(rtf::History{4, std::chrono::seconds(100)});
+  const auto insert = [&](std::size_t edge, const std::vector<double>& seconds) {
+    for (double t : seconds) CHECK(rtf_test::set_chain_edge(run, edge, random_isometry(rng), at_seconds(t)));
+  };
+  insert(0, {0, 1, 2, 3, 4, 5, 6});  // kept: 3 4 5 6
+  insert(1, {2, 3, 4, 5});
+  insert(2, {1, 2.5, 4, 5});
+  insert(3, {4});  // one entry
+  insert(4, {2, 2.001, 2.002, 5.5});
+  insert(5, {1.5, 3.25, 3.5, 6, 7, 8});                      // kept: 3.5 6 7 8
+  insert(6, {2.5, 2.75, 3, 3.25, 3.5, 3.75, 4.25, 5, 5.5});  // kept: 3.75 4.25 5 5.5
+  const char* const edge_names[] = {"D0 -> D1", "D1 -> D2", "D2 -> D3", "D3 -> D4", "D4 -> D5", "D5 -> D6", "D6 -> D7"};
+  int compared = 0, missed = 0;
+  const auto check_at = [&](double t) {
+    INFO("at " << t << " s");
+    const rtf::TimePoint at = at_seconds(t);
+    const auto e0 = run.try_get<D0, D1>(at);
+    const auto e1 = run.try_get<D1, D2>(at);
+    const auto e2 = run.try_get<D2, D3>(at);
+    const auto e3 = run.try_get<D3, D4>(at);
+    const auto e4 = run.try_get<D4, D5>(at);
+    const auto e5 = run.try_get<D5, D6>(at);
+    const auto e6 = run.try_get<D6, D7>(at);
+    const bool each[] = {bool(e0), bool(e1), bool(e2), bool(e3), bool(e4), bool(e5), bool(e6)};
+    const auto whole = run.try_get<D0, D7>(at);
+    const auto first_miss = std::find(std::begin(each), std::end(each), false);
+    if (first_miss == std::end(each)) {
+      REQUIRE(whole);
+      const Eigen::Matrix4d product =
+          e0->matrix() * e1->matrix() * e2->matrix() * e3->matrix() * e4->matrix() * e5->matrix() * e6->matrix();
+      CHECK(max_abs_diff(whole->matrix(), product) < 1e-13);
+      CHECK(max_abs_diff(run.get<D7, D0>(at).matrix(), product.inverse()) < 1e-13);
+      ++compared;
+    } else {
+      CHECK_FALSE(whole);
+      const std::string edge = edge_names[first_miss - std::begin(each)];
+      CHECK(message_of([&] { run.get<D0, D7>(at); }).find("the edge " + edge + " holds") != std::string::npos);
+      ++missed;
+    }
+  };
+  check_at(4.0);  // D3 -> D4's single entry; entries of D0 -> D1, D1 -> D2 and D2 -> D3
+  check_at(3.9);  // D3 -> D4 holds 4 s only
+  CHECK(compared == 1);
+  CHECK(missed == 1);
+  insert(3, {3, 5});  // now 3 4 5
+  for (double t : {3.8, 3.9999, 4.0, 4.0001, 4.3, 4.5, 5.0, 3.0, 3.6, 5.2, 2.9}) check_at(t);
+  CHECK(compared == 8);  // 3.8 to 5 s (at 5 s the newest entry of D1 -> D2, D2 -> D3 and D3 -> D4)
+  CHECK(missed == 5);    // and before D5 -> D6, before D6 -> D7, after D1 -> D2, before D0 -> D1
 }
 
 TEST_CASE("frame tree: dynamic edges of floats interpolate to float precision, alone and in a chain") {

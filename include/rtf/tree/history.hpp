@@ -19,6 +19,7 @@
 #include "rtf/detail/attributes.hpp"
 #include "rtf/detail/quaternion.hpp"
 #include "rtf/time.hpp"
+#include "rtf/tree/detail/slot_rows.hpp"
 
 namespace rtf {
 
@@ -106,7 +107,7 @@ constexpr std::size_t lane_of_edge(std::size_t k, std::size_t n, std::size_t lan
 /// One value per lane, aligned for the vector registers a loop over the lanes runs in.
 template <class Scalar, std::size_t Lanes>
 struct LaneArray {
-  alignas(Lanes * sizeof(Scalar) >= 32 ? 32 : alignof(Scalar)) Scalar lane[Lanes];
+  alignas(Lanes * sizeof(Scalar) >= 64 ? 64 : Lanes * sizeof(Scalar) >= 32 ? 32 : alignof(Scalar)) Scalar lane[Lanes];
   Scalar& operator[](std::size_t k) noexcept { return lane[k]; }
   const Scalar& operator[](std::size_t k) const noexcept { return lane[k]; }
 };
@@ -467,39 +468,24 @@ class TransformHistory {
   /// meanwhile, whose interpolation search finds the bracket at its first guess. With no
   /// loop in it that depends on what it reads, the reads of successive histories overlap in
   /// the processor (each is a chain of dependent loads and a division); read by bracket() in
-  /// turn, each waited for the one before (BENCH.md, Frame trees). The counters are then
-  /// checked again, and any other history is read again by bracket(), which handles every case.
+  /// turn, each waited for the one before (BENCH.md, Frame trees). For eight lanes of doubles
+  /// on AVX-512 the bracket's slots are read as vectors and transposed into the lanes
+  /// (read_rows), else value by value through the atomics. The counters are then checked
+  /// again, and any other history is read again by bracket(), which handles every case.
   template <std::size_t N, std::size_t Lanes>
   static void bracket_all(const TransformHistory* const (&histories)[N], std::int64_t stamp,
                           InterpolationLanes<Scalar, Lanes>& lanes, HistoryMiss (&misses)[N]) noexcept {
     std::uint64_t sequence[N];
     bool found[N];
-    for (std::size_t k = 0; k < N; ++k) {
-      const State& state = *histories[k]->state_;
-      sequence[k] = state.sequence.load(std::memory_order_acquire);
-      const std::size_t size = state.size.load(std::memory_order_acquire);
-      Window entries{state.slots.data(), state.capacity, state.begin.load(std::memory_order_acquire)};
-      // Every begin and size the writer stores is below (at most) the capacity, so that the
-      // reads below stay in the ring even where the two are from different writes (what they
-      // give is then not used). Bitwise &: no branch a condition.
-      const bool usual = ((sequence[k] & 1) == 0) & (size >= 2);
-      const std::size_t last = usual ? size - 1 : 0;
-      const std::size_t guess = proportional_guess(state, stamp, last);
-      const Slot& at = entries[guess];
-      const Slot& next = entries[guess + 1 <= last ? guess + 1 : last];  // the guess itself at the newest
-      const std::int64_t before = at.stamp.load(std::memory_order_acquire);
-      const std::int64_t after = next.stamp.load(std::memory_order_acquire);
-      // Two neighbouring entries around the stamp: it is inside the history, strictly before
-      // its newest entry (however the guess came about).
-      found[k] = usual & (before <= stamp) & (stamp < after);
-      load_values(at, lanes.a, k);
-      if (before == stamp) {
-        lanes.at_entry(k);
-      } else {
-        load_values(next, lanes.b, k);
-        lanes.between(k, elapsed(before, stamp), elapsed(before, after));
-      }
+#if RTF_TREE_VECTOR_ROWS
+    if constexpr (reads_rows_as_vectors && Lanes == 8) {
+      read_rows(histories, stamp, lanes, sequence, found);
+    } else {
+      read_values(histories, stamp, lanes, sequence, found);
     }
+#else
+    read_values(histories, stamp, lanes, sequence, found);
+#endif
     for (std::size_t k = 0; k < N; ++k) {
       if (!found[k] || histories[k]->state_->sequence.load(std::memory_order_relaxed) != sequence[k]) {
         lanes.reset(k);  // what was loaded above is not used
@@ -507,6 +493,10 @@ class TransformHistory {
       }
     }
   }
+
+  /// Whether bracket_all reads a run of eight lanes (five to eight edges) a slot at a time, as
+  /// vectors (rtf/tree/detail/slot_rows.hpp), rather than value by value through the atomics.
+  static constexpr bool reads_rows_as_vectors = RTF_TREE_VECTOR_ROWS && std::is_same_v<Scalar, double>;
 
   /// The newest stamp, if any entry.
   bool newest(std::int64_t& stamp) const noexcept {
@@ -519,10 +509,88 @@ class TransformHistory {
   }
 
  private:
-  struct Slot {
+  /// A stamp and its pose; of doubles, 64 bytes on a cache line of its own, so that it is read
+  /// as one vector (read_rows).
+  struct alignas(sizeof(std::int64_t) + 7 * sizeof(Scalar) == 64 ? 64 : alignof(std::int64_t)) Slot {
     std::atomic<std::int64_t> stamp{0};
     std::atomic<Scalar> value[7] = {};
   };
+
+  /// bracket_all's first pass, value by value: the guessed bracket of each history and its
+  /// two entries into lane k, whether the stamp is inside it in found[k].
+  template <std::size_t N, std::size_t Lanes>
+  RTF_ALWAYS_INLINE static void read_values(const TransformHistory* const (&histories)[N], std::int64_t stamp,
+                                            InterpolationLanes<Scalar, Lanes>& lanes, std::uint64_t (&sequence)[N],
+                                            bool (&found)[N]) noexcept {
+    for (std::size_t k = 0; k < N; ++k) {
+      const GuessedBracket guessed = guess_bracket(*histories[k]->state_, stamp, sequence[k]);
+      const Slot& at = *guessed.at;
+      const Slot& next = *guessed.next;
+      const std::int64_t before = at.stamp.load(std::memory_order_acquire);
+      const std::int64_t after = next.stamp.load(std::memory_order_acquire);
+      // Two neighbouring entries around the stamp: it is inside the history, strictly before
+      // its newest entry (however the guess came about).
+      found[k] = guessed.usual & (before <= stamp) & (stamp < after);
+      load_values(at, lanes.a, k);
+      if (before == stamp) {
+        lanes.at_entry(k);
+      } else {
+        load_values(next, lanes.b, k);
+        lanes.between(k, elapsed(before, stamp), elapsed(before, after));
+      }
+    }
+  }
+
+#if RTF_TREE_VECTOR_ROWS
+  /// bracket_all's first pass for eight lanes of doubles: the guessed bracket of each history
+  /// found as there, then its two slots loaded as vectors, a row each (the stamp, then the
+  /// pose: q0..q3, d0..d2), the identity in the lanes past the run, and the rows transposed
+  /// into the lanes' components (transpose_rows). The stamps' row makes the lanes' fractions
+  /// and whether each stamp is inside its bracket, as bracket_all's scalar pass does.
+  template <std::size_t N, std::size_t Lanes>
+  RTF_ALWAYS_INLINE static void read_rows(const TransformHistory* const (&histories)[N], std::int64_t stamp,
+                                          InterpolationLanes<Scalar, Lanes>& lanes, std::uint64_t (&sequence)[N],
+                                          bool (&found)[N]) noexcept {
+    static_assert(sizeof(Slot) == 64 && Lanes == 8 && N <= Lanes, "rtf: a row of a slot is one vector of 8 doubles");
+    alignas(64) static constexpr double identity_row[8] = {0, 1, 0, 0, 0, 0, 0, 0};  // stamp 0, the identity
+    const double* at_row[Lanes];
+    const double* next_row[Lanes];
+    unsigned usual_lanes = 0;
+    for (std::size_t k = 0; k < N; ++k) {
+      const GuessedBracket guessed = guess_bracket(*histories[k]->state_, stamp, sequence[k]);
+      at_row[k] = reinterpret_cast<const double*>(guessed.at);
+      next_row[k] = reinterpret_cast<const double*>(guessed.next);
+      usual_lanes |= unsigned{guessed.usual} << k;
+    }
+    for (std::size_t k = N; k < Lanes; ++k) at_row[k] = next_row[k] = identity_row;
+    __m512d a[Lanes], b[Lanes];
+    for (std::size_t k = 0; k < Lanes; ++k) {
+      a[k] = _mm512_load_pd(at_row[k]);
+      b[k] = _mm512_load_pd(next_row[k]);
+    }
+    // The loads above before the counters' re-check in bracket_all (x86 keeps loads in order;
+    // the fence keeps the compiler from moving them).
+    std::atomic_thread_fence(std::memory_order_acquire);
+    transpose_rows(a);
+    transpose_rows(b);
+    const __m512i stamps = _mm512_set1_epi64(stamp);
+    const __m512i before = _mm512_castpd_si512(a[0]), after = _mm512_castpd_si512(b[0]);
+    // A lane at its entry's stamp, or past the run, is its entry a as it was set (at_entry).
+    const __mmask8 at_entry = static_cast<__mmask8>(_mm512_cmpeq_epi64_mask(before, stamps) | (0xFFu << N));
+    const unsigned inside =
+        usual_lanes & _mm512_cmple_epi64_mask(before, stamps) & _mm512_cmplt_epi64_mask(stamps, after);
+    for (std::size_t k = 0; k < N; ++k) found[k] = ((inside >> k) & 1u) != 0;
+    for (std::size_t c = 0; c < 7; ++c) {
+      _mm512_store_pd(lanes.a[c].lane, a[c + 1]);
+      _mm512_store_pd(lanes.b[c].lane, _mm512_mask_mov_pd(b[c + 1], at_entry, a[c + 1]));
+    }
+    // elapsed(before, stamp) and elapsed(before, after): unsigned differences, as doubles.
+    _mm512_store_pd(lanes.elapsed.lane,
+                    _mm512_maskz_cvtepu64_pd(static_cast<__mmask8>(~at_entry), _mm512_sub_epi64(stamps, before)));
+    _mm512_store_pd(lanes.span.lane, _mm512_mask_mov_pd(_mm512_cvtepu64_pd(_mm512_sub_epi64(after, before)), at_entry,
+                                                        _mm512_set1_pd(1.0)));
+  }
+#endif
 
   /// The entries as one read sees them: the ring's slots from the oldest entry's, `begin`.
   struct Window {
@@ -665,6 +733,28 @@ class TransformHistory {
     const double scaled = elapsed(state.oldest.load(std::memory_order_acquire), stamp) *
                           state.entries_per_ns.load(std::memory_order_acquire);
     return ((scaled >= 0.0) & (scaled < static_cast<double>(last))) ? static_cast<std::size_t>(scaled) : 0;
+  }
+
+  /// A history's bracket of a stamp as bracket_all's first pass guesses it: its counter (into
+  /// `sequence`), whether the history is as usual (no write under way, two entries or more),
+  /// and the guessed entry and its neighbour (the guess itself at the newest entry).
+  struct GuessedBracket {
+    const Slot* at;
+    const Slot* next;
+    bool usual;
+  };
+  RTF_ALWAYS_INLINE static GuessedBracket guess_bracket(const State& state, std::int64_t stamp,
+                                                        std::uint64_t& sequence) noexcept {
+    sequence = state.sequence.load(std::memory_order_acquire);
+    const std::size_t size = state.size.load(std::memory_order_acquire);
+    Window entries{state.slots.data(), state.capacity, state.begin.load(std::memory_order_acquire)};
+    // Every begin and size the writer stores is below (at most) the capacity, so that the
+    // reads stay in the ring even where the two are from different writes (what they give is
+    // then not used). Bitwise &: no branch a condition.
+    const bool usual = ((sequence & 1) == 0) & (size >= 2);
+    const std::size_t last = usual ? size - 1 : 0;
+    const std::size_t guess = proportional_guess(state, stamp, last);
+    return {&entries[guess], &entries[guess + 1 <= last ? guess + 1 : last], usual};
   }
 
   State* state_;
