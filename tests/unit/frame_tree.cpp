@@ -559,18 +559,10 @@ TEST_CASE("frame tree: the lanes of a run of dynamic edges compose in path order
   for (auto& edge : poses) edge = {random_isometry(rng), random_isometry(rng)};
   const auto set_entry = [&](std::size_t k) {
     const double s = 1.0 + 1.05 * double(k);  // edge e's entries at 1 + 0.01 e and 2.05 + 0.01 e
-    const auto at = [&](std::size_t e) { return at_seconds(s + 0.01 * double(e)); };
-    chain.set(rtf::Transform<D0, D1>(poses[0][k]), at(0));
-    chain.set(rtf::Transform<D1, D2>(poses[1][k]), at(1));
-    chain.set(rtf::Transform<D2, D3>(poses[2][k]), at(2));
-    chain.set(rtf::Transform<D3, D4>(poses[3][k]), at(3));
-    chain.set(rtf::Transform<D4, D5>(poses[4][k]), at(4));
-    chain.set(rtf::Transform<D5, D6>(poses[5][k]), at(5));
-    chain.set(rtf::Transform<D6, D7>(poses[6][k]), at(6));
-    chain.set(rtf::Transform<D7, D8>(poses[7][k]), at(7));
-    chain.set(rtf::Transform<D8, D9>(poses[8][k]), at(8));
-    chain.set(rtf::Transform<D9, D10>(poses[9][k]), at(9));
+    for (std::size_t e = 0; e < 10; ++e)
+      rtf_test::set_chain_edge(chain, e, poses[e][k], at_seconds(s + 0.01 * double(e)));
   };
+
   set_entry(0);
   set_entry(1);  // (the fractions at a stamp differ from edge to edge)
   const rtf::TimePoint stamp = at_seconds(1.6);

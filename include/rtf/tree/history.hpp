@@ -703,7 +703,7 @@ class TransformHistory {
   /// Loads a slot into lane `lane` of the components `to`; returns its stamp.
   template <class Lane>
   RTF_ALWAYS_INLINE static std::int64_t load(const Slot& slot, Lane (&to)[7], std::size_t lane) noexcept {
-    for (std::size_t c = 0; c < 7; ++c) to[c][lane] = slot.value[c].load(std::memory_order_acquire);
+    load_values(slot, to, lane);
     return slot.stamp.load(std::memory_order_acquire);
   }
 

@@ -11,16 +11,18 @@
 // discarded, so its builds read every value through the atomics.
 #pragma once
 
-#if !defined(RTF_TREE_VECTOR_ROWS)
-#if defined(__AVX512F__) && defined(__AVX512DQ__) && !defined(RTF_DISABLE_SIMD) && !defined(__SANITIZE_THREAD__)
-#if defined(__has_feature)
+// ThreadSanitizer: g++ defines __SANITIZE_THREAD__, clang answers __has_feature.
+#if defined(__SANITIZE_THREAD__)
+#define RTF_DETAIL_THREAD_SANITIZER 1
+#elif defined(__has_feature)
 #if __has_feature(thread_sanitizer)
-#define RTF_TREE_VECTOR_ROWS 0
+#define RTF_DETAIL_THREAD_SANITIZER 1
 #endif
 #endif
+
 #if !defined(RTF_TREE_VECTOR_ROWS)
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && !defined(RTF_DISABLE_SIMD) && !defined(RTF_DETAIL_THREAD_SANITIZER)
 #define RTF_TREE_VECTOR_ROWS 1
-#endif
 #else
 #define RTF_TREE_VECTOR_ROWS 0
 #endif
