@@ -10,7 +10,7 @@
 template <class S>
 void streaming_copy(const S* in, std::size_t n, S* out) {
   using V = vec<S>;
-  constexpr std::size_t w = V::width, regions = 4, ahead = rtf::detail::prefetch_ahead;
+  constexpr std::size_t w = V::width, regions = 4, ahead = rtf::detail::prefetch_ahead<>;
   std::size_t i = 0;
   for (; i < n && reinterpret_cast<std::uintptr_t>(out + 2 * i) % rtf::detail::stream_alignment != 0; ++i) {
     out[2 * i] = in[3 * i], out[2 * i + 1] = in[3 * i + 1];

@@ -107,16 +107,20 @@ void check_paths(const Rows& rows, const Scene<S>& s, const Reference<S>& refere
   CHECK(uv[2 * (offset + n)] == S(-7));
 }
 
-const std::size_t projection_sizes[] = {0, 1, 2, 3, 5, 7, 8, 15, 16, 17, 31, 32, 33, 47, 100, 1021, 4099};
+// Around the pinhole's tiles of 16 points and the lens cameras' of 32 (project_kernel.hpp).
+const std::size_t projection_sizes[] = {0,  1,  2,  3,  5,  7,  8,   15,  16,   17,  31,
+                                        32, 33, 47, 63, 64, 65, 100, 129, 1021, 4099};
 
 }  // namespace
 
 // Output misalignments (offset past a cache line, v's further shift, v half a page from u's
-// offset in a page or not): every one for the pinhole camera, two for each lens. The stores
-// (prologue, streaming, tails) are the same walk whatever the model computes per lane, so the
-// pinhole tests each misalignment once and a lens needs only an aligned and a misaligned pair
-// to show its lanes reach every store. Half a page away matters only where u and v are
-// aligned alike (v_shift 0): v is then streamed as the tiles write it, not later.
+// offset in a page or not): every one for the pinhole camera and for the radial-tangential
+// lens, two for each other lens. The stores (prologue, streaming, tails) are one walk for
+// every camera with a lens whatever its model computes per lane (in tiles of 32 points; the
+// pinhole's of 16), so the radial-tangential lens tests each misalignment of that walk once
+// and every other lens needs only an aligned and a misaligned pair to show its lanes reach
+// every store. Half a page away matters only where u and v are aligned alike (v_shift 0): v is
+// then streamed as the tiles write it, not later.
 struct Misalignment {
   std::size_t offset, v_shift;
   bool v_half_a_page_away;
@@ -157,9 +161,9 @@ void check_every_path(Random& random, MakeCamera make_camera, const std::vector<
 
 // check_every_path for a scene's camera with a random lens of model Lens.
 template <class Lens, class S = typename Lens::scalar_type>
-void check_every_lens_path(Random& random) {
+void check_every_lens_path(Random& random, const std::vector<Misalignment>& misalignments = lens_misalignments) {
   check_every_path<S>(
-      random, [&](const rtf::Camera<Camera, World, S>& c) { return with_lens<Lens>(c, random); }, lens_misalignments);
+      random, [&](const rtf::Camera<Camera, World, S>& c) { return with_lens<Lens>(c, random); }, misalignments);
 }
 
 TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float, double) {
@@ -171,7 +175,7 @@ TEMPLATE_TEST_CASE("every projection path gives the reference's bits", "", float
 TEMPLATE_TEST_CASE("every projection path through a radial-tangential lens gives the single-point bits", "", float,
                    double) {
   Random random(13);
-  check_every_lens_path<rtf::RadialTangential<TestType>>(random);
+  check_every_lens_path<rtf::RadialTangential<TestType>>(random, every_misalignment());
 }
 
 TEMPLATE_TEST_CASE("every projection path through a rational thin-prism lens gives the single-point bits", "", float,

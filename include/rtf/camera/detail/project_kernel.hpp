@@ -54,11 +54,18 @@
 
 namespace rtf::detail {
 
-/// Points per tile: a multiple of every vector width (2, 4, 8 doubles; 4, 8, 16 floats),
-/// so a full tile has a compile-time trip count and needs no epilogue.
+/// Points per tile of a camera without a lens: a multiple of every vector width (2, 4, 8
+/// doubles; 4, 8, 16 floats), so a full tile has a compile-time trip count and needs no
+/// epilogue.
 inline constexpr std::size_t projection_tile = 16;
-/// One bit per point of a tile; the tile functions return the points with a pixel.
-inline constexpr std::uint32_t full_tile = (std::uint32_t{1} << projection_tile) - 1;
+/// Points per tile of a camera with a lens: room for the group of vectors its formulas are
+/// evaluated on (project_kernel_tiles.hpp's lens_vectors; four vectors of AVX-512 doubles for
+/// the fisheye). The pinhole's tiles stay at 16: 32 measured 3-12% slower for it in double.
+inline constexpr std::size_t lens_projection_tile = 32;
+/// One bit per point of a tile of Tile <= 32 points; the tile functions return the points
+/// with a pixel.
+template <std::size_t Tile>
+inline constexpr std::uint32_t full_tile = Tile == 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << Tile) - 1;
 
 /// How a batched call may run; Camera::project uses default_projection_policy().
 struct ProjectionPolicy {
@@ -104,13 +111,16 @@ std::size_t points_until_aligned(const Scalar* out, std::size_t step, std::size_
   return never;
 }
 
-/// How far ahead of its use each streamed tile's input is prefetched, in points.
-inline constexpr std::size_t prefetch_ahead = 8 * projection_tile;
+/// How far ahead of its use each streamed tile's input is prefetched, in points: eight tiles
+/// (of the pinhole's 16 points unless Tile says otherwise).
+template <std::size_t Tile = projection_tile>
+inline constexpr std::size_t prefetch_ahead = 8 * Tile;
 
 /// Calls f(begin, end) for contiguous chunks of [0, n), one per OpenMP thread, each a
-/// whole number of tiles but the last, and sums the results. Every point is computed the
-/// same way whichever chunk holds it, so the output does not depend on the thread count.
-template <class F>
+/// whole number of tiles of Tile points but the last, and sums the results. Every point is
+/// computed the same way whichever chunk holds it, so the output does not depend on the
+/// thread count.
+template <std::size_t Tile = projection_tile, class F>
 std::size_t split_across_threads(std::size_t n, F f) noexcept {
 #if defined(_OPENMP)
   std::size_t valid = 0;
@@ -118,8 +128,8 @@ std::size_t split_across_threads(std::size_t n, F f) noexcept {
   {
     const auto threads = static_cast<std::size_t>(omp_get_num_threads());
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t tiles = (n + projection_tile - 1) / projection_tile;
-    const std::size_t per_thread = (tiles + threads - 1) / threads * projection_tile;
+    const std::size_t tiles = (n + Tile - 1) / Tile;
+    const std::size_t per_thread = (tiles + threads - 1) / threads * Tile;
     const std::size_t begin = thread * per_thread < n ? thread * per_thread : n;
     const std::size_t end = begin + per_thread < n ? begin + per_thread : n;
     if (begin < end) valid += f(begin, end);

@@ -116,17 +116,19 @@ struct VectorGroup<Scalar, 1> {
 };
 
 /// How many vectors a lens camera's tiles project at once: the fisheye's chain (an arctangent
-/// after a square root after 1 / z) overlaps best four ways, the radial-tangential model's
-/// shorter one two ways (more vectors at once spill its 22 constants and measured slower).
+/// after a square root after 1 / z) overlaps best four ways (on AVX-512 too: 10-16% faster in
+/// double than two), the radial-tangential model's shorter one two ways (with four, AVX2 spills
+/// its 22 constants and measured slower; AVX-512 measured 8% slower in cache, faster streamed).
 template <class Lens>
 inline constexpr std::size_t vectors_at_once = 2;
 template <class Scalar>
 inline constexpr std::size_t vectors_at_once<Fisheye<Scalar>> = 4;
 
-/// The lanes a lens camera's tiles run on: vectors_at_once vectors, or as many as a tile holds.
+/// The lanes a lens camera's tiles run on: vectors_at_once vectors, or as many as a lens tile
+/// (lens_projection_tile) holds.
 template <class Scalar, class Lens>
-using lens_vectors = typename VectorGroup<Scalar, (projection_tile / vec<Scalar>::width < vectors_at_once<Lens>
-                                                       ? projection_tile / vec<Scalar>::width
+using lens_vectors = typename VectorGroup<Scalar, (lens_projection_tile / vec<Scalar>::width < vectors_at_once<Lens>
+                                                       ? lens_projection_tile / vec<Scalar>::width
                                                        : vectors_at_once<Lens>)>::type;
 
 /// The lanes a camera's Jacobian walk runs on: a lens camera's as its projection tiles', the
@@ -142,6 +144,8 @@ struct PinholeLanes {
   using scalar_type = Scalar;
   using V = vec<Scalar>;
   using T = typename V::type;
+  /// Points per tile (project_kernel.hpp).
+  static constexpr std::size_t tile = projection_tile;
   /// It splits a projection at the division (front, back), for one_vector_ahead.
   static constexpr bool splits_at_division = true;
 
@@ -295,6 +299,9 @@ struct LensLanes {
   using scalar_type = Scalar;
   using V = Lanes;
   using T = typename V::type;
+  /// Points per tile: room for the group V (project_kernel.hpp).
+  static constexpr std::size_t tile = lens_projection_tile;
+  static_assert(V::width <= tile, "rtf: a lens camera's group of vectors fits in its tile");
   static constexpr bool splits_at_division = false;
 
   using C = typename vec<Scalar>::type;
@@ -367,6 +374,7 @@ struct Tiles : Lanes {
   using Scalar = typename Lanes::scalar_type;
   using V = typename Lanes::V;
   using T = typename V::type;
+  using Lanes::tile;
   template <class Rows>
   explicit Tiles(const Rows& m) noexcept : Lanes(m) {}
 
@@ -387,10 +395,10 @@ struct Tiles : Lanes {
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
     std::uint32_t invalid_bits = 0;
-    for (std::size_t i = 0; i < projection_tile; i += V::width) {
+    for (std::size_t i = 0; i < tile; i += V::width) {
       invalid_bits |= soa_vector<StreamU, StreamV>(x + i, y + i, z + i, u + i, v + i) << i;
     }
-    return ~invalid_bits & full_tile;
+    return ~invalid_bits & full_tile<tile>;
   }
 
   // One vector of interleaved points: split into x, y, z by shuffles in registers, and u, v
@@ -412,10 +420,10 @@ struct Tiles : Lanes {
   template <bool Stream>
   std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
     std::uint32_t invalid_bits = 0;
-    for (std::size_t i = 0; i < projection_tile; i += V::width) {
+    for (std::size_t i = 0; i < tile; i += V::width) {
       invalid_bits |= interleaved_vector<Stream>(xyz + 3 * i, uv + 2 * i) << i;
     }
-    return ~invalid_bits & full_tile;
+    return ~invalid_bits & full_tile<tile>;
   }
 
  private:
@@ -429,16 +437,16 @@ struct Tiles : Lanes {
   }
 };
 
-/// Streams an output whose cache lines start `shift` points (0 < shift < a tile) after
-/// the tiles do, for one region of consecutive tiles: each tile writes its values into
-/// `stage`, after the previous tile's, and the vectors between the two that start on the
+/// Streams an output whose cache lines start `shift` points (0 < shift < Tile, the points of a
+/// tile) after the tiles do, for one region of consecutive tiles: each tile writes its values
+/// into `stage`, after the previous tile's, and the vectors between the two that start on the
 /// output's lines are streamed from there. The points before the first such vector and
 /// after the last are stored normally. Structure-of-arrays outputs whose u and v have
 /// different alignments (two std::vector<double>, three times in four) are streamed so.
-template <class Scalar>
+template <class Scalar, std::size_t Tile>
 struct ShiftedStream {
   using V = vec<Scalar>;
-  static constexpr std::size_t tile = projection_tile;
+  static constexpr std::size_t tile = Tile;
 
   /// Where the tile that writes to `out` puts its values.
   Scalar* tile_values() noexcept { return stage + tile; }
@@ -466,17 +474,17 @@ struct ShiftedStream {
   alignas(64) Scalar stage[2 * tile];  // the previous tile's values, then this tile's
 };
 
-/// Streams an output `delay` tiles after the tiles write it, for one region of consecutive
-/// tiles: each tile writes its values into the oldest of `delay` staged tiles, once that one
-/// has been streamed to where it belongs. For structure-of-arrays outputs whose v lies at u's
+/// Streams an output `delay` tiles (of Tile points) after the tiles write it, for one region of
+/// consecutive tiles: each tile writes its values into the oldest of `delay` staged tiles, once
+/// that one has been streamed to where it belongs. For structure-of-arrays outputs whose v lies at u's
 /// offset within a 4 KiB page, or near it (two large std::vector<double> do: each is mapped
 /// at the same offset in its pages), so that the two streams of streaming stores are half a
 /// page apart instead of side by side: on the Zen 3 machine side by side cost 1.8x the time
 /// at 10^7 points (BENCH.md, "u and v at the same offset in their pages").
-template <class Scalar>
+template <class Scalar, std::size_t Tile>
 struct DelayedStream {
   using V = vec<Scalar>;
-  static constexpr std::size_t tile = projection_tile;
+  static constexpr std::size_t tile = Tile;
   static constexpr std::size_t delay = page_bytes / 2 / (tile * sizeof(Scalar));
 
   /// Where the tile that writes to `out` puts its values: the oldest staged tile, streamed first.
@@ -515,7 +523,6 @@ template <class Rows, class Scalar>
 std::size_t partial_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t count, Scalar* u,
                         Scalar* v) noexcept {
   constexpr std::size_t width = Tiles<lanes_t<Rows>>::V::width;
-  static_assert(width <= projection_tile, "rtf: a vector of points fits in a tile");
   const Tiles<lanes_t<Rows>> tiles(m);
   const auto project = [&](const Scalar* px, const Scalar* py, const Scalar* pz, Scalar* pu, Scalar* pv) {
     return width - simd::popcount(tiles.template soa_vector<false, false>(px, py, pz, pu, pv));
@@ -789,19 +796,19 @@ std::size_t jacobians_parallel(const JacobianRows<Scalar, Lens>& m, const Scalar
   });
 }
 
-/// Prefetches the `scalars` consecutive scalars per point of the tile `prefetch_ahead`
-/// points after the one at `at`, when it lies before `n`. A macro, not a function: g++ 12
-/// deems a function whose only effect is a conditional prefetch free of side effects
-/// (-fipa-pure-const) and deletes every call to it.
-#define RTF_DETAIL_PREFETCH_AHEAD(p, scalars, at, n)                        \
-  do {                                                                      \
-    if ((at) + prefetch_ahead + projection_tile <= (n)) {                   \
-      const std::size_t bytes = projection_tile * (scalars) * sizeof(*(p)); \
-      simd::prefetch((p) + (scalars) * ((at) + prefetch_ahead), bytes);     \
-    }                                                                       \
+/// Prefetches the `scalars` consecutive scalars per point of the tile (of `tile` points)
+/// prefetch_ahead<tile> points after the one at `at`, when it lies before `n`. A macro, not a
+/// function: g++ 12 deems a function whose only effect is a conditional prefetch free of side
+/// effects (-fipa-pure-const) and deletes every call to it.
+#define RTF_DETAIL_PREFETCH_AHEAD(p, scalars, at, n, tile)                    \
+  do {                                                                        \
+    if ((at) + prefetch_ahead<tile> + (tile) <= (n)) {                        \
+      const std::size_t bytes = (tile) * (scalars) * sizeof(*(p));            \
+      simd::prefetch((p) + (scalars) * ((at) + prefetch_ahead<tile>), bytes); \
+    }                                                                         \
   } while (false)
 
-/// Sums f(at, region) over the start `at` of every whole tile in [begin, n) and sets
+/// Sums f(at, region) over the start `at` of every whole tile of Tile points in [begin, n) and sets
 /// `end` to the first point after them. For streamed (large) batches: the tiles are taken
 /// from four equal regions in turn (`region` 0 to 3; the tiles left after the four follow
 /// the last region's, and belong to it), because one sequential read stream is held back
@@ -809,9 +816,9 @@ std::size_t jacobians_parallel(const JacobianRows<Scalar, Lens>& m, const Scalar
 /// tile `prefetch_ahead` points early, both layouts come within a few tenths of the memory
 /// floor (BENCH.md, "Kernel design": one region instead of four costs up to 1.6x).
 inline constexpr std::size_t streamed_regions = 4;
-template <class F>
+template <std::size_t Tile, class F>
 std::size_t sum_over_streamed_tiles(std::size_t begin, std::size_t n, std::size_t& end, F f) noexcept {
-  constexpr std::size_t tile = projection_tile;
+  constexpr std::size_t tile = Tile;
   constexpr std::size_t regions = streamed_regions;
   const std::size_t per_region = (n - begin) / tile / regions * tile;
   std::size_t sum = 0;
@@ -910,8 +917,8 @@ template <class Rows, class Scalar>
 std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
                        bool stream) noexcept {
-  constexpr std::size_t tile = projection_tile;
   using Lanes = lanes_t<Rows>;
+  constexpr std::size_t tile = Lanes::tile;
   const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
@@ -921,10 +928,10 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
   if (shift != never && prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
   // The streamed tiles with v written through one stage per region (ShiftedStream, DelayedStream).
   const auto through_stages = [&](auto& stages) {
-    valid += sum_over_streamed_tiles(prologue, n, i, [=, &stages](std::size_t at, std::size_t region) {
-      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
-      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
-      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n);
+    valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=, &stages](std::size_t at, std::size_t region) {
+      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n, tile);
+      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n, tile);
+      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n, tile);
       auto& s = stages[region];
       const std::size_t count =
           simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
@@ -935,18 +942,18 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
     simd::stream_fence();
   };
   if (shift == 0 && near_in_page(u, v)) {
-    DelayedStream<Scalar> delayed[streamed_regions];
+    DelayedStream<Scalar, tile> delayed[streamed_regions];
     through_stages(delayed);
   } else if (shift == 0) {
-    valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {
-      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n);
-      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n);
-      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n);
+    valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=](std::size_t at, std::size_t) {
+      RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n, tile);
+      RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n, tile);
+      RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n, tile);
       return simd::popcount(tiles.template soa<true, true>(x + at, y + at, z + at, u + at, v + at));
     });
     simd::stream_fence();
   } else if (shift != never) {
-    ShiftedStream<Scalar> shifted[streamed_regions];
+    ShiftedStream<Scalar, tile> shifted[streamed_regions];
     for (auto& s : shifted) s.shift = shift;
     through_stages(shifted);
   } else if constexpr (vec<Scalar>::registers < 32 || !Lanes::splits_at_division) {  // see one_vector_ahead
@@ -965,16 +972,16 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
 template <class Rows, class Scalar>
 std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, std::size_t n, Scalar* RTF_RESTRICT uv,
                                bool stream) noexcept {
-  constexpr std::size_t tile = projection_tile;
   using Lanes = lanes_t<Rows>;
+  constexpr std::size_t tile = Lanes::tile;
   const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += partial_interleaved(m, xyz, prologue, uv);
-    valid += sum_over_streamed_tiles(prologue, n, i, [=](std::size_t at, std::size_t) {
-      RTF_DETAIL_PREFETCH_AHEAD(xyz, 3, at, n);
+    valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=](std::size_t at, std::size_t) {
+      RTF_DETAIL_PREFETCH_AHEAD(xyz, 3, at, n, tile);
       return simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
     });
     simd::stream_fence();
@@ -995,7 +1002,7 @@ std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, st
 template <class Rows, class Scalar>
 std::size_t soa_parallel(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
                          Scalar* v, bool stream) noexcept {
-  return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
+  return split_across_threads<lanes_t<Rows>::tile>(n, [&](std::size_t begin, std::size_t end) {
     return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
   });
 }
@@ -1003,7 +1010,7 @@ std::size_t soa_parallel(const Rows& m, const Scalar* x, const Scalar* y, const 
 /// Interleaved on this instruction set, split across the threads, as soa_parallel.
 template <class Rows, class Scalar>
 std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv, bool stream) noexcept {
-  return split_across_threads(n, [&](std::size_t begin, std::size_t end) {
+  return split_across_threads<lanes_t<Rows>::tile>(n, [&](std::size_t begin, std::size_t end) {
     return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
   });
 }
