@@ -115,34 +115,21 @@ struct VectorGroup<Scalar, 1> {
   using type = vec<Scalar>;
 };
 
-/// How many vectors a lens camera's tiles project at once in cache: the fisheye's chain (an
-/// arctangent after a square root after 1 / z) overlaps best four ways (on AVX-512 too: 10-16%
-/// faster in double than two), the radial-tangential model's shorter one two ways (with four,
-/// AVX2 spills its 22 constants and measured slower, AVX-512 1.12x slower with SoA input).
+/// How many vectors a lens camera's tiles project at once: the fisheye's chain (an arctangent
+/// after a square root after 1 / z) overlaps best four ways (on AVX-512 too: 10-16% faster in
+/// double than two), the radial-tangential model's shorter one two ways (with four, AVX2 spills
+/// its 22 constants and measured slower; AVX-512 measured 8% slower in cache, faster streamed).
 template <class Lens>
 inline constexpr std::size_t vectors_at_once = 2;
 template <class Scalar>
 inline constexpr std::size_t vectors_at_once<Fisheye<Scalar>> = 4;
-/// How many in the streamed walk (outputs of 1 MiB and more, read from and written to memory),
-/// where 32 registers hold them (AVX-512): there four vectors of the radial-tangential model took
-/// 0.83-0.91x the time of two in double (N = 1e5-1e7; BENCH.md, runs Z5 and Z6).
-template <class Lens>
-inline constexpr std::size_t streamed_vectors_at_once = vectors_at_once<Lens>;
-template <class Scalar>
-inline constexpr std::size_t streamed_vectors_at_once<RadialTangential<Scalar>> = 4;
 
-/// `Vectors` of vec<Scalar>'s vectors as one lane type, or as many as a lens tile
+/// The lanes a lens camera's tiles run on: vectors_at_once vectors, or as many as a lens tile
 /// (lens_projection_tile) holds.
-template <class Scalar, std::size_t Vectors>
-using lens_group = typename VectorGroup<Scalar, (lens_projection_tile / vec<Scalar>::width < Vectors
-                                                     ? lens_projection_tile / vec<Scalar>::width
-                                                     : Vectors)>::type;
-/// The lanes a lens camera's tiles run on in cache, and in the streamed walk.
 template <class Scalar, class Lens>
-using lens_vectors = lens_group<Scalar, vectors_at_once<Lens>>;
-template <class Scalar, class Lens>
-using streamed_lens_vectors =
-    lens_group<Scalar, (vec<Scalar>::registers >= 32 ? streamed_vectors_at_once<Lens> : vectors_at_once<Lens>)>;
+using lens_vectors = typename VectorGroup<Scalar, (lens_projection_tile / vec<Scalar>::width < vectors_at_once<Lens>
+                                                       ? lens_projection_tile / vec<Scalar>::width
+                                                       : vectors_at_once<Lens>)>::type;
 
 /// The lanes a camera's Jacobian walk runs on: a lens camera's as its projection tiles', the
 /// pinhole's (a short chain) one vector.
@@ -366,21 +353,20 @@ struct LensLanes {
   ModelLanes<Scalar, Lens, V> model;
 };
 
-/// The lanes that project with a camera's rows, in cache or (Streamed) in the streamed walk.
-template <class Rows, bool Streamed>
+/// The lanes that project with a camera's rows.
+template <class Rows>
 struct lanes_for;
-template <class Scalar, bool Streamed>
-struct lanes_for<PinholeRows<Scalar>, Streamed> {
+template <class Scalar>
+struct lanes_for<PinholeRows<Scalar>> {
   using type = PinholeLanes<Scalar>;
 };
-template <class Scalar, class Lens, bool Streamed>
-struct lanes_for<LensRows<Scalar, Lens>, Streamed> {
-  using type = LensLanes<Scalar, Lens,
-                         std::conditional_t<Streamed, streamed_lens_vectors<Scalar, Lens>, lens_vectors<Scalar, Lens>>>;
+template <class Scalar, class Lens>
+struct lanes_for<LensRows<Scalar, Lens>> {
+  using type = LensLanes<Scalar, Lens, lens_vectors<Scalar, Lens>>;
 };
 
-template <class Rows, bool Streamed = false>
-using lanes_t = typename lanes_for<Rows, Streamed>::type;
+template <class Rows>
+using lanes_t = typename lanes_for<Rows>::type;
 
 /// The tile loops of a camera's lanes: a tile of points through Lanes::project.
 template <class Lanes>
@@ -932,10 +918,8 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
                        bool stream) noexcept {
   using Lanes = lanes_t<Rows>;
-  using StreamedLanes = lanes_t<Rows, true>;
   constexpr std::size_t tile = Lanes::tile;
-  static_assert(StreamedLanes::tile == tile, "rtf: one tile for a camera's walks");
-  const Tiles<Lanes> tiles(m);  // in cache; its address never escapes: see partial_soa
+  const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
@@ -944,14 +928,13 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
   if (shift != never && prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
   // The streamed tiles with v written through one stage per region (ShiftedStream, DelayedStream).
   const auto through_stages = [&](auto& stages) {
-    const Tiles<StreamedLanes> streamed_tiles(m);
     valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=, &stages](std::size_t at, std::size_t region) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n, tile);
       auto& s = stages[region];
       const std::size_t count =
-          simd::popcount(streamed_tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
+          simd::popcount(tiles.template soa<true, false>(x + at, y + at, z + at, u + at, s.tile_values()));
       s.tile_written(v + at);
       return count;
     });
@@ -962,12 +945,11 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
     DelayedStream<Scalar, tile> delayed[streamed_regions];
     through_stages(delayed);
   } else if (shift == 0) {
-    const Tiles<StreamedLanes> streamed_tiles(m);
     valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=](std::size_t at, std::size_t) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n, tile);
-      return simd::popcount(streamed_tiles.template soa<true, true>(x + at, y + at, z + at, u + at, v + at));
+      return simd::popcount(tiles.template soa<true, true>(x + at, y + at, z + at, u + at, v + at));
     });
     simd::stream_fence();
   } else if (shift != never) {
@@ -992,16 +974,15 @@ std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, st
                                bool stream) noexcept {
   using Lanes = lanes_t<Rows>;
   constexpr std::size_t tile = Lanes::tile;
-  const Tiles<Lanes> tiles(m);  // in cache; its address never escapes: see partial_soa
+  const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
   const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += partial_interleaved(m, xyz, prologue, uv);
-    const Tiles<lanes_t<Rows, true>> streamed_tiles(m);
     valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=](std::size_t at, std::size_t) {
       RTF_DETAIL_PREFETCH_AHEAD(xyz, 3, at, n, tile);
-      return simd::popcount(streamed_tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
+      return simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
     });
     simd::stream_fence();
   } else if constexpr (vec<Scalar>::registers < 32 || !Lanes::splits_at_division) {
