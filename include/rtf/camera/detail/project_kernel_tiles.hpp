@@ -301,7 +301,6 @@ struct LensLanes {
   using T = typename V::type;
   /// Points per tile: room for the group V (project_kernel.hpp).
   static constexpr std::size_t tile = lens_projection_tile;
-  static_assert(V::width <= tile, "rtf: a lens camera's group of vectors fits in its tile");
   static constexpr bool splits_at_division = false;
 
   using C = typename vec<Scalar>::type;
@@ -375,6 +374,7 @@ struct Tiles : Lanes {
   using V = typename Lanes::V;
   using T = typename V::type;
   using Lanes::tile;
+  static_assert(tile % V::width == 0 && tile <= 32, "rtf: a tile is whole vectors, one bit a point in 32");
   template <class Rows>
   explicit Tiles(const Rows& m) noexcept : Lanes(m) {}
 
