@@ -158,9 +158,7 @@ namespace {
 // file so).
 using namespace rtf_test;
 
-using Run = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
-                           rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
-                           rtf::DynamicEdge<D6, D7>>;
+using Run = DynamicChain<7>;
 
 /// Edge k (Parent -> Child) at `ns`: a screw at its own constant rates, along x, y or z and
 /// about another axis.

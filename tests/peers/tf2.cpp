@@ -158,9 +158,7 @@ namespace {
 // A run of seven dynamic edges D0 -> D1 -> ... -> D7 (dynamic_chain.hpp), the bench's
 // interpolated lookup: eight lanes, read a slot at a time where the build has AVX-512
 // (tests/tree_rows builds this file so).
-using Run = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
-                           rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
-                           rtf::DynamicEdge<D6, D7>>;
+using Run = DynamicChain<7>;
 
 }  // namespace
 

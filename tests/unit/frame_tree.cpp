@@ -549,10 +549,7 @@ TEST_CASE("frame tree: the lanes of a run of dynamic edges compose in path order
   // Five edges in eight lanes take positions 0 4 2 6 1 in lanes 0..4: edges 0 3 2 4 1.
   static_assert(rtf::detail::edge_in_lane(1, 5, 8) == 3 && rtf::detail::edge_in_lane(3, 5, 8) == 4 &&
                 rtf::detail::edge_in_lane(4, 5, 8) == 1 && rtf::detail::lane_of_edge(1, 5, 8) == 4);
-  using Long = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
-                              rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
-                              rtf::DynamicEdge<D6, D7>, rtf::DynamicEdge<D7, D8>, rtf::DynamicEdge<D8, D9>,
-                              rtf::DynamicEdge<D9, D10>>;
+  using Long = rtf_test::DynamicChain<10>;
   std::mt19937_64 rng(58);
   Long chain;
   std::array<std::array<Eigen::Isometry3d, 2>, 10> poses;
@@ -615,9 +612,7 @@ TEST_CASE("frame tree: a run of eight lanes gives its edges' own lookups, whatev
   // entry, irregular stamps that defeat the proportional guess, and stamps outside some
   // histories. The run D0 <- D7 and its inverse against the product of the edges' one-lane
   // lookups, and a miss where and only where one of those misses, naming the first such edge.
-  using Seven = rtf::FrameTree<rtf::DynamicEdge<D0, D1>, rtf::DynamicEdge<D1, D2>, rtf::DynamicEdge<D2, D3>,
-                               rtf::DynamicEdge<D3, D4>, rtf::DynamicEdge<D4, D5>, rtf::DynamicEdge<D5, D6>,
-                               rtf::DynamicEdge<D6, D7>>;
+  using Seven = rtf_test::DynamicChain<7>;
   std::mt19937_64 rng(61);
   Seven run(rtf::History{4, std::chrono::seconds(100)});
   const auto insert = [&](std::size_t edge, const std::vector<double>& seconds) {
