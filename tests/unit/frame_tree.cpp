@@ -368,6 +368,35 @@ TEST_CASE("frame tree: a dynamic edge keeps its capacity and its duration, no mo
   CHECK(by_time.try_get<Odom, Base>(at_seconds(0.8)));
 }
 
+TEST_CASE("frame tree: a capacity that is not a power of two is kept exactly, across the ring's wrap") {
+  // Five entries kept in a ring of eight slots, for a lone edge and for a run of seven (read
+  // side by side, as vectors in the AVX-512 build); entry i is a translation by i along x, set
+  // at i seconds, some of them out of order, so that an interpolated x tells which entries
+  // were used.
+  using Seven = rtf_test::DynamicChain<7>;
+  Moving lone(rtf::History{5, std::chrono::nanoseconds(0)});
+  Seven run(rtf::History{5, std::chrono::nanoseconds(0)});
+  const auto entry = [](double x) { return Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0)); };
+  const auto set_entry = [&](int i) {
+    CHECK(lone.set(rtf::Transform<Odom, Base>(entry(i)), at_seconds(i)));
+    for (std::size_t e = 0; e < 7; ++e) CHECK(rtf_test::set_chain_edge(run, e, entry(i), at_seconds(i)));
+  };
+  for (int round = 0; round < 6; ++round) {
+    const int first = 4 * round;  // entries first + 1, first, first + 3, first + 2, in that order
+    for (int i : {first + 1, first, first + 3, first + 2}) set_entry(i);
+    const int newest = first + 3, oldest = std::max(0, newest - 4);
+    INFO("newest entry " << newest);
+    for (double at = oldest; at <= newest; at += 0.25) {
+      CHECK(lone.get<Odom, Base>(at_seconds(at)).translation().x() == Approx(at).margin(1e-12));
+      CHECK(run.get<D0, D7>(at_seconds(at)).translation().x() == Approx(7 * at).margin(1e-11));
+    }
+    if (round > 0) {  // five entries kept: the one before the oldest is gone
+      CHECK_FALSE(lone.try_get<Odom, Base>(at_seconds(oldest - 0.25)));
+      CHECK_FALSE(run.try_get<D0, D7>(at_seconds(oldest - 0.25)));
+    }
+  }
+}
+
 TEST_CASE("frame tree: a lookup outside a dynamic edge's history names the edge, the stamp and the range") {
   Moving tree;
   const auto camera_in_world = [&](double s) { return message_of([&] { tree.get<Camera, World>(at_seconds(s)); }); };
@@ -452,6 +481,85 @@ TEST_CASE("frame tree: the slerp weights' series is within a few ulp of the sine
     CHECK(std::abs(mid.q[0] - std::cos(0.3 * theta)) < 4e-16);
     CHECK(std::abs(mid.q[3] - std::sin(0.3 * theta)) < 4e-16);
   }
+}
+
+namespace {
+/// The long double reference and the series at y = cos(theta) - 1 for theta on a grid halving
+/// from the series' limit down to 2^-40 of it (so that every count of terms is taken) and t
+/// in [0, 1]: the worst absolute difference of the two weights.
+template <class Scalar>
+long double worst_series_weight(int halvings) {
+  const long double theta_limit = std::acos(1.0L + static_cast<long double>(rtf::detail::slerp_series_limit));
+  long double worst = 0;
+  for (int h = 0; h <= halvings; ++h) {
+    for (int k = 0; k < 8; ++k) {
+      const long double theta = std::ldexp(theta_limit, -h) * (1.0L - k / 16.0L);
+      const Scalar y = static_cast<Scalar>(std::cos(theta) - 1.0L);
+      // theta as the series sees it, from y rounded to Scalar
+      const long double seen = std::acos(1.0L + static_cast<long double>(y));
+      for (int j = 0; j <= 20; ++j) {
+        const Scalar t = static_cast<Scalar>(j / 20.0L);
+        Scalar near_weight = 0, far_weight = 0;
+        rtf::detail::slerp_weights_series(t, y, near_weight, far_weight);
+        const long double near_reference = seen == 0
+                                               ? 1 - static_cast<long double>(t)
+                                               : std::sin((1 - static_cast<long double>(t)) * seen) / std::sin(seen);
+        const long double far_reference =
+            seen == 0 ? static_cast<long double>(t) : std::sin(static_cast<long double>(t) * seen) / std::sin(seen);
+        worst = std::max({worst, std::abs(near_weight - near_reference), std::abs(far_weight - far_reference)});
+      }
+    }
+  }
+  return worst;
+}
+
+/// Whether slerp_term_threshold<Scalar>[i - 1] is the largest power of two T at which
+/// P_i T^i <= 2^-(p + 4), P_i the product of j / (2 j + 1) for j = 1..i, for every i.
+template <class Scalar>
+bool thresholds_are_the_largest_powers_of_two() {
+  const long double negligible = std::ldexp(1.0L, -(std::numeric_limits<Scalar>::digits + 4));
+  long double product = 1;
+  for (int i = 1; i <= 14; ++i) {
+    product *= static_cast<long double>(i) / (2 * i + 1);
+    const long double threshold = rtf::detail::slerp_term_threshold<Scalar>[i - 1];
+    int exponent = 0;
+    if (std::frexp(threshold, &exponent) != 0.5L) return false;  // a power of two
+    if (product * std::pow(threshold, i) > negligible) return false;
+    if (product * std::pow(2 * threshold, i) <= negligible) return false;
+  }
+  return true;
+}
+}  // namespace
+
+TEST_CASE("frame tree: the series takes the terms a lane's own y needs, and they are enough") {
+  CHECK(thresholds_are_the_largest_powers_of_two<double>());
+  CHECK(thresholds_are_the_largest_powers_of_two<float>());
+  // Down to theta of 2^-40 of the limit (y about -1e-25), through every count of terms.
+  CHECK(worst_series_weight<double>(40) < 2 * std::numeric_limits<double>::epsilon());
+  CHECK(worst_series_weight<float>(40) < 2 * std::numeric_limits<float>::epsilon());
+  // Eight lanes of mixed angles (some beyond the limit, which the series leaves to the sines
+  // and reports) give each lane's weights as it has them alone, to the bit.
+  std::mt19937_64 rng(62);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int beyond = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    rtf::detail::LaneArray<double, 8> t, y, near_weight, far_weight;
+    bool any_beyond = false;
+    for (std::size_t k = 0; k < 8; ++k) {
+      t[k] = unit(rng);
+      y[k] = -0.2 * std::pow(unit(rng), 12.0);  // from -0.2 down to tiny
+      any_beyond |= y[k] < rtf::detail::slerp_series_limit;
+    }
+    CHECK(rtf::detail::slerp_weights_series(t, y, near_weight, far_weight) == any_beyond);
+    beyond += any_beyond ? 1 : 0;
+    for (std::size_t k = 0; k < 8; ++k) {
+      double near_alone = 0, far_alone = 0;
+      rtf::detail::slerp_weights_series(t[k], y[k], near_alone, far_alone);
+      CHECK(near_weight[k] == near_alone);
+      CHECK(far_weight[k] == far_alone);
+    }
+  }
+  CHECK(beyond > 100);  // the grid reached past the limit
 }
 
 TEST_CASE("frame tree: static runs below a dynamic edge are precomposed from that edge's child") {

@@ -25,7 +25,8 @@ namespace rtf {
 
 /// What a dynamic edge keeps: at most `capacity` transforms, and none stamped more than
 /// `duration` before its newest one (tf2 keeps 10 s by default; a zero or negative duration
-/// keeps by capacity alone). The capacity is allocated once, when the tree is built.
+/// keeps by capacity alone). The capacity is allocated once, when the tree is built, as a ring
+/// of the next power of two slots (64 bytes a slot of doubles: 64 KiB for 1024).
 struct History {
   std::size_t capacity = 1024;
   std::chrono::nanoseconds duration = std::chrono::seconds(10);
@@ -151,16 +152,29 @@ struct InterpolationLanes {
 /// sin((1 - t) theta) / sin(theta) and sin(t theta) / sin(theta), from y = cos(theta) - 1 by
 /// Eberly's series (A Fast and Accurate Algorithm for Computing SLERP, Journal of Graphics,
 /// GPU, and Game Tools 15(3), 2011): sin(u theta) / sin(theta) is the sum of a_i y^i with
-/// a_0 = u and a_i = a_(i-1) (u^2 - i^2) / (i (2 i + 1)). For theta <= 0.59 (y >= -0.17),
-/// fourteen terms are within a few ulp of the sines (tests/unit/frame_tree.cpp checks them
-/// against long double), at a fraction of their cost. |a_i / a_(i-1)| < 1/2 for u in [0, 1],
-/// so each term is less than |y| / 2 of the one before, and a lane's sums stop once both its
-/// terms are below 2^-56 of their sums: the rest is then below 2^-58 of each, beneath its
-/// rounding. Between entries a few milliseconds apart theta is small and three or four terms
-/// do. The lanes are computed side by side, each stopping at its own term (a lane that has
-/// stopped adds zeros), so a lane's weights do not depend on the other lanes. Every loop over
-/// the lanes is branch-free, so that it runs as vector instructions.
+/// a_0 = u and a_i = a_(i-1) c_i, c_i = (u^2 - i^2) / (i (2 i + 1)), evaluated in Horner's form
+/// u (1 + c_1 y (1 + c_2 y (1 + ...))). For theta <= 0.59 (y >= -0.17) fourteen terms are
+/// within a few ulp of the sines (tests/unit/frame_tree.cpp checks them against long double),
+/// at a fraction of their cost.
+///
+/// How many terms a lane takes depends on its own y only: |c_i| <= i / (2 i + 1) for u in
+/// [0, 1], so |a_i y^i| <= u P_i |y|^i with P_i the product of j / (2 j + 1) for j = 1..i, and
+/// the sum is at least u (sin being concave on [0, theta]); term i is taken where |y| exceeds
+/// slerp_term_threshold<Scalar>[i - 1], the largest power of two at which u P_i |y|^i is at
+/// most 2^-(p + 4) of the sum (p the significand's bits; each term beyond is less than |y| / 2
+/// of the one before, so the rest is then below 2^-(p + 3) of the sum, an eighth of an ulp). The thresholds grow with
+/// i, so the terms a lane takes are its first ones: the evaluation runs from the highest term any lane takes down, a
+/// lane whose terms begin lower multiplying by y = 0 until they do (1 + 0 h = 1, exactly). Between entries a few
+/// milliseconds apart theta is small and three or four terms do. The loops over the lanes are branch-free, so that they
+/// run as vector instructions.
 inline constexpr double slerp_series_limit = -0.17;
+template <class Scalar>
+inline constexpr Scalar slerp_term_threshold[14] = {0x1p-56, 0x1p-28, 0x1p-18, 0x1p-13, 0x1p-11, 0x1p-9, 0x1p-7,
+                                                    0x1p-6,  0x1p-6,  0x1p-5,  0x1p-5,  0x1p-4,  0x1p-4, 0x1p-3};
+template <>
+inline constexpr float slerp_term_threshold<float>[14] = {0x1p-27f, 0x1p-13f, 0x1p-8f, 0x1p-6f, 0x1p-5f,
+                                                          0x1p-4f,  0x1p-3f,  0x1p-3f, 0x1p-2f, 0x1p-2f,
+                                                          0x1p-2f,  0x1p-2f,  0x1p-1f, 0x1p-1f};
 
 /// The sum of the lanes (Lanes a power of two) by halves, log2(Lanes) additions deep: in
 /// turn, as g++ keeps a floating-point sum without -ffast-math, it is Lanes deep. For sums
@@ -174,50 +188,57 @@ RTF_ALWAYS_INLINE Scalar lanes_sum(const LaneArray<Scalar, Lanes>& x) noexcept {
   }
   return sum[0];
 }
+/// The least of the lanes, by halves (none of them NaN).
 template <class Scalar, std::size_t Lanes>
-RTF_ALWAYS_INLINE void slerp_weights_series(const LaneArray<Scalar, Lanes>& t, const LaneArray<Scalar, Lanes>& y,
+RTF_ALWAYS_INLINE Scalar lanes_min(const LaneArray<Scalar, Lanes>& x) noexcept {
+  static_assert((Lanes & (Lanes - 1)) == 0, "rtf: lanes come in powers of two");
+  LaneArray<Scalar, Lanes> least = x;
+  for (std::size_t half = Lanes / 2; half >= 1; half /= 2) {
+    for (std::size_t k = 0; k < half; ++k) least[k] = least[k + half] < least[k] ? least[k + half] : least[k];
+  }
+  return least[0];
+}
+/// The weights at fractions t and y = cos(theta) - 1, lane by lane; a lane of y below the
+/// series' limit (or NaN) is given u, for interpolate_lanes to replace. Returns whether any
+/// lane is.
+template <class Scalar, std::size_t Lanes>
+RTF_ALWAYS_INLINE bool slerp_weights_series(const LaneArray<Scalar, Lanes>& t, const LaneArray<Scalar, Lanes>& y,
                                             LaneArray<Scalar, Lanes>& near_weight,
                                             LaneArray<Scalar, Lanes>& far_weight) noexcept {
-  using std::abs;
   // 1 / (i (2 i + 1)) for i = 1..14, rounded once (a multiplication instead of a division per term).
   constexpr double reciprocal[14] = {1.0 / 3,   1.0 / 10,  1.0 / 21,  1.0 / 36,  1.0 / 55,  1.0 / 78,  1.0 / 105,
                                      1.0 / 136, 1.0 / 171, 1.0 / 210, 1.0 / 253, 1.0 / 300, 1.0 / 351, 1.0 / 406};
-  const Scalar negligible = std::numeric_limits<Scalar>::epsilon() / Scalar(16);
-  // The sums run twice: near_sum and far_sum take every term, and decide where the lane stops
-  // (the first term negligible in both); near_weight and far_weight take the terms up to there.
-  // Up to there the two are the same numbers, and the decision does not wait on the masked
-  // sums: the chain from one term to the next is an addition, not an addition, a comparison
-  // and a masking.
-  LaneArray<Scalar, Lanes> s2, t2, a_near, a_far, power, adding, near_sum, far_sum;
+  LaneArray<Scalar, Lanes> s, s2, t2, series_y, beyond, near_h, far_h;
   for (std::size_t k = 0; k < Lanes; ++k) {
-    const Scalar s = Scalar(1) - t[k];
-    s2[k] = s * s;
+    s[k] = Scalar(1) - t[k];
+    s2[k] = s[k] * s[k];
     t2[k] = t[k] * t[k];
-    a_near[k] = near_weight[k] = near_sum[k] = s;
-    a_far[k] = far_weight[k] = far_sum[k] = t[k];
-    power[k] = Scalar(1);
-    adding[k] = Scalar(1);  // 1 while the lane's terms count, 0 once they are negligible
+    const bool in_series = y[k] >= Scalar(slerp_series_limit);
+    series_y[k] = in_series ? y[k] : Scalar(0);
+    beyond[k] = in_series ? Scalar(0) : Scalar(1);
+    near_h[k] = far_h[k] = Scalar(1);
   }
-  for (int i = 1; i <= 14; ++i) {
-    const Scalar i2 = Scalar(i * i), r = Scalar(reciprocal[i - 1]);
+  const Scalar lowest = lanes_min(series_y);
+  std::size_t terms = 0;  // the most any lane takes
+  while (terms < 14 && lowest < -slerp_term_threshold<Scalar>[terms]) ++terms;
+  // Horner's scheme from term `terms` down, one multiply-add a term on each weight's chain.
+  // The loops' shapes are for g++ 12: a constant trip count outside, and the lanes' loop kept
+  // rolled until it is vectorized (unrolled first, its select ran lane by lane).
+  for (std::size_t i = 14; i >= 1; --i) {
+    if (i > terms) continue;
+    const Scalar i2 = Scalar(i * i), r = Scalar(reciprocal[i - 1]), below = -slerp_term_threshold<Scalar>[i - 1];
+#pragma GCC unroll 1
     for (std::size_t k = 0; k < Lanes; ++k) {
-      a_near[k] *= (s2[k] - i2) * r;
-      a_far[k] *= (t2[k] - i2) * r;
-      power[k] *= y[k];
-      const Scalar near_term = a_near[k] * power[k], far_term = a_far[k] * power[k];
-      near_weight[k] += near_term * adding[k];
-      far_weight[k] += far_term * adding[k];
-      near_sum[k] += near_term;
-      far_sum[k] += far_term;
-      const bool near_done = abs(near_term) <= negligible * abs(near_sum[k]);
-      const bool far_done = abs(far_term) <= negligible * abs(far_sum[k]);
-      adding[k] = near_done && far_done ? Scalar(0) : adding[k];
+      const Scalar taken_y = series_y[k] < below ? series_y[k] : Scalar(0);  // 0: term i not taken in lane k
+      near_h[k] = (s2[k] - i2) * r * taken_y * near_h[k] + Scalar(1);
+      far_h[k] = (t2[k] - i2) * r * taken_y * far_h[k] + Scalar(1);
     }
-    // Whether every lane has stopped, asked after the 4th and the 8th term only (the sum
-    // across the vector costs about as much as a term): a lane adds exact zeros after its
-    // last term, so that running on changes nothing.
-    if ((i == 4 || i == 8) && lanes_sum(adding) == Scalar(0)) break;
   }
+  for (std::size_t k = 0; k < Lanes; ++k) {
+    near_weight[k] = s[k] * near_h[k];
+    far_weight[k] = t[k] * far_h[k];
+  }
+  return lanes_sum(beyond) != Scalar(0);
 }
 
 /// The weights of one interpolation (one lane of the above).
@@ -256,13 +277,8 @@ RTF_ALWAYS_INLINE void interpolate_lanes(const InterpolationLanes<Scalar, Lanes>
       difference[k] += (in.a[c][k] - b[c][k]) * (in.a[c][k] - b[c][k]);
     }
   }
-  bool beyond_series = false;
-  for (std::size_t k = 0; k < Lanes; ++k) {
-    y[k] = -difference[k] / Scalar(2);  // cos(theta) - 1
-    beyond_series |= !(y[k] >= Scalar(slerp_series_limit));
-  }
-  slerp_weights_series(t, y, wa, wb);
-  if (beyond_series) {
+  for (std::size_t k = 0; k < Lanes; ++k) y[k] = -difference[k] / Scalar(2);  // cos(theta) - 1
+  if (slerp_weights_series(t, y, wa, wb)) {                                   // a lane beyond the series' limit
     for (std::size_t k = 0; k < Lanes; ++k) {
       if (y[k] >= Scalar(slerp_series_limit)) continue;
       Scalar sum = 0;
@@ -595,13 +611,10 @@ class TransformHistory {
   /// The entries as one read sees them: the ring's slots from the oldest entry's, `begin`.
   struct Window {
     const Slot* slots;
-    std::size_t capacity;
+    std::size_t ring_mask;
     std::size_t begin;
-    /// The entry `offset` after the oldest (without a division: both are below the capacity).
-    const Slot& operator[](std::size_t offset) const noexcept {
-      const std::size_t i = begin + offset;
-      return slots[i >= capacity ? i - capacity : i];
-    }
+    /// The entry `offset` after the oldest, in the ring whatever the two are.
+    const Slot& operator[](std::size_t offset) const noexcept { return slots[(begin + offset) & ring_mask]; }
     std::int64_t stamp(std::size_t offset) const noexcept {
       return (*this)[offset].stamp.load(std::memory_order_acquire);
     }
@@ -613,15 +626,13 @@ class TransformHistory {
   /// again).
   template <class Read>
   void read_consistently(Read&& read) const noexcept {
-    const Slot* const slots = state_->slots.data();
-    const std::size_t capacity = state_->capacity;
     for (;;) {
       const std::uint64_t sequence = state_->sequence.load(std::memory_order_acquire);
       if ((sequence & 1) != 0) continue;
       const std::size_t size = state_->size.load(std::memory_order_acquire);
       const std::size_t begin = state_->begin.load(std::memory_order_acquire);
-      const bool valid = size <= capacity && begin < capacity;
-      read(Window{slots, capacity, valid ? begin : 0}, valid ? size : 0);
+      const bool valid = size <= state_->capacity;
+      read(Window{state_->slots.data(), state_->ring_mask, begin}, valid ? size : 0);
       if (state_->sequence.load(std::memory_order_relaxed) == sequence) return;
     }
   }
@@ -661,10 +672,9 @@ class TransformHistory {
     return low;
   }
 
-  /// The slot `offset` entries after slot `first` (both below the capacity), without a division.
+  /// The slot `offset` entries after slot `first`.
   std::size_t index(std::size_t first, std::size_t offset) const noexcept {
-    const std::size_t i = first + offset;
-    return i >= state_->capacity ? i - state_->capacity : i;
+    return (first + offset) & state_->ring_mask;
   }
 
   void begin_write() noexcept {
@@ -707,14 +717,24 @@ class TransformHistory {
     return slot.stamp.load(std::memory_order_acquire);
   }
 
+  /// The slots of a ring of at least `capacity` entries: the next power of two, so that an
+  /// offset wraps by a mask (and the slot after any slot is in the ring).
+  static std::size_t ring_size(std::size_t capacity) noexcept {
+    std::size_t size = 1;
+    while (size < capacity) size *= 2;
+    return size;
+  }
+
   /// Everything a history holds, behind one pointer, so that the history (and a FrameTree
   /// holding it) can be moved (not while other threads use it).
   struct State {
     explicit State(History history)
         : capacity(history.capacity > 0 ? history.capacity : 1),
+          ring_mask(ring_size(capacity) - 1),
           duration(history.duration.count() > 0 ? history.duration.count() : std::numeric_limits<std::int64_t>::max()),
-          slots(capacity) {}
-    std::size_t capacity;
+          slots(ring_mask + 1) {}
+    std::size_t capacity;   // the most entries kept
+    std::size_t ring_mask;  // the ring's slots less one, a power of two less one
     std::int64_t duration;  // in nanoseconds; a zero or negative History::duration keeps by capacity alone
     std::vector<Slot> slots;
     std::atomic<std::size_t> begin{0};
@@ -737,7 +757,8 @@ class TransformHistory {
 
   /// A history's bracket of a stamp as bracket_all's first pass guesses it: its counter (into
   /// `sequence`), whether the history is as usual (no write under way, two entries or more),
-  /// and the guessed entry and its neighbour (the guess itself at the newest entry).
+  /// and the guessed entry and the slot after it (its neighbour in a usual history, where the
+  /// guess is below the newest entry).
   struct GuessedBracket {
     const Slot* at;
     const Slot* next;
@@ -747,14 +768,12 @@ class TransformHistory {
                                                         std::uint64_t& sequence) noexcept {
     sequence = state.sequence.load(std::memory_order_acquire);
     const std::size_t size = state.size.load(std::memory_order_acquire);
-    Window entries{state.slots.data(), state.capacity, state.begin.load(std::memory_order_acquire)};
-    // Every begin and size the writer stores is below (at most) the capacity, so that the
-    // reads stay in the ring even where the two are from different writes (what they give is
-    // then not used). Bitwise &: no branch a condition.
+    Window entries{state.slots.data(), state.ring_mask, state.begin.load(std::memory_order_acquire)};
+    // The reads stay in the ring whatever begin and size are, even from different writes
+    // (what they give is then not used). Bitwise &: no branch a condition.
     const bool usual = ((sequence & 1) == 0) & (size >= 2);
-    const std::size_t last = usual ? size - 1 : 0;
-    const std::size_t guess = proportional_guess(state, stamp, last);
-    return {&entries[guess], &entries[guess + 1 <= last ? guess + 1 : last], usual};
+    const std::size_t guess = proportional_guess(state, stamp, usual ? size - 1 : 0);
+    return {&entries[guess], &entries[guess + 1], usual};
   }
 
   State* state_;
