@@ -157,16 +157,17 @@ struct InterpolationLanes {
 /// within a few ulp of the sines (tests/unit/frame_tree.cpp checks them against long double),
 /// at a fraction of their cost.
 ///
-/// How many terms a lane takes depends on its own y only: |c_i| <= i / (2 i + 1) for u in
-/// [0, 1], so |a_i y^i| <= u P_i |y|^i with P_i the product of j / (2 j + 1) for j = 1..i, and
-/// the sum is at least u (sin being concave on [0, theta]); term i is taken where |y| exceeds
-/// slerp_term_threshold<Scalar>[i - 1], the largest power of two at which u P_i |y|^i is at
-/// most 2^-(p + 4) of the sum (p the significand's bits; each term beyond is less than |y| / 2
-/// of the one before, so the rest is then below 2^-(p + 3) of the sum, an eighth of an ulp). The thresholds grow with
-/// i, so the terms a lane takes are its first ones: the evaluation runs from the highest term any lane takes down, a
-/// lane whose terms begin lower multiplying by y = 0 until they do (1 + 0 h = 1, exactly). Between entries a few
-/// milliseconds apart theta is small and three or four terms do. The loops over the lanes are branch-free, so that they
-/// run as vector instructions.
+/// How many terms a lane takes depends on its own y only: |c_i| <= i / (2 i + 1) for u in [0, 1],
+/// so |a_i y^i| <= u P_i |y|^i with P_i the product of j / (2 j + 1) for j = 1..i, and the sum is
+/// at least u (sin being concave on [0, theta]); term i is taken where |y| exceeds
+/// slerp_term_threshold<Scalar>[i - 1], the largest power of two at which u P_i |y|^i is at most
+/// 2^-(p + 4) of the sum (p the significand's bits; each term beyond is less than |y| / 2 of the
+/// one before, so the rest is then below 2^-(p + 3) of the sum, an eighth of an ulp). The
+/// thresholds grow with i, so the terms a lane takes are its first ones: the evaluation runs from
+/// the highest term any lane takes down, a lane whose terms begin lower multiplying by y = 0 until
+/// they do (1 + 0 h = 1, exactly). Between entries a few milliseconds apart theta is small and
+/// three or four terms do. The loops over the lanes are branch-free, so that they run as vector
+/// instructions.
 inline constexpr double slerp_series_limit = -0.17;
 template <class Scalar>
 inline constexpr Scalar slerp_term_threshold[14] = {0x1p-56, 0x1p-28, 0x1p-18, 0x1p-13, 0x1p-11, 0x1p-9, 0x1p-7,
