@@ -563,7 +563,7 @@ class FrameTree {
                                                                detail::TreeMiss* miss) const noexcept {
     constexpr auto run = run_frames<G, F>();
     constexpr std::size_t lanes = detail::interpolation_lanes<scalar_type>(run.size());
-    detail::InterpolationLanes<scalar_type, lanes> entries(run.size());  // bracket_run fills the run's lanes
+    detail::InterpolationLanes<scalar_type, lanes> entries(lanes);  // bracket_run fills every lane
     bracket_run<G, F>(*stamp, entries, miss, std::make_index_sequence<run.size()>());
     detail::LaneArray<scalar_type, lanes> q[4], d[3];
     detail::interpolate_lanes(entries, q, d);
@@ -578,9 +578,9 @@ class FrameTree {
   }
 
   /// The lanes of `entries` from the edges of the run from G down to F, lane J from the edge
-  /// into frame run[edge_in_lane(J)] (the order compose_lanes composes them in); the first
-  /// edge of the run (in path order) without a transform at the stamp is recorded in *miss,
-  /// and its lane stays the identity.
+  /// into frame run[edge_in_lane(J)] (the order compose_lanes composes them in), the lanes
+  /// past the run the identity; the first edge of the run (in path order) without a transform
+  /// at the stamp is recorded in *miss, and its lane stays the identity.
   template <std::size_t G, std::size_t F, std::size_t Lanes, std::size_t... J>
   void bracket_run(std::int64_t stamp, detail::InterpolationLanes<scalar_type, Lanes>& entries, detail::TreeMiss* miss,
                    std::index_sequence<J...>) const noexcept {

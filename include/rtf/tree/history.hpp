@@ -488,7 +488,8 @@ class TransformHistory {
   /// turn, each waited for the one before (BENCH.md, Frame trees). For eight lanes of doubles
   /// on AVX-512 the bracket's slots are read as vectors and transposed into the lanes
   /// (read_rows), else value by value through the atomics. The counters are then checked
-  /// again, and any other history is read again by bracket(), which handles every case.
+  /// again, and any other history is read again by bracket(), which handles every case. Lanes
+  /// N and after are made the identity.
   template <std::size_t N, std::size_t Lanes>
   static void bracket_all(const TransformHistory* const (&histories)[N], std::int64_t stamp,
                           InterpolationLanes<Scalar, Lanes>& lanes, HistoryMiss (&misses)[N]) noexcept {
@@ -503,8 +504,15 @@ class TransformHistory {
 #else
     read_values(histories, stamp, lanes, sequence, found);
 #endif
+    bool usable[N];                 // found, and no write since
+    bool every_edge_usable = true;  // one branch for the usual case
     for (std::size_t k = 0; k < N; ++k) {
-      if (!found[k] || histories[k]->state_->sequence.load(std::memory_order_relaxed) != sequence[k]) {
+      usable[k] = found[k] & (histories[k]->state_->sequence.load(std::memory_order_relaxed) == sequence[k]);
+      every_edge_usable &= usable[k];
+    }
+    if (every_edge_usable) return;
+    for (std::size_t k = 0; k < N; ++k) {
+      if (!usable[k]) {
         lanes.reset(k);  // what was loaded above is not used
         misses[k] = histories[k]->bracket(stamp, lanes, k);
       }
@@ -539,6 +547,7 @@ class TransformHistory {
   RTF_ALWAYS_INLINE static void read_values(const TransformHistory* const (&histories)[N], std::int64_t stamp,
                                             InterpolationLanes<Scalar, Lanes>& lanes, std::uint64_t (&sequence)[N],
                                             bool (&found)[N]) noexcept {
+    for (std::size_t k = N; k < Lanes; ++k) lanes.reset(k);
     for (std::size_t k = 0; k < N; ++k) {
       const GuessedBracket guessed = guess_bracket(*histories[k]->state_, stamp, sequence[k]);
       const Slot& at = *guessed.at;
