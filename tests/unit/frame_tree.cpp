@@ -519,7 +519,7 @@ template <class Scalar>
 bool thresholds_are_the_largest_powers_of_two() {
   const long double negligible = std::ldexp(1.0L, -(std::numeric_limits<Scalar>::digits + 4));
   long double product = 1;
-  for (int i = 1; i <= 14; ++i) {
+  for (int i = 1; i <= int(rtf::detail::slerp_series_terms); ++i) {
     product *= static_cast<long double>(i) / (2 * i + 1);
     const long double threshold = rtf::detail::slerp_term_threshold<Scalar>[i - 1];
     int exponent = 0;

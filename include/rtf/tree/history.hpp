@@ -70,15 +70,19 @@ RTF_ALWAYS_INLINE Scalar two_over_squared_norm(const Pose<Scalar>& p) noexcept {
   return e * e <= std::numeric_limits<Scalar>::epsilon() / Scalar(8) ? Scalar(2) - Scalar(2) * e : Scalar(2) / squared;
 }
 
+/// The least power of two that is at least n and at least `least` (itself a power of two).
+constexpr std::size_t power_of_two_at_least(std::size_t n, std::size_t least = 1) noexcept {
+  while (least < n) least *= 2;
+  return least;
+}
+
 /// The lanes a run of n dynamic edges is interpolated in, one edge a lane: one for a single
 /// edge; otherwise n rounded up to a power of two, and to at least one 256-bit vector's lanes
 /// (four doubles, eight floats), so that every loop over the lanes fills whole vectors and the
 /// lanes can be composed by halves (compose_lanes).
 template <class Scalar>
 constexpr std::size_t interpolation_lanes(std::size_t edges) noexcept {
-  std::size_t lanes = 32 / sizeof(Scalar);
-  while (lanes < edges) lanes *= 2;
-  return edges <= 1 ? 1 : lanes;
+  return edges <= 1 ? 1 : power_of_two_at_least(edges, 32 / sizeof(Scalar));
 }
 
 /// The edge of a run of n (in path order, 0 first) that lane j of `lanes` holds, for the lanes
@@ -169,27 +173,18 @@ struct InterpolationLanes {
 /// three or four terms do. The loops over the lanes are branch-free, so that they run as vector
 /// instructions.
 inline constexpr double slerp_series_limit = -0.17;
+inline constexpr std::size_t slerp_series_terms = 14;  // beyond the first, u
 template <class Scalar>
-inline constexpr Scalar slerp_term_threshold[14] = {0x1p-56, 0x1p-28, 0x1p-18, 0x1p-13, 0x1p-11, 0x1p-9, 0x1p-7,
-                                                    0x1p-6,  0x1p-6,  0x1p-5,  0x1p-5,  0x1p-4,  0x1p-4, 0x1p-3};
+inline constexpr Scalar slerp_term_threshold[slerp_series_terms] = {0x1p-56, 0x1p-28, 0x1p-18, 0x1p-13, 0x1p-11,
+                                                                    0x1p-9,  0x1p-7,  0x1p-6,  0x1p-6,  0x1p-5,
+                                                                    0x1p-5,  0x1p-4,  0x1p-4,  0x1p-3};
 template <>
-inline constexpr float slerp_term_threshold<float>[14] = {0x1p-27f, 0x1p-13f, 0x1p-8f, 0x1p-6f, 0x1p-5f,
-                                                          0x1p-4f,  0x1p-3f,  0x1p-3f, 0x1p-2f, 0x1p-2f,
-                                                          0x1p-2f,  0x1p-2f,  0x1p-1f, 0x1p-1f};
+inline constexpr float slerp_term_threshold<float>[slerp_series_terms] = {0x1p-27f, 0x1p-13f, 0x1p-8f, 0x1p-6f, 0x1p-5f,
+                                                                          0x1p-4f,  0x1p-3f,  0x1p-3f, 0x1p-2f, 0x1p-2f,
+                                                                          0x1p-2f,  0x1p-2f,  0x1p-1f, 0x1p-1f};
 
-/// The sum of the lanes (Lanes a power of two) by halves, log2(Lanes) additions deep: in
-/// turn, as g++ keeps a floating-point sum without -ffast-math, it is Lanes deep. For sums
-/// that are exact either way (small integers).
-template <class Scalar, std::size_t Lanes>
-RTF_ALWAYS_INLINE Scalar lanes_sum(const LaneArray<Scalar, Lanes>& x) noexcept {
-  static_assert((Lanes & (Lanes - 1)) == 0, "rtf: lanes come in powers of two");
-  LaneArray<Scalar, Lanes> sum = x;
-  for (std::size_t half = Lanes / 2; half >= 1; half /= 2) {
-    for (std::size_t k = 0; k < half; ++k) sum[k] += sum[k + half];
-  }
-  return sum[0];
-}
-/// The least of the lanes, by halves (none of them NaN).
+/// The least of the lanes (Lanes a power of two, none of them NaN), by halves: log2(Lanes)
+/// steps deep, each a loop of whole vectors.
 template <class Scalar, std::size_t Lanes>
 RTF_ALWAYS_INLINE Scalar lanes_min(const LaneArray<Scalar, Lanes>& x) noexcept {
   static_assert((Lanes & (Lanes - 1)) == 0, "rtf: lanes come in powers of two");
@@ -207,25 +202,26 @@ RTF_ALWAYS_INLINE bool slerp_weights_series(const LaneArray<Scalar, Lanes>& t, c
                                             LaneArray<Scalar, Lanes>& near_weight,
                                             LaneArray<Scalar, Lanes>& far_weight) noexcept {
   // 1 / (i (2 i + 1)) for i = 1..14, rounded once (a multiplication instead of a division per term).
-  constexpr double reciprocal[14] = {1.0 / 3,   1.0 / 10,  1.0 / 21,  1.0 / 36,  1.0 / 55,  1.0 / 78,  1.0 / 105,
-                                     1.0 / 136, 1.0 / 171, 1.0 / 210, 1.0 / 253, 1.0 / 300, 1.0 / 351, 1.0 / 406};
-  LaneArray<Scalar, Lanes> s, s2, t2, series_y, beyond, near_h, far_h;
+  constexpr double reciprocal[slerp_series_terms] = {1.0 / 3,   1.0 / 10,  1.0 / 21,  1.0 / 36,  1.0 / 55,
+                                                     1.0 / 78,  1.0 / 105, 1.0 / 136, 1.0 / 171, 1.0 / 210,
+                                                     1.0 / 253, 1.0 / 300, 1.0 / 351, 1.0 / 406};
+  LaneArray<Scalar, Lanes> s, s2, t2, series_y, in_series, near_h, far_h;
   for (std::size_t k = 0; k < Lanes; ++k) {
     s[k] = Scalar(1) - t[k];
     s2[k] = s[k] * s[k];
     t2[k] = t[k] * t[k];
-    const bool in_series = y[k] >= Scalar(slerp_series_limit);
-    series_y[k] = in_series ? y[k] : Scalar(0);
-    beyond[k] = in_series ? Scalar(0) : Scalar(1);
+    const bool inside = y[k] >= Scalar(slerp_series_limit);
+    series_y[k] = inside ? y[k] : Scalar(0);
+    in_series[k] = inside ? Scalar(1) : Scalar(0);
     near_h[k] = far_h[k] = Scalar(1);
   }
   const Scalar lowest = lanes_min(series_y);
   std::size_t terms = 0;  // the most any lane takes
-  while (terms < 14 && lowest < -slerp_term_threshold<Scalar>[terms]) ++terms;
+  while (terms < slerp_series_terms && lowest < -slerp_term_threshold<Scalar>[terms]) ++terms;
   // Horner's scheme from term `terms` down, one multiply-add a term on each weight's chain.
   // The loops' shapes are for g++ 12: a constant trip count outside, and the lanes' loop kept
   // rolled until it is vectorized (unrolled first, its select ran lane by lane).
-  for (std::size_t i = 14; i >= 1; --i) {
+  for (std::size_t i = slerp_series_terms; i >= 1; --i) {
     if (i > terms) continue;
     const Scalar i2 = Scalar(i * i), r = Scalar(reciprocal[i - 1]), below = -slerp_term_threshold<Scalar>[i - 1];
 #pragma GCC unroll 1
@@ -239,7 +235,7 @@ RTF_ALWAYS_INLINE bool slerp_weights_series(const LaneArray<Scalar, Lanes>& t, c
     near_weight[k] = s[k] * near_h[k];
     far_weight[k] = t[k] * far_h[k];
   }
-  return lanes_sum(beyond) != Scalar(0);
+  return lanes_min(in_series) == Scalar(0);
 }
 
 /// The weights of one interpolation (one lane of the above).
@@ -727,24 +723,18 @@ class TransformHistory {
     return slot.stamp.load(std::memory_order_acquire);
   }
 
-  /// The slots of a ring of at least `capacity` entries: the next power of two, so that an
-  /// offset wraps by a mask (and the slot after any slot is in the ring).
-  static std::size_t ring_size(std::size_t capacity) noexcept {
-    std::size_t size = 1;
-    while (size < capacity) size *= 2;
-    return size;
-  }
-
   /// Everything a history holds, behind one pointer, so that the history (and a FrameTree
   /// holding it) can be moved (not while other threads use it).
   struct State {
     explicit State(History history)
         : capacity(history.capacity > 0 ? history.capacity : 1),
-          ring_mask(ring_size(capacity) - 1),
+          ring_mask(power_of_two_at_least(capacity) - 1),
           duration(history.duration.count() > 0 ? history.duration.count() : std::numeric_limits<std::int64_t>::max()),
           slots(ring_mask + 1) {}
-    std::size_t capacity;   // the most entries kept
-    std::size_t ring_mask;  // the ring's slots less one, a power of two less one
+    std::size_t capacity;  // the most entries kept
+    // The ring's slots less one: a power of two of them, so that an offset wraps by a mask
+    // (and the slot after any slot is in the ring); slots.size() - 1, kept for the readers.
+    std::size_t ring_mask;
     std::int64_t duration;  // in nanoseconds; a zero or negative History::duration keeps by capacity alone
     std::vector<Slot> slots;
     std::atomic<std::size_t> begin{0};
