@@ -397,6 +397,51 @@ TEST_CASE("frame tree: a capacity that is not a power of two is kept exactly, ac
   }
 }
 
+// A dynamic edge keeps what its readers read (its counter, where its entries are, the guess's
+// proportion, its ring) in the tree itself, one cache line an edge; the ring is allocated once.
+static_assert(sizeof(rtf::detail::TransformHistory<double>) == 64 &&
+              alignof(rtf::detail::TransformHistory<double>) == 64);
+static_assert(sizeof(rtf::detail::TransformHistory<float>) == 64);
+
+TEST_CASE("frame tree: a tree with dynamic edges moves with its histories, which go on as before") {
+  // Entry i of every edge is a translation by i along x at i seconds: a lookup's x tells which
+  // entries it used. Moved by construction and by assignment, for a lone edge and a run of
+  // seven (read side by side, as vectors in the AVX-512 build).
+  using Seven = rtf_test::DynamicChain<7>;
+  const auto entry = [](double x) { return Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0)); };
+  const auto filled = [&](int entries) {
+    std::pair<Moving, Seven> trees{Moving(rtf::History{8, std::chrono::nanoseconds(0)}),
+                                   Seven(rtf::History{8, std::chrono::nanoseconds(0)})};
+    for (int i = 0; i < entries; ++i) {
+      CHECK(trees.first.set(rtf::Transform<Odom, Base>(entry(i)), at_seconds(i)));
+      for (std::size_t e = 0; e < 7; ++e) CHECK(rtf_test::set_chain_edge(trees.second, e, entry(i), at_seconds(i)));
+    }
+    return trees;
+  };
+  const auto check_holds = [](const Moving& lone, const Seven& run, int oldest, int newest) {
+    for (double at = oldest; at <= newest; at += 0.25) {
+      CHECK(lone.get<Odom, Base>(at_seconds(at)).translation().x() == Approx(at).margin(1e-12));
+      CHECK(run.get<D0, D7>(at_seconds(at)).translation().x() == Approx(7 * at).margin(1e-11));
+    }
+    CHECK_FALSE(lone.try_get<Odom, Base>(at_seconds(newest + 0.25)));
+    CHECK_FALSE(run.try_get<D0, D7>(at_seconds(oldest - 0.25)));
+  };
+  auto source = filled(10);  // entries 2..9 kept, the ring wrapped
+  std::pair<Moving, Seven> moved(std::move(source.first), std::move(source.second));
+  check_holds(moved.first, moved.second, 2, 9);
+
+  auto assigned = filled(3);
+  assigned.first = std::move(moved.first);
+  assigned.second = std::move(moved.second);
+  check_holds(assigned.first, assigned.second, 2, 9);
+  // The moved histories take new entries: 10 and 11 drop 2 and 3.
+  for (int i : {11, 10}) {
+    CHECK(assigned.first.set(rtf::Transform<Odom, Base>(entry(i)), at_seconds(i)));
+    for (std::size_t e = 0; e < 7; ++e) CHECK(rtf_test::set_chain_edge(assigned.second, e, entry(i), at_seconds(i)));
+  }
+  check_holds(assigned.first, assigned.second, 4, 11);
+}
+
 TEST_CASE("frame tree: a lookup outside a dynamic edge's history names the edge, the stamp and the range") {
   Moving tree;
   const auto camera_in_world = [&](double s) { return message_of([&] { tree.get<Camera, World>(at_seconds(s)); }); };

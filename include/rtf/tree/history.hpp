@@ -369,67 +369,72 @@ class TransformHistory {
   static_assert(std::is_floating_point_v<Scalar>, "rtf: a dynamic edge holds float or double transforms");
 
  public:
-  explicit TransformHistory(History history) : state_(new State(history)) {}
-  // Move-only, the state owned by hand: std::unique_ptr would bring <memory>, a fifth of what
-  // the frame trees add to the compile time of <rtf/rtf.hpp> (BENCH.md, Compile time).
-  TransformHistory(TransformHistory&& other) noexcept : state_(other.state_) { other.state_ = nullptr; }
+  explicit TransformHistory(History history) {
+    Storage* storage = new Storage(history);
+    header_.slots = storage->slots.data();
+    header_.ring_mask = storage->slots.size() - 1;
+    header_.storage = storage;
+  }
+  // Move-only, the storage owned by hand: std::unique_ptr would bring <memory>, a fifth of
+  // what the frame trees add to the compile time of <rtf/rtf.hpp> (BENCH.md, Compile time).
+  TransformHistory(TransformHistory&& other) noexcept { take(other); }
   TransformHistory& operator=(TransformHistory&& other) noexcept {
     if (this != &other) {
-      delete state_;
-      state_ = other.state_;
-      other.state_ = nullptr;
+      delete header_.storage;
+      take(other);
     }
     return *this;
   }
   TransformHistory(const TransformHistory&) = delete;
   TransformHistory& operator=(const TransformHistory&) = delete;
-  ~TransformHistory() { delete state_; }
+  ~TransformHistory() { delete header_.storage; }
 
   /// Inserts p in stamp order (out-of-order inserts allowed); an entry of the same stamp is
   /// replaced. Entries older than duration before the newest, and the oldest beyond
   /// capacity, are dropped. Returns false, and changes nothing, when p itself would be
   /// dropped at once (older than the history keeps).
   bool insert(const StampedPose<Scalar>& p) noexcept {
-    const std::size_t size = state_->size.load(std::memory_order_relaxed);
-    const std::size_t begin = state_->begin.load(std::memory_order_relaxed);
+    const std::size_t size = header_.size.load(std::memory_order_relaxed);
+    const std::size_t begin = header_.begin.load(std::memory_order_relaxed);
     if (size > 0) {
-      const std::int64_t newest = state_->slots[index(begin, size - 1)].stamp.load(std::memory_order_relaxed);
-      const std::int64_t oldest = state_->slots[begin].stamp.load(std::memory_order_relaxed);
-      if (p.stamp < newest && newest - p.stamp > state_->duration) return false;
-      if (size == state_->capacity && p.stamp < oldest) return false;
+      const std::int64_t newest = header_.slots[index(begin, size - 1)].stamp.load(std::memory_order_relaxed);
+      const std::int64_t oldest = header_.slots[begin].stamp.load(std::memory_order_relaxed);
+      if (p.stamp < newest && newest - p.stamp > header_.storage->duration) return false;
+      if (size == header_.storage->capacity && p.stamp < oldest) return false;
     }
     begin_write();
     // Position of p: after every entry stamped at or before it, scanning from the newest.
     std::size_t position = size;
-    while (position > 0 && state_->slots[index(begin, position - 1)].stamp.load(std::memory_order_relaxed) > p.stamp) {
+    while (position > 0 && header_.slots[index(begin, position - 1)].stamp.load(std::memory_order_relaxed) > p.stamp) {
       --position;
     }
-    if (position > 0 && state_->slots[index(begin, position - 1)].stamp.load(std::memory_order_relaxed) == p.stamp) {
-      store(state_->slots[index(begin, position - 1)], p);
+    if (position > 0 && header_.slots[index(begin, position - 1)].stamp.load(std::memory_order_relaxed) == p.stamp) {
+      store(header_.slots[index(begin, position - 1)], p);
       end_write();
       return true;
     }
     std::size_t first = begin, count = size;
-    if (count == state_->capacity) {  // drop the oldest (p is not older: checked above)
+    if (count == header_.storage->capacity) {  // drop the oldest (p is not older: checked above)
       first = index(first, 1);
       --count;
       --position;
     }
     for (std::size_t i = count; i > position; --i)
-      copy(state_->slots[index(first, i - 1)], state_->slots[index(first, i)]);
-    store(state_->slots[index(first, position)], p);
+      copy(header_.slots[index(first, i - 1)], header_.slots[index(first, i)]);
+    store(header_.slots[index(first, position)], p);
     ++count;
     // Drop what is now more than duration older than the newest.
-    const std::int64_t newest = state_->slots[index(first, count - 1)].stamp.load(std::memory_order_relaxed);
-    while (count > 1 && newest - state_->slots[first].stamp.load(std::memory_order_relaxed) > state_->duration) {
+    const std::int64_t newest = header_.slots[index(first, count - 1)].stamp.load(std::memory_order_relaxed);
+    while (count > 1 &&
+           newest - header_.slots[first].stamp.load(std::memory_order_relaxed) > header_.storage->duration) {
       first = index(first, 1);
       --count;
     }
-    state_->begin.store(first, std::memory_order_release);
-    state_->size.store(count, std::memory_order_release);
-    const std::int64_t oldest = state_->slots[first].stamp.load(std::memory_order_relaxed);
-    state_->oldest.store(oldest, std::memory_order_release);
-    state_->entries_per_ns.store(count > 1 ? static_cast<double>(count - 1) / elapsed(oldest, newest) : 0.0,
+    header_.begin.store(first, std::memory_order_release);
+    header_.size.store(count, std::memory_order_release);
+    const std::int64_t oldest = header_.slots[first].stamp.load(std::memory_order_relaxed);
+    header_.oldest.store(oldest, std::memory_order_release);
+    header_.entries_per_ns.store(count > 1 ? static_cast<double>(count - 1) / elapsed(oldest, newest) : 0.0,
                                  std::memory_order_release);
     end_write();
     return true;
@@ -457,7 +462,7 @@ class TransformHistory {
         miss.reason = HistoryMiss::Reason::after;
       } else {
         const std::size_t i =
-            last_at_or_before(entries, size, stamp, miss.newest, proportional_guess(*state_, stamp, size - 1));
+            last_at_or_before(entries, size, stamp, miss.newest, proportional_guess(header_, stamp, size - 1));
         before = load(entries[i], lanes.a, lane);
         exact = before == stamp || i + 1 == size;
         if (!exact) after = load(entries[i + 1], lanes.b, lane);
@@ -475,38 +480,53 @@ class TransformHistory {
 
   /// Lanes 0..N-1 of `lanes` from histories[0..N-1] at `stamp`, as bracket() fills each, and
   /// misses[k] as it returns for history k (left as it is, HistoryMiss{} from the caller, for
-  /// a history found). A first pass reads each history once, with no
-  /// retry and no search (the seqlock's counter, the ring's ends, the guessed bracket, its
-  /// entries): the usual case, a stamp strictly inside a history that no write changed
-  /// meanwhile, whose interpolation search finds the bracket at its first guess. With no
-  /// loop in it that depends on what it reads, the reads of successive histories overlap in
-  /// the processor (each is a chain of dependent loads and a division); read by bracket() in
-  /// turn, each waited for the one before (BENCH.md, Frame trees). For eight lanes of doubles
-  /// on AVX-512 the bracket's slots are read as vectors and transposed into the lanes
-  /// (read_rows), else value by value through the atomics. The counters are then checked
-  /// again, and any other history is read again by bracket(), which handles every case. Lanes
+  /// a history found). A first pass reads each history once, with no retry and no search
+  /// (the seqlock's counter, the header's words, the guessed bracket's two slots): the usual
+  /// case, a stamp strictly inside a history that no write changed meanwhile, whose
+  /// interpolation search finds the bracket at its first guess. With no loop in it that
+  /// depends on what it reads, the reads of successive histories overlap in the processor;
+  /// read by bracket() in turn, each waited for the one before (BENCH.md, Frame trees). For
+  /// eight lanes of doubles on AVX-512 the eight headers are read as vectors, the guesses
+  /// made side by side, and the bracket's slots read as vectors, each set transposed into
+  /// lanes (read_rows); else value by value through the atomics. The counters are then
+  /// checked again, and any other history is read again by bracket(), which handles every
+  /// case (bracket_unusable, out of line: the usual case is inlined into the lookup). Lanes
   /// N and after are made the identity.
   template <std::size_t N, std::size_t Lanes>
-  static void bracket_all(const TransformHistory* const (&histories)[N], std::int64_t stamp,
-                          InterpolationLanes<Scalar, Lanes>& lanes, HistoryMiss (&misses)[N]) noexcept {
+  RTF_ALWAYS_INLINE static void bracket_all(const TransformHistory* const (&histories)[N], std::int64_t stamp,
+                                            InterpolationLanes<Scalar, Lanes>& lanes,
+                                            HistoryMiss (&misses)[N]) noexcept {
     std::uint64_t sequence[N];
-    bool found[N];
+    bool usable[N];  // found, and no write since
 #if RTF_TREE_VECTOR_ROWS
     if constexpr (reads_rows_as_vectors && Lanes == 8) {
-      read_rows(histories, stamp, lanes, sequence, found);
-    } else {
-      read_values(histories, stamp, lanes, sequence, found);
-    }
-#else
-    read_values(histories, stamp, lanes, sequence, found);
+      const unsigned found = read_rows(histories, stamp, lanes, sequence);
+      unsigned unchanged = 0;
+      for (std::size_t k = 0; k < N; ++k) {
+        unchanged |= unsigned{histories[k]->header_.sequence.load(std::memory_order_relaxed) == sequence[k]} << k;
+      }
+      const unsigned usable_lanes = found & unchanged;
+      if (usable_lanes == (1u << N) - 1) return;  // one branch for the usual case
+      for (std::size_t k = 0; k < N; ++k) usable[k] = ((usable_lanes >> k) & 1u) != 0;
+    } else
 #endif
-    bool usable[N];                 // found, and no write since
-    bool every_edge_usable = true;  // one branch for the usual case
-    for (std::size_t k = 0; k < N; ++k) {
-      usable[k] = found[k] & (histories[k]->state_->sequence.load(std::memory_order_relaxed) == sequence[k]);
-      every_edge_usable &= usable[k];
+    {
+      bool found[N];
+      read_values(histories, stamp, lanes, sequence, found);
+      bool every_edge_usable = true;  // one branch for the usual case
+      for (std::size_t k = 0; k < N; ++k) {
+        usable[k] = found[k] & (histories[k]->header_.sequence.load(std::memory_order_relaxed) == sequence[k]);
+        every_edge_usable &= usable[k];
+      }
+      if (every_edge_usable) return;
     }
-    if (every_edge_usable) return;
+    bracket_unusable(histories, stamp, lanes, misses, usable);
+  }
+  /// bracket_all's other case: the histories not usable read again by bracket().
+  template <std::size_t N, std::size_t Lanes>
+  RTF_COLD static void bracket_unusable(const TransformHistory* const (&histories)[N], std::int64_t stamp,
+                                        InterpolationLanes<Scalar, Lanes>& lanes, HistoryMiss (&misses)[N],
+                                        const bool (&usable)[N]) noexcept {
     for (std::size_t k = 0; k < N; ++k) {
       if (!usable[k]) {
         lanes.reset(k);  // what was loaded above is not used
@@ -545,7 +565,7 @@ class TransformHistory {
                                             bool (&found)[N]) noexcept {
     for (std::size_t k = N; k < Lanes; ++k) lanes.reset(k);
     for (std::size_t k = 0; k < N; ++k) {
-      const GuessedBracket guessed = guess_bracket(*histories[k]->state_, stamp, sequence[k]);
+      const GuessedBracket guessed = guess_bracket(histories[k]->header_, stamp, sequence[k]);
       const Slot& at = *guessed.at;
       const Slot& next = *guessed.next;
       const std::int64_t before = at.stamp.load(std::memory_order_acquire);
@@ -564,27 +584,61 @@ class TransformHistory {
   }
 
 #if RTF_TREE_VECTOR_ROWS
-  /// bracket_all's first pass for eight lanes of doubles: the guessed bracket of each history
-  /// found as there, then its two slots loaded as vectors, a row each (the stamp, then the
-  /// pose: q0..q3, d0..d2), the identity in the lanes past the run, and the rows transposed
-  /// into the lanes' components (transpose_rows). The stamps' row makes the lanes' fractions
-  /// and whether each stamp is inside its bracket, as bracket_all's scalar pass does.
+  /// bracket_all's first pass for eight lanes of doubles, as read_values' and with the same
+  /// guesses, in vectors: each history's counter read alone, then the eight headers loaded,
+  /// a row each, and transposed into the lanes' words (transpose_rows), the guessed brackets
+  /// made from them side by side, and the bracket's two slots loaded as rows (the stamp, then
+  /// the pose: q0..q3, d0..d2), the identity in the lanes past the run, and transposed into
+  /// the lanes' components. The stamps' row makes the lanes' fractions and whether each stamp
+  /// is inside its bracket: bit k of the mask returned.
   template <std::size_t N, std::size_t Lanes>
-  RTF_ALWAYS_INLINE static void read_rows(const TransformHistory* const (&histories)[N], std::int64_t stamp,
-                                          InterpolationLanes<Scalar, Lanes>& lanes, std::uint64_t (&sequence)[N],
-                                          bool (&found)[N]) noexcept {
+  RTF_ALWAYS_INLINE static unsigned read_rows(const TransformHistory* const (&histories)[N], std::int64_t stamp,
+                                              InterpolationLanes<Scalar, Lanes>& lanes,
+                                              std::uint64_t (&sequence)[N]) noexcept {
     static_assert(sizeof(Slot) == 64 && Lanes == 8 && N <= Lanes, "rtf: a row of a slot is one vector of 8 doubles");
+    static_assert(sizeof(Header) == 64 && offsetof(Header, size) == 8 * size_word &&
+                      offsetof(Header, begin) == 8 * begin_word && offsetof(Header, oldest) == 8 * oldest_word &&
+                      offsetof(Header, entries_per_ns) == 8 * rate_word && offsetof(Header, slots) == 8 * slots_word &&
+                      offsetof(Header, ring_mask) == 8 * ring_mask_word,
+                  "rtf: a header's words are where read_rows reads them");
     alignas(64) static constexpr double identity_row[8] = {0, 1, 0, 0, 0, 0, 0, 0};  // stamp 0, the identity
-    const double* at_row[Lanes];
-    const double* next_row[Lanes];
-    unsigned usual_lanes = 0;
+    // The counters first, one by one, before any other word (the seqlock's order); then the
+    // headers as vectors, the lanes past the run reading the run's first.
+    unsigned odd_lanes = 0;
     for (std::size_t k = 0; k < N; ++k) {
-      const GuessedBracket guessed = guess_bracket(*histories[k]->state_, stamp, sequence[k]);
-      at_row[k] = reinterpret_cast<const double*>(guessed.at);
-      next_row[k] = reinterpret_cast<const double*>(guessed.next);
-      usual_lanes |= unsigned{guessed.usual} << k;
+      sequence[k] = histories[k]->header_.sequence.load(std::memory_order_acquire);
+      odd_lanes |= unsigned(sequence[k] & 1) << k;
     }
-    for (std::size_t k = N; k < Lanes; ++k) at_row[k] = next_row[k] = identity_row;
+    __m512d h[Lanes];
+    for (std::size_t k = 0; k < Lanes; ++k) {
+      h[k] = _mm512_load_pd(reinterpret_cast<const double*>(&histories[k < N ? k : 0]->header_));
+    }
+    transpose_rows(h);
+    // guess_bracket, lane by lane: usual where no write is under way and two entries or more,
+    // the guess proportional_guess's, the slots' addresses from the ring's.
+    const __m512i size = _mm512_castpd_si512(h[size_word]), begin = _mm512_castpd_si512(h[begin_word]);
+    const __m512i one = _mm512_set1_epi64(1);
+    const __mmask8 usual =
+        static_cast<__mmask8>(~odd_lanes & (0xFFu >> (8 - N)) & _mm512_cmpge_epu64_mask(size, _mm512_set1_epi64(2)));
+    const __m512d last = _mm512_cvtepu64_pd(_mm512_maskz_sub_epi64(usual, size, one));
+    const __m512d scaled = _mm512_mul_pd(
+        _mm512_cvtepu64_pd(_mm512_sub_epi64(_mm512_set1_epi64(stamp), _mm512_castpd_si512(h[oldest_word]))),
+        h[rate_word]);
+    const __mmask8 proportional =
+        _mm512_cmp_pd_mask(scaled, _mm512_setzero_pd(), _CMP_GE_OQ) & _mm512_cmp_pd_mask(scaled, last, _CMP_LT_OQ);
+    const __m512i guess = _mm512_maskz_cvttpd_epu64(proportional, scaled);
+    const __m512i ring_mask = _mm512_castpd_si512(h[ring_mask_word]), slots = _mm512_castpd_si512(h[slots_word]);
+    const __m512i at = _mm512_and_si512(_mm512_add_epi64(begin, guess), ring_mask);
+    const __m512i next = _mm512_and_si512(_mm512_add_epi64(at, one), ring_mask);
+    const __m512i identity = _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(identity_row)));
+    const __mmask8 past_run = static_cast<__mmask8>(0xFFu << N);
+    alignas(64) const double* at_row[Lanes];
+    alignas(64) const double* next_row[Lanes];
+    _mm512_store_si512(at_row,
+                       _mm512_mask_mov_epi64(_mm512_add_epi64(slots, _mm512_slli_epi64(at, 6)), past_run, identity));
+    _mm512_store_si512(next_row,
+                       _mm512_mask_mov_epi64(_mm512_add_epi64(slots, _mm512_slli_epi64(next, 6)), past_run, identity));
+    const unsigned usual_lanes = usual;
     __m512d a[Lanes], b[Lanes];
     for (std::size_t k = 0; k < Lanes; ++k) {
       a[k] = _mm512_load_pd(at_row[k]);
@@ -598,10 +652,9 @@ class TransformHistory {
     const __m512i stamps = _mm512_set1_epi64(stamp);
     const __m512i before = _mm512_castpd_si512(a[0]), after = _mm512_castpd_si512(b[0]);
     // A lane at its entry's stamp, or past the run, is its entry a as it was set (at_entry).
-    const __mmask8 at_entry = static_cast<__mmask8>(_mm512_cmpeq_epi64_mask(before, stamps) | (0xFFu << N));
+    const __mmask8 at_entry = static_cast<__mmask8>(_mm512_cmpeq_epi64_mask(before, stamps) | past_run);
     const unsigned inside =
         usual_lanes & _mm512_cmple_epi64_mask(before, stamps) & _mm512_cmplt_epi64_mask(stamps, after);
-    for (std::size_t k = 0; k < N; ++k) found[k] = ((inside >> k) & 1u) != 0;
     for (std::size_t c = 0; c < 7; ++c) {
       _mm512_store_pd(lanes.a[c].lane, a[c + 1]);
       _mm512_store_pd(lanes.b[c].lane, _mm512_mask_mov_pd(b[c + 1], at_entry, a[c + 1]));
@@ -611,6 +664,7 @@ class TransformHistory {
                     _mm512_maskz_cvtepu64_pd(static_cast<__mmask8>(~at_entry), _mm512_sub_epi64(stamps, before)));
     _mm512_store_pd(lanes.span.lane, _mm512_mask_mov_pd(_mm512_cvtepu64_pd(_mm512_sub_epi64(after, before)), at_entry,
                                                         _mm512_set1_pd(1.0)));
+    return inside;
   }
 #endif
 
@@ -633,13 +687,13 @@ class TransformHistory {
   template <class Read>
   void read_consistently(Read&& read) const noexcept {
     for (;;) {
-      const std::uint64_t sequence = state_->sequence.load(std::memory_order_acquire);
+      const std::uint64_t sequence = header_.sequence.load(std::memory_order_acquire);
       if ((sequence & 1) != 0) continue;
-      const std::size_t size = state_->size.load(std::memory_order_acquire);
-      const std::size_t begin = state_->begin.load(std::memory_order_acquire);
-      const bool valid = size <= state_->capacity;
-      read(Window{state_->slots.data(), state_->ring_mask, begin}, valid ? size : 0);
-      if (state_->sequence.load(std::memory_order_relaxed) == sequence) return;
+      const std::size_t size = header_.size.load(std::memory_order_acquire);
+      const std::size_t begin = header_.begin.load(std::memory_order_acquire);
+      const bool valid = size <= header_.ring_mask + 1;
+      read(Window{header_.slots, header_.ring_mask, begin}, valid ? size : 0);
+      if (header_.sequence.load(std::memory_order_relaxed) == sequence) return;
     }
   }
 
@@ -680,14 +734,14 @@ class TransformHistory {
 
   /// The slot `offset` entries after slot `first`.
   std::size_t index(std::size_t first, std::size_t offset) const noexcept {
-    return (first + offset) & state_->ring_mask;
+    return (first + offset) & header_.ring_mask;
   }
 
   void begin_write() noexcept {
-    state_->sequence.store(state_->sequence.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+    header_.sequence.store(header_.sequence.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
   }
   void end_write() noexcept {
-    state_->sequence.store(state_->sequence.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+    header_.sequence.store(header_.sequence.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   }
 
   static void store(Slot& slot, const StampedPose<Scalar>& p) noexcept {
@@ -723,35 +777,59 @@ class TransformHistory {
     return slot.stamp.load(std::memory_order_acquire);
   }
 
-  /// Everything a history holds, behind one pointer, so that the history (and a FrameTree
-  /// holding it) can be moved (not while other threads use it).
-  struct State {
-    explicit State(History history)
+  /// What a history allocates once: its ring of slots, and what only the writer reads.
+  struct Storage {
+    explicit Storage(History history)
         : capacity(history.capacity > 0 ? history.capacity : 1),
-          ring_mask(power_of_two_at_least(capacity) - 1),
           duration(history.duration.count() > 0 ? history.duration.count() : std::numeric_limits<std::int64_t>::max()),
-          slots(ring_mask + 1) {}
-    std::size_t capacity;  // the most entries kept
-    // The ring's slots less one: a power of two of them, so that an offset wraps by a mask
-    // (and the slot after any slot is in the ring); slots.size() - 1, kept for the readers.
-    std::size_t ring_mask;
+          slots(power_of_two_at_least(capacity)) {}
+    std::size_t capacity;   // the most entries kept
     std::int64_t duration;  // in nanoseconds; a zero or negative History::duration keeps by capacity alone
+    // A power of two of them, so that an offset wraps by a mask (and the slot after any slot
+    // is in the ring).
     std::vector<Slot> slots;
-    std::atomic<std::size_t> begin{0};
-    std::atomic<std::size_t> size{0};
+  };
+
+  /// What a reader reads of a history, in the history itself and on one cache line (of the
+  /// FrameTree holding it): the seqlock's counter, where the entries are in the ring, the
+  /// proportion that guesses an entry's offset, and the ring. Eight 64-bit words, so that the
+  /// headers of a run of eight edges are read as vectors and transposed (read_rows), the
+  /// word of each field the same in every header.
+  struct alignas(64) Header {
     std::atomic<std::uint64_t> sequence{0};
+    std::atomic<std::size_t> size{0};
+    std::atomic<std::size_t> begin{0};      // the oldest entry's slot
     std::atomic<std::int64_t> oldest{0};    // the oldest entry's stamp
     std::atomic<double> entries_per_ns{0};  // (size - 1) / (newest - oldest), 0 below two entries
+    Slot* slots = nullptr;                  // storage->slots.data()
+    std::size_t ring_mask = 0;              // storage->slots.size() - 1
+    Storage* storage = nullptr;
   };
+  enum HeaderWord : int { sequence_word, size_word, begin_word, oldest_word, rate_word, slots_word, ring_mask_word };
+
+  /// Moves other's header here (not while other threads use either).
+  void take(TransformHistory& other) noexcept {
+    Header& from = other.header_;
+    header_.sequence.store(from.sequence.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    header_.size.store(from.size.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    header_.begin.store(from.begin.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    header_.oldest.store(from.oldest.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    header_.entries_per_ns.store(from.entries_per_ns.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    header_.slots = from.slots;
+    header_.ring_mask = from.ring_mask;
+    header_.storage = from.storage;
+    from.slots = nullptr;
+    from.storage = nullptr;
+  }
 
   /// The first guess of the offset of the last entry at or before `stamp`, in proportion to
   /// the time: the writer keeps the oldest stamp and the entries per nanosecond beside the
   /// counter, so that the guess is a multiplication (no division, and no load of the ring's
   /// ends before the guessed entry's). An offset below `last`; 0 where the proportion is not
   /// (a stamp outside the history, values of different writes, NaN).
-  static std::size_t proportional_guess(const State& state, std::int64_t stamp, std::size_t last) noexcept {
-    const double scaled = elapsed(state.oldest.load(std::memory_order_acquire), stamp) *
-                          state.entries_per_ns.load(std::memory_order_acquire);
+  static std::size_t proportional_guess(const Header& header, std::int64_t stamp, std::size_t last) noexcept {
+    const double scaled = elapsed(header.oldest.load(std::memory_order_acquire), stamp) *
+                          header.entries_per_ns.load(std::memory_order_acquire);
     return ((scaled >= 0.0) & (scaled < static_cast<double>(last))) ? static_cast<std::size_t>(scaled) : 0;
   }
 
@@ -764,19 +842,19 @@ class TransformHistory {
     const Slot* next;
     bool usual;
   };
-  RTF_ALWAYS_INLINE static GuessedBracket guess_bracket(const State& state, std::int64_t stamp,
+  RTF_ALWAYS_INLINE static GuessedBracket guess_bracket(const Header& header, std::int64_t stamp,
                                                         std::uint64_t& sequence) noexcept {
-    sequence = state.sequence.load(std::memory_order_acquire);
-    const std::size_t size = state.size.load(std::memory_order_acquire);
-    Window entries{state.slots.data(), state.ring_mask, state.begin.load(std::memory_order_acquire)};
+    sequence = header.sequence.load(std::memory_order_acquire);
+    const std::size_t size = header.size.load(std::memory_order_acquire);
+    Window entries{header.slots, header.ring_mask, header.begin.load(std::memory_order_acquire)};
     // The reads stay in the ring whatever begin and size are, even from different writes
     // (what they give is then not used). Bitwise &: no branch a condition.
     const bool usual = ((sequence & 1) == 0) & (size >= 2);
-    const std::size_t guess = proportional_guess(state, stamp, usual ? size - 1 : 0);
+    const std::size_t guess = proportional_guess(header, stamp, usual ? size - 1 : 0);
     return {&entries[guess], &entries[guess + 1], usual};
   }
 
-  State* state_;
+  Header header_;
 };
 
 /// A rotation matrix and translation as a stamped pose.
