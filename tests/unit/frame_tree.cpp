@@ -321,6 +321,52 @@ TEST_CASE("frame tree: between two stamps a dynamic edge is slerped and linearly
   }
 }
 
+TEST_CASE("frame tree: a dynamic edge slerps along the shorter arc, in whatever order its entries came") {
+  // Rotations far apart (consecutive quaternions often in opposite hemispheres), inserted in a
+  // random order, some then replaced at their stamps; between every two neighbours the lookup
+  // is Eigen's slerp of the two (which takes the shorter arc), for a lone edge and for a run of
+  // seven edges each holding the same entries (read side by side, as vectors in the AVX-512
+  // build), whose composition is the seventh power of one.
+  using Seven = rtf_test::DynamicChain<7>;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    std::mt19937_64 rng(1000 + seed);
+    constexpr int entries = 12;
+    std::array<Eigen::Quaterniond, entries> set_as;
+    for (auto& q : set_as) q = Eigen::Quaterniond(random_isometry(rng).linear());
+    std::array<int, entries + 4> order;  // each entry once, then four replaced
+    for (int i = 0; i < entries; ++i) order[std::size_t(i)] = i;
+    std::shuffle(order.begin(), order.begin() + entries, rng);
+    for (std::size_t r = entries; r < order.size(); ++r) order[r] = int(rng() % entries);
+    const rtf::History keep_all{64, std::chrono::seconds(100)};
+    Moving lone(keep_all);
+    Seven run(keep_all);
+    for (std::size_t n = 0; n < order.size(); ++n) {
+      const int i = order[n];
+      if (n >= std::size_t(entries)) set_as[std::size_t(i)] = Eigen::Quaterniond(random_isometry(rng).linear());
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.linear() = set_as[std::size_t(i)].toRotationMatrix();
+      CHECK(lone.set(rtf::Transform<Odom, Base>(pose), at_seconds(i)));
+      for (std::size_t e = 0; e < 7; ++e) CHECK(rtf_test::set_chain_edge(run, e, pose, at_seconds(i)));
+    }
+    int opposite = 0;  // neighbours whose quaternions, as set, are in opposite hemispheres
+    for (int i = 0; i + 1 < entries; ++i) {
+      const Eigen::Quaterniond& a = set_as[std::size_t(i)];
+      const Eigen::Quaterniond& b = set_as[std::size_t(i + 1)];
+      if (std::abs(a.dot(b)) < 0.05) continue;  // nearly half a turn apart: either arc is about as short
+      opposite += a.dot(b) < 0 ? 1 : 0;
+      for (double t : {0.3, 0.5}) {
+        INFO("seed " << seed << ", between entries " << i << " and " << i + 1 << ", t " << t);
+        const Eigen::Matrix3d expected = a.slerp(t, b).toRotationMatrix();
+        CHECK(max_abs_diff(lone.get<Odom, Base>(at_seconds(i + t)).rotation().matrix(), expected) < 1e-12);
+        Eigen::Matrix3d seventh = Eigen::Matrix3d::Identity();
+        for (int e = 0; e < 7; ++e) seventh = seventh * expected;
+        CHECK(max_abs_diff(run.get<D0, D7>(at_seconds(i + t)).rotation().matrix(), seventh) < 1e-11);
+      }
+    }
+    CHECK(opposite > 0);  // the case the hemispheres are kept for
+  }
+}
+
 TEST_CASE("frame tree: nearly equal rotations interpolate to full precision") {
   // acos of the quaternions' dot product loses half the digits here; the atan2 form does not.
   Moving tree;

@@ -249,7 +249,10 @@ void slerp_weights_series(Scalar t, Scalar y, Scalar& near_weight, Scalar& far_w
 
 /// Spherical linear interpolation of unit quaternions along the shorter arc, and linear
 /// interpolation of the translations, lane by lane (the lanes side by side: the edges of a
-/// path are independent until they are composed). The angle theta between the quaternions
+/// path are independent until they are composed). The shorter arc is the caller's: each
+/// lane's a and b have a dot product of at least 0 (q and -q being one rotation, a history
+/// stores each entry's quaternion in the hemisphere of its neighbours', so that the lookup
+/// tests no sign; interpolate_poses turns b itself). The angle theta between the quaternions
 /// comes from |a - b|^2 = 2 - 2 cos(theta) (accurate also where acos of their dot product is
 /// not: nearly equal rotations, the usual case between consecutive stamps); up to 0.59 the
 /// weights are the series above, beyond it the sines. Lane k of q and d is the result, its
@@ -262,24 +265,22 @@ RTF_ALWAYS_INLINE void interpolate_lanes(const InterpolationLanes<Scalar, Lanes>
   using std::atan2;
   using std::sin;
   using std::sqrt;
-  LaneArray<Scalar, Lanes> t, dot, difference, y, wa, wb, b[4];
+  const auto& a = in.a;
+  const auto& b = in.b;
+  LaneArray<Scalar, Lanes> t, difference, y, wa, wb;
   for (std::size_t k = 0; k < Lanes; ++k) {
     t[k] = static_cast<Scalar>(in.elapsed[k] / in.span[k]);
-    dot[k] = in.a[0][k] * in.b[0][k] + in.a[1][k] * in.b[1][k] + in.a[2][k] * in.b[2][k] + in.a[3][k] * in.b[3][k];
     difference[k] = 0;
   }
   for (std::size_t c = 0; c < 4; ++c) {
-    for (std::size_t k = 0; k < Lanes; ++k) {
-      b[c][k] = dot[k] < Scalar(0) ? -in.b[c][k] : in.b[c][k];  // the shorter arc
-      difference[k] += (in.a[c][k] - b[c][k]) * (in.a[c][k] - b[c][k]);
-    }
+    for (std::size_t k = 0; k < Lanes; ++k) difference[k] += (a[c][k] - b[c][k]) * (a[c][k] - b[c][k]);
   }
   for (std::size_t k = 0; k < Lanes; ++k) y[k] = -difference[k] / Scalar(2);  // cos(theta) - 1
   if (slerp_weights_series(t, y, wa, wb)) {                                   // a lane beyond the series' limit
     for (std::size_t k = 0; k < Lanes; ++k) {
       if (y[k] >= Scalar(slerp_series_limit)) continue;
       Scalar sum = 0;
-      for (std::size_t c = 0; c < 4; ++c) sum += (in.a[c][k] + b[c][k]) * (in.a[c][k] + b[c][k]);
+      for (std::size_t c = 0; c < 4; ++c) sum += (a[c][k] + b[c][k]) * (a[c][k] + b[c][k]);
       const Scalar theta = Scalar(2) * atan2(sqrt(difference[k]), sqrt(sum));
       const Scalar s = sin(theta);
       wa[k] = sin((Scalar(1) - t[k]) * theta) / s;
@@ -288,10 +289,10 @@ RTF_ALWAYS_INLINE void interpolate_lanes(const InterpolationLanes<Scalar, Lanes>
   }
   // A lane at an entry's stamp (b = a, t = 0, so weights 1 and 0) is that entry, as it was set.
   for (std::size_t c = 0; c < 4; ++c) {
-    for (std::size_t k = 0; k < Lanes; ++k) q[c][k] = wa[k] * in.a[c][k] + wb[k] * b[c][k];
+    for (std::size_t k = 0; k < Lanes; ++k) q[c][k] = wa[k] * a[c][k] + wb[k] * b[c][k];
   }
   for (std::size_t c = 0; c < 3; ++c) {
-    for (std::size_t k = 0; k < Lanes; ++k) d[c][k] = in.a[4 + c][k] + t[k] * (in.b[4 + c][k] - in.a[4 + c][k]);
+    for (std::size_t k = 0; k < Lanes; ++k) d[c][k] = a[4 + c][k] + t[k] * (b[4 + c][k] - a[4 + c][k]);
   }
 }
 
@@ -334,14 +335,21 @@ RTF_ALWAYS_INLINE Pose<Scalar> compose_lanes(LaneArray<Scalar, Lanes> (&q)[4],
   return {{q[0][0], q[1][0], q[2][0], q[3][0]}, {d[0][0], d[1][0], d[2][0]}};
 }
 
+/// The dot product of two poses' quaternions: below 0 where they are in opposite hemispheres.
+template <class Scalar>
+Scalar quaternion_dot(const Scalar (&a)[4], const Scalar (&b)[4]) noexcept {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+}
+
 /// The interpolation of one pair of poses at fraction t of the way from a to b (one lane of
-/// the above), its quaternion normalized.
+/// the above) along the shorter arc, its quaternion normalized.
 template <class Scalar>
 Pose<Scalar> interpolate_poses(const Pose<Scalar>& a, const Pose<Scalar>& b, double t) noexcept {
   InterpolationLanes<Scalar, 1> in;
+  const Scalar sign = quaternion_dot(a.q, b.q) < Scalar(0) ? Scalar(-1) : Scalar(1);
   for (std::size_t c = 0; c < 4; ++c) {
     in.a[c][0] = a.q[c];
-    in.b[c][0] = b.q[c];
+    in.b[c][0] = sign * b.q[c];
   }
   for (std::size_t c = 0; c < 3; ++c) {
     in.a[4 + c][0] = a.d[c];
@@ -393,7 +401,14 @@ class TransformHistory {
   /// replaced. Entries older than duration before the newest, and the oldest beyond
   /// capacity, are dropped. Returns false, and changes nothing, when p itself would be
   /// dropped at once (older than the history keeps).
-  bool insert(const StampedPose<Scalar>& p) noexcept {
+  ///
+  /// Neighbouring entries' quaternions are kept in one hemisphere (a dot product of at least
+  /// 0), for interpolate_lanes: p's quaternion is stored as it is or negated (the same
+  /// rotation), as the entry before it is; where the entries after it are then in the other
+  /// hemisphere, they are all negated (they are in one hemisphere among themselves already).
+  /// An append, the usual insert, compares with the newest entry only.
+  bool insert(const StampedPose<Scalar>& given) noexcept {
+    StampedPose<Scalar> p = given;
     const std::size_t size = header_.size.load(std::memory_order_relaxed);
     const std::size_t begin = header_.begin.load(std::memory_order_relaxed);
     if (size > 0) {
@@ -409,7 +424,11 @@ class TransformHistory {
       --position;
     }
     if (position > 0 && header_.slots[index(begin, position - 1)].stamp.load(std::memory_order_relaxed) == p.stamp) {
-      store(header_.slots[index(begin, position - 1)], p);
+      const std::size_t replaced = position - 1;
+      if (replaced > 0) orient_like(header_.slots[index(begin, replaced - 1)], p);
+      const bool turn_after = position < size && dot(header_.slots[index(begin, position)], p) < Scalar(0);
+      store(header_.slots[index(begin, replaced)], p);
+      for (std::size_t i = position; turn_after && i < size; ++i) negate(header_.slots[index(begin, i)]);
       end_write();
       return true;
     }
@@ -419,8 +438,11 @@ class TransformHistory {
       --count;
       --position;
     }
-    for (std::size_t i = count; i > position; --i)
-      copy(header_.slots[index(first, i - 1)], header_.slots[index(first, i)]);
+    if (position > 0) orient_like(header_.slots[index(first, position - 1)], p);
+    const bool turn_after = position < count && dot(header_.slots[index(first, position)], p) < Scalar(0);
+    for (std::size_t i = count; i > position; --i) {
+      copy(header_.slots[index(first, i - 1)], header_.slots[index(first, i)], turn_after);
+    }
     store(header_.slots[index(first, position)], p);
     ++count;
     // Drop what is now more than duration older than the newest.
@@ -756,7 +778,26 @@ class TransformHistory {
     for (int i = 0; i < 3; ++i) p.pose.d[i] = slot.value[4 + i].load(std::memory_order_acquire);
     return p;
   }
-  static void copy(const Slot& from, Slot& to) noexcept { store(to, load(from)); }
+  /// Copies a slot, its quaternion negated if `negated`.
+  static void copy(const Slot& from, Slot& to, bool negated) noexcept {
+    StampedPose<Scalar> p = load(from);
+    if (negated) negate(p.pose);
+    store(to, p);
+  }
+  static void negate(Pose<Scalar>& pose) noexcept {
+    for (Scalar& c : pose.q) c = -c;
+  }
+  static void negate(Slot& slot) noexcept { copy(slot, slot, true); }
+  /// The dot product of a slot's quaternion and p's.
+  static Scalar dot(const Slot& slot, const StampedPose<Scalar>& p) noexcept {
+    const Scalar q[4] = {slot.value[0].load(std::memory_order_relaxed), slot.value[1].load(std::memory_order_relaxed),
+                         slot.value[2].load(std::memory_order_relaxed), slot.value[3].load(std::memory_order_relaxed)};
+    return quaternion_dot(q, p.pose.q);
+  }
+  /// p's quaternion negated where it is in the other hemisphere from the slot's.
+  static void orient_like(const Slot& slot, StampedPose<Scalar>& p) noexcept {
+    if (dot(slot, p) < Scalar(0)) negate(p.pose);
+  }
   /// Loads a slot's values into lane `lane` of the components `to` (one statement a
   /// component: g++ keeps a loop of atomic loads a loop).
   template <class Lane>
