@@ -407,8 +407,7 @@ class TransformHistory {
   /// rotation), as the entry before it is; where the entries after it are then in the other
   /// hemisphere, they are all negated (they are in one hemisphere among themselves already).
   /// An append, the usual insert, compares with the newest entry only.
-  bool insert(const StampedPose<Scalar>& given) noexcept {
-    StampedPose<Scalar> p = given;
+  bool insert(const StampedPose<Scalar>& p) noexcept {
     const std::size_t size = header_.size.load(std::memory_order_relaxed);
     const std::size_t begin = header_.begin.load(std::memory_order_relaxed);
     if (size > 0) {
@@ -425,9 +424,9 @@ class TransformHistory {
     }
     if (position > 0 && header_.slots[index(begin, position - 1)].stamp.load(std::memory_order_relaxed) == p.stamp) {
       const std::size_t replaced = position - 1;
-      if (replaced > 0) orient_like(header_.slots[index(begin, replaced - 1)], p);
-      const bool turn_after = position < size && dot(header_.slots[index(begin, position)], p) < Scalar(0);
-      store(header_.slots[index(begin, replaced)], p);
+      const bool negated = replaced > 0 && opposite(header_.slots[index(begin, replaced - 1)], p, false);
+      const bool turn_after = position < size && opposite(header_.slots[index(begin, position)], p, negated);
+      store(header_.slots[index(begin, replaced)], p, negated);
       for (std::size_t i = position; turn_after && i < size; ++i) negate(header_.slots[index(begin, i)]);
       end_write();
       return true;
@@ -438,12 +437,12 @@ class TransformHistory {
       --count;
       --position;
     }
-    if (position > 0) orient_like(header_.slots[index(first, position - 1)], p);
-    const bool turn_after = position < count && dot(header_.slots[index(first, position)], p) < Scalar(0);
+    const bool negated = position > 0 && opposite(header_.slots[index(first, position - 1)], p, false);
+    const bool turn_after = position < count && opposite(header_.slots[index(first, position)], p, negated);
     for (std::size_t i = count; i > position; --i) {
       copy(header_.slots[index(first, i - 1)], header_.slots[index(first, i)], turn_after);
     }
-    store(header_.slots[index(first, position)], p);
+    store(header_.slots[index(first, position)], p, negated);
     ++count;
     // Drop what is now more than duration older than the newest.
     const std::int64_t newest = header_.slots[index(first, count - 1)].stamp.load(std::memory_order_relaxed);
@@ -766,9 +765,16 @@ class TransformHistory {
     header_.sequence.store(header_.sequence.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   }
 
-  static void store(Slot& slot, const StampedPose<Scalar>& p) noexcept {
+  /// Stores p in a slot, its quaternion negated if `negated` (the same rotation).
+  static void store(Slot& slot, const StampedPose<Scalar>& p, bool negated = false) noexcept {
     slot.stamp.store(p.stamp, std::memory_order_release);
-    for (int i = 0; i < 4; ++i) slot.value[i].store(p.pose.q[i], std::memory_order_release);
+    // A branch rather than a select: the values stored do not wait for the dot product that
+    // decided (an append's, on the entry the insert before stored).
+    if (negated) {
+      for (int i = 0; i < 4; ++i) slot.value[i].store(-p.pose.q[i], std::memory_order_release);
+    } else {
+      for (int i = 0; i < 4; ++i) slot.value[i].store(p.pose.q[i], std::memory_order_release);
+    }
     for (int i = 0; i < 3; ++i) slot.value[4 + i].store(p.pose.d[i], std::memory_order_release);
   }
   static StampedPose<Scalar> load(const Slot& slot) noexcept {
@@ -778,25 +784,14 @@ class TransformHistory {
     for (int i = 0; i < 3; ++i) p.pose.d[i] = slot.value[4 + i].load(std::memory_order_acquire);
     return p;
   }
-  /// Copies a slot, its quaternion negated if `negated`.
-  static void copy(const Slot& from, Slot& to, bool negated) noexcept {
-    StampedPose<Scalar> p = load(from);
-    if (negated) negate(p.pose);
-    store(to, p);
-  }
-  static void negate(Pose<Scalar>& pose) noexcept {
-    for (Scalar& c : pose.q) c = -c;
-  }
+  static void copy(const Slot& from, Slot& to, bool negated) noexcept { store(to, load(from), negated); }
   static void negate(Slot& slot) noexcept { copy(slot, slot, true); }
-  /// The dot product of a slot's quaternion and p's.
-  static Scalar dot(const Slot& slot, const StampedPose<Scalar>& p) noexcept {
+  /// Whether a slot's quaternion and p's (negated if `negated`) are in opposite hemispheres.
+  static bool opposite(const Slot& slot, const StampedPose<Scalar>& p, bool negated) noexcept {
     const Scalar q[4] = {slot.value[0].load(std::memory_order_relaxed), slot.value[1].load(std::memory_order_relaxed),
                          slot.value[2].load(std::memory_order_relaxed), slot.value[3].load(std::memory_order_relaxed)};
-    return quaternion_dot(q, p.pose.q);
-  }
-  /// p's quaternion negated where it is in the other hemisphere from the slot's.
-  static void orient_like(const Slot& slot, StampedPose<Scalar>& p) noexcept {
-    if (dot(slot, p) < Scalar(0)) negate(p.pose);
+    const Scalar dot = quaternion_dot(q, p.pose.q);
+    return negated ? dot > Scalar(0) : dot < Scalar(0);
   }
   /// Loads a slot's values into lane `lane` of the components `to` (one statement a
   /// component: g++ keeps a loop of atomic loads a loop).
