@@ -448,6 +448,7 @@ TEST_CASE("frame tree: a capacity that is not a power of two is kept exactly, ac
 static_assert(sizeof(rtf::detail::TransformHistory<double>) == 64 &&
               alignof(rtf::detail::TransformHistory<double>) == 64);
 static_assert(sizeof(rtf::detail::TransformHistory<float>) == 64);
+static_assert(alignof(Moving) == 64);  // the README says so
 
 TEST_CASE("frame tree: a tree with dynamic edges moves with its histories, which go on as before") {
   // Entry i of every edge is a translation by i along x at i seconds: a lookup's x tells which

@@ -617,8 +617,9 @@ class TransformHistory {
                                               InterpolationLanes<Scalar, Lanes>& lanes,
                                               std::uint64_t (&sequence)[N]) noexcept {
     static_assert(sizeof(Slot) == 64 && Lanes == 8 && N <= Lanes, "rtf: a row of a slot is one vector of 8 doubles");
-    static_assert(sizeof(Header) == 64 && offsetof(Header, size) == 8 * size_word &&
-                      offsetof(Header, begin) == 8 * begin_word && offsetof(Header, oldest) == 8 * oldest_word &&
+    static_assert(sizeof(Header) == 64 && offsetof(Header, sequence) == 8 * sequence_word &&
+                      offsetof(Header, size) == 8 * size_word && offsetof(Header, begin) == 8 * begin_word &&
+                      offsetof(Header, oldest) == 8 * oldest_word &&
                       offsetof(Header, entries_per_ns) == 8 * rate_word && offsetof(Header, slots) == 8 * slots_word &&
                       offsetof(Header, ring_mask) == 8 * ring_mask_word,
                   "rtf: a header's words are where read_rows reads them");
