@@ -424,10 +424,9 @@ class TransformHistory {
     }
     if (position > 0 && header_.slots[index(begin, position - 1)].stamp.load(std::memory_order_relaxed) == p.stamp) {
       const std::size_t replaced = position - 1;
-      const bool negated = replaced > 0 && opposite(header_.slots[index(begin, replaced - 1)], p, false);
-      const bool turn_after = position < size && opposite(header_.slots[index(begin, position)], p, negated);
-      store(header_.slots[index(begin, replaced)], p, negated);
-      for (std::size_t i = position; turn_after && i < size; ++i) negate(header_.slots[index(begin, i)]);
+      const Signs signs = signs_between(begin, replaced, position, size, p);
+      store(header_.slots[index(begin, replaced)], p, signs.negated);
+      for (std::size_t i = position; signs.turn_after && i < size; ++i) negate(header_.slots[index(begin, i)]);
       end_write();
       return true;
     }
@@ -437,12 +436,11 @@ class TransformHistory {
       --count;
       --position;
     }
-    const bool negated = position > 0 && opposite(header_.slots[index(first, position - 1)], p, false);
-    const bool turn_after = position < count && opposite(header_.slots[index(first, position)], p, negated);
+    const Signs signs = signs_between(first, position, position, count, p);
     for (std::size_t i = count; i > position; --i) {
-      copy(header_.slots[index(first, i - 1)], header_.slots[index(first, i)], turn_after);
+      copy(header_.slots[index(first, i - 1)], header_.slots[index(first, i)], signs.turn_after);
     }
-    store(header_.slots[index(first, position)], p, negated);
+    store(header_.slots[index(first, position)], p, signs.negated);
     ++count;
     // Drop what is now more than duration older than the newest.
     const std::int64_t newest = header_.slots[index(first, count - 1)].stamp.load(std::memory_order_relaxed);
@@ -640,8 +638,9 @@ class TransformHistory {
     // the guess proportional_guess's, the slots' addresses from the ring's.
     const __m512i size = _mm512_castpd_si512(h[size_word]), begin = _mm512_castpd_si512(h[begin_word]);
     const __m512i one = _mm512_set1_epi64(1);
+    constexpr unsigned run_lanes = (1u << N) - 1;
     const __mmask8 usual =
-        static_cast<__mmask8>(~odd_lanes & (0xFFu >> (8 - N)) & _mm512_cmpge_epu64_mask(size, _mm512_set1_epi64(2)));
+        static_cast<__mmask8>(~odd_lanes & run_lanes & _mm512_cmpge_epu64_mask(size, _mm512_set1_epi64(2)));
     const __m512d last = _mm512_cvtepu64_pd(_mm512_maskz_sub_epi64(usual, size, one));
     const __m512d scaled = _mm512_mul_pd(
         _mm512_cvtepu64_pd(_mm512_sub_epi64(_mm512_set1_epi64(stamp), _mm512_castpd_si512(h[oldest_word]))),
@@ -653,7 +652,7 @@ class TransformHistory {
     const __m512i at = _mm512_and_si512(_mm512_add_epi64(begin, guess), ring_mask);
     const __m512i next = _mm512_and_si512(_mm512_add_epi64(at, one), ring_mask);
     const __m512i identity = _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(identity_row)));
-    const __mmask8 past_run = static_cast<__mmask8>(0xFFu << N);
+    const __mmask8 past_run = static_cast<__mmask8>(~run_lanes);
     alignas(64) const double* at_row[Lanes];
     alignas(64) const double* next_row[Lanes];
     _mm512_store_si512(at_row,
@@ -703,9 +702,9 @@ class TransformHistory {
   };
 
   /// The reader's side of the seqlock: runs read(entries, size) (loads only) until it ran
-  /// while no write was in progress and none began. A (begin, size) read while a write was
-  /// under way that does not describe entries is passed as size 0 (the read is then done
-  /// again).
+  /// while no write was in progress and none began. A size beyond the ring, read while a write
+  /// was under way, is passed as 0 (any (begin, size) of such a read stays in the ring, and
+  /// the read is done again).
   template <class Read>
   void read_consistently(Read&& read) const noexcept {
     for (;;) {
@@ -787,6 +786,19 @@ class TransformHistory {
   }
   static void copy(const Slot& from, Slot& to, bool negated) noexcept { store(to, load(from), negated); }
   static void negate(Slot& slot) noexcept { copy(slot, slot, true); }
+  /// How p goes in at offset `at` of the `count` entries from slot `first`, the entry before it
+  /// at offset at - 1 (if at > 0) and the one after it at offset `next` (if next < count): its
+  /// quaternion negated to the hemisphere of the entry before it, and whether the entries from
+  /// `next` on are then to be negated (insert).
+  struct Signs {
+    bool negated;
+    bool turn_after;
+  };
+  Signs signs_between(std::size_t first, std::size_t at, std::size_t next, std::size_t count,
+                      const StampedPose<Scalar>& p) const noexcept {
+    const bool negated = at > 0 && opposite(header_.slots[index(first, at - 1)], p, false);
+    return {negated, next < count && opposite(header_.slots[index(first, next)], p, negated)};
+  }
   /// Whether a slot's quaternion and p's (negated if `negated`) are in opposite hemispheres.
   static bool opposite(const Slot& slot, const StampedPose<Scalar>& p, bool negated) noexcept {
     const Scalar q[4] = {slot.value[0].load(std::memory_order_relaxed), slot.value[1].load(std::memory_order_relaxed),
