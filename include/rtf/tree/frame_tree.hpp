@@ -563,7 +563,7 @@ class FrameTree {
                                                                detail::TreeMiss* miss) const noexcept {
     constexpr auto run = run_frames<G, F>();
     constexpr std::size_t lanes = detail::interpolation_lanes<scalar_type>(run.size());
-    detail::InterpolationLanes<scalar_type, lanes> entries(lanes);  // bracket_run fills every lane
+    detail::InterpolationLanes<scalar_type, lanes> entries;  // bracket_run fills every lane
     bracket_run<G, F>(*stamp, entries, miss, std::make_index_sequence<run.size()>());
     detail::LaneArray<scalar_type, lanes> q[4], d[3];
     detail::interpolate_lanes(entries, q, d);

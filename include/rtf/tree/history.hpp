@@ -121,7 +121,8 @@ struct LaneArray {
 /// component c of lane k's entry at or before the stamp is a[c][k] and of the entry after it
 /// b[c][k] (q0..q3 the unit quaternion (w, x, y, z), then the translation d0..d2), taken
 /// elapsed[k] / span[k] of the way from a to b. A lane whose stamp is an entry's (and a lane
-/// left unfilled, the identity) has b = a and elapsed 0: it is that entry, as it was set.
+/// made the identity) has b = a and elapsed 0: it is that entry, as it was set. Every value
+/// of every lane is its filler's to set (TransformHistory::bracket_all fills them all).
 template <class Scalar, std::size_t Lanes>
 struct InterpolationLanes {
   LaneArray<Scalar, Lanes> a[7];
@@ -129,11 +130,6 @@ struct InterpolationLanes {
   LaneArray<double, Lanes> elapsed;
   LaneArray<double, Lanes> span;
 
-  /// Lanes `filled` and after the identity; the lanes before them are the caller's to fill,
-  /// every one of their values.
-  explicit InterpolationLanes(std::size_t filled = 0) noexcept {
-    for (std::size_t k = filled; k < Lanes; ++k) reset(k);
-  }
   /// Makes lane k the identity.
   void reset(std::size_t k) noexcept {
     for (std::size_t c = 0; c < 7; ++c) a[c][k] = b[c][k] = Scalar(c == 0 ? 1 : 0);
@@ -356,6 +352,7 @@ Pose<Scalar> interpolate_poses(const Pose<Scalar>& a, const Pose<Scalar>& b, dou
     in.b[4 + c][0] = b.d[c];
   }
   in.elapsed[0] = t;
+  in.span[0] = 1;
   LaneArray<Scalar, 1> q[4], d[3];
   interpolate_lanes(in, q, d);
   using std::sqrt;
@@ -642,9 +639,9 @@ class TransformHistory {
     const __mmask8 usual =
         static_cast<__mmask8>(~odd_lanes & run_lanes & _mm512_cmpge_epu64_mask(size, _mm512_set1_epi64(2)));
     const __m512d last = _mm512_cvtepu64_pd(_mm512_maskz_sub_epi64(usual, size, one));
-    const __m512d scaled = _mm512_mul_pd(
-        _mm512_cvtepu64_pd(_mm512_sub_epi64(_mm512_set1_epi64(stamp), _mm512_castpd_si512(h[oldest_word]))),
-        h[rate_word]);
+    const __m512i stamps = _mm512_set1_epi64(stamp);
+    const __m512d scaled =
+        _mm512_mul_pd(_mm512_cvtepu64_pd(_mm512_sub_epi64(stamps, _mm512_castpd_si512(h[oldest_word]))), h[rate_word]);
     const __mmask8 proportional =
         _mm512_cmp_pd_mask(scaled, _mm512_setzero_pd(), _CMP_GE_OQ) & _mm512_cmp_pd_mask(scaled, last, _CMP_LT_OQ);
     const __m512i guess = _mm512_maskz_cvttpd_epu64(proportional, scaled);
@@ -670,7 +667,6 @@ class TransformHistory {
     std::atomic_thread_fence(std::memory_order_acquire);
     transpose_rows(a);
     transpose_rows(b);
-    const __m512i stamps = _mm512_set1_epi64(stamp);
     const __m512i before = _mm512_castpd_si512(a[0]), after = _mm512_castpd_si512(b[0]);
     // A lane at its entry's stamp, or past the run, is its entry a as it was set (at_entry).
     const __mmask8 at_entry = static_cast<__mmask8>(_mm512_cmpeq_epi64_mask(before, stamps) | past_run);
