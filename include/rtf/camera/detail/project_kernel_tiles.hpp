@@ -884,9 +884,13 @@ struct InterleavedVectors {
 /// keep their registers (handing the next vector's values to the current one would cost a
 /// register copy each). Two vectors in flight and the camera's fourteen numbers take about
 /// 24 registers: it runs where there are 32 (AVX-512); with 16 (AVX, SSE2) it would spill, and
-/// those keep the tile loop (BENCH.md, "Kernel design").
+/// those keep the tile loop (BENCH.md, "Kernel design"). Forced inline into its caller,
+/// whose `vectors` is a local whose address never escapes: called out of line it reads the
+/// camera's numbers through a reference, which the stores through u and v might alias (the
+/// vector types may alias anything), so every vector reloads all fourteen after the previous
+/// one's stores, and at -O2 the loop was 2.4x slower.
 template <class Vectors>
-std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
+RTF_ALWAYS_INLINE std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
   constexpr std::size_t step = Vectors::V::width;
   if (n == 0) return 0;
   std::size_t invalid = 0;
