@@ -888,7 +888,8 @@ struct InterleavedVectors {
 /// whose `vectors` is a local whose address never escapes: called out of line it reads the
 /// camera's numbers through a reference, which the stores through u and v might alias (the
 /// vector types may alias anything), so every vector reloads all fourteen after the previous
-/// one's stores, and at -O2 the loop was 2.4x slower.
+/// one's stores: at -O2 the SoA loop took 1.7-2.7x the inlined loop's time at N = 1e3
+/// (BENCH.md, "The in-cache loop inlined").
 template <class Vectors>
 RTF_ALWAYS_INLINE std::size_t one_vector_ahead(const Vectors& vectors, std::size_t n) noexcept {
   constexpr std::size_t step = Vectors::V::width;
