@@ -46,3 +46,25 @@ else()
 endif()
 
 set(RTF_EXAMPLES ${RTF_EXAMPLES} PARENT_SCOPE)
+
+# The test preset builds at -O0, where g++ inlines nothing and so reports nothing that only
+# optimized code shows (-Warray-bounds once Eigen's vectorized loops are inlined into rtf's). The
+# examples that stack twists and pass through the Ceres manifold compile a second time, not
+# linked, as the bench preset would build them on an AVX2 machine (-O3, AVX2, FMA), so that a
+# warning rtf's headers would give a user's optimized build fails CI's build (-Werror) too.
+if(RTF_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-mavx2 -mfma" RTF_EXAMPLES_COMPILER_HAS_AVX2)
+  if(RTF_EXAMPLES_COMPILER_HAS_AVX2)
+    set(_rtf_optimized_examples perturbations.cpp pose_refinement.cpp)
+    if(TARGET pose_graph)
+      list(APPEND _rtf_optimized_examples pose_graph.cpp)
+    endif()
+    add_library(rtf_examples_optimized OBJECT ${_rtf_optimized_examples})
+    target_link_libraries(rtf_examples_optimized PRIVATE rtf::rtf rtf_warnings)
+    if(TARGET pose_graph)
+      target_link_libraries(rtf_examples_optimized PRIVATE Ceres::ceres)
+    endif()
+    target_compile_options(rtf_examples_optimized PRIVATE -O3 -mavx2 -mfma)
+  endif()
+endif()

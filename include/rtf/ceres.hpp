@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "rtf/detail/so3.hpp"
+#include "rtf/detail/tangent_base.hpp"
 #include "rtf/lie/plus_minus.hpp"
 #include "rtf/rotation.hpp"
 #include "rtf/tangent.hpp"
@@ -194,7 +195,7 @@ class CeresManifold final : public ceres::Manifold {
       const Eigen::Map<const Eigen::Vector3d> dt(dy.data() + 9);
       const Eigen::Vector3d rho = std::is_same_v<Side, Right> ? Eigen::Vector3d(r.transpose() * dt)
                                                               : Eigen::Vector3d(dt - m * v.translation().eigen());
-      out << rho, omega;
+      out = detail::stacked(rho, omega);
     }
     return out;
   }

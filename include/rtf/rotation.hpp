@@ -19,6 +19,7 @@
 #include "rtf/detail/rotation_base.hpp"
 #include "rtf/detail/scale.hpp"
 #include "rtf/detail/so3.hpp"
+#include "rtf/detail/tangent_base.hpp"
 #include "rtf/error.hpp"
 #include "rtf/euler.hpp"
 #include "rtf/frame.hpp"
@@ -394,9 +395,8 @@ RotationVector<A, S> operator*(const Rotation<A, B, S>& r, const RotationVector<
 template <class A, class B, class S, class F>
 Twist<A, S> operator*(const Rotation<A, B, S>& r, const Twist<F, S>& xi) {
   if constexpr (detail::adjoint_must_accept<B, F>::value) {
-    typename Twist<A, S>::eigen_type out;
-    out << r.matrix() * xi.eigen().template head<3>(), r.matrix() * xi.eigen().template tail<3>();
-    return Twist<A, S>(out);
+    return Twist<A, S>(
+        detail::stacked(r.matrix() * xi.eigen().template head<3>(), r.matrix() * xi.eigen().template tail<3>()));
   } else {
     return {};
   }

@@ -72,10 +72,11 @@ class Twist : public detail::TangentBase<Twist, F, Scalar, 6> {
   /// Zero, or from the Eigen 6-vector (rho, omega) (explicit), which the caller asserts is in F.
   using Base::Base;
   /// From its translational part rho and its rotational part omega, both in F.
-  Twist(const Vector<F, Scalar>& rho, const Vector<F, Scalar>& omega) : Base(stack(rho.eigen(), omega.eigen())) {}
+  Twist(const Vector<F, Scalar>& rho, const Vector<F, Scalar>& omega)
+      : Base(detail::stacked(rho.eigen(), omega.eigen())) {}
   /// From a rotation vector of F alone (rho = 0): the same motion as a Rotation<F, F>.
   explicit Twist(const RotationVector<F, Scalar>& omega)
-      : Base(stack(Eigen::Matrix<Scalar, 3, 1>::Zero(), omega.eigen())) {}
+      : Base(detail::stacked(Eigen::Matrix<Scalar, 3, 1>::Zero(), omega.eigen())) {}
   /// Twists of other frames or scalars never convert implicitly; this overload exists only
   /// to say why.
   template <class OtherF, class OtherScalar>
@@ -122,11 +123,6 @@ class Twist : public detail::TangentBase<Twist, F, Scalar, 6> {
   }
 
  private:
-  static eigen_type stack(const Eigen::Matrix<Scalar, 3, 1>& rho, const Eigen::Matrix<Scalar, 3, 1>& omega) {
-    eigen_type xi;
-    xi << rho, omega;
-    return xi;
-  }
 };
 
 }  // namespace rtf

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "rtf/detail/so3.hpp"
+#include "rtf/detail/tangent_base.hpp"
 #include "rtf/detail/transform_base.hpp"
 #include "rtf/frame.hpp"
 #include "rtf/point.hpp"
@@ -114,9 +115,7 @@ class Transform : public detail::TransformBase<To, From, Scalar, 3> {
   /// log, for a pose between two frames (see from_exp_coordinates).
   twist_type to_exp_coordinates() const {
     const Eigen::Matrix<Scalar, 3, 1> omega = detail::so3_log(this->rotation().matrix());
-    twist_type xi;
-    xi << detail::so3_left_jacobian_inverse(omega) * this->translation().eigen(), omega;
-    return xi;
+    return twist_type(detail::stacked(detail::so3_left_jacobian_inverse(omega) * this->translation().eigen(), omega));
   }
 
   /// The adjoint matrix of SE(3) in the (rho, omega) order, Ad(T) = [[R, [d]x R], [0, R]]:
@@ -161,9 +160,8 @@ Twist<A, S> operator*(const Transform<A, B, S>& t, const Twist<F, S>& xi) {
   if constexpr (detail::adjoint_must_accept<B, F>::value) {
     const Eigen::Matrix<S, 3, 3>& r = t.rotation().matrix();
     const Eigen::Matrix<S, 3, 1> omega = r * xi.eigen().template tail<3>();
-    typename Twist<A, S>::eigen_type out;
-    out << r * xi.eigen().template head<3>() + t.translation().eigen().cross(omega), omega;
-    return Twist<A, S>(out);
+    const Eigen::Matrix<S, 3, 1> rho = r * xi.eigen().template head<3>() + t.translation().eigen().cross(omega);
+    return Twist<A, S>(detail::stacked(rho, omega));
   } else {
     return {};
   }

@@ -14,6 +14,20 @@
 
 namespace rtf::detail {
 
+/// The coordinates (top, bottom) of two fixed-size column vectors, stacked by fixed-size
+/// halves. Not Eigen's comma initializer: it fills runtime-sized blocks, which g++ 12 at -O2
+/// and above with AVX vectorizes with a 4-double load it then reports as partly outside a
+/// 3-vector (-Warray-bounds, a false positive) in every program that stacks a twist.
+template <class Top, class Bottom>
+Eigen::Matrix<typename Top::Scalar, Top::RowsAtCompileTime + Bottom::RowsAtCompileTime, 1> stacked(
+    const Eigen::MatrixBase<Top>& top, const Eigen::MatrixBase<Bottom>& bottom) {
+  static_assert(Top::ColsAtCompileTime == 1 && Bottom::ColsAtCompileTime == 1, "rtf: stacked takes two column vectors");
+  Eigen::Matrix<typename Top::Scalar, Top::RowsAtCompileTime + Bottom::RowsAtCompileTime, 1> out;
+  out.template head<Top::RowsAtCompileTime>() = top;
+  out.template tail<Bottom::RowsAtCompileTime>() = bottom;
+  return out;
+}
+
 /// Two tangents combined by + or -, or converted, must be of one frame: tangents of
 /// different frames are coordinates in different bases of the Lie algebra.
 template <class Left, class Right>
