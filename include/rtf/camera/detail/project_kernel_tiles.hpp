@@ -148,6 +148,10 @@ struct PinholeLanes {
   static constexpr std::size_t tile = projection_tile;
   /// It splits a projection at the division (front, back), for one_vector_ahead.
   static constexpr bool splits_at_division = true;
+  /// Its tile loop projects vector after vector: with the next vector's front placed before
+  /// the previous vector's back (as LensLanes' tiles do) the short pinhole chain measured
+  /// slower (AVX2, Zen 3, N = 1e3: 1.06x in double, 1.15x in float; BENCH.md, "Kernel design").
+  static constexpr bool steps_one_vector_ahead = false;
 
   explicit PinholeLanes(const PinholeRows<Scalar>& m) noexcept : cx(V::set1(m.cx)), cy(V::set1(m.cy)) {
     for (int i = 0; i < 12; ++i) p[i] = V::set1(m.rows[i]);
@@ -302,6 +306,9 @@ struct LensLanes {
   /// Points per tile: room for the group V (project_kernel.hpp).
   static constexpr std::size_t tile = lens_projection_tile;
   static constexpr bool splits_at_division = false;
+  /// Its tile loop computes the next group's steps (the rows and 1 / z) before the lens model
+  /// of the group before it (Tiles::soa).
+  static constexpr bool steps_one_vector_ahead = true;
 
   using C = typename vec<Scalar>::type;
 
@@ -335,13 +342,17 @@ struct LensLanes {
     v = V::madd(as_lanes<V>(fy), yd, as_lanes<V>(cy));
   }
 
-  /// project_through_lens on every lane, NaN where there is no pixel; returns those lanes.
-  RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
-    const Steps s = steps(x, y, z);
+  /// project_through_lens' steps after those: the model, K and the pixel test; returns the
+  /// lanes without a pixel (where u and v are not yet NaN).
+  RTF_ALWAYS_INLINE typename V::mask back(const Steps& s, T& u, T& v) const noexcept {
     T xd, yd;
     model.distort(s.nx, s.ny, xd, yd);
     to_pixel(xd, yd, u, v);
-    const typename V::mask invalid = V::invalid(s.inv_z, u, v);
+    return V::invalid(s.inv_z, u, v);
+  }
+  /// project_through_lens on every lane, NaN where there is no pixel; returns those lanes.
+  RTF_ALWAYS_INLINE typename V::mask project(T x, T y, T z, T& u, T& v) const noexcept {
+    const typename V::mask invalid = back(steps(x, y, z), u, v);
     u = V::nan_where(invalid, u);
     v = V::nan_where(invalid, v);
     return invalid;
@@ -390,11 +401,35 @@ struct Tiles : Lanes {
     put<StreamV>(v, pv);
     return V::bits(invalid);
   }
-  // One tile of them; returns one bit per point with a pixel.
+  // One tile of them; returns one bit per point with a pixel. A lens camera's tile (of more
+  // than one group) computes each group's steps (the rows and 1 / z) before the lens model of
+  // the group before it: program order is the order in which the out-of-order core fills its
+  // scheduler, and a lens's chain (the rows, the division, the model, K, each waiting on the
+  // one before) is longer than the scheduler overlaps in program order, so the next division
+  // now starts while the model runs. Same operations on each vector: same bits. Measured on
+  // AVX2 (Zen 3; BENCH.md, "Kernel design"): the radial-tangential SoA call 0.85-0.88 of the
+  // vector-after-vector loop's time at N = 1e3. Written without a lambda (at -O2 g++ called
+  // one that returned the steps, 1.5x slower), and for SoA input only: with interleaved input
+  // it measured slower (1.2x).
   template <bool StreamU, bool StreamV>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
     std::uint32_t invalid_bits = 0;
+    if constexpr (Lanes::steps_one_vector_ahead && V::width < tile) {
+      auto steps = this->steps(V::load(x), V::load(y), V::load(z));
+      for (std::size_t i = 0; i < tile; i += V::width) {
+        auto next = steps;
+        const std::size_t j = i + V::width;
+        if (j < tile) next = this->steps(V::load(x + j), V::load(y + j), V::load(z + j));
+        T pu, pv;
+        const auto invalid = this->back(steps, pu, pv);
+        put<StreamU>(u + i, V::nan_where(invalid, pu));
+        put<StreamV>(v + i, V::nan_where(invalid, pv));
+        invalid_bits |= V::bits(invalid) << i;
+        steps = next;
+      }
+      return ~invalid_bits & full_tile<tile>;
+    }
     for (std::size_t i = 0; i < tile; i += V::width) {
       invalid_bits |= soa_vector<StreamU, StreamV>(x + i, y + i, z + i, u + i, v + i) << i;
     }
