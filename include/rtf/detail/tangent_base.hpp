@@ -18,13 +18,15 @@ namespace rtf::detail {
 /// halves. Not Eigen's comma initializer: it fills runtime-sized blocks, which g++ 12 at -O2
 /// and above with AVX vectorizes with a 4-double load it then reports as partly outside a
 /// 3-vector (-Warray-bounds, a false positive) in every program that stacks a twist.
-template <class Top, class Bottom>
-Eigen::Matrix<typename Top::Scalar, Top::RowsAtCompileTime + Bottom::RowsAtCompileTime, 1> stacked(
-    const Eigen::MatrixBase<Top>& top, const Eigen::MatrixBase<Bottom>& bottom) {
-  static_assert(Top::ColsAtCompileTime == 1 && Bottom::ColsAtCompileTime == 1, "rtf: stacked takes two column vectors");
-  Eigen::Matrix<typename Top::Scalar, Top::RowsAtCompileTime + Bottom::RowsAtCompileTime, 1> out;
-  out.template head<Top::RowsAtCompileTime>() = top;
-  out.template tail<Bottom::RowsAtCompileTime>() = bottom;
+template <class Top, class Bottom, int TopRows = int{Top::RowsAtCompileTime},
+          int BottomRows = int{Bottom::RowsAtCompileTime}>
+Eigen::Matrix<typename Top::Scalar, TopRows + BottomRows, 1> stacked(const Eigen::MatrixBase<Top>& top,
+                                                                     const Eigen::MatrixBase<Bottom>& bottom) {
+  static_assert(int{Top::ColsAtCompileTime} == 1 && int{Bottom::ColsAtCompileTime} == 1,
+                "rtf: stacked takes two column vectors");
+  Eigen::Matrix<typename Top::Scalar, TopRows + BottomRows, 1> out;
+  out.template head<TopRows>() = top;
+  out.template tail<BottomRows>() = bottom;
   return out;
 }
 
