@@ -150,7 +150,8 @@ struct PinholeLanes {
   static constexpr bool splits_at_division = true;
   /// Its tile loop projects vector after vector: with the next vector's front placed before
   /// the previous vector's back (as LensLanes' tiles do) the short pinhole chain measured
-  /// slower (AVX2, Zen 3, N = 1e3: 1.06x in double, 1.15x in float; BENCH.md, "Kernel design").
+  /// slower (AVX2, Zen 3, N = 1e3: 1.06x in double, 1.15x in float; BENCH.md, "A lens tile's
+  /// next steps first").
   static constexpr bool steps_one_vector_ahead = false;
 
   explicit PinholeLanes(const PinholeRows<Scalar>& m) noexcept : cx(V::set1(m.cx)), cy(V::set1(m.cy)) {
@@ -407,10 +408,10 @@ struct Tiles : Lanes {
   // scheduler, and a lens's chain (the rows, the division, the model, K, each waiting on the
   // one before) is longer than the scheduler overlaps in program order, so the next division
   // now starts while the model runs. Same operations on each vector: same bits. Measured on
-  // AVX2 (Zen 3; BENCH.md, "Kernel design"): the radial-tangential SoA call 0.85-0.88 of the
-  // vector-after-vector loop's time at N = 1e3. Written without a lambda (at -O2 g++ called
-  // one that returned the steps, 1.5x slower), and for SoA input only: with interleaved input
-  // it measured slower (1.2x).
+  // AVX2 (Zen 3; BENCH.md, "A lens tile's next steps first"): the radial-tangential SoA call
+  // 0.85-0.91 of the vector-after-vector loop's time at N = 1e3. Written without a lambda (at
+  // -O2 g++ called one that returned the steps, 1.5x slower), and for SoA input only: with
+  // interleaved input it measured slower (1.2x).
   template <bool StreamU, bool StreamV>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
