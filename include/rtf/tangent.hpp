@@ -121,8 +121,6 @@ class Twist : public detail::TangentBase<Twist, F, Scalar, 6> {
     m.template bottomRightCorner<3, 3>() = w;
     return m;
   }
-
- private:
 };
 
 }  // namespace rtf

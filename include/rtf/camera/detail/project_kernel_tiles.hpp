@@ -429,10 +429,10 @@ struct Tiles : Lanes {
         invalid_bits |= V::bits(invalid) << i;
         steps = next;
       }
-      return ~invalid_bits & full_tile<tile>;
-    }
-    for (std::size_t i = 0; i < tile; i += V::width) {
-      invalid_bits |= soa_vector<StreamU, StreamV>(x + i, y + i, z + i, u + i, v + i) << i;
+    } else {
+      for (std::size_t i = 0; i < tile; i += V::width) {
+        invalid_bits |= soa_vector<StreamU, StreamV>(x + i, y + i, z + i, u + i, v + i) << i;
+      }
     }
     return ~invalid_bits & full_tile<tile>;
   }
