@@ -1,6 +1,6 @@
 // rtf/camera/detail/lane.hpp: the arithmetic of one lane, a * b + c rounded the way every path
 // of the projection kernel rounds it, so that a formula written once against a lane interface
-// (set1, mul, madd) gives the same bits for one point and for a vector of points.
+// (set1, mul, madd, add) gives the same bits for one point and for a vector of points.
 #pragma once
 
 #include <cmath>
@@ -38,6 +38,7 @@ struct ScalarLane {
   static Scalar set1(const Scalar& a) { return a; }
   static Scalar mul(Scalar a, Scalar b) { return a * b; }
   static Scalar madd(Scalar a, Scalar b, Scalar c) { return simd::madd(a, b, c); }
+  static Scalar add(Scalar a, Scalar b) { return a + b; }
   static Scalar div(Scalar a, Scalar b) { return a / b; }
   static Scalar sqrt(Scalar a) {
     using std::sqrt;

@@ -1,8 +1,8 @@
 // rtf/camera/detail/lens_formulas.hpp: the lens models' formulas, written once against a lane
-// interface L (set1 of a small integer, mul, madd: rtf/camera/detail/lane.hpp's ScalarLane for
-// one point, a vec of rtf/camera/detail/simd.hpp or a group of them for several), so that the
-// single-point and the batched projections through a lens evaluate the same operations in the
-// same order and give the same bits. Each is forced inline: on a group of four vectors they
+// interface L (set1 of a small integer, mul, madd, add: rtf/camera/detail/lane.hpp's ScalarLane
+// for one point, a vec of rtf/camera/detail/simd.hpp or a group of them for several), so that
+// the single-point and the batched projections through a lens evaluate the same operations in
+// the same order and give the same bits. Each is forced inline: on a group of four vectors they
 // outgrow g++'s inlining limits, and called out of line their vectors would pass through memory.
 //
 // No include guard, and no includes: it is included inside a namespace, with
@@ -117,8 +117,8 @@ RTF_ALWAYS_INLINE T atan_of_nonnegative(T x) noexcept {
   const auto big = L::less(L::set1(literal<S>(2.41421356237309504880168872420969808L)), x);
   const auto mid = L::less(L::set1(literal<S>(0.66L)), x);
   const T minus_one = L::set1(S(-1));
-  const T num = L::select(big, minus_one, L::select(mid, L::madd(x, one, minus_one), x));
-  const T den = L::select(big, x, L::select(mid, L::madd(x, one, one), one));
+  const T num = L::select(big, minus_one, L::select(mid, L::add(x, minus_one), x));
+  const T den = L::select(big, x, L::select(mid, L::add(x, one), one));
   const T a = L::div(num, den);
   const T z = L::mul(a, a);
   const T p = L::madd(L::madd(L::madd(L::madd(L::set1(literal<S>(-8.750608600031904122785e-1L)), z,
@@ -126,7 +126,7 @@ RTF_ALWAYS_INLINE T atan_of_nonnegative(T x) noexcept {
                                       z, L::set1(literal<S>(-7.500855792314704667340e1L))),
                               z, L::set1(literal<S>(-1.228866684490136173410e2L))),
                       z, L::set1(literal<S>(-6.485021904942025371773e1L)));
-  const T q = L::madd(L::madd(L::madd(L::madd(L::madd(z, one, L::set1(literal<S>(2.485846490142306297962e1L))), z,
+  const T q = L::madd(L::madd(L::madd(L::madd(L::add(z, L::set1(literal<S>(2.485846490142306297962e1L))), z,
                                               L::set1(literal<S>(1.650270098316988542046e2L))),
                                       z, L::set1(literal<S>(4.328810604912902668951e2L))),
                               z, L::set1(literal<S>(4.853903996359136964868e2L))),
@@ -137,7 +137,7 @@ RTF_ALWAYS_INLINE T atan_of_nonnegative(T x) noexcept {
                            L::select(mid, L::set1(literal<S>(0.785398163397448309615660845819875721L)), zero));
   const T low_bits = L::select(big, L::set1(literal<S>(6.123233995736765886130e-17L)),
                                L::select(mid, L::set1(literal<S>(3.061616997868382943065e-17L)), zero));
-  return L::madd(base, one, L::madd(reduced, one, low_bits));
+  return L::add(base, L::add(reduced, low_bits));
 }
 
 /// The wide-angle models of a projection through the unit sphere (rtf/camera/wide_angle.hpp)
@@ -170,7 +170,7 @@ RTF_ALWAYS_INLINE void scaled_lens_jacobian(T s, T ds, T x, T y, T* j) noexcept 
 ///   and g = c[1] = a / omega: r_d = atan(a r) / omega with r = |n|, so with u = a r,
 ///   s = g atan(u) / u (atan_of_nonnegative), or g where u < 1e-8 (on the axis; there
 ///   atan(u) / u = 1 - u^2 / 3 + ... is 1 after rounding, in double and in float).
-/// (1 - a is a * -1 + 1, and a + b is a * 1 + b: one rounding, as the lanes have no subtraction.)
+/// (1 - a is a * -1 + 1: one rounding, as the lanes have no subtraction.)
 template <class Formula, class L, class S, class T>
 RTF_ALWAYS_INLINE T scaled_lens_factor(const T* c, T r2) noexcept {
   const T one = L::set1(1);
@@ -179,13 +179,13 @@ RTF_ALWAYS_INLINE T scaled_lens_factor(const T* c, T r2) noexcept {
     return L::select(L::less(u, L::set1(literal<S>(1e-8L))), c[1],
                      L::div(L::mul(c[1], atan_of_nonnegative<L, S>(u)), u));
   } else if constexpr (std::is_same_v<Formula, unified_formula>) {
-    return L::div(one, L::madd(c[0], L::sqrt(L::madd(r2, one, one)), one));
+    return L::div(one, L::madd(c[0], L::sqrt(L::add(r2, one)), one));
   } else if constexpr (std::is_same_v<Formula, extended_unified_formula>) {
     const T q = L::sqrt(L::madd(c[1], r2, one));
     return L::div(one, L::madd(c[0], q, L::madd(c[0], L::set1(-1), one)));
   } else {
     static_assert(std::is_same_v<Formula, double_sphere_formula>, "rtf: a wide-angle lens formula");
-    const T w = L::madd(c[0], L::sqrt(L::madd(r2, one, one)), one);
+    const T w = L::madd(c[0], L::sqrt(L::add(r2, one)), one);
     const T rho2 = L::sqrt(L::madd(w, w, r2));
     return L::div(one, L::madd(c[1], rho2, L::mul(L::madd(c[1], L::set1(-1), one), w)));
   }
@@ -210,14 +210,14 @@ RTF_ALWAYS_INLINE T scaled_lens_factor_derivative(const T* c, T r2, T s) noexcep
     return L::select(L::less(u, L::set1(literal<S>(1e-8L))),
                      L::mul(L::mul(c[1], a2), L::set1(literal<S>(-1.0L / 3.0L))), L::div(slope, L::mul(two, r2)));
   } else if constexpr (std::is_same_v<Formula, unified_formula>) {
-    const T rho = L::sqrt(L::madd(r2, one, one));
+    const T rho = L::sqrt(L::add(r2, one));
     return L::div(L::mul(minus_s2, c[0]), L::mul(two, rho));
   } else if constexpr (std::is_same_v<Formula, extended_unified_formula>) {
     const T q = L::sqrt(L::madd(c[1], r2, one));
     return L::div(L::mul(minus_s2, L::mul(c[0], c[1])), L::mul(two, q));
   } else {
     static_assert(std::is_same_v<Formula, double_sphere_formula>, "rtf: a wide-angle lens formula");
-    const T rho1 = L::sqrt(L::madd(r2, one, one));
+    const T rho1 = L::sqrt(L::add(r2, one));
     const T w = L::madd(c[0], rho1, one);
     const T rho2 = L::sqrt(L::madd(w, w, r2));
     const T d_w = L::div(c[0], L::mul(two, rho1));
@@ -243,7 +243,7 @@ RTF_ALWAYS_INLINE auto fisheye_steps(T k1, T k2, T k3, T k4, T x, T y) noexcept 
   const T theta = atan_of_nonnegative<L, S>(r);
   const T t = L::mul(theta, theta);
   const T theta_d = L::mul(theta, L::madd(t, L::madd(t, L::madd(t, L::madd(t, k4, k3), k2), k1), one));
-  const T near_axis = L::madd(L::madd(k1, one, L::set1(literal<S>(-1.0L / 3.0L))), r2, one);
+  const T near_axis = L::madd(L::add(k1, L::set1(literal<S>(-1.0L / 3.0L))), r2, one);
   const auto on_axis = L::less(r, L::set1(literal<S>(1e-8L)));
   const T s = L::select(on_axis, near_axis, L::div(theta_d, r));
   return FisheyeSteps<T, decltype(on_axis)>{r2, t, s, on_axis};
@@ -272,7 +272,7 @@ RTF_ALWAYS_INLINE void fisheye_jacobian(T k1, T k2, T k3, T k4, T x, T y, const 
               L::madd(t, L::madd(t, L::madd(t, L::mul(L::set1(9), k4), L::mul(L::set1(7), k3)), L::mul(L::set1(5), k2)),
                       L::mul(L::set1(3), k1)),
               one);
-  const T one_plus_r2 = L::madd(steps.r2, one, one);
+  const T one_plus_r2 = L::add(steps.r2, one);
   const T slope = L::madd(L::mul(steps.s, L::set1(-1)), one_plus_r2, d_theta_d);
   const T c = L::select(steps.on_axis, L::set1(S(0)), L::div(slope, L::mul(one_plus_r2, steps.r2)));
   j[0] = L::madd(L::mul(c, x), x, steps.s);

@@ -58,6 +58,7 @@ struct LanePair {
     return {W::madd(x.a, y.a, z.a), W::madd(x.b, y.b, z.b)};
   }
   RTF_ALWAYS_INLINE static type div(type x, type y) { return {W::div(x.a, y.a), W::div(x.b, y.b)}; }
+  RTF_ALWAYS_INLINE static type add(type x, type y) { return {W::add(x.a, y.a), W::add(x.b, y.b)}; }
   RTF_ALWAYS_INLINE static type sqrt(type x) { return {W::sqrt(x.a), W::sqrt(x.b)}; }
   RTF_ALWAYS_INLINE static mask less(type x, type y) { return {W::less(x.a, y.a), W::less(x.b, y.b)}; }
   RTF_ALWAYS_INLINE static type select(mask m, type x, type y) {

@@ -69,14 +69,16 @@ namespace rtf::detail::simd {
 
 // Each namespace below has vec<float> and vec<double>, describing one vector register:
 //   width, registers (how many the instruction set has), type, mask, set1, load,
-//   madd (a * b + c), div, mul, sqrt, less (a < b, false for NaN), select (a where the mask
-//   is set, else b), invalid (the lanes without a pixel, !(v * 0 + u * 0 < 1 / z):
-//   see pixel_exists), nan_where (all bits set, a NaN, in the masked lanes), bits (one
-//   bit per lane), load_xyz (width interleaved points into x, y, z), store/stream,
-//   store_uv/stream_uv (u, v interleaved; stream bypasses the cache). AVX's vectors also have
-//   store_rows (vectors of entries into per-point blocks, for the Jacobians). The AVX-512 vectors
-//   also have store_nan_where (a store, then a masked store of the NaN), for the in-cache
-//   loop that only the instruction sets with 32 registers run (one_vector_ahead).
+//   madd (a * b + c), add (a + b, of two values that are not bare products: a sum with a
+//   product is a madd, which every path rounds alike), div, mul, sqrt, less (a < b, false
+//   for NaN), select (a where the mask is set, else b), invalid (the lanes without a pixel,
+//   !(v * 0 + u * 0 < 1 / z): see pixel_exists), nan_where (all bits set, a NaN, in the
+//   masked lanes), bits (one bit per lane), load_xyz (width interleaved points into x, y, z),
+//   store/stream, store_uv/stream_uv (u, v interleaved; stream bypasses the cache). AVX's
+//   vectors also have store_rows (vectors of entries into per-point blocks, for the
+//   Jacobians). The AVX-512 vectors also have store_nan_where (a store, then a masked store
+//   of the NaN), for the in-cache loop that only the instruction sets with 32 registers run
+//   (one_vector_ahead).
 
 #if defined(RTF_SIMD_HAVE_AVX512)
 namespace avx512_indices {
@@ -147,6 +149,7 @@ struct vec<double> {
     return product;
   }
   static type div(type a, type b) { return _mm512_div_pd(a, b); }
+  static type add(type a, type b) { return _mm512_add_pd(a, b); }
   // The masked form with every lane set: g++ 12's _mm512_sqrt_pd reads an undefined vector
   // and warns (-Wuninitialized) wherever it is inlined.
   static type sqrt(type a) { return _mm512_mask_sqrt_pd(a, static_cast<mask>(0xff), a); }
@@ -205,6 +208,7 @@ struct vec<float> {
     return product;
   }
   static type div(type a, type b) { return _mm512_div_ps(a, b); }
+  static type add(type a, type b) { return _mm512_add_ps(a, b); }
   static type sqrt(type a) { return _mm512_mask_sqrt_ps(a, static_cast<mask>(0xffff), a); }
   static mask less(type a, type b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
   static type select(mask m, type a, type b) { return _mm512_mask_blend_ps(m, b, a); }
@@ -266,6 +270,7 @@ struct vec<double> {
     return product;
   }
   static type div(type a, type b) { return _mm256_div_pd(a, b); }
+  static type add(type a, type b) { return _mm256_add_pd(a, b); }
   static type sqrt(type a) { return _mm256_sqrt_pd(a); }
   static mask less(type a, type b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
   static type select(mask m, type a, type b) { return _mm256_blendv_pd(b, a, m); }
@@ -338,6 +343,7 @@ struct vec<float> {
     return product;
   }
   static type div(type a, type b) { return _mm256_div_ps(a, b); }
+  static type add(type a, type b) { return _mm256_add_ps(a, b); }
   static type sqrt(type a) { return _mm256_sqrt_ps(a); }
   static mask less(type a, type b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
   static type select(mask m, type a, type b) { return _mm256_blendv_ps(b, a, m); }
@@ -427,6 +433,7 @@ struct vec<double> {
     return product;
   }
   static type div(type a, type b) { return _mm_div_pd(a, b); }
+  static type add(type a, type b) { return _mm_add_pd(a, b); }
   static type sqrt(type a) { return _mm_sqrt_pd(a); }
   static mask less(type a, type b) { return _mm_cmplt_pd(a, b); }
   static type select(mask m, type a, type b) { return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)); }
@@ -476,6 +483,7 @@ struct vec<float> {
     return product;
   }
   static type div(type a, type b) { return _mm_div_ps(a, b); }
+  static type add(type a, type b) { return _mm_add_ps(a, b); }
   static type sqrt(type a) { return _mm_sqrt_ps(a); }
   static mask less(type a, type b) { return _mm_cmplt_ps(a, b); }
   static type select(mask m, type a, type b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
