@@ -13,19 +13,22 @@
 #if defined(RTF_DETAIL_LENS_FORMULAS)
 
 /// OpenCV's radial-tangential model of (x, y): r^2 = y y + x x, radial = 1 + r^2 (k1 + r^2
-/// (k2 + r^2 k3)) by Horner's rule, then x' = x radial + (p1 (2 x y) + p2 (2 x x + r^2)) and
-/// y' = y radial + (p2 (2 x y) + p1 (2 y y + r^2)), each "a b + c" one madd (rounded once
-/// where the build fuses multiply-add).
+/// (k2 + r^2 k3)) by Horner's rule, and OpenCV's x' = x radial + 2 p1 x y + p2 (r^2 + 2 x^2),
+/// y' = y radial + p1 (r^2 + 2 y^2) + 2 p2 x y grouped around the factor the two share: with
+/// c = radial + (2 p1 y + 2 p2 x), x' = x c + p2 r^2 and y' = y c + p1 r^2 (one sum c for both
+/// coordinates and the products by 2 on the coefficients: fourteen operations, three of them
+/// additions, where OpenCV's grouping takes sixteen multiply-adds). Each "a b + c" is one madd,
+/// rounded once where the build fuses multiply-add.
 template <class L, class T>
 RTF_ALWAYS_INLINE void radial_tangential_distort(T k1, T k2, T p1, T p2, T k3, T x, T y, T& xd, T& yd) noexcept {
-  const T two = L::set1(2);
   const T r2 = L::madd(y, y, L::mul(x, x));
   const T radial = L::madd(r2, L::madd(r2, L::madd(r2, k3, k2), k1), L::set1(1));
-  const T two_x = L::mul(two, x);
-  const T two_y = L::mul(two, y);
-  const T two_xy = L::mul(two_x, y);
-  xd = L::madd(x, radial, L::madd(p1, two_xy, L::mul(p2, L::madd(two_x, x, r2))));
-  yd = L::madd(y, radial, L::madd(p2, two_xy, L::mul(p1, L::madd(two_y, y, r2))));
+  const T tangential = L::madd(L::add(p1, p1), y, L::mul(L::add(p2, p2), x));
+  const T rest_x = L::mul(p2, r2);
+  const T rest_y = L::mul(p1, r2);
+  const T shared = L::add(radial, tangential);
+  xd = L::madd(x, shared, rest_x);
+  yd = L::madd(y, shared, rest_y);
 }
 
 /// d distort / d (x, y) of the radial-tangential model, row-major into j (j[1] = j[2]): with
@@ -49,13 +52,13 @@ RTF_ALWAYS_INLINE void radial_tangential_jacobian(T k1, T k2, T p1, T p2, T k3, 
 
 /// OpenCV's rational model with thin prism terms (cv::projectPoints with 8 or 12 distCoeffs)
 /// of (x, y): r^2 as above, radial = (1 + r^2 (k1 + r^2 (k2 + r^2 k3))) / (1 + r^2 (k4 + r^2 (k5
-/// + r^2 k6))), prism_x = r^2 (s1 + r^2 s2), prism_y = r^2 (s3 + r^2 s4), then x' = x radial +
-/// (p1 (2 x y) + (p2 (2 x x + r^2) + prism_x)) and y' likewise. With k4..k6 and s1..s4 zero the
-/// denominator is exactly 1 and the prism terms exactly 0: the bits of radial_tangential_distort.
+/// + r^2 k6))), prism_x = r^2 (s1 + r^2 s2), prism_y = r^2 (s3 + r^2 s4), then, regrouped as the
+/// radial-tangential model is, x' = x c + (p2 r^2 + prism_x) and y' = y c + (p1 r^2 + prism_y)
+/// with c = radial + (2 p1 y + 2 p2 x). With k4..k6 and s1..s4 zero the denominator is exactly
+/// 1 and the prism terms exactly 0: the bits of radial_tangential_distort.
 template <class L, class T>
 RTF_ALWAYS_INLINE void rational_thin_prism_distort(const T* c, T x, T y, T& xd, T& yd) noexcept {
   // c: k1 k2 p1 p2 k3 k4 k5 k6 s1 s2 s3 s4, OpenCV's order.
-  const T two = L::set1(2);
   const T one = L::set1(1);
   const T r2 = L::madd(y, y, L::mul(x, x));
   const T numerator = L::madd(r2, L::madd(r2, L::madd(r2, c[4], c[1]), c[0]), one);
@@ -63,11 +66,12 @@ RTF_ALWAYS_INLINE void rational_thin_prism_distort(const T* c, T x, T y, T& xd, 
   const T radial = L::div(numerator, denominator);
   const T prism_x = L::mul(r2, L::madd(r2, c[9], c[8]));
   const T prism_y = L::mul(r2, L::madd(r2, c[11], c[10]));
-  const T two_x = L::mul(two, x);
-  const T two_y = L::mul(two, y);
-  const T two_xy = L::mul(two_x, y);
-  xd = L::madd(x, radial, L::madd(c[2], two_xy, L::madd(c[3], L::madd(two_x, x, r2), prism_x)));
-  yd = L::madd(y, radial, L::madd(c[3], two_xy, L::madd(c[2], L::madd(two_y, y, r2), prism_y)));
+  const T tangential = L::madd(L::add(c[2], c[2]), y, L::mul(L::add(c[3], c[3]), x));
+  const T rest_x = L::madd(c[3], r2, prism_x);
+  const T rest_y = L::madd(c[2], r2, prism_y);
+  const T shared = L::add(radial, tangential);
+  xd = L::madd(x, shared, rest_x);
+  yd = L::madd(y, shared, rest_y);
 }
 
 /// d distort / d (x, y) of the rational thin-prism model, row-major into j: with N and D the
