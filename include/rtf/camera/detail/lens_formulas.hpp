@@ -17,8 +17,8 @@
 /// y' = y radial + p1 (r^2 + 2 y^2) + 2 p2 x y grouped around the factor the two share: with
 /// c = radial + (2 p1 y + 2 p2 x), x' = x c + p2 r^2 and y' = y c + p1 r^2 (one sum c for both
 /// coordinates and the products by 2 on the coefficients: fourteen operations, three of them
-/// additions, where OpenCV's grouping takes sixteen multiply-adds). Each "a b + c" is one madd,
-/// rounded once where the build fuses multiply-add.
+/// additions, where OpenCV's grouping takes sixteen products and multiply-adds). Each "a b + c"
+/// is one madd, rounded once where the build fuses multiply-add.
 template <class L, class T>
 RTF_ALWAYS_INLINE void radial_tangential_distort(T k1, T k2, T p1, T p2, T k3, T x, T y, T& xd, T& yd) noexcept {
   const T r2 = L::madd(y, y, L::mul(x, x));
