@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
+#endif
+
 #include "catch.hpp"
 #include "kernel_scenes.hpp"
 #include "reference_data.hpp"
@@ -82,7 +86,7 @@ void check_paths(const Rows& rows, const Scene<S>& s, const Reference<S>& refere
       rtf::detail::project_interleaved(rows, xyz.data() + 3 * offset, n, uv.data() + 2 * offset, policy);
 
   CAPTURE(n, offset, v_shift, v_half_a_page_away, policy.stream_above_bytes, policy.parallel_above_points,
-          static_cast<int>(policy.isa));
+          policy.streamed_regions, static_cast<int>(policy.isa));
   CHECK(soa_valid == reference_valid);
   CHECK(interleaved_valid == reference_valid);
   std::size_t mismatches = 0;
@@ -143,9 +147,11 @@ void check_every_path(Random& random, MakeCamera make_camera, const std::vector<
     INFO("kernel: " << rtf::detail::simd::isa_name(isa));
     const ProjectionPolicy policies[] = {
         {never, never, isa},  // normal stores, one thread
-        {0, never, isa},      // streaming stores from the first point
+        {0, never, isa},      // streaming stores from the first point, the CPU's default regions
+        {0, never, isa, 1},   // streamed in one region, whichever the CPU's default
+        {0, never, isa, 3},   // three: whole tiles left after the regions
         {never, 0, isa},      // split across threads (one thread where OpenMP is off)
-        {0, 0, isa},          // both
+        {0, 0, isa, 4},       // both, four regions
     };
     for (std::size_t n : projection_sizes) {
       const Scene<S> s = random_scene<S>(n, random);
@@ -195,6 +201,41 @@ TEMPLATE_TEST_CASE("every projection path through a wide-angle lens gives the si
 TEMPLATE_TEST_CASE("every projection path through a fisheye lens gives the single-point bits", "", float, double) {
   Random random(14);
   check_every_lens_path<rtf::Fisheye<TestType>>(random);
+}
+
+TEST_CASE("a streamed batch is walked in the policy's regions, by default four but one for a lens on AMD") {
+  using rtf::detail::regions_to_stream;
+  using Pinhole = rtf::detail::PinholeRows<double>;
+  using Lens = rtf::detail::LensRows<double, rtf::RadialTangential<double>>;
+  constexpr std::size_t four = rtf::detail::max_streamed_regions;
+  static_assert(four == 4);
+  const ProjectionPolicy by_default{1024, never};
+  // Below the threshold (1024 bytes: 64 pixels of doubles) nothing is streamed.
+  CHECK(regions_to_stream<Pinhole, double>(by_default, 63) == 0);
+  CHECK(regions_to_stream<Lens, double>(by_default, 63) == 0);
+  CHECK(regions_to_stream<Pinhole, float>(by_default, 127) == 0);
+  CHECK(regions_to_stream<Pinhole, float>(by_default, 128) == four);
+  CHECK(regions_to_stream<Pinhole, double>(by_default, 64) == four);
+  CHECK(regions_to_stream<Lens, double>(by_default, 64) == (rtf::detail::simd::amd_cpu() ? 1 : four));
+  // A count the policy names is taken as it is, up to the most.
+  for (std::size_t count : {1u, 2u, 3u, 4u}) {
+    const ProjectionPolicy policy{1024, never, rtf::detail::simd::best_isa(), count};
+    CHECK(regions_to_stream<Pinhole, double>(policy, 1000) == count);
+    CHECK(regions_to_stream<Lens, double>(policy, 1000) == count);
+  }
+  const ProjectionPolicy too_many{1024, never, rtf::detail::simd::best_isa(), 9};
+  CHECK(regions_to_stream<Lens, double>(too_many, 1000) == four);
+#if defined(__x86_64__) && !defined(RTF_DISABLE_SIMD) && (defined(__GNUC__) || defined(__clang__))
+  // The maker, read independently of __builtin_cpu_is: CPUID leaf 0's vendor string.
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  REQUIRE(__get_cpuid(0, &eax, &ebx, &ecx, &edx) == 1);
+  char vendor[13] = {};
+  std::memcpy(vendor, &ebx, 4);
+  std::memcpy(vendor + 4, &edx, 4);
+  std::memcpy(vendor + 8, &ecx, 4);
+  CAPTURE(vendor);
+  CHECK(rtf::detail::simd::amd_cpu() == (std::string(vendor) == "AuthenticAMD"));
+#endif
 }
 
 TEST_CASE("the widest kernel the CPU runs is the default, and the portable one is always there") {

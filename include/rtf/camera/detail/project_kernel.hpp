@@ -67,12 +67,31 @@ inline constexpr std::size_t lens_projection_tile = 32;
 template <std::size_t Tile>
 inline constexpr std::uint32_t full_tile = Tile == 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << Tile) - 1;
 
+/// The most regions a streamed batch is walked in at once (sum_over_streamed_tiles).
+inline constexpr std::size_t max_streamed_regions = 4;
+
+/// The regions a streamed batch is walked in by default, as measured on each maker's cores.
+/// On Intel's (the AVX-512 Xeon of BENCH.md's runs A-E) one sequential read stream per array
+/// is held back by the hardware prefetch: four regions took the pinhole's interleaved call at
+/// 10^7 points from 1.4-1.6x their time to within a few tenths of the memory floor. On AMD's
+/// Zen 5 a camera with a lens, whose tiles compute longer per byte, ran faster in one region
+/// (0.82-0.99 of four's time in double, both layouts, 10^5-10^7 points, the radial-tangential
+/// and fisheye models; float within 0.94-1.05), while the pinhole kept four (one or two
+/// regions took up to 1.4x at 10^6; BENCH.md, "Streamed regions per maker"). Other CPUs take
+/// Intel's four.
+inline std::size_t default_streamed_regions(bool lens) noexcept {
+  return lens && simd::amd_cpu() ? 1 : max_streamed_regions;
+}
+
 /// How a batched call may run; Camera::project uses default_projection_policy().
 struct ProjectionPolicy {
   std::size_t stream_above_bytes;     ///< streaming stores for outputs at least this large
   std::size_t parallel_above_points;  ///< OpenMP split for batches at least this large
   /// The kernel to run (one this CPU runs: simd::runnable); by default the widest.
   simd::Isa isa = simd::best_isa();
+  /// Regions a streamed batch is walked in at once (1 to max_streamed_regions; more count as
+  /// the most); 0, the default: default_streamed_regions. Every count gives the same bits.
+  std::size_t streamed_regions = 0;
 };
 inline constexpr std::size_t never = std::numeric_limits<std::size_t>::max();
 inline ProjectionPolicy default_projection_policy() {
@@ -84,7 +103,7 @@ inline ProjectionPolicy default_projection_policy() {
 }
 
 /// Streaming stores start on a cache line: a write-combining buffer is written to memory
-/// as one burst only when its whole 64-byte line has been filled, and the four regions of
+/// as one burst only when its whole 64-byte line has been filled, and the regions of
 /// sum_over_streamed_tiles keep several lines open at once; lines that straddle tiles are
 /// flushed half-filled (BENCH.md, "Kernel design").
 inline constexpr std::size_t stream_alignment = 64;
@@ -192,16 +211,32 @@ std::size_t on_kernel(simd::Isa isa, F f) noexcept {
   }
 }
 
+/// Whether Rows project through a lens (LensRows): the streamed walk's default regions differ.
+template <class Rows>
+inline constexpr bool rows_have_lens = false;
+template <class Scalar, class Lens>
+inline constexpr bool rows_have_lens<LensRows<Scalar, Lens>> = true;
+
+/// How a batch of n points is written under `policy`: 0, with normal stores (its output is
+/// below policy.stream_above_bytes); otherwise with streaming stores, walked in that many
+/// regions.
+template <class Rows, class Scalar>
+std::size_t regions_to_stream(const ProjectionPolicy& policy, std::size_t n) noexcept {
+  if (n < policy.stream_above_bytes / (2 * sizeof(Scalar))) return 0;
+  if (policy.streamed_regions == 0) return default_streamed_regions(rows_have_lens<Rows>);
+  return policy.streamed_regions < max_streamed_regions ? policy.streamed_regions : max_streamed_regions;
+}
+
 /// Structure of arrays: x, y, z in, u, v out, following `policy`: the kernel of its
 /// instruction set, split across threads or serial, streamed or not (project_kernel_tiles.hpp). Returns
 /// the number of valid pixels. Inputs and outputs must not overlap.
 template <class Rows, class Scalar>
 std::size_t project_soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
                         Scalar* v, const ProjectionPolicy& policy = default_projection_policy()) noexcept {
-  const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
+  const std::size_t regions = regions_to_stream<Rows, Scalar>(policy, n);
   const bool parallel = n >= policy.parallel_above_points;
   return on_kernel(policy.isa,
-                   [&](auto kernel) { return decltype(kernel)::soa(m, x, y, z, n, u, v, stream, parallel); });
+                   [&](auto kernel) { return decltype(kernel)::soa(m, x, y, z, n, u, v, regions, parallel); });
 }
 
 /// Interleaved: x0 y0 z0 x1 ... in, u0 v0 u1 ... out, following `policy`, as project_soa.
@@ -209,10 +244,10 @@ std::size_t project_soa(const Rows& m, const Scalar* x, const Scalar* y, const S
 template <class Rows, class Scalar>
 std::size_t project_interleaved(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv,
                                 const ProjectionPolicy& policy = default_projection_policy()) noexcept {
-  const bool stream = n >= policy.stream_above_bytes / (2 * sizeof(Scalar));
+  const std::size_t regions = regions_to_stream<Rows, Scalar>(policy, n);
   const bool parallel = n >= policy.parallel_above_points;
   return on_kernel(policy.isa,
-                   [&](auto kernel) { return decltype(kernel)::interleaved(m, xyz, n, uv, stream, parallel); });
+                   [&](auto kernel) { return decltype(kernel)::interleaved(m, xyz, n, uv, regions, parallel); });
 }
 
 /// Projection with Jacobians (JacobianOutputs): structure-of-arrays x, y, z into planes

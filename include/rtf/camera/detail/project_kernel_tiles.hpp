@@ -847,16 +847,15 @@ std::size_t jacobians_parallel(const JacobianRows<Scalar, Lens>& m, const Scalar
 
 /// Sums f(at, region) over the start `at` of every whole tile of Tile points in [begin, n) and sets
 /// `end` to the first point after them. For streamed (large) batches: the tiles are taken
-/// from four equal regions in turn (`region` 0 to 3; the tiles left after the four follow
-/// the last region's, and belong to it), because one sequential read stream is held back
-/// by the per-stream hardware prefetch; with the regions and a software prefetch of each
-/// tile `prefetch_ahead` points early, both layouts come within a few tenths of the memory
-/// floor (BENCH.md, "Kernel design": one region instead of four costs up to 1.6x).
-inline constexpr std::size_t streamed_regions = 4;
+/// from `regions` (1 to max_streamed_regions) equal regions in turn (`region` 0 to regions - 1;
+/// the tiles left after them follow the last region's, and belong to it), because on some
+/// cores one sequential read stream is held back by the per-stream hardware prefetch; with the
+/// regions and a software prefetch of each tile `prefetch_ahead` points early, both layouts
+/// come within a few tenths of the memory floor (default_streamed_regions: how many, per maker).
 template <std::size_t Tile, class F>
-std::size_t sum_over_streamed_tiles(std::size_t begin, std::size_t n, std::size_t& end, F f) noexcept {
+std::size_t sum_over_streamed_tiles(std::size_t begin, std::size_t n, std::size_t regions, std::size_t& end,
+                                    F f) noexcept {
   constexpr std::size_t tile = Tile;
-  constexpr std::size_t regions = streamed_regions;
   const std::size_t per_region = (n - begin) / tile / regions * tile;
   std::size_t sum = 0;
   for (std::size_t t = 0; t < per_region; t += tile) {
@@ -950,7 +949,8 @@ RTF_ALWAYS_INLINE std::size_t one_vector_ahead(const Vectors& vectors, std::size
   return n - invalid;
 }
 
-/// Structure of arrays, one thread: x, y, z in, u, v out. With `stream`, the outputs are
+/// Structure of arrays, one thread: x, y, z in, u, v out. With `regions` > 0 (project_kernel.hpp's
+/// regions_to_stream), the batch is walked in that many regions and the outputs are
 /// written with streaming stores after a prologue that aligns u to a cache line; v is
 /// streamed directly when that aligns it too (DelayedStream when it also lies near u's offset
 /// in a page), through ShiftedStream otherwise. (Normal stores are used when u or v is not
@@ -958,19 +958,19 @@ RTF_ALWAYS_INLINE std::size_t one_vector_ahead(const Vectors& vectors, std::size
 template <class Rows, class Scalar>
 std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y,
                        const Scalar* RTF_RESTRICT z, std::size_t n, Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v,
-                       bool stream) noexcept {
+                       std::size_t regions) noexcept {
   using Lanes = lanes_t<Rows>;
   constexpr std::size_t tile = Lanes::tile;
   const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
-  const std::size_t prologue = stream ? points_until_aligned(u, 1, stream_alignment) : never;
+  const std::size_t prologue = regions > 0 ? points_until_aligned(u, 1, stream_alignment) : never;
   const std::size_t shift =
       prologue != never && prologue < n ? points_until_aligned(v + prologue, 1, stream_alignment) : never;
   if (shift != never && prologue > 0) valid += partial_soa(m, x, y, z, prologue, u, v);
   // The streamed tiles with v written through one stage per region (ShiftedStream, DelayedStream).
   const auto through_stages = [&](auto& stages) {
-    valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=, &stages](std::size_t at, std::size_t region) {
+    valid += sum_over_streamed_tiles<tile>(prologue, n, regions, i, [=, &stages](std::size_t at, std::size_t region) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n, tile);
@@ -980,14 +980,14 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
       s.tile_written(v + at);
       return count;
     });
-    for (auto& s : stages) s.finish();
+    for (std::size_t r = 0; r < regions; ++r) stages[r].finish();
     simd::stream_fence();
   };
   if (shift == 0 && near_in_page(u, v)) {
-    DelayedStream<Scalar, tile> delayed[streamed_regions];
+    DelayedStream<Scalar, tile> delayed[max_streamed_regions];
     through_stages(delayed);
   } else if (shift == 0) {
-    valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=](std::size_t at, std::size_t) {
+    valid += sum_over_streamed_tiles<tile>(prologue, n, regions, i, [=](std::size_t at, std::size_t) {
       RTF_DETAIL_PREFETCH_AHEAD(x, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(y, 1, at, n, tile);
       RTF_DETAIL_PREFETCH_AHEAD(z, 1, at, n, tile);
@@ -995,7 +995,7 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
     });
     simd::stream_fence();
   } else if (shift != never) {
-    ShiftedStream<Scalar, tile> shifted[streamed_regions];
+    ShiftedStream<Scalar, tile> shifted[max_streamed_regions];
     for (auto& s : shifted) s.shift = shift;
     through_stages(shifted);
   } else if constexpr (vec<Scalar>::registers < 32 || !Lanes::splits_at_division) {  // see one_vector_ahead
@@ -1010,19 +1010,19 @@ std::size_t soa_serial(const Rows& m, const Scalar* RTF_RESTRICT x, const Scalar
   return valid;
 }
 
-/// Interleaved, one thread: x0 y0 z0 x1 ... in, u0 v0 u1 ... out; streaming as above.
+/// Interleaved, one thread: x0 y0 z0 x1 ... in, u0 v0 u1 ... out; `regions` and streaming as above.
 template <class Rows, class Scalar>
 std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, std::size_t n, Scalar* RTF_RESTRICT uv,
-                               bool stream) noexcept {
+                               std::size_t regions) noexcept {
   using Lanes = lanes_t<Rows>;
   constexpr std::size_t tile = Lanes::tile;
   const Tiles<Lanes> tiles(m);  // its address never escapes: see partial_soa
   std::size_t valid = 0;
   std::size_t i = 0;
-  const std::size_t prologue = stream ? points_until_aligned(uv, 2, stream_alignment) : never;
+  const std::size_t prologue = regions > 0 ? points_until_aligned(uv, 2, stream_alignment) : never;
   if (prologue != never && prologue < n) {
     if (prologue > 0) valid += partial_interleaved(m, xyz, prologue, uv);
-    valid += sum_over_streamed_tiles<tile>(prologue, n, i, [=](std::size_t at, std::size_t) {
+    valid += sum_over_streamed_tiles<tile>(prologue, n, regions, i, [=](std::size_t at, std::size_t) {
       RTF_DETAIL_PREFETCH_AHEAD(xyz, 3, at, n, tile);
       return simd::popcount(tiles.template interleaved<true>(xyz + 3 * at, uv + 2 * at));
     });
@@ -1043,17 +1043,18 @@ std::size_t interleaved_serial(const Rows& m, const Scalar* RTF_RESTRICT xyz, st
 /// walked by soa_serial (the dispatch calls soa_serial itself for a serial call).
 template <class Rows, class Scalar>
 std::size_t soa_parallel(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
-                         Scalar* v, bool stream) noexcept {
+                         Scalar* v, std::size_t regions) noexcept {
   return split_across_threads<lanes_t<Rows>::tile>(n, [&](std::size_t begin, std::size_t end) {
-    return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, stream);
+    return soa_serial(m, x + begin, y + begin, z + begin, end - begin, u + begin, v + begin, regions);
   });
 }
 
 /// Interleaved on this instruction set, split across the threads, as soa_parallel.
 template <class Rows, class Scalar>
-std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv, bool stream) noexcept {
+std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv,
+                                 std::size_t regions) noexcept {
   return split_across_threads<lanes_t<Rows>::tile>(n, [&](std::size_t begin, std::size_t end) {
-    return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, stream);
+    return interleaved_serial(m, xyz + 3 * begin, end - begin, uv + 2 * begin, regions);
   });
 }
 
@@ -1062,13 +1063,13 @@ std::size_t interleaved_parallel(const Rows& m, const Scalar* xyz, std::size_t n
 struct Kernel {
   template <class Rows, class Scalar>
   static std::size_t soa(const Rows& m, const Scalar* x, const Scalar* y, const Scalar* z, std::size_t n, Scalar* u,
-                         Scalar* v, bool stream, bool parallel) noexcept {
-    return parallel ? soa_parallel(m, x, y, z, n, u, v, stream) : soa_serial(m, x, y, z, n, u, v, stream);
+                         Scalar* v, std::size_t regions, bool parallel) noexcept {
+    return parallel ? soa_parallel(m, x, y, z, n, u, v, regions) : soa_serial(m, x, y, z, n, u, v, regions);
   }
   template <class Rows, class Scalar>
-  static std::size_t interleaved(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv, bool stream,
+  static std::size_t interleaved(const Rows& m, const Scalar* xyz, std::size_t n, Scalar* uv, std::size_t regions,
                                  bool parallel) noexcept {
-    return parallel ? interleaved_parallel(m, xyz, n, uv, stream) : interleaved_serial(m, xyz, n, uv, stream);
+    return parallel ? interleaved_parallel(m, xyz, n, uv, regions) : interleaved_serial(m, xyz, n, uv, regions);
   }
   template <bool Planes, class Scalar, class Lens>
   static std::size_t jacobians(const JacobianRows<Scalar, Lens>& m, const Scalar* x, const Scalar* y, const Scalar* z,

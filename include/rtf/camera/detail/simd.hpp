@@ -607,6 +607,17 @@ inline Isa best_isa() {
   return best;
 }
 
+/// Whether the CPU is AMD's, found once: the streamed walk's region count was measured per
+/// maker (project_kernel.hpp, default_streamed_regions).
+inline bool amd_cpu() {
+#if defined(RTF_SIMD_X86) && (defined(__GNUC__) || defined(__clang__))
+  static const bool amd = __builtin_cpu_is("amd");
+  return amd;
+#else
+  return false;
+#endif
+}
+
 /// Orders the streaming stores issued so far before later stores (no-op without x86).
 inline void stream_fence() {
 #if defined(RTF_SIMD_X86)
