@@ -75,10 +75,10 @@ inline constexpr std::size_t max_streamed_regions = 4;
 /// is held back by the hardware prefetch: four regions took the pinhole's interleaved call at
 /// 10^7 points from 1.4-1.6x their time to within a few tenths of the memory floor. On AMD's
 /// Zen 5 a camera with a lens, whose tiles compute longer per byte, ran faster in one region
-/// (0.82-0.99 of four's time in double, both layouts, 10^5-10^7 points, the radial-tangential
-/// and fisheye models; float within 0.94-1.05), while the pinhole kept four (one or two
-/// regions took up to 1.4x at 10^6; BENCH.md, "Streamed regions per maker"). Other CPUs take
-/// Intel's four.
+/// (the radial-tangential and fisheye models in double: 0.82-0.99 of four's time, both
+/// layouts, 10^5-10^7 points; the full model and double sphere 0.83-1.07; float 0.87-1.10),
+/// while the pinhole kept four (one or two regions took up to 1.4x at 10^6; BENCH.md,
+/// "Streamed regions per maker"). Other CPUs take Intel's four.
 inline std::size_t default_streamed_regions(bool lens) noexcept {
   return lens && simd::amd_cpu() ? 1 : max_streamed_regions;
 }
