@@ -411,8 +411,8 @@ struct Tiles : Lanes {
   // now starts while the model runs. Same operations on each vector: same bits. Measured on
   // AVX2 (Zen 3; BENCH.md, "A lens tile's next steps first"): the radial-tangential SoA call
   // 0.85-0.91 of the vector-after-vector loop's time at N = 1e3. Written without a lambda (at
-  // -O2 g++ called one that returned the steps, 1.5x slower), and for SoA input only: with
-  // interleaved input it measured slower (1.2x).
+  // -O2 g++ called one that returned the steps, 1.5x slower). Interleaved input: see
+  // interleaved.
   template <bool StreamU, bool StreamV>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
@@ -446,19 +446,40 @@ struct Tiles : Lanes {
     T x, y, z, pu, pv;
     V::load_xyz(xyz, x, y, z);
     const auto invalid = this->project(x, y, z, pu, pv);
-    if constexpr (Stream) {
-      V::stream_uv(uv, pu, pv);
-    } else {
-      V::store_uv(uv, pu, pv);
-    }
+    put_uv<Stream>(uv, pu, pv);
     return V::bits(invalid);
   }
-  // One tile of them; returns one bit per point with a pixel.
+  // One tile of them; returns one bit per point with a pixel. A lens camera's tile of more
+  // than one group takes each group's steps first, as soa does, where the vectors have 32
+  // registers (AVX-512): there the deinterleaved points and the steps of two groups fit, and
+  // the radial-tangential interleaved call took 0.86-0.89 of the vector-after-vector loop's
+  // time at N = 1e3-1e7 (0.93-0.95 at -O2; the other models with groups narrower than the tile
+  // 0.86-0.96; Zen 5, BENCH.md "Interleaved input, next steps first"). With 16 registers (AVX2
+  // on Zen 3) it measured 1.2x slower.
   template <bool Stream>
   std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
     std::uint32_t invalid_bits = 0;
-    for (std::size_t i = 0; i < tile; i += V::width) {
-      invalid_bits |= interleaved_vector<Stream>(xyz + 3 * i, uv + 2 * i) << i;
+    if constexpr (Lanes::steps_one_vector_ahead && V::width < tile && vec<Scalar>::registers >= 32) {
+      T x, y, z;
+      V::load_xyz(xyz, x, y, z);
+      auto steps = this->steps(x, y, z);
+      for (std::size_t i = 0; i < tile; i += V::width) {
+        auto next = steps;
+        const std::size_t j = i + V::width;
+        if (j < tile) {
+          V::load_xyz(xyz + 3 * j, x, y, z);
+          next = this->steps(x, y, z);
+        }
+        T pu, pv;
+        const auto invalid = this->back(steps, pu, pv);
+        put_uv<Stream>(uv + 2 * i, V::nan_where(invalid, pu), V::nan_where(invalid, pv));
+        invalid_bits |= V::bits(invalid) << i;
+        steps = next;
+      }
+    } else {
+      for (std::size_t i = 0; i < tile; i += V::width) {
+        invalid_bits |= interleaved_vector<Stream>(xyz + 3 * i, uv + 2 * i) << i;
+      }
     }
     return ~invalid_bits & full_tile<tile>;
   }
@@ -470,6 +491,14 @@ struct Tiles : Lanes {
       V::stream(to, a);
     } else {
       V::store(to, a);
+    }
+  }
+  template <bool Stream>
+  RTF_ALWAYS_INLINE static void put_uv(Scalar* to, T u, T v) noexcept {
+    if constexpr (Stream) {
+      V::stream_uv(to, u, v);
+    } else {
+      V::store_uv(to, u, v);
     }
   }
 };
