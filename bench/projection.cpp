@@ -13,6 +13,7 @@
 #include <rtf/rtf.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -421,9 +422,70 @@ void floor_divide(benchmark::State& state) {
   set_counters<S>(state, n);
 }
 
+// The memory floor paired with a call: each iteration times the floor's copy, then the call,
+// back to back, and `per_floor` is the median over the iterations of call / copy (the row's
+// time is the call's alone). On a shared machine the floor's own row moves by a fifth to a
+// third between runs of rtf_bench as other tenants' memory traffic comes and goes, and a
+// ratio of two rows measured seconds apart moves with it; two calls milliseconds apart meet
+// the same machine.
+template <class S, class Lens, bool Interleaved>
+void paired_with_memory_floor(benchmark::State& state) {
+  using clock = std::chrono::steady_clock;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  Scene<S, Lens> s(n);
+  std::vector<double> ratios;
+  for (auto _ : state) {
+    const auto start = clock::now();
+    streaming_copy(s.xyz.data(), n, s.uv.data());
+    benchmark::ClobberMemory();
+    const auto copied = clock::now();
+    if constexpr (Interleaved) {
+      benchmark::DoNotOptimize(s.camera.project(s.xyz.data(), n, s.uv.data()));
+    } else {
+      benchmark::DoNotOptimize(s.camera.project(s.x.data(), s.y.data(), s.z.data(), n, s.u.data(), s.v.data()));
+    }
+    benchmark::ClobberMemory();
+    const auto projected = clock::now();
+    const std::chrono::duration<double> copy = copied - start, call = projected - copied;
+    state.SetIterationTime(call.count());
+    ratios.push_back(call / copy);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  if (!ratios.empty()) state.counters["per_floor"] = ratios[ratios.size() / 2];
+  set_counters<S>(state, n);
+}
+template <class S>
+void rtf_soa_paired_with_floor(benchmark::State& state) {
+  paired_with_memory_floor<S, rtf::NoDistortion<S>, false>(state);
+}
+template <class S>
+void rtf_interleaved_paired_with_floor(benchmark::State& state) {
+  paired_with_memory_floor<S, rtf::NoDistortion<S>, true>(state);
+}
+template <class S>
+void rtf_soa_radial_tangential_paired_with_floor(benchmark::State& state) {
+  paired_with_memory_floor<S, rtf::RadialTangential<S>, false>(state);
+}
+template <class S>
+void rtf_interleaved_radial_tangential_paired_with_floor(benchmark::State& state) {
+  paired_with_memory_floor<S, rtf::RadialTangential<S>, true>(state);
+}
+template <class S>
+void rtf_soa_fisheye_paired_with_floor(benchmark::State& state) {
+  paired_with_memory_floor<S, rtf::Fisheye<S>, false>(state);
+}
+template <class S>
+void rtf_interleaved_fisheye_paired_with_floor(benchmark::State& state) {
+  paired_with_memory_floor<S, rtf::Fisheye<S>, true>(state);
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (long n : {100L, 1'000L, 10'000L, 100'000L, 1'000'000L, 10'000'000L}) b->Arg(n);
   b->Unit(benchmark::kMicrosecond);
+}
+// The paired rows' size: 10^7 points, far past the caches, where memory bounds every call.
+void paired_sizes(benchmark::internal::Benchmark* b) {
+  b->Arg(10'000'000)->Unit(benchmark::kMicrosecond)->UseManualTime();
 }
 // The wide-angle models' sizes: in cache, past the caches, at the memory floor.
 void wide_angle_sizes(benchmark::internal::Benchmark* b) {
@@ -489,6 +551,19 @@ BENCHMARK_TEMPLATE(per_point_fisheye, double)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_soa_fisheye, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(rtf_interleaved_fisheye, float)->Apply(sizes);
 BENCHMARK_TEMPLATE(per_point_fisheye, float)->Apply(sizes);
+
+BENCHMARK_TEMPLATE(rtf_soa_paired_with_floor, double)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_paired_with_floor, double)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_radial_tangential_paired_with_floor, double)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_radial_tangential_paired_with_floor, double)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_fisheye_paired_with_floor, double)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_fisheye_paired_with_floor, double)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_paired_with_floor, float)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_paired_with_floor, float)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_radial_tangential_paired_with_floor, float)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_radial_tangential_paired_with_floor, float)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_soa_fisheye_paired_with_floor, float)->Apply(paired_sizes);
+BENCHMARK_TEMPLATE(rtf_interleaved_fisheye_paired_with_floor, float)->Apply(paired_sizes);
 
 BENCHMARK_TEMPLATE(rtf_soa_denormal, double)->Arg(10'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(rtf_soa_denormal, float)->Arg(10'000)->Unit(benchmark::kMicrosecond);

@@ -1,5 +1,6 @@
 // bench/ratio_reporter.hpp: prints Google Benchmark's table, then each rtf benchmark's time
-// as a ratio to the baselines measured in the same run.
+// as a ratio to the baselines measured in the same run, and the ratios that benchmarks
+// measured themselves, each call paired with its baseline (a `per_floor` counter).
 #pragma once
 
 #include <benchmark/benchmark.h>
@@ -43,9 +44,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
         // aggregates of --benchmark_repetitions for noisy machines).
         last_[static_cast<std::size_t>(Clock::cpu)][run.benchmark_name()] = run.GetAdjustedCPUTime();
         last_[static_cast<std::size_t>(Clock::wall)][run.benchmark_name()] = run.GetAdjustedRealTime();
+        if (auto it = run.counters.find("per_floor"); it != run.counters.end())
+          paired_[run.benchmark_name()] = it->second;
       } else if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
         median_[static_cast<std::size_t>(Clock::cpu)][run.run_name.str()] = run.GetAdjustedCPUTime();
         median_[static_cast<std::size_t>(Clock::wall)][run.run_name.str()] = run.GetAdjustedRealTime();
+        if (auto it = run.counters.find("per_floor"); it != run.counters.end())
+          paired_[run.run_name.str()] = it->second;
       }
     }
     ConsoleReporter::ReportRuns(runs);
@@ -61,6 +66,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
       std::printf("  %-44s / %-44s = %6.3f%s\n", c.subject.c_str(), c.baseline.c_str(), *subject / *baseline,
                   c.clock == Clock::wall ? "  (wall clock)" : "");
     }
+    if (paired_.empty()) return;
+    std::printf("\nrtf_bench paired: each call timed right after floor_memory_copy, the median of call / copy\n");
+    for (const auto& [name, ratio] : paired_) std::printf("  %-80s = %6.3f\n", name.c_str(), ratio);
   }
 
  private:
@@ -76,6 +84,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
   // --benchmark_repetitions.
   std::map<std::string, double> last_[2];
   std::map<std::string, double> median_[2];
+  // The `per_floor` counter of each paired benchmark (its median aggregate's, with repetitions).
+  std::map<std::string, double> paired_;
 };
 
 }  // namespace rtf_bench
