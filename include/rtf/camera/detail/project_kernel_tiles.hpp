@@ -411,25 +411,14 @@ struct Tiles : Lanes {
   // now starts while the model runs. Same operations on each vector: same bits. Measured on
   // AVX2 (Zen 3; BENCH.md, "A lens tile's next steps first"): the radial-tangential SoA call
   // 0.85-0.91 of the vector-after-vector loop's time at N = 1e3. Written without a lambda (at
-  // -O2 g++ called one that returned the steps, 1.5x slower). Interleaved input: see
-  // interleaved.
+  // -O2 g++ called one that returned the steps, 1.5x slower: the layout's loads and stores are
+  // forced-inline members of SoaTile and InterleavedTile). Interleaved input: see interleaved.
   template <bool StreamU, bool StreamV>
   std::uint32_t soa(const Scalar* RTF_RESTRICT x, const Scalar* RTF_RESTRICT y, const Scalar* RTF_RESTRICT z,
                     Scalar* RTF_RESTRICT u, Scalar* RTF_RESTRICT v) const noexcept {
     std::uint32_t invalid_bits = 0;
     if constexpr (Lanes::steps_one_vector_ahead && V::width < tile) {
-      auto steps = this->steps(V::load(x), V::load(y), V::load(z));
-      for (std::size_t i = 0; i < tile; i += V::width) {
-        auto next = steps;
-        const std::size_t j = i + V::width;
-        if (j < tile) next = this->steps(V::load(x + j), V::load(y + j), V::load(z + j));
-        T pu, pv;
-        const auto invalid = this->back(steps, pu, pv);
-        put<StreamU>(u + i, V::nan_where(invalid, pu));
-        put<StreamV>(v + i, V::nan_where(invalid, pv));
-        invalid_bits |= V::bits(invalid) << i;
-        steps = next;
-      }
+      invalid_bits = next_steps_first(SoaTile<StreamU, StreamV>{x, y, z, u, v});
     } else {
       for (std::size_t i = 0; i < tile; i += V::width) {
         invalid_bits |= soa_vector<StreamU, StreamV>(x + i, y + i, z + i, u + i, v + i) << i;
@@ -460,22 +449,7 @@ struct Tiles : Lanes {
   std::uint32_t interleaved(const Scalar* RTF_RESTRICT xyz, Scalar* RTF_RESTRICT uv) const noexcept {
     std::uint32_t invalid_bits = 0;
     if constexpr (Lanes::steps_one_vector_ahead && V::width < tile && vec<Scalar>::registers >= 32) {
-      T x, y, z;
-      V::load_xyz(xyz, x, y, z);
-      auto steps = this->steps(x, y, z);
-      for (std::size_t i = 0; i < tile; i += V::width) {
-        auto next = steps;
-        const std::size_t j = i + V::width;
-        if (j < tile) {
-          V::load_xyz(xyz + 3 * j, x, y, z);
-          next = this->steps(x, y, z);
-        }
-        T pu, pv;
-        const auto invalid = this->back(steps, pu, pv);
-        put_uv<Stream>(uv + 2 * i, V::nan_where(invalid, pu), V::nan_where(invalid, pv));
-        invalid_bits |= V::bits(invalid) << i;
-        steps = next;
-      }
+      invalid_bits = next_steps_first(InterleavedTile<Stream>{xyz, uv});
     } else {
       for (std::size_t i = 0; i < tile; i += V::width) {
         invalid_bits |= interleaved_vector<Stream>(xyz + 3 * i, uv + 2 * i) << i;
@@ -485,6 +459,55 @@ struct Tiles : Lanes {
   }
 
  private:
+  // The tile of `points` (SoaTile or InterleavedTile: its layout's loads and stores), each
+  // vector's steps taken before the previous vector's back (soa); returns one bit per point
+  // without a pixel.
+  template <class Points>
+  RTF_ALWAYS_INLINE std::uint32_t next_steps_first(const Points& points) const noexcept {
+    std::uint32_t invalid_bits = 0;
+    auto steps = points.steps(*this, 0);
+    for (std::size_t i = 0; i < tile; i += V::width) {
+      auto next = steps;
+      const std::size_t j = i + V::width;
+      if (j < tile) next = points.steps(*this, j);
+      T pu, pv;
+      const auto invalid = this->back(steps, pu, pv);
+      points.put(i, V::nan_where(invalid, pu), V::nan_where(invalid, pv));
+      invalid_bits |= V::bits(invalid) << i;
+      steps = next;
+    }
+    return invalid_bits;
+  }
+  // A tile's points and pixels, structure of arrays: the steps of the vector at point i, and its
+  // pixels stored there.
+  template <bool StreamU, bool StreamV>
+  struct SoaTile {
+    RTF_ALWAYS_INLINE auto steps(const Tiles& tiles, std::size_t i) const noexcept {
+      return tiles.steps(V::load(x + i), V::load(y + i), V::load(z + i));
+    }
+    RTF_ALWAYS_INLINE void put(std::size_t i, T pu, T pv) const noexcept {
+      Tiles::put<StreamU>(u + i, pu);
+      Tiles::put<StreamV>(v + i, pv);
+    }
+    const Scalar* RTF_RESTRICT x;
+    const Scalar* RTF_RESTRICT y;
+    const Scalar* RTF_RESTRICT z;
+    Scalar* RTF_RESTRICT u;
+    Scalar* RTF_RESTRICT v;
+  };
+  // The same, interleaved.
+  template <bool Stream>
+  struct InterleavedTile {
+    RTF_ALWAYS_INLINE auto steps(const Tiles& tiles, std::size_t i) const noexcept {
+      T x, y, z;
+      V::load_xyz(xyz + 3 * i, x, y, z);
+      return tiles.steps(x, y, z);
+    }
+    RTF_ALWAYS_INLINE void put(std::size_t i, T pu, T pv) const noexcept { Tiles::put_uv<Stream>(uv + 2 * i, pu, pv); }
+    const Scalar* RTF_RESTRICT xyz;
+    Scalar* RTF_RESTRICT uv;
+  };
+
   template <bool Stream>
   static void put(Scalar* to, T a) noexcept {
     if constexpr (Stream) {
